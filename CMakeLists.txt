@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.16)
+project(tacsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TACSIM_BUILD_TESTS "Build the tests" ON)
+option(TACSIM_BUILD_RENDER "Build off-screen rendering and the viewer (GL)" ON)
+option(TACSIM_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(TacsimWarnings)
+include(TacsimDependencies)
+
+add_subdirectory(src/core)
+add_subdirectory(src/estimator)
+add_subdirectory(src/control)
+add_subdirectory(src/sensors)
+add_subdirectory(src/scenario)
+add_subdirectory(src/sim)
+add_subdirectory(src/app)
+
+if(TACSIM_BUILD_TESTS)
+  enable_testing()
+  include(TacsimTesting)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+#include "app/commands.h"
+
+namespace tacsim::app {
+namespace {
+int exit_code = 0;
+}  // namespace
+
+void RegisterCommands(CLI::App* app) { RegisterRunCommand(app); }
+int ExitCode() { return exit_code; }
+void SetExitCode(int code) { exit_code = code; }
+
+}  // namespace tacsim::app

@@ -1,0 +1,15 @@
+#pragma once
+// Registration of the tacsim subcommands; each lives in its own cmd_*.cc.
+
+#include <CLI/CLI.hpp>
+
+namespace tacsim::app {
+
+void RegisterCommands(CLI::App* app);
+/// Exit status of the subcommand that ran (0 ok, 1 failed check/run, 2 bad input).
+int ExitCode();
+void SetExitCode(int code);
+
+void RegisterRunCommand(CLI::App* app);
+
+}  // namespace tacsim::app

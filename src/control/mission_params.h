@@ -1,0 +1,131 @@
+#pragma once
+// Wall-following mission parameters (the scenario's `mission:` section). Defaults are the paper's
+// and the authors' planner values (system-spec section 5); fields the authors did not have
+// (take-off, contact loss, departure, landing) are ours (system-spec section 10).
+
+#include <string>
+
+namespace tacsim::control {
+
+struct TrajectoryParams {
+  std::string type = "line";     ///< line | sine | circle | rectangle
+  double speed_mps = 0.1;
+  double length_m = 1.0;         ///< along the wall (line, sine), width (rectangle)
+  double direction_deg = 0.0;    ///< line direction in the wall plane, 0 = wall x (left), 90 = up
+  double amplitude_m = 0.2;      ///< sine
+  double wavelength_m = 1.0;     ///< sine
+  double radius_m = 0.25;        ///< circle
+  double height_m = 0.5;         ///< rectangle
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("type", &type, "line | sine | circle | rectangle");
+    a->Visit("speed_mps", &speed_mps, "speed along the path [m/s]");
+    a->Visit("length_m", &length_m, "length along the wall (line, sine) or width (rectangle) [m]");
+    a->Visit("direction_deg", &direction_deg, "line direction, 0 = wall x (left), 90 = up [deg]");
+    a->Visit("amplitude_m", &amplitude_m, "sine amplitude [m]");
+    a->Visit("wavelength_m", &wavelength_m, "sine wavelength [m]");
+    a->Visit("radius_m", &radius_m, "circle radius [m]");
+    a->Visit("height_m", &height_m, "rectangle height [m]");
+  }
+};
+
+struct MissionParams {
+  bool alignment = true;            ///< 2-point yaw alignment (eqs 11-13)
+  bool distance_control = true;     ///< PID on the linear compliance
+  TrajectoryParams trajectory;
+  double planner_rate_hz = 20.0;
+  double takeoff_altitude_m = 1.65;   ///< climb of body B above its take-off point [m]
+  double takeoff_speed_mps = 0.5;     ///< climb rate of the take-off setpoint ramp [m/s]
+  double takeoff_hover_s = 3.0;       ///< hover before the approach
+  double approach_speed_mps = 0.25;
+  double approach_depth_m = 0.05;     ///< approach target behind the wall surface [m]
+  double approach_timeout_s = 20.0;   ///< no stable contact this long after the ramp ends: abort
+  double contact_d_threshold_m = 0.001;   ///< epsilon_JS
+  double contact_tb_threshold_m = 0.03;   ///< epsilon_TB
+  double contact_hold_s = 3.0;            ///< t_e
+  double trackball_k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;  ///< k0 [m/count]
+  double align_band_deg = 2.0;            ///< theta_band
+  double align_rate_dps = 1.0;            ///< gamma_dot_des
+  double align_gate_deg = 5.0;            ///< trajectory starts once |theta| < gate
+  double trajectory_delay_s = 1.0;        ///< after alignment
+  bool align_initial_yaw_compat = false;  ///< gamma_des(t_c) = approach yaw (code), not mocap (paper)
+  double align_timeout_s = 60.0;          ///< no alignment this long after contact: abort
+  double d_setpoint_m = -0.003;
+  double pid_kp = 8.5;
+  double pid_kd = 2.0;
+  double pid_ki = 0.3;
+  double pid_integral_limit_m = 0.05;     ///< anti-windup clamp on Ki * integral [m]
+  double pid_output_limit_m = 0.10;
+  bool pid_reference_compat_sign = false; ///< the authors' (destabilising) P/I sign
+  double depart_distance_m = 0.5;
+  double depart_speed_mps = 0.2;          ///< back-off speed along +y_S [m/s]
+  double depart_hold_s = 1.0;             ///< hover after the back-off [s]
+  double land_speed_mps = 0.3;            ///< descent rate of the landing setpoint [m/s]
+  double land_settle_s = 2.0;             ///< setpoint on the ground this long = done [s]
+  double contact_lost_s = 0.5;            ///< no contact for this long = contact lost
+  double contact_regain_hold_s = 0.25;    ///< |d| > epsilon_JS this long = contact regained [s]
+  double reapproach_speed_mps = 0.02;     ///< re-approach speed along -y_S after a loss [m/s]
+  double reapproach_max_m = 0.15;         ///< re-approach travel before giving up [m]
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("alignment", &alignment, "2-point yaw alignment (paper eqs 11-13)");
+    a->Visit("distance_control", &distance_control, "PID on the linear compliance d");
+    a->Visit("trajectory", &trajectory, "path in the wall frame S");
+    a->Visit("planner_rate_hz", &planner_rate_hz, "planner rate [Hz]");
+    a->Visit("takeoff_altitude_m", &takeoff_altitude_m,
+             "hover altitude of body B above its take-off point [m]");
+    a->Visit("takeoff_speed_mps", &takeoff_speed_mps, "climb rate of the take-off ramp [m/s]");
+    a->Visit("takeoff_hover_s", &takeoff_hover_s, "hover time before the approach [s]");
+    a->Visit("approach_speed_mps", &approach_speed_mps, "approach speed [m/s]");
+    a->Visit("approach_depth_m", &approach_depth_m, "approach target behind the wall [m]");
+    a->Visit("approach_timeout_s", &approach_timeout_s,
+             "abort (back off, land) when no stable contact this long after the approach ramp "
+             "ends [s]");
+    a->Visit("contact_d_threshold_m", &contact_d_threshold_m, "epsilon_JS on |d| [m]");
+    a->Visit("contact_tb_threshold_m", &contact_tb_threshold_m, "epsilon_TB trackball travel [m]");
+    a->Visit("contact_hold_s", &contact_hold_s, "t_e: contact condition hold time [s]");
+    a->Visit("trackball_k_m_per_count", &trackball_k_m_per_count,
+             "trackball scale used by the contact detector, pi * D / N [m/count]");
+    a->Visit("align_band_deg", &align_band_deg, "theta dead band of the yaw controller [deg]");
+    a->Visit("align_rate_dps", &align_rate_dps, "yaw rate of the 2-point controller [deg/s]");
+    a->Visit("align_gate_deg", &align_gate_deg, "|theta| below which the trajectory starts [deg]");
+    a->Visit("trajectory_delay_s", &trajectory_delay_s, "delay from alignment to trajectory [s]");
+    a->Visit("align_initial_yaw_compat", &align_initial_yaw_compat,
+             "start the yaw law at the approach yaw setpoint (authors' code) instead of the mocap "
+             "body yaw at t_c (paper)");
+    a->Visit("align_timeout_s", &align_timeout_s,
+             "abort (back off, land) when |theta| stays above the gate this long after contact [s]");
+    a->Visit("d_setpoint_m", &d_setpoint_m, "distance-control setpoint of d [m]");
+    a->Visit("pid_kp", &pid_kp, "distance PID proportional gain [m/m]");
+    a->Visit("pid_kd", &pid_kd, "distance PID derivative gain [m/(m/s)]");
+    a->Visit("pid_ki", &pid_ki, "distance PID integral gain [m/(m s)]");
+    a->Visit("pid_integral_limit_m", &pid_integral_limit_m, "anti-windup limit of the I term [m]");
+    a->Visit("pid_output_limit_m", &pid_output_limit_m, "limit of the PID offset [m]");
+    a->Visit("pid_reference_compat_sign", &pid_reference_compat_sign,
+             "use the authors' code sign for P and I (destabilising; for A/B tests)");
+    a->Visit("depart_distance_m", &depart_distance_m, "back-off distance after the path [m]");
+    a->Visit("depart_speed_mps", &depart_speed_mps, "back-off speed along +y_S [m/s]");
+    a->Visit("depart_hold_s", &depart_hold_s, "hover after the back-off, before landing [s]");
+    a->Visit("land_speed_mps", &land_speed_mps, "descent rate of the landing setpoint [m/s]");
+    a->Visit("land_settle_s", &land_settle_s, "time with the setpoint on the ground before done [s]");
+    a->Visit("contact_lost_s", &contact_lost_s,
+             "|d| below epsilon_JS and no trackball motion this long = contact lost [s]");
+    a->Visit("contact_regain_hold_s", &contact_regain_hold_s,
+             "|d| above epsilon_JS this long after a loss = contact regained [s]");
+    a->Visit("reapproach_speed_mps", &reapproach_speed_mps,
+             "re-approach speed along -y_S after a contact loss [m/s]");
+    a->Visit("reapproach_max_m", &reapproach_max_m,
+             "re-approach travel along -y_S before giving up (back off, land) [m]");
+  }
+};
+
+/// Checks a trajectory section; returns "" when valid, else "mission.trajectory.KEY: what is wrong".
+std::string CheckTrajectoryParams(const TrajectoryParams& params);
+
+/// Checks a mission section (including its trajectory); returns "" when valid, else
+/// "mission.KEY: what is wrong" for the first offending key.
+std::string CheckMissionParams(const MissionParams& params);
+
+}  // namespace tacsim::control

@@ -1,0 +1,14 @@
+#pragma once
+// Every parameter struct lists its fields once, in a Serialize(Archive*) member (Drake style):
+//
+//   template <typename Archive>
+//   void Serialize(Archive* a) {
+//     a->Visit("rate_hz", &rate_hz, "sample rate [Hz]");
+//     a->Visit("trackball", &trackball, "trackball model");   // nested struct with Serialize
+//   }
+//
+// The YAML reader (src/scenario) and writer (resolved scenario.yaml), the documentation generator
+// and the `--set` overrides all walk the same list, so a field added here is readable, written,
+// documented and overridable with no other change. Supported field types: bool, int, int64_t,
+// double, std::string, std::array<double, N>, std::optional<double>, nested structs with
+// Serialize, std::vector<struct>, std::map<std::string, struct>.

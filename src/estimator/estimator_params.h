@@ -1,0 +1,39 @@
+#pragma once
+// Tactile odometry parameters (the scenario's `estimator:` section).
+
+#include <string>
+
+#include "core/kinematics.h"
+
+namespace tacsim::estimator {
+
+struct EstimatorParams {
+  double k_scale = 1.0;          ///< k = k_scale * pi * D / N (paper calibrated 1.04)
+  double phi_offset_deg = 0.0;   ///< added to phi_IMU (paper calibrated 1 deg)
+  int median_window = 1;         ///< 1 = off, 3 = the paper's 3-sample median
+  double ball_diameter_m = 0.019;
+  int counts_per_rev = 425;
+  /// Rotation applied to the arm in eq 5: true (paper) = the full R_SB of eq 1, including the
+  /// IMU pitch and roll; false = the yaw Rz(-theta) only (arm assumed level in S).
+  bool ik_use_tilt = true;
+  /// Source of phi_IMU and theta_IMU in eq 1: "ee_imu" (paper: the plate IMU, same as eq 4) or
+  /// "body_imu" (flight-controller attitude, system-spec section 10 item 15). Eq 4 always uses the
+  /// EE IMU.
+  std::string tilt_source = "ee_imu";
+  EeGeometry geometry;
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("k_scale", &k_scale, "trackball constant scale, k = k_scale * pi * D / N");
+    a->Visit("phi_offset_deg", &phi_offset_deg, "EE-IMU heading offset correction [deg]");
+    a->Visit("median_window", &median_window, "median filter window on the increments (1 = off)");
+    a->Visit("ball_diameter_m", &ball_diameter_m, "trackball diameter D assumed onboard [m]");
+    a->Visit("counts_per_rev", &counts_per_rev, "trackball counts per revolution N onboard");
+    a->Visit("ik_use_tilt", &ik_use_tilt,
+             "eq 5 rotates the arm by the full R_SB of eq 1 (true, paper) or by Rz(-theta) only");
+    a->Visit("tilt_source", &tilt_source,
+             "attitude source of phi and theta_IMU in eq 1: ee_imu (paper) | body_imu");
+  }
+};
+
+}  // namespace tacsim::estimator

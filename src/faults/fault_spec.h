@@ -1,0 +1,32 @@
+#pragma once
+// One entry of the scenario's `faults:` list. A fault is active in [start_s, end_s) (end_s < 0 =
+// to the end of the run) and, for per-sample faults, hits each sample with `probability`.
+
+#include <string>
+
+namespace tacsim::faults {
+
+struct FaultSpec {
+  std::string type;          ///< slip | tick_loss | sample_drop | encoder_read_failure |
+                             ///< contact_loss | sensor_bias
+  double start_s = 0.0;
+  double end_s = -1.0;       ///< < 0: until the end of the run
+  double probability = 1.0;  ///< per-sample probability inside the window
+  double severity = 0.5;     ///< slip: share of motion lost
+  double phi_bias_deg = 0.0;     ///< sensor_bias: constant phi_IMU offset
+  double k_scale_error = 0.0;    ///< sensor_bias: trackball scale error (0.02 = +2 %)
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("type", &type, "slip | tick_loss | sample_drop | encoder_read_failure | "
+                            "contact_loss | sensor_bias");
+    a->Visit("start_s", &start_s, "window start [s]");
+    a->Visit("end_s", &end_s, "window end [s], < 0 = end of run");
+    a->Visit("probability", &probability, "per-sample probability inside the window");
+    a->Visit("severity", &severity, "slip: share of motion lost (0..1)");
+    a->Visit("phi_bias_deg", &phi_bias_deg, "sensor_bias: phi_IMU offset [deg]");
+    a->Visit("k_scale_error", &k_scale_error, "sensor_bias: trackball scale error (fraction)");
+  }
+};
+
+}  // namespace tacsim::faults

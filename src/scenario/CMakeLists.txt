@@ -1,0 +1,5 @@
+# tacsim_scenario_types: the plain Scenario struct (header only, no YAML).
+add_library(tacsim_scenario_types INTERFACE)
+target_link_libraries(tacsim_scenario_types INTERFACE tacsim_core)
+# tacsim_scenario: YAML <-> Scenario with file:line:col errors; the only user of yaml-cpp.
+tacsim_library(tacsim_scenario tacsim_scenario_types yaml-cpp)

@@ -1,0 +1,85 @@
+#pragma once
+// The scenario: one YAML file, every key with a documented default except `name` (design.md,
+// "Scenario file"). Plain data; src/scenario/scenario_io reads and writes it.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/flight_control_params.h"
+#include "control/mission_params.h"
+#include "estimator/estimator_params.h"
+#include "faults/fault_spec.h"
+#include "sensors/sensor_params.h"
+#include "sim/model_params.h"
+
+namespace tacsim {
+
+struct RandomizeParams {
+  double wall_yaw_deg = 0.0;     ///< +- uniform jitter added to wall.yaw_deg
+  double initial_yaw_deg = 0.0;  ///< +- uniform jitter of the UAV heading at take-off
+  double friction = 0.0;         ///< +- uniform jitter of wall.friction
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("wall_yaw_deg", &wall_yaw_deg, "+- uniform jitter of wall.yaw_deg [deg]");
+    a->Visit("initial_yaw_deg", &initial_yaw_deg, "+- uniform jitter of the take-off heading [deg]");
+    a->Visit("friction", &friction, "+- uniform jitter of wall.friction");
+  }
+};
+
+/// A regression band on one metric: min/max bounds, or a symmetric +-band.
+struct ExpectBand {
+  std::optional<double> min;
+  std::optional<double> max;
+  std::optional<double> band;
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("min", &min, "lower bound");
+    a->Visit("max", &max, "upper bound");
+    a->Visit("band", &band, "symmetric bound: p10 and p90 inside +-band");
+  }
+};
+
+struct Scenario {
+  std::string name;        ///< required
+  int64_t seed = 1;
+  int trials = 1;
+  double duration_s = 120.0;
+  sim::PhysicsParams physics;
+  sim::VehicleParams vehicle;
+  sim::EndEffectorParams end_effector;
+  sim::WallParams wall;
+  RandomizeParams randomize;
+  control::MissionParams mission;
+  control::FlightControlParams flight_control;
+  sensors::SensorParams sensors;
+  estimator::EstimatorParams estimator;
+  std::vector<faults::FaultSpec> faults;
+  std::map<std::string, ExpectBand> expect;
+  std::string paper_set;   ///< "set1".."set5" when the scenario reproduces a Table II set
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("name", &name, "scenario name (required)");
+    a->Visit("seed", &seed, "random seed of the run");
+    a->Visit("trials", &trials, "seeded runs a batch makes of this file (seed, seed+1, ...)");
+    a->Visit("duration_s", &duration_s, "hard stop of the simulation [s]");
+    a->Visit("physics", &physics, "physics settings");
+    a->Visit("vehicle", &vehicle, "quadrotor parameters");
+    a->Visit("end_effector", &end_effector, "compliant end-effector parameters");
+    a->Visit("wall", &wall, "the wall");
+    a->Visit("randomize", &randomize, "per-trial variation drawn from the seed");
+    a->Visit("mission", &mission, "wall-following mission");
+    a->Visit("flight_control", &flight_control, "PX4-like flight controller");
+    a->Visit("sensors", &sensors, "sensor models");
+    a->Visit("estimator", &estimator, "tactile odometry");
+    a->Visit("faults", &faults, "fault list (empty = nominal)");
+    a->Visit("expect", &expect, "regression bands checked by `tacsim check`");
+    a->Visit("paper_set", &paper_set, "Table II set this scenario reproduces (set1..set5)");
+  }
+};
+
+}  // namespace tacsim

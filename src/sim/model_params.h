@@ -1,0 +1,100 @@
+#pragma once
+// Physical parameters of the simulated vehicle, end-effector, wall and physics (the `vehicle:`,
+// `end_effector:`, `wall:` and `physics:` sections of a scenario).
+
+#include <array>
+
+namespace tacsim::sim {
+
+struct PhysicsParams {
+  int rate_hz = 1000;                 ///< physics step rate; must divide 1 MHz
+  double contact_solref_steps = 2.0;  ///< ball-wall solref time constant in physics steps
+  std::array<double, 3> contact_solimp{0.95, 0.99, 0.0001};  ///< ball-wall solimp
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("rate_hz", &rate_hz, "physics step rate [Hz]; must divide 1000000");
+    a->Visit("contact_solref_steps", &contact_solref_steps,
+             "ball-wall contact time constant in physics steps (2 = MuJoCo's safe minimum)");
+    a->Visit("contact_solimp", &contact_solimp, "ball-wall contact solimp (dmin, dmax, width [m])");
+  }
+};
+
+struct VehicleParams {
+  double mass_kg = 2.0;                                       ///< body (frame, battery, arm)
+  std::array<double, 3> inertia_kgm2{0.0217, 0.0217, 0.040};  ///< body principal inertia
+  double rotor_arm_m = 0.174;                                 ///< rotors at (+-arm, +-arm) in B
+  double rotor_max_thrust_n = 8.5;
+  double rotor_torque_coeff_m = 0.016;  ///< drag torque / thrust [N m / N]
+  double motor_tau_up_s = 0.0125;
+  double motor_tau_down_s = 0.025;
+  double leg_height_m = 0.16;                             ///< body origin above the feet
+  std::array<double, 3> start_position_m{0.0, 0.0, 0.0};  ///< feet on the ground at this x, y
+  double start_yaw_deg = 180.0;  ///< body x axis heading; 180 = EE (-y_B) toward +y_W
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("mass_kg", &mass_kg, "body mass without the end-effector's moving parts [kg]");
+    a->Visit("inertia_kgm2", &inertia_kgm2, "body principal inertia [kg m^2]");
+    a->Visit("rotor_arm_m", &rotor_arm_m, "rotor offset along x_B and y_B [m]");
+    a->Visit("rotor_max_thrust_n", &rotor_max_thrust_n, "maximum thrust per rotor [N]");
+    a->Visit("rotor_torque_coeff_m", &rotor_torque_coeff_m, "rotor drag torque per thrust [m]");
+    a->Visit("motor_tau_up_s", &motor_tau_up_s, "motor lag time constant, spinning up [s]");
+    a->Visit("motor_tau_down_s", &motor_tau_down_s, "motor lag time constant, spinning down [s]");
+    a->Visit("leg_height_m", &leg_height_m, "height of the body origin above the feet [m]");
+    a->Visit("start_position_m", &start_position_m, "take-off point on the ground [m]");
+    a->Visit("start_yaw_deg", &start_yaw_deg, "heading of x_B at take-off [deg]");
+  }
+};
+
+struct EndEffectorParams {
+  double spring_stiffness_npm = 500.0;       ///< linear compliance spring [N/m]
+  double spring_preload_n = 0.0;             ///< spring force at d = 0 [N]
+  double spring_damping_nspm = 5.0;          ///< linear compliance damping [N s/m]
+  double stroke_m = 0.05;                    ///< compression range, d in [-stroke, 0]
+  double hinge_range_deg = 45.0;             ///< revolute joint range +-
+  double hinge_damping_nmspr = 0.002;        ///< revolute joint viscous damping [N m s/rad]
+  double carriage_mass_kg = 0.08;            ///< slider carriage (moves with d)
+  double plate_mass_kg = 0.06;               ///< mounting plate with IMU (moves with d and theta)
+  double ball_density_kgpm3 = 1200.0;        ///< epoxy
+  double ball_bearing_friction_nm = 1e-4;    ///< ball joint frictionloss [N m]
+  double ball_bearing_damping_nmspr = 1e-6;  ///< ball joint damping [N m s/rad]
+  double second_ball_diameter_m = 0.013;
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("spring_stiffness_npm", &spring_stiffness_npm, "linear spring stiffness [N/m]");
+    a->Visit("spring_preload_n", &spring_preload_n, "spring force at d = 0 [N]");
+    a->Visit("spring_damping_nspm", &spring_damping_nspm, "linear joint damping [N s/m]");
+    a->Visit("stroke_m", &stroke_m, "linear joint stroke, d in [-stroke, 0] [m]");
+    a->Visit("hinge_range_deg", &hinge_range_deg, "revolute joint range +- [deg]");
+    a->Visit("hinge_damping_nmspr", &hinge_damping_nmspr, "revolute joint damping [N m s/rad]");
+    a->Visit("carriage_mass_kg", &carriage_mass_kg, "slider carriage mass [kg]");
+    a->Visit("plate_mass_kg", &plate_mass_kg, "mounting plate mass [kg]");
+    a->Visit("ball_density_kgpm3", &ball_density_kgpm3, "trackball density [kg/m^3]");
+    a->Visit("ball_bearing_friction_nm", &ball_bearing_friction_nm,
+             "trackball bearing friction (joint frictionloss) [N m]");
+    a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
+             "trackball bearing viscous damping [N m s/rad]");
+    a->Visit("second_ball_diameter_m", &second_ball_diameter_m, "second (X13) ball diameter [m]");
+  }
+};
+
+struct WallParams {
+  double yaw_deg = 0.0;                        ///< rotation about z through position_m (CCW)
+  std::array<double, 2> position_m{0.0, 2.0};  ///< a point of the wall surface (x, y) [m]
+  double friction = 0.8;                       ///< ball-wall sliding friction
+  double width_m = 6.0;
+  double height_m = 4.0;
+
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("yaw_deg", &yaw_deg, "wall angle, CCW seen from above, 0 = facing the UAV [deg]");
+    a->Visit("position_m", &position_m, "a point (x, y) of the wall surface [m]");
+    a->Visit("friction", &friction, "ball-wall sliding friction coefficient");
+    a->Visit("width_m", &width_m, "wall width [m]");
+    a->Visit("height_m", &height_m, "wall height [m]");
+  }
+};
+
+}  // namespace tacsim::sim

@@ -1,0 +1,113 @@
+#include "sim/vehicle_plant.h"
+
+#include <cmath>
+
+#include "sim/truth_extractor.h"
+
+namespace tacsim::sim {
+namespace {
+
+std::array<MotorModel, 4> MakeMotors(const ModelSpec& spec) {
+  const double dt_s = 1.0 / spec.physics.rate_hz;
+  const VehicleParams& v = spec.vehicle;
+  const MotorModel motor(v.motor_tau_up_s, v.motor_tau_down_s, v.rotor_max_thrust_n, dt_s);
+  return {motor, motor, motor, motor};
+}
+
+}  // namespace
+
+VehiclePlant::VehiclePlant(const ModelSpec& spec)
+    : xml_(BuildModelXml(spec)),
+      world_(std::make_unique<MujocoWorld>(xml_, "generated model")),
+      motors_(MakeMotors(spec)) {
+  clock_.dt_us = 1000000 / spec.physics.rate_hz;
+}
+
+bool VehiclePlant::BeginTick(Tick tick) {
+  tick_ = tick;
+  mjData* d = world_->data();
+  d->time = clock_.ToSeconds(tick);
+  if (!GuardedStep1(world_->model(), d)) {
+    divergence_ = {true, LastMujocoMessage(), clock_.ToMicros(tick)};
+    return false;
+  }
+  truth_.tick = tick;
+  truth_.t_us = clock_.ToMicros(tick);
+  ExtractTruth(*world_, &truth_);
+  return CheckState();
+}
+
+bool VehiclePlant::EndTick(const std::array<double, 4>& thrust_command_n) {
+  mjData* d = world_->data();
+  const ModelIds& ids = world_->ids();
+  for (int i = 0; i < 4; ++i) d->ctrl[ids.rotor_actuator[i]] = motors_[i].Step(thrust_command_n[i]);
+  if (!GuardedStep2(world_->model(), d)) {
+    divergence_ = {true, LastMujocoMessage(), clock_.ToMicros(tick_)};
+    return false;
+  }
+  return CheckState();
+}
+
+bool VehiclePlant::CheckState() {
+  if (divergence_.diverged) return false;
+  const mjModel* m = world_->model();
+  const mjData* d = world_->data();
+  const int64_t t_us = clock_.ToMicros(tick_);
+  // MuJoCo resets the state itself on these warnings: treat them as divergence
+  const mjtWarning fatal[] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS, mjWARN_BADCTRL};
+  const char* names[] = {"bad qacc", "bad qvel", "bad qpos", "bad ctrl"};
+  for (int i = 0; i < 4; ++i) {
+    if (d->warning[fatal[i]].number > 0) {
+      divergence_ = {true, std::string("MuJoCo instability (") + names[i] + ")", t_us};
+      return false;
+    }
+  }
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) {
+      divergence_ = {true, "non-finite state (qpos)", t_us};
+      return false;
+    }
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) {
+      divergence_ = {true, "non-finite state (qvel)", t_us};
+      return false;
+    }
+  }
+  return true;
+}
+
+void VehiclePlant::SetBodyPose(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB) {
+  mjData* d = world_->data();
+  const ModelIds& ids = world_->ids();
+  mjtNum* qpos = d->qpos + ids.root_qpos;
+  for (int i = 0; i < 3; ++i) qpos[i] = p_WB[i];
+  qpos[3] = q_WB.w();
+  qpos[4] = q_WB.x();
+  qpos[5] = q_WB.y();
+  qpos[6] = q_WB.z();
+  for (int i = 0; i < world_->model()->nv; ++i) d->qvel[i] = 0.0;
+  mj_forward(world_->model(), d);
+}
+
+void VehiclePlant::SetDriverWeld(bool active) {
+  world_->model()->eq_active[world_->ids().driver_weld] = active ? 1 : 0;
+}
+
+void VehiclePlant::SetDriverPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W) {
+  mjData* d = world_->data();
+  const int mocap = world_->model()->body_mocapid[world_->ids().driver];
+  for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap + i] = p_W[i];
+  d->mocap_quat[4 * mocap + 0] = q_W.w();
+  d->mocap_quat[4 * mocap + 1] = q_W.x();
+  d->mocap_quat[4 * mocap + 2] = q_W.y();
+  d->mocap_quat[4 * mocap + 3] = q_W.z();
+}
+
+void VehiclePlant::SetBodyForce(const Eigen::Vector3d& f_W) {
+  mjData* d = world_->data();
+  const int body = world_->ids().body;
+  for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * body + i] = f_W[i];
+}
+
+}  // namespace tacsim::sim

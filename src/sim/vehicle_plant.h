@@ -1,0 +1,62 @@
+#pragma once
+// The physical plant of one run: the compiled MuJoCo world, the motor lags and the ground truth
+// of each tick. Each tick is mj_step1 (positions and velocities of the current state) -> truth ->
+// (onboard software runs outside) -> rotor thrusts -> mj_step2 (integration).
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "core/time.h"
+#include "core/truth.h"
+#include "sim/model_builder.h"
+#include "sim/motor_model.h"
+#include "sim/mujoco_world.h"
+
+namespace tacsim::sim {
+
+/// Why a run stopped early.
+struct Divergence {
+  bool diverged = false;
+  std::string reason;
+  int64_t t_us = 0;
+};
+
+class VehiclePlant {
+ public:
+  explicit VehiclePlant(const ModelSpec& spec);
+
+  /// First half of a tick: kinematics of the current state and the tick's truth.
+  bool BeginTick(Tick tick);
+  const Truth& truth() const { return truth_; }
+  /// Second half: apply rotor thrust commands through the motor lag, integrate.
+  bool EndTick(const std::array<double, 4>& thrust_command_n);
+
+  /// Teleports the body to a pose at rest (test set-up; joints keep their values).
+  void SetBodyPose(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB);
+  /// Welds the body to the kinematic driver (mocap-driven tests) or releases it.
+  void SetDriverWeld(bool active);
+  /// Pose of the kinematic driver body.
+  void SetDriverPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W);
+  /// Applies a world-frame force at the body's centre of mass (e.g. gravity compensation).
+  void SetBodyForce(const Eigen::Vector3d& f_W);
+
+  const MujocoWorld& world() const { return *world_; }
+  MujocoWorld& world() { return *world_; }
+  const std::string& xml() const { return xml_; }
+  const TickClock& clock() const { return clock_; }
+  const Divergence& divergence() const { return divergence_; }
+
+ private:
+  bool CheckState();
+
+  std::string xml_;
+  std::unique_ptr<MujocoWorld> world_;
+  TickClock clock_;
+  std::array<MotorModel, 4> motors_;
+  Truth truth_;
+  Divergence divergence_;
+  Tick tick_ = 0;
+};
+
+}  // namespace tacsim::sim
