@@ -5,7 +5,14 @@ namespace {
 int exit_code = 0;
 }  // namespace
 
-void RegisterCommands(CLI::App* app) { RegisterRunCommand(app); }
+void RegisterCommands(CLI::App* app) {
+  RegisterRunCommand(app);
+  RegisterReplayCommand(app);
+  RegisterCalibrateCommand(app);
+  RegisterReportCommand(app);
+  RegisterRenderCommand(app);
+  RegisterViewCommand(app);
+}
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }
 

@@ -11,5 +11,10 @@ int ExitCode();
 void SetExitCode(int code);
 
 void RegisterRunCommand(CLI::App* app);
+void RegisterReplayCommand(CLI::App* app);
+void RegisterCalibrateCommand(CLI::App* app);
+void RegisterReportCommand(CLI::App* app);
+void RegisterRenderCommand(CLI::App* app);
+void RegisterViewCommand(CLI::App* app);
 
 }  // namespace tacsim::app

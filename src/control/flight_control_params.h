@@ -8,9 +8,9 @@ namespace tacsim::control {
 struct FlightControlParams {
   double position_rate_hz = 100.0;
   double attitude_rate_hz = 500.0;
-  std::array<double, 3> pos_p{1.0, 1.0, 1.2};          ///< [1/s]
-  std::array<double, 3> vel_p{4.0, 4.0, 6.0};          ///< [1/s]
-  std::array<double, 3> vel_i{1.0, 1.0, 2.0};          ///< [1/s^2]
+  std::array<double, 3> pos_p{1.5, 1.5, 1.2};          ///< [1/s]
+  std::array<double, 3> vel_p{5.0, 5.0, 6.0};          ///< [1/s]
+  std::array<double, 3> vel_i{4.0, 4.0, 2.0};          ///< [1/s^2]
   std::array<double, 3> vel_d{0.0, 0.0, 0.0};          ///< [-]
   double vel_i_limit_mps2 = 3.0;                        ///< anti-windup on the I term
   double max_speed_xy_mps = 1.0;

@@ -8,14 +8,14 @@
 namespace tacsim::control {
 
 struct TrajectoryParams {
-  std::string type = "line";     ///< line | sine | circle | rectangle
+  std::string type = "line";  ///< line | sine | circle | rectangle
   double speed_mps = 0.1;
-  double length_m = 1.0;         ///< along the wall (line, sine), width (rectangle)
-  double direction_deg = 0.0;    ///< line direction in the wall plane, 0 = wall x (left), 90 = up
-  double amplitude_m = 0.2;      ///< sine
-  double wavelength_m = 1.0;     ///< sine
-  double radius_m = 0.25;        ///< circle
-  double height_m = 0.5;         ///< rectangle
+  double length_m = 1.0;       ///< along the wall (line, sine), width (rectangle)
+  double direction_deg = 0.0;  ///< line direction in the wall plane, 0 = wall x (left), 90 = up
+  double amplitude_m = 0.2;    ///< sine
+  double wavelength_m = 1.0;   ///< sine
+  double radius_m = 0.25;      ///< circle
+  double height_m = 0.5;       ///< rectangle
 
   template <typename A>
   void Serialize(A* a) {
@@ -31,42 +31,49 @@ struct TrajectoryParams {
 };
 
 struct MissionParams {
-  bool alignment = true;            ///< 2-point yaw alignment (eqs 11-13)
-  bool distance_control = true;     ///< PID on the linear compliance
+  bool alignment = true;         ///< 2-point yaw alignment (eqs 11-13)
+  bool distance_control = true;  ///< PID on the linear compliance
   TrajectoryParams trajectory;
   double planner_rate_hz = 20.0;
-  double takeoff_altitude_m = 1.65;   ///< climb of body B above its take-off point [m]
-  double takeoff_speed_mps = 0.5;     ///< climb rate of the take-off setpoint ramp [m/s]
-  double takeoff_hover_s = 3.0;       ///< hover before the approach
+  double takeoff_altitude_m = 1.65;  ///< climb of body B above its take-off point [m]
+  double takeoff_speed_mps = 0.5;    ///< climb rate of the take-off setpoint ramp [m/s]
+  double takeoff_hover_s = 3.0;      ///< hover before the approach
   double approach_speed_mps = 0.25;
-  double approach_depth_m = 0.05;     ///< approach target behind the wall surface [m]
-  double approach_timeout_s = 20.0;   ///< no stable contact this long after the ramp ends: abort
-  double contact_d_threshold_m = 0.001;   ///< epsilon_JS
-  double contact_tb_threshold_m = 0.03;   ///< epsilon_TB
-  double contact_hold_s = 3.0;            ///< t_e
-  double trackball_k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;  ///< k0 [m/count]
-  double align_band_deg = 2.0;            ///< theta_band
-  double align_rate_dps = 1.0;            ///< gamma_dot_des
-  double align_gate_deg = 5.0;            ///< trajectory starts once |theta| < gate
-  double trajectory_delay_s = 1.0;        ///< after alignment
-  bool align_initial_yaw_compat = false;  ///< gamma_des(t_c) = approach yaw (code), not mocap (paper)
-  double align_timeout_s = 60.0;          ///< no alignment this long after contact: abort
+  double approach_depth_m = 0.02;        ///< approach target behind the wall surface [m]
+  double approach_timeout_s = 20.0;      ///< no stable contact this long after the ramp: abort [s]
+  double contact_d_threshold_m = 0.001;  ///< epsilon_JS
+  double contact_tb_threshold_m = 0.03;  ///< epsilon_TB
+  double contact_hold_s = 3.0;           ///< t_e
+  /// trackball scale of the contact detector, k0 = pi D / N of the X19 [m/count]
+  double trackball_k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;
+  double align_band_deg = 2.0;      ///< theta_band
+  double align_rate_dps = 1.0;      ///< gamma_dot_des
+  double align_gate_deg = 5.0;      ///< trajectory starts once |theta| < gate
+  double trajectory_delay_s = 1.0;  ///< after alignment
+  /// gamma_des(t_c) = the approach yaw setpoint (authors' code) instead of the mocap yaw (paper)
+  bool align_initial_yaw_compat = false;
+  /// planner IK (eq 5) with the body's measured roll and pitch, as eq 5's R_SB has them; false =
+  /// the authors' code, Rz(gamma_des) only (the TCP then sinks by ~0.47 m * sin(tilt) in contact)
+  bool ik_use_tilt = true;
+  double ik_tilt_filter_s = 0.5;  ///< low-pass time constant of that tilt [s]
+  double align_timeout_s = 60.0;  ///< |theta| above the gate this long after contact: abort [s]
+  double trajectory_end_hold_s = 1.0;  ///< in contact at the path end before departing [s]
   double d_setpoint_m = -0.003;
-  double pid_kp = 8.5;
-  double pid_kd = 2.0;
+  double pid_kp = 7.5;  // new_alignment branch (flown, system-spec 0); HEAD: 8.5
+  double pid_kd = 0.1;  // HEAD: 2.0 limit-cycles in this plant (README)
   double pid_ki = 0.3;
-  double pid_integral_limit_m = 0.05;     ///< anti-windup clamp on Ki * integral [m]
+  double pid_integral_limit_m = 0.05;  ///< anti-windup clamp on Ki * integral [m]
   double pid_output_limit_m = 0.10;
-  bool pid_reference_compat_sign = false; ///< the authors' (destabilising) P/I sign
+  bool pid_reference_compat_sign = false;  ///< the authors' (destabilising) P/I sign
   double depart_distance_m = 0.5;
-  double depart_speed_mps = 0.2;          ///< back-off speed along +y_S [m/s]
-  double depart_hold_s = 1.0;             ///< hover after the back-off [s]
-  double land_speed_mps = 0.3;            ///< descent rate of the landing setpoint [m/s]
-  double land_settle_s = 2.0;             ///< setpoint on the ground this long = done [s]
-  double contact_lost_s = 0.5;            ///< no contact for this long = contact lost
-  double contact_regain_hold_s = 0.25;    ///< |d| > epsilon_JS this long = contact regained [s]
-  double reapproach_speed_mps = 0.02;     ///< re-approach speed along -y_S after a loss [m/s]
-  double reapproach_max_m = 0.15;         ///< re-approach travel before giving up [m]
+  double depart_speed_mps = 0.2;        ///< back-off speed along +y_S [m/s]
+  double depart_hold_s = 1.0;           ///< hover after the back-off [s]
+  double land_speed_mps = 0.3;          ///< descent rate of the landing setpoint [m/s]
+  double land_settle_s = 2.0;           ///< setpoint on the ground this long = done [s]
+  double contact_lost_s = 0.5;          ///< no contact for this long = contact lost
+  double contact_regain_hold_s = 0.25;  ///< |d| > epsilon_JS this long = contact regained [s]
+  double reapproach_speed_mps = 0.02;   ///< re-approach speed along -y_S after a loss [m/s]
+  double reapproach_max_m = 0.15;       ///< re-approach travel before giving up [m]
 
   template <typename A>
   void Serialize(A* a) {
@@ -92,11 +99,17 @@ struct MissionParams {
     a->Visit("align_rate_dps", &align_rate_dps, "yaw rate of the 2-point controller [deg/s]");
     a->Visit("align_gate_deg", &align_gate_deg, "|theta| below which the trajectory starts [deg]");
     a->Visit("trajectory_delay_s", &trajectory_delay_s, "delay from alignment to trajectory [s]");
+    a->Visit("ik_use_tilt", &ik_use_tilt,
+             "planner IK with the measured body roll/pitch (eq 5); false = authors' Rz only");
+    a->Visit("ik_tilt_filter_s", &ik_tilt_filter_s, "low-pass time constant of that tilt [s]");
     a->Visit("align_initial_yaw_compat", &align_initial_yaw_compat,
              "start the yaw law at the approach yaw setpoint (authors' code) instead of the mocap "
              "body yaw at t_c (paper)");
     a->Visit("align_timeout_s", &align_timeout_s,
-             "abort (back off, land) when |theta| stays above the gate this long after contact [s]");
+             "abort (back off, land) when |theta| stays above the gate this long after "
+             "contact [s]");
+    a->Visit("trajectory_end_hold_s", &trajectory_end_hold_s,
+             "hold the path end point in contact this long before departing [s]");
     a->Visit("d_setpoint_m", &d_setpoint_m, "distance-control setpoint of d [m]");
     a->Visit("pid_kp", &pid_kp, "distance PID proportional gain [m/m]");
     a->Visit("pid_kd", &pid_kd, "distance PID derivative gain [m/(m/s)]");
@@ -109,7 +122,8 @@ struct MissionParams {
     a->Visit("depart_speed_mps", &depart_speed_mps, "back-off speed along +y_S [m/s]");
     a->Visit("depart_hold_s", &depart_hold_s, "hover after the back-off, before landing [s]");
     a->Visit("land_speed_mps", &land_speed_mps, "descent rate of the landing setpoint [m/s]");
-    a->Visit("land_settle_s", &land_settle_s, "time with the setpoint on the ground before done [s]");
+    a->Visit("land_settle_s", &land_settle_s,
+             "time with the setpoint on the ground before done [s]");
     a->Visit("contact_lost_s", &contact_lost_s,
              "|d| below epsilon_JS and no trackball motion this long = contact lost [s]");
     a->Visit("contact_regain_hold_s", &contact_regain_hold_s,
@@ -121,7 +135,8 @@ struct MissionParams {
   }
 };
 
-/// Checks a trajectory section; returns "" when valid, else "mission.trajectory.KEY: what is wrong".
+/// Checks a trajectory section; returns "" when valid, else
+/// "mission.trajectory.KEY: what is wrong".
 std::string CheckTrajectoryParams(const TrajectoryParams& params);
 
 /// Checks a mission section (including its trajectory); returns "" when valid, else

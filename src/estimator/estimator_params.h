@@ -13,6 +13,11 @@ struct EstimatorParams {
   int median_window = 1;         ///< 1 = off, 3 = the paper's 3-sample median
   double ball_diameter_m = 0.019;
   int counts_per_rev = 425;
+  /// With median_window > 1: an increment within this many counts of its window's median is
+  /// kept as measured (a Hampel-style spike gate), so count quantisation is not biased; 0 = the
+  /// pure median (paper). The pure median of 20 Hz integer increments over-/under-reads a smooth
+  /// path by up to ~1 % depending on the speed.
+  int median_spike_counts = 0;
   /// Rotation applied to the arm in eq 5: true (paper) = the full R_SB of eq 1, including the
   /// IMU pitch and roll; false = the yaw Rz(-theta) only (arm assumed level in S).
   bool ik_use_tilt = true;
@@ -29,6 +34,9 @@ struct EstimatorParams {
     a->Visit("median_window", &median_window, "median filter window on the increments (1 = off)");
     a->Visit("ball_diameter_m", &ball_diameter_m, "trackball diameter D assumed onboard [m]");
     a->Visit("counts_per_rev", &counts_per_rev, "trackball counts per revolution N onboard");
+    a->Visit("median_spike_counts", &median_spike_counts,
+             "keep an increment within this many counts of the median as measured (0 = pure "
+             "median)");
     a->Visit("ik_use_tilt", &ik_use_tilt,
              "eq 5 rotates the arm by the full R_SB of eq 1 (true, paper) or by Rz(-theta) only");
     a->Visit("tilt_source", &tilt_source,

@@ -5,15 +5,15 @@
 namespace tacsim::sensors {
 
 struct TrackballParams {
-  double rate_hz = 20.0;              ///< driver publish rate
-  int counts_per_rev = 425;           ///< ATEG X19
+  double rate_hz = 20.0;     ///< driver publish rate
+  int counts_per_rev = 425;  ///< ATEG X19
   double ball_diameter_m = 0.019;
-  double max_speed_mps = 0.0;         ///< optical tracking limit; 0 = unlimited
-  bool packet_clamp = false;          ///< clamp each packet to +-127 counts (no carry)
-  double packet_rate_hz = 125.0;      ///< USB mouse packet rate used by the clamp
-  int second_counts_per_rev = 300;    ///< X13
-  double second_ball_diameter_m = 0.013;  ///< X13; keep equal to end_effector.second_ball_diameter_m
-  double scale_factor = 1.0;          ///< reported / true travel (sensor gain; 1/1.04 ~ the paper's k)
+  double max_speed_mps = 0.0;             ///< optical tracking limit; 0 = unlimited
+  bool packet_clamp = false;              ///< clamp each packet to +-127 counts (no carry)
+  double packet_rate_hz = 125.0;          ///< USB mouse packet rate used by the clamp
+  int second_counts_per_rev = 300;        ///< X13
+  double second_ball_diameter_m = 0.013;  ///< X13 (also the simulated ball)
+  double scale_factor = 1.0;  ///< reported / true travel (sensor gain; 1/1.04 ~ the paper's k)
   double travel_noise_m_per_sqrtm = 0.0;  ///< random-walk travel error per axis [m/sqrt(m)]
 
   template <typename A>
@@ -26,7 +26,7 @@ struct TrackballParams {
     a->Visit("packet_rate_hz", &packet_rate_hz, "mouse packet rate for the clamp [Hz]");
     a->Visit("second_counts_per_rev", &second_counts_per_rev, "second (X13) ball counts per rev");
     a->Visit("second_ball_diameter_m", &second_ball_diameter_m,
-             "second (X13) ball diameter [m]; keep equal to end_effector.second_ball_diameter_m");
+             "second (X13) ball diameter [m] (sensor and simulated ball)");
     a->Visit("scale_factor", &scale_factor,
              "sensor gain: reported / true surface travel (1 = ideal) [-]");
     a->Visit("travel_noise_m_per_sqrtm", &travel_noise_m_per_sqrtm,
@@ -35,14 +35,14 @@ struct TrackballParams {
 };
 
 struct EncoderParams {
-  double rate_hz = 25.0;              ///< Teensy joint_state rate (the paper says 20 Hz)
-  int rotary_counts_per_rev = 4096;   ///< absolute 12-bit
+  double rate_hz = 25.0;                 ///< Teensy joint_state rate (the paper says 20 Hz)
+  int rotary_counts_per_rev = 4096;      ///< absolute 12-bit
   int rotary_zero_offset_counts = 3930;  ///< raw count at theta = 0 (flight firmware)
   int pot_bits = 10;
   double pot_full_scale_m = 0.06;
-  int pot_zero_counts = 32;           ///< ADC reading at d = 0 (headroom for extension)
-  double rotary_noise_counts = 0.0;   ///< rotary read noise, 1 sigma [count]
-  double pot_noise_lsb = 0.0;         ///< potentiometer ADC noise, 1 sigma [LSB]
+  int pot_zero_counts = 32;          ///< ADC reading at d = 0 (headroom for extension)
+  double rotary_noise_counts = 0.0;  ///< rotary read noise, 1 sigma [count]
+  double pot_noise_lsb = 0.0;        ///< potentiometer ADC noise, 1 sigma [LSB]
 
   template <typename A>
   void Serialize(A* a) {
@@ -63,14 +63,14 @@ struct EncoderParams {
 /// Kalibr-style IMU noise: white-noise densities and bias random walks.
 struct ImuParams {
   double rate_hz = 250.0;
-  double gyro_noise_density = 0.0;       ///< [rad/s/sqrt(Hz)]
-  double gyro_random_walk = 0.0;         ///< [rad/s^2/sqrt(Hz)]
-  double gyro_turn_on_bias_sigma = 0.0;  ///< [rad/s]
-  double accel_noise_density = 0.0;      ///< [m/s^2/sqrt(Hz)]
-  double accel_random_walk = 0.0;        ///< [m/s^3/sqrt(Hz)]
-  double accel_turn_on_bias_sigma = 0.0; ///< [m/s^2]
-  double filter_gain = 0.02;             ///< Mahony proportional gain Kp [1/s]
-  double filter_bias_gain = 0.0;         ///< Mahony integral (gyro-bias) gain Ki [1/s^2]
+  double gyro_noise_density = 0.0;        ///< [rad/s/sqrt(Hz)]
+  double gyro_random_walk = 0.0;          ///< [rad/s^2/sqrt(Hz)]
+  double gyro_turn_on_bias_sigma = 0.0;   ///< [rad/s]
+  double accel_noise_density = 0.0;       ///< [m/s^2/sqrt(Hz)]
+  double accel_random_walk = 0.0;         ///< [m/s^3/sqrt(Hz)]
+  double accel_turn_on_bias_sigma = 0.0;  ///< [m/s^2]
+  double filter_gain = 0.02;              ///< Mahony proportional gain Kp [1/s]
+  double filter_bias_gain = 0.0;          ///< Mahony integral (gyro-bias) gain Ki [1/s^2]
 
   template <typename A>
   void Serialize(A* a) {
@@ -89,26 +89,34 @@ struct ImuParams {
 };
 
 struct MocapParams {
-  double rate_hz = 120.0;            ///< asynchronous to the physics clock (need not divide it)
+  double rate_hz = 120.0;  ///< asynchronous to the physics clock (need not divide it)
   double latency_s = 0.0;
-  double position_noise_m = 0.0;     ///< per-axis standard deviation
-  double angle_noise_deg = 0.0;      ///< per-axis standard deviation
+  double position_noise_m = 0.0;  ///< per-axis standard deviation
+  double angle_noise_deg = 0.0;   ///< per-axis standard deviation
 
   template <typename A>
   void Serialize(A* a) {
-    a->Visit("rate_hz", &rate_hz, "motion-capture rate [Hz] (asynchronous: need not divide "
-                                  "the physics rate)");
+    a->Visit("rate_hz", &rate_hz,
+             "motion-capture rate [Hz] (asynchronous: need not divide "
+             "the physics rate)");
     a->Visit("latency_s", &latency_s, "delivery latency [s]");
     a->Visit("position_noise_m", &position_noise_m, "position noise per axis (1 sigma) [m]");
     a->Visit("angle_noise_deg", &angle_noise_deg, "orientation noise per axis (1 sigma) [deg]");
   }
 };
 
+/// The flight controller's IMU feeds the 500 Hz rate loop.
+inline ImuParams FlightControllerImu() {
+  ImuParams params;
+  params.rate_hz = 500.0;
+  return params;
+}
+
 struct SensorParams {
   TrackballParams trackball;
   EncoderParams encoders;
   ImuParams ee_imu;
-  ImuParams body_imu;
+  ImuParams body_imu = FlightControllerImu();
   MocapParams mocap;
 
   template <typename A>

@@ -87,7 +87,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
 
   // end-effector points in B (d = 0, theta = 0) for the centre-of-mass balance
   const double r0 = spec.sensing_ball_diameter_m / 2;
-  const double r1 = ee.second_ball_diameter_m / 2;
+  const double r1 = spec.second_ball_diameter_m / 2;
   const Eigen::Vector3d p_EO = spec.geometry.p_EO_m;
   // both ball tips lie in the plate's contact plane y = p_EO.y; the second ball mirrors the first
   // about the pivot axis so that the two contacts bracket it (system-spec section 4)

@@ -18,6 +18,7 @@ struct ModelSpec {
   WallParams wall;
   EeGeometry geometry;
   double sensing_ball_diameter_m = 0.019;
+  double second_ball_diameter_m = 0.013;
   std::string model_dir = TACSIM_MODEL_DIR;  ///< folder holding tactile_quad.xml and wall.xml
 };
 

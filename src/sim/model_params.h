@@ -3,6 +3,7 @@
 // `end_effector:`, `wall:` and `physics:` sections of a scenario).
 
 #include <array>
+#include <string>
 
 namespace tacsim::sim {
 
@@ -10,6 +11,7 @@ struct PhysicsParams {
   int rate_hz = 1000;                 ///< physics step rate; must divide 1 MHz
   double contact_solref_steps = 2.0;  ///< ball-wall solref time constant in physics steps
   std::array<double, 3> contact_solimp{0.95, 0.99, 0.0001};  ///< ball-wall solimp
+  std::string model_dir;  ///< folder of the MJCF pieces; empty = the built-in models/
 
   template <typename A>
   void Serialize(A* a) {
@@ -17,6 +19,8 @@ struct PhysicsParams {
     a->Visit("contact_solref_steps", &contact_solref_steps,
              "ball-wall contact time constant in physics steps (2 = MuJoCo's safe minimum)");
     a->Visit("contact_solimp", &contact_solimp, "ball-wall contact solimp (dmin, dmax, width [m])");
+    a->Visit("model_dir", &model_dir,
+             "folder with tactile_quad.xml and wall.xml; empty = tacsim's models/");
   }
 };
 
@@ -50,7 +54,7 @@ struct VehicleParams {
 struct EndEffectorParams {
   double spring_stiffness_npm = 500.0;       ///< linear compliance spring [N/m]
   double spring_preload_n = 0.0;             ///< spring force at d = 0 [N]
-  double spring_damping_nspm = 5.0;          ///< linear compliance damping [N s/m]
+  double spring_damping_nspm = 10.0;         ///< linear compliance damping [N s/m]
   double stroke_m = 0.05;                    ///< compression range, d in [-stroke, 0]
   double hinge_range_deg = 45.0;             ///< revolute joint range +-
   double hinge_damping_nmspr = 0.002;        ///< revolute joint viscous damping [N m s/rad]
@@ -59,7 +63,6 @@ struct EndEffectorParams {
   double ball_density_kgpm3 = 1200.0;        ///< epoxy
   double ball_bearing_friction_nm = 1e-4;    ///< ball joint frictionloss [N m]
   double ball_bearing_damping_nmspr = 1e-6;  ///< ball joint damping [N m s/rad]
-  double second_ball_diameter_m = 0.013;
 
   template <typename A>
   void Serialize(A* a) {
@@ -76,7 +79,6 @@ struct EndEffectorParams {
              "trackball bearing friction (joint frictionloss) [N m]");
     a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
              "trackball bearing viscous damping [N m s/rad]");
-    a->Visit("second_ball_diameter_m", &second_ball_diameter_m, "second (X13) ball diameter [m]");
   }
 };
 

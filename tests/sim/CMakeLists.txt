@@ -2,3 +2,8 @@ tacsim_add_test(NAME sim_integration_tests
   SOURCES plant_test.cc rolling_contact_test.cc
   LIBS tacsim_sim
   LABELS integration)
+tacsim_add_test(NAME closed_loop_integration_tests
+  SOURCES closed_loop_test.cc
+  LIBS tacsim_sim tacsim_scenario
+  LABELS integration
+  TIMEOUT 600)

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Paper Fig. 6: on-track and off-track error vs segment length, box plots, raw (grey) and
+calibrated (blue), in metres (signed) with the +-5 % l (on-track) and +-2.5 % l (off-track) lines.
+
+usage: plot_fig6_track_errors.py fig6_segments.csv out.png
+"""
+import sys
+
+import numpy as np
+
+from plot_common import empty_figure, floats, plt, read_csv, save, usage
+
+
+def main():
+    if len(sys.argv) != 3:
+        usage(__doc__)
+    data = read_csv(sys.argv[1])
+    if not data.get("variant"):
+        empty_figure(sys.argv[2], "no segments")
+        return 0
+    variant = np.array(data["variant"])
+    length = floats(data["length_m"])
+    on = floats(data["on_track_m"])
+    off = floats(data["off_track_m"])
+    defined = np.array([v == "1" for v in data["angle_defined"]])
+    lengths = sorted(set(length))
+    positions = np.arange(len(lengths))
+    fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for ax, values, band, title in (
+        (axes[0], on, 0.05, "on-track error L_true - L_odom"),
+        (axes[1], off, 0.025, "off-track error tan(angle) |chord|"),
+    ):
+        for offset, name, colour in ((-0.18, "raw", "0.6"), (0.18, "calibrated", "tab:blue")):
+            groups = []
+            for l in lengths:
+                sel = (variant == name) & (length == l)
+                if values is off:
+                    sel &= defined
+                groups.append(values[sel])
+            if not any(len(g) for g in groups):
+                continue
+            box = ax.boxplot(
+                [g if len(g) else [np.nan] for g in groups],
+                positions=positions + offset,
+                widths=0.3,
+                whis=1.5,
+                patch_artist=True,
+                flierprops={"marker": ".", "markersize": 3, "markeredgecolor": colour},
+            )
+            for patch in box["boxes"]:
+                patch.set_facecolor(colour)
+                patch.set_alpha(0.6)
+            ax.plot([], [], color=colour, linewidth=6, alpha=0.6, label=name)
+        for i, l in enumerate(lengths):
+            for sign in (1, -1):
+                ax.plot([i - 0.45, i + 0.45], [sign * band * l] * 2, "r--", linewidth=0.8)
+        ax.plot([], [], "r--", linewidth=0.8, label=f"+-{band * 100:g} % of l")
+        ax.axhline(0.0, color="k", linewidth=0.5)
+        ax.set_ylabel("error [m]")
+        ax.set_title(title)
+        ax.legend(loc="upper left", fontsize=8)
+    axes[1].set_xticks(positions)
+    axes[1].set_xticklabels([f"{l:g}" for l in lengths])
+    axes[1].set_xlabel("segment length l [m]")
+    save(fig, sys.argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

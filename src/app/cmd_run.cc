@@ -1,0 +1,87 @@
+// tacsim run SCENARIO.yaml [--out DIR] [--seed N] [--set key.path=value ...] [--force]
+#include <chrono>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/run_folder.h"
+#include "scenario/diagnostics.h"
+#include "scenario/scenario_io.h"
+#include "sim/simulation.h"
+
+namespace tacsim::app {
+namespace {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  int64_t seed = 0;
+  bool seed_given = false;
+  std::vector<std::string> overrides;
+  bool force = false;
+};
+
+int RunScenario(const RunOptions& options) {
+  Scenario scenario;
+  try {
+    scenario = LoadScenarioFile(options.scenario_path, options.overrides);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (options.seed_given) scenario.seed = options.seed;
+  const std::string out_dir = options.out_dir.empty()
+                                  ? "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed)
+                                  : options.out_dir;
+  try {
+    PrepareRunFolder(out_dir, options.force);
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim run: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::unique_ptr<sim::Simulation> simulation;
+  try {
+    simulation = std::make_unique<sim::Simulation>(scenario);
+  } catch (const std::exception& e) {
+    std::cerr << options.scenario_path << ": " << e.what() << "\n";
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const sim::RunResult result = simulation->Run();
+  const double wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  try {
+    const metrics::RunMetrics metrics = ScoreRun(result, scenario);
+    WriteRunFolder(out_dir, scenario, simulation->plant().xml(), result, metrics, wall_time_s);
+    std::cout << "tacsim run: " << scenario.name << " seed " << scenario.seed << ": "
+              << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", "
+              << result.sim_time_s << " s simulated in " << wall_time_s << " s; coverage "
+              << metrics.coverage_pct << " %, yaw error mean " << metrics.yaw_error_deg.mean
+              << " deg\n  results: " << out_dir << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim run: cannot write results: " << e.what() << "\n";
+    return 1;
+  }
+  return result.ok ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterRunCommand(CLI::App* app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app->add_subcommand("run", "run one scenario headless into a run folder");
+  run->add_option("scenario", options->scenario_path, "scenario YAML file")->required();
+  run->add_option("--out", options->out_dir, "run folder (default runs/NAME-seedN)");
+  run->add_option("--seed", options->seed, "random seed (overrides the scenario's)");
+  run->add_option("--set", options->overrides, "override key.path=value (YAML value)");
+  run->add_flag("--force", options->force, "replace an existing run folder");
+  run->callback([options, run]() {
+    options->seed_given = run->count("--seed") > 0;
+    SetExitCode(RunScenario(*options));
+  });
+}
+
+}  // namespace tacsim::app

@@ -1,0 +1,86 @@
+#include "app/plot_runner.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "metrics/report_figures.h"
+
+extern char** environ;
+
+namespace tacsim::app {
+namespace fs = std::filesystem;
+
+int RunProcess(const std::vector<std::string>& argv, bool quiet) {
+  std::vector<char*> args;
+  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+PlotRunner::PlotRunner(std::string python, std::string scripts_dir)
+    : python_(std::move(python)), scripts_dir_(std::move(scripts_dir)) {
+  if (python_.empty()) {
+    const char* env = std::getenv("TACSIM_PYTHON");
+    std::error_code error;
+    // Debian's interpreter has python3-matplotlib; a pyenv/venv python3 on PATH may not
+    python_ = env != nullptr && *env != '\0'          ? env
+              : fs::exists("/usr/bin/python3", error) ? "/usr/bin/python3"
+                                                      : "python3";
+  }
+  if (scripts_dir_.empty()) {
+    const char* env = std::getenv("TACSIM_SCRIPTS_DIR");
+    scripts_dir_ = env != nullptr && *env != '\0' ? env : metrics::DefaultPlotScriptsDir();
+  }
+}
+
+bool PlotRunner::Available() {
+  if (available_ >= 0) return available_ == 1;
+  available_ = 0;
+  std::error_code error;
+  if (!fs::exists(fs::path(scripts_dir_) / "plot_common.py", error)) {
+    error_ = "plot scripts not found in " + scripts_dir_ + " (set --scripts or TACSIM_SCRIPTS_DIR)";
+    return false;
+  }
+  const int status =
+      RunProcess({python_, "-c", "import matplotlib, numpy; matplotlib.use('Agg')"}, true);
+  if (status != 0) {
+    error_ = status < 0 ? "cannot run " + python_
+                        : python_ +
+                              " cannot import matplotlib and numpy (apt-get install "
+                              "python3-matplotlib python3-numpy)";
+    return false;
+  }
+  available_ = 1;
+  return true;
+}
+
+bool PlotRunner::Run(const std::string& script, const std::vector<std::string>& args) {
+  if (!Available()) return false;
+  std::vector<std::string> argv = {python_, (fs::path(scripts_dir_) / script).string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const int status = RunProcess(argv, false);
+  if (status != 0) {
+    error_ = script + " failed (exit status " + std::to_string(status) + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace tacsim::app

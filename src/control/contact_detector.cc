@@ -1,0 +1,79 @@
+#include "control/contact_detector.h"
+
+#include <cmath>
+
+namespace tacsim::control {
+namespace {
+
+int64_t ToMicros(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }
+
+}  // namespace
+
+ContactDetectorParams ContactDetectorParams::FromMission(const MissionParams& mission) {
+  ContactDetectorParams p;
+  p.d_threshold_m = mission.contact_d_threshold_m;
+  p.tb_threshold_m = mission.contact_tb_threshold_m;
+  p.hold_s = mission.contact_hold_s;
+  p.lost_s = mission.contact_lost_s;
+  p.regain_hold_s = mission.contact_regain_hold_s;
+  p.k_m_per_count = mission.trackball_k_m_per_count;
+  return p;
+}
+
+ContactDetector::ContactDetector(const ContactDetectorParams& params)
+    : params_(params),
+      hold_us_(ToMicros(params.hold_s)),
+      lost_us_(ToMicros(params.lost_s)),
+      regain_hold_us_(ToMicros(params.regain_hold_s)) {}
+
+void ContactDetector::Reset(const TrackballSample& trackball) {
+  phase_ = ContactPhase::kSearching;
+  counts_x0_ = last_counts_x_ = trackball.counts_x;
+  counts_z0_ = last_counts_z_ = trackball.counts_z;
+  condition_ = false;
+  trackball_displacement_m_ = 0.0;
+  condition_since_us_ = -1;
+  last_evidence_us_ = 0;
+}
+
+ContactEvent ContactDetector::Update(int64_t t_us, const JointSample& joint,
+                                     const TrackballSample& trackball) {
+  const bool d_pressed = std::abs(joint.d_m) > params_.d_threshold_m;
+  const double dx = static_cast<double>(trackball.counts_x - counts_x0_);
+  const double dz = static_cast<double>(trackball.counts_z - counts_z0_);
+  trackball_displacement_m_ = params_.k_m_per_count * std::hypot(dx, dz);
+  const bool rolling = trackball.counts_x != last_counts_x_ || trackball.counts_z != last_counts_z_;
+  last_counts_x_ = trackball.counts_x;
+  last_counts_z_ = trackball.counts_z;
+  condition_ = d_pressed || trackball_displacement_m_ > params_.tb_threshold_m;
+
+  switch (phase_) {
+    case ContactPhase::kSearching:
+    case ContactPhase::kLost: {
+      // first contact uses the paper's condition, a regain only the compliance
+      const bool searching = phase_ == ContactPhase::kSearching;
+      const bool streak_condition = searching ? condition_ : d_pressed;
+      const int64_t hold_us = searching ? hold_us_ : regain_hold_us_;
+      if (!streak_condition) {
+        condition_since_us_ = -1;
+        return ContactEvent::kNone;
+      }
+      if (condition_since_us_ < 0) condition_since_us_ = t_us;
+      if (t_us - condition_since_us_ <= hold_us) return ContactEvent::kNone;
+      phase_ = ContactPhase::kInContact;
+      condition_since_us_ = -1;
+      last_evidence_us_ = t_us;
+      return searching ? ContactEvent::kStableContact : ContactEvent::kContactRegained;
+    }
+    case ContactPhase::kInContact: {
+      if (d_pressed || rolling) last_evidence_us_ = t_us;
+      if (t_us - last_evidence_us_ <= lost_us_) return ContactEvent::kNone;
+      phase_ = ContactPhase::kLost;
+      condition_since_us_ = -1;
+      return ContactEvent::kContactLost;
+    }
+  }
+  return ContactEvent::kNone;
+}
+
+}  // namespace tacsim::control

@@ -1,0 +1,74 @@
+#pragma once
+// Contact detection (paper P:121, system-spec 5.3) plus the contact-loss and regain logic that the
+// authors' planner lacks (system-spec 10 item 11).
+//
+// - first stable contact: (|d| > epsilon_JS OR trackball displacement since Reset > epsilon_TB)
+//   held continuously for more than t_e; a false tick re-arms the timer. The trackball term is
+//   the norm of the cumulative counts since Reset times k (the driver's position since setZero,
+//   as the authors' code uses it), so once 3 cm have been rolled away it stays true.
+// - loss (in contact): |d| <= epsilon_JS AND the trackball counts unchanged for longer than
+//   lost_s.
+// - regain (after a loss): |d| > epsilon_JS held for more than regain_hold_s. The trackball term
+//   is not used: its cumulative value is meaningless once the path has started.
+
+#include <cstdint>
+
+#include "control/mission_params.h"
+#include "core/samples.h"
+
+namespace tacsim::control {
+
+struct ContactDetectorParams {
+  double d_threshold_m = 0.001;  ///< epsilon_JS on |d| [m]
+  double tb_threshold_m = 0.03;  ///< epsilon_TB on the trackball displacement [m]
+  double hold_s = 3.0;           ///< t_e [s]
+  double lost_s = 0.5;           ///< no contact evidence this long = lost [s]
+  double regain_hold_s = 0.25;   ///< |d| condition this long after a loss [s]
+  double k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;  ///< k0 [m/count]
+
+  static ContactDetectorParams FromMission(const MissionParams& mission);
+};
+
+enum class ContactEvent { kNone, kStableContact, kContactLost, kContactRegained };
+
+enum class ContactPhase {
+  kSearching,  ///< waiting for the first stable contact
+  kInContact,  ///< stable contact (first or regained)
+  kLost,       ///< contact lost, waiting for the regain condition
+};
+
+class ContactDetector {
+ public:
+  explicit ContactDetector(const ContactDetectorParams& params);
+
+  /// Back to kSearching with the timers disarmed; `trackball` becomes the origin of the trackball
+  /// displacement (the driver's setZero).
+  void Reset(const TrackballSample& trackball);
+
+  /// One planner tick at t_us with the latest samples. Returns the edge that happened, if any.
+  ContactEvent Update(int64_t t_us, const JointSample& joint, const TrackballSample& trackball);
+
+  ContactPhase phase() const { return phase_; }
+  bool in_contact() const { return phase_ == ContactPhase::kInContact; }
+  /// The paper's contact condition at the last Update.
+  bool condition() const { return condition_; }
+  /// Trackball displacement since Reset at the last Update [m].
+  double trackball_displacement_m() const { return trackball_displacement_m_; }
+
+ private:
+  ContactDetectorParams params_;
+  int64_t hold_us_ = 0;
+  int64_t lost_us_ = 0;
+  int64_t regain_hold_us_ = 0;
+  ContactPhase phase_ = ContactPhase::kSearching;
+  int64_t counts_x0_ = 0;
+  int64_t counts_z0_ = 0;
+  int64_t last_counts_x_ = 0;
+  int64_t last_counts_z_ = 0;
+  bool condition_ = false;
+  double trackball_displacement_m_ = 0.0;
+  int64_t condition_since_us_ = -1;  ///< start of the current true streak, -1 = none
+  int64_t last_evidence_us_ = 0;     ///< last tick with |d| or trackball motion
+};
+
+}  // namespace tacsim::control

@@ -1,0 +1,68 @@
+#pragma once
+// Distance control on the linear compliance (paper IV-B, system-spec 5.5 and 10 item 8).
+//
+// e = d - d_des (d <= 0 in compression, d_des = -3 mm), v = mean of the last two joint-velocity
+// samples, I = integral of e dt (T_s per Update), and the offset u along +y_S (out of the wall):
+//   physical (default):  u = -(Kp e + Ki I) - Kd v
+//   authors' code:       u = +(Kp e + Ki I) - Kd v      (pid_reference_compat_sign)
+// Too little compression (d > d_des, e > 0) thus moves the body setpoint toward the wall (u < 0).
+// The D term has the stabilising sign in both: d rising (pulling away) also pushes in.
+// Anti-windup: |Ki I| <= integral_limit_m (the integral state is clamped). Output: |u| <=
+// output_limit_m.
+
+#include <cstdint>
+
+#include "control/mission_params.h"
+#include "core/samples.h"
+
+namespace tacsim::control {
+
+struct DistancePidParams {
+  double kp = 8.5;                 ///< [m/m]
+  double ki = 0.3;                 ///< [m/(m s)]
+  double kd = 2.0;                 ///< [m/(m/s)]
+  double d_setpoint_m = -0.003;    ///< d_des [m]
+  double integral_limit_m = 0.05;  ///< bound of |Ki I| [m]
+  double output_limit_m = 0.10;    ///< bound of |u| [m]
+  bool compat_sign = false;        ///< the authors' P and I sign
+  double period_s = 0.05;          ///< T_s [s]
+
+  static DistancePidParams FromMission(const MissionParams& mission);
+};
+
+class DistancePid {
+ public:
+  explicit DistancePid(const DistancePidParams& params) : params_(params) {}
+
+  /// Integral, output and velocity history to zero (contact loss, new mission).
+  void Reset();
+
+  /// Records the latest joint sample; a sample with a new t_us enters the velocity history.
+  /// Call every planner tick, also while the controller is held.
+  void ObserveJoint(const JointSample& joint);
+
+  /// One controller period with the last observed sample; returns the new offset u [m] along
+  /// +y_S. Not calling Update holds u.
+  double Update();
+
+  /// Offset along +y_S from the last Update [m] (held between updates).
+  double offset_m() const { return offset_m_; }
+  double error_m() const { return error_m_; }
+  /// Ki * I [m] (within +-integral_limit_m).
+  double integral_term_m() const { return params_.ki * integral_ms_; }
+  /// Mean of the last two joint-velocity samples [m/s].
+  double mean_velocity_mps() const;
+
+ private:
+  DistancePidParams params_;
+  double d_m_ = 0.0;
+  bool have_sample_ = false;
+  int64_t last_t_us_ = 0;
+  double velocity_mps_[2] = {0.0, 0.0};  ///< newest first
+  int velocity_count_ = 0;
+  double integral_ms_ = 0.0;  ///< integral of e [m s]
+  double error_m_ = 0.0;
+  double offset_m_ = 0.0;
+};
+
+}  // namespace tacsim::control

@@ -1,0 +1,45 @@
+#pragma once
+// The two-point yaw controller of the alignment (paper eqs 11-13, system-spec 5.4).
+//
+// gamma_des(t_i) = gamma_des(t_{i-1}) + delta, with
+//   delta = 0                                  if |theta| < band
+//   delta = rate * T_s * sign(theta)           otherwise,
+// theta in the PAPER sign (R_BE = Rz(theta), theta = yaw of the EE relative to the body, CCW
+// positive). Why +sign: in contact the passive joint lines the EE up with the wall, so
+// theta = yaw(S) - yaw(B). A wall turned CCW relative to the body gives theta > 0, and the body
+// must turn CCW (gamma up) until theta returns to 0. (The authors' code writes -sign with their
+// opposite theta sign: the same law.)
+
+namespace tacsim::control {
+
+struct YawAlignerParams {
+  double band_rad = 0.0349065850398866;    ///< theta_band, 2 deg [rad]
+  double rate_radps = 0.0174532925199433;  ///< gamma_dot_des, 1 deg/s [rad/s]
+  double period_s = 0.05;                  ///< T_s, the planner period [s]
+};
+
+class YawAligner {
+ public:
+  explicit YawAligner(const YawAlignerParams& params) : params_(params) {}
+
+  /// Starts the law at gamma_des(t_c) [rad] (paper: the mocap body yaw at first contact).
+  void Reset(double gamma_des_rad);
+
+  /// Eq 12 alone: the increment for a measured theta [rad] (paper sign).
+  double Increment(double theta_rad) const;
+
+  /// One planner tick (eq 11); returns the new gamma_des [rad], not wrapped (continuous).
+  double Step(double theta_rad);
+
+  /// Desired body yaw [rad], continuous (not wrapped); R_WB_des = Rz(gamma_des) (eq 13).
+  double gamma_des_rad() const { return gamma_des_rad_; }
+  /// Increment of the last Step [rad].
+  double last_increment_rad() const { return last_increment_rad_; }
+
+ private:
+  YawAlignerParams params_;
+  double gamma_des_rad_ = 0.0;
+  double last_increment_rad_ = 0.0;
+};
+
+}  // namespace tacsim::control

@@ -1,0 +1,242 @@
+#include "estimator/tactile_odometry.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/kinematics.h"
+#include "core/rotation.h"
+
+namespace tacsim::estimator {
+namespace {
+
+bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
+
+}  // namespace
+
+std::string TactileOdometry::ValidateParams(const EstimatorParams& params) {
+  if (!PositiveFinite(params.k_scale)) {
+    return "k_scale: must be a finite number > 0, got " + std::to_string(params.k_scale);
+  }
+  if (!std::isfinite(params.phi_offset_deg)) return "phi_offset_deg: must be finite";
+  if (params.median_window < 1 || params.median_window > kMaxMedianWindow ||
+      params.median_window % 2 == 0) {
+    return "median_window: must be odd in [1, " + std::to_string(kMaxMedianWindow) + "], got " +
+           std::to_string(params.median_window);
+  }
+  if (params.median_spike_counts < 0) {
+    return "median_spike_counts: must be >= 0, got " + std::to_string(params.median_spike_counts);
+  }
+  if (!PositiveFinite(params.ball_diameter_m)) {
+    return "ball_diameter_m: must be a finite number > 0, got " +
+           std::to_string(params.ball_diameter_m);
+  }
+  if (params.counts_per_rev <= 0) {
+    return "counts_per_rev: must be > 0, got " + std::to_string(params.counts_per_rev);
+  }
+  if (params.tilt_source != "ee_imu" && params.tilt_source != "body_imu") {
+    return "tilt_source: must be ee_imu or body_imu, got '" + params.tilt_source + "'";
+  }
+  if (!params.geometry.p_BE0_m.allFinite() || !params.geometry.p_EO_m.allFinite()) {
+    return "geometry: p_BE0 and p_EO must be finite";
+  }
+  return {};
+}
+
+TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params) {
+  const std::string error = ValidateParams(params_);
+  if (!error.empty()) throw std::invalid_argument("estimator." + error);
+  k_m_per_count_ =
+      params_.k_scale * kPi * params_.ball_diameter_m / static_cast<double>(params_.counts_per_rev);
+  phi_offset_rad_ = params_.phi_offset_deg * kDegToRad;
+  tilt_source_ = params_.tilt_source == "body_imu" ? TiltSource::kBodyImu : TiltSource::kEeImu;
+  Reset();
+}
+
+void TactileOdometry::Reset() noexcept {
+  phase_ = ContactPhase::kBeforeContact;
+  t_contact_us_ = -1;
+  segment_start_us_ = 0;
+  stop_us_ = 0;
+  flush_pending_ = false;
+  contact_losses_ = 0;
+  joints_ = JointSample{};
+  ee_attitude_ = AttitudeSample{};
+  body_attitude_ = AttitudeSample{};
+  joint_samples_ = 0;
+  ee_attitude_samples_ = 0;
+  body_attitude_samples_ = 0;
+  has_prev_counts_ = false;
+  prev_counts_x_ = 0;
+  prev_counts_z_ = 0;
+  p_SO_.setZero();
+  path_length_m_ = 0.0;
+  samples_integrated_ = 0;
+  samples_dropped_ = 0;
+  output_ = EstimatorOutput{};
+  StartSegment();
+}
+
+void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
+  joints_ = sample;
+  ++joint_samples_;
+}
+
+void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
+  ee_attitude_ = sample;
+  ++ee_attitude_samples_;
+}
+
+void TactileOdometry::OnBodyAttitude(const AttitudeSample& sample) noexcept {
+  body_attitude_ = sample;
+  ++body_attitude_samples_;
+}
+
+void TactileOdometry::StartContact(int64_t t_us) noexcept {
+  if (phase_ == ContactPhase::kInContact) return;
+  if (phase_ == ContactPhase::kBeforeContact) {
+    t_contact_us_ = t_us;
+  } else if (flush_pending_) {
+    // lost and regained between two trackball samples
+    Flush();
+  }
+  phase_ = ContactPhase::kInContact;
+  segment_start_us_ = t_us;
+  StartSegment();
+}
+
+void TactileOdometry::StopContact(int64_t t_us) noexcept {
+  if (phase_ != ContactPhase::kInContact) return;
+  phase_ = ContactPhase::kContactLost;
+  stop_us_ = t_us;
+  flush_pending_ = true;
+  ++contact_losses_;
+}
+
+double TactileOdometry::HeadingRad() const { return ee_attitude_.phi_rad + phi_offset_rad_; }
+
+void TactileOdometry::StartSegment() {
+  // the filters start from a ball at rest under the current heading
+  median_x_.Reset(params_.median_window, 0);
+  median_z_.Reset(params_.median_window, 0);
+  heading_history_rad_.fill(HeadingRad());
+  heading_next_ = 0;
+  flush_pending_ = false;
+}
+
+void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad) {
+  const int64_t med_x = median_x_.Push(m_x);
+  const int64_t med_z = median_z_.Push(m_z);
+  const int64_t f_x = Gate(med_x, median_x_.Centre());
+  const int64_t f_z = Gate(med_z, median_z_.Centre());
+  // the median output is the increment of the sample `delay` steps back: use its heading
+  const int window = median_x_.window();
+  const int delay = median_x_.delay_samples();
+  heading_history_rad_[heading_next_] = heading_rad;
+  const double paired_heading_rad = heading_history_rad_[(heading_next_ - delay + window) % window];
+  heading_next_ = (heading_next_ + 1) % window;
+
+  // eqs 2-4
+  const Eigen::Vector3d dp_OO(k_m_per_count_ * static_cast<double>(f_x), 0.0,
+                              k_m_per_count_ * static_cast<double>(f_z));
+  const Eigen::Vector3d dp_SO = Ry(paired_heading_rad) * dp_OO;
+  p_SO_ += dp_SO;
+  path_length_m_ += dp_SO.norm();
+  call_dp_SO_ += dp_SO;
+  call_m_x_ += f_x;
+  call_m_z_ += f_z;
+  call_heading_rad_ = paired_heading_rad;
+}
+
+int64_t TactileOdometry::Gate(int64_t median, int64_t centre) const {
+  // keep the measured (centre) increment unless it is a spike
+  const int64_t gate = params_.median_spike_counts;
+  if (gate > 0 && centre - median <= gate && median - centre <= gate) return centre;
+  return median;
+}
+
+void TactileOdometry::Flush() {
+  const double heading_rad = HeadingRad();
+  for (int i = 0; i < median_x_.delay_samples(); ++i) Integrate(0, 0, heading_rad);
+  flush_pending_ = false;
+}
+
+bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput* out) noexcept {
+  call_m_x_ = 0;
+  call_m_z_ = 0;
+  call_dp_SO_.setZero();
+  call_heading_rad_ = HeadingRad();
+
+  // eq 2: increments from the cumulative counts; the first sample ever is only a baseline
+  const bool first_sample = !has_prev_counts_;
+  const int64_t m_raw_x = first_sample ? 0 : sample.counts_x - prev_counts_x_;
+  const int64_t m_raw_z = first_sample ? 0 : sample.counts_z - prev_counts_z_;
+  prev_counts_x_ = sample.counts_x;
+  prev_counts_z_ = sample.counts_z;
+  has_prev_counts_ = true;
+
+  const bool after_start = sample.t_us > segment_start_us_;
+  const bool before_stop = phase_ == ContactPhase::kInContact || sample.t_us <= stop_us_;
+  const bool integrate =
+      phase_ != ContactPhase::kBeforeContact && after_start && before_stop && !first_sample;
+  if (phase_ == ContactPhase::kContactLost && flush_pending_ && sample.t_us > stop_us_) Flush();
+  if (integrate) {
+    Integrate(m_raw_x, m_raw_z, HeadingRad());
+    ++samples_integrated_;
+  } else {
+    ++samples_dropped_;
+  }
+
+  // eq 1 from the held joints and attitude
+  const AttitudeSample& tilt = tilt_source_ == TiltSource::kBodyImu ? body_attitude_ : ee_attitude_;
+  const double theta_rad = joints_.theta_rad;
+  const Eigen::Matrix3d R_SB = Rz(-theta_rad) * Ry(tilt.phi_rad) * Rx(tilt.theta_rad);
+  // eqs 5-7
+  const Eigen::Matrix3d R_SB_arm = params_.ik_use_tilt ? R_SB : Rz(-theta_rad);
+  const Eigen::Vector3d p_SB =
+      BodyFromTcp(params_.geometry, p_SO_, R_SB_arm, joints_.d_m, theta_rad);
+
+  const bool in_contact_at_t = phase_ != ContactPhase::kBeforeContact &&
+                               sample.t_us >= t_contact_us_ && sample.t_us >= segment_start_us_ &&
+                               before_stop;
+  const bool inputs_ok = ee_attitude_samples_ > 0 && joint_samples_ > 0 &&
+                         (tilt_source_ == TiltSource::kEeImu || body_attitude_samples_ > 0);
+
+  EstimatorOutput& o = output_;
+  o.t_us = sample.t_us;
+  o.valid = in_contact_at_t && inputs_ok;
+  if (in_contact_at_t) {
+    o.phase = ContactPhase::kInContact;
+  } else if (phase_ == ContactPhase::kBeforeContact || sample.t_us < t_contact_us_) {
+    o.phase = ContactPhase::kBeforeContact;
+  } else {
+    o.phase = ContactPhase::kContactLost;
+  }
+  o.t_contact_us = t_contact_us_;
+  o.p_SO = p_SO_;
+  o.R_SB = R_SB;
+  o.yaw_SB_rad = WrapAngle(-theta_rad);
+  o.p_SB = p_SB;
+  o.heading_rad = call_heading_rad_;
+  o.tilt_phi_rad = tilt.phi_rad;
+  o.tilt_theta_rad = tilt.theta_rad;
+  o.d_m = joints_.d_m;
+  o.theta_rad = theta_rad;
+  o.m_raw_x = m_raw_x;
+  o.m_raw_z = m_raw_z;
+  o.m_x = call_m_x_;
+  o.m_z = call_m_z_;
+  o.dp_SO = call_dp_SO_;
+  o.path_length_m = path_length_m_;
+  o.trackball_samples_integrated = samples_integrated_;
+  o.trackball_samples_dropped = samples_dropped_;
+  o.joint_samples = joint_samples_;
+  o.ee_attitude_samples = ee_attitude_samples_;
+  o.body_attitude_samples = body_attitude_samples_;
+  o.contact_losses = contact_losses_;
+  o.joint_age_us = joint_samples_ > 0 ? sample.t_us - joints_.t_us : -1;
+  o.attitude_age_us = ee_attitude_samples_ > 0 ? sample.t_us - ee_attitude_.t_us : -1;
+  if (out != nullptr) *out = o;
+  return o.valid;
+}
+
+}  // namespace tacsim::estimator

@@ -1,0 +1,135 @@
+#pragma once
+// Tactile odometry (paper section III, eqs 1-7): dead reckoning of the trackball tip on the wall
+// plus the body pose through the end-effector kinematics. Plain sample structs in, one
+// EstimatorOutput per trackball sample out; no allocation, no exceptions and no I/O after
+// construction, so the same code can run onboard or on a replayed flight log.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/samples.h"
+#include "estimator/estimator_output.h"
+#include "estimator/estimator_params.h"
+#include "estimator/median_filter.h"
+
+namespace tacsim::estimator {
+
+/// The paper's odometry filter.
+///
+/// Per trackball sample (20 Hz) in contact:
+///   m        = cumulative counts - previous cumulative counts, per O axis       (eq 2)
+///   m'       = causal median of the last median_window increments, per axis (1 = off); with
+///              median_spike_counts > 0 the centre increment is kept unless it is a spike
+///   p_SO    += Ry(phi_IMU + phi_offset) * k * (m'_x, 0, m'_z),  k = k_scale pi D / N (eqs 3-4)
+///   R_SB     = Rz(-theta) Ry(phi_IMU) Rx(theta_IMU),  gamma_SB = -theta             (eq 1)
+///   p_SB     = p_SO - R * (p_BE0 - e_y d + Rz(theta) p_EO)                       (eqs 5-7)
+/// where R = R_SB (ik_use_tilt, paper) or Rz(-theta). phi_offset enters eq 4 only, since the
+/// paper tuned it on the TCP track. With a median window w the filtered increment is the centred
+/// median of the sample (w - 1) / 2 steps back, so it is paired with the heading held at that
+/// sample; p_SO then lags by (w - 1) / 2 samples, and the last increments are flushed (as if the
+/// ball stopped) when contact is lost.
+///
+/// Timing: joints and attitudes are zero-order held (the latest received value is used). The
+/// controller calls StartContact(t_c) at the first stable contact: samples stamped at or before
+/// t_c only set the baseline (the cumulative counts at t_c), later ones are integrated (when no
+/// sample preceded t_c, the first one after it is the baseline, so pre-contact ticks never leak).
+/// StopContact(t) keeps the estimate, flags it invalid and drops the ticks of samples stamped
+/// after t; a later StartContact(t) resumes integration from the kept estimate (t_c and S stay
+/// those of the first contact). The cumulative counts must all come from one driver reset.
+class TactileOdometry {
+ public:
+  /// Throws std::invalid_argument with ValidateParams' message when `params` is invalid.
+  explicit TactileOdometry(const EstimatorParams& params = EstimatorParams{});
+
+  /// Empty when `params` is usable, else "key: what is wrong" (keys relative to `estimator:`).
+  static std::string ValidateParams(const EstimatorParams& params);
+
+  /// Back to the constructed state: no contact, no held inputs, p_SO = 0, counters 0.
+  void Reset() noexcept;
+
+  /// Holds the joint state (d, theta) for eqs 1 and 5.
+  void OnJoints(const JointSample& sample) noexcept;
+  /// Holds the EE-IMU attitude: phi_rad (about the plate's y axis = wall normal) is the heading
+  /// of eq 4 (and the roll of eq 1 when tilt_source = ee_imu), theta_rad the pitch of eq 1.
+  void OnEeAttitude(const AttitudeSample& sample) noexcept;
+  /// Holds the flight-controller attitude, used in eq 1 only when tilt_source = body_imu.
+  void OnBodyAttitude(const AttitudeSample& sample) noexcept;
+
+  /// First call: latches t_c = t_us and starts integrating samples stamped after it. After a
+  /// StopContact: resumes integration for samples stamped after t_us. Ignored while in contact.
+  void StartContact(int64_t t_us) noexcept;
+  /// Ends a contact: samples stamped after t_us are no longer integrated and outputs are
+  /// invalid until the next StartContact. Ignored when not in contact.
+  void StopContact(int64_t t_us) noexcept;
+
+  /// Integrates one trackball sample and writes the output to `*out` (when not null) and to
+  /// output(). Returns out->valid. Never allocates or throws.
+  bool OnTrackball(const TrackballSample& sample, EstimatorOutput* out) noexcept;
+
+  /// The latest output (default-constructed before the first trackball sample).
+  const EstimatorOutput& output() const { return output_; }
+  ContactPhase phase() const { return phase_; }
+  /// Latched t_c [us], or -1 before the first contact.
+  int64_t t_contact_us() const { return t_contact_us_; }
+  /// Trackball constant k = k_scale * pi * D / N [m/count].
+  double k_m_per_count() const { return k_m_per_count_; }
+  const EstimatorParams& params() const { return params_; }
+
+ private:
+  enum class TiltSource { kEeImu, kBodyImu };
+
+  // resets the median filters and the heading history at the start of a contact segment
+  void StartSegment();
+  // pushes one raw increment through the median and eq 3-4; adds the result to p_SO
+  void Integrate(int64_t m_x, int64_t m_z, double heading_rad);
+  // the median, or the window's centre increment when it is within median_spike_counts of it
+  int64_t Gate(int64_t median, int64_t centre) const;
+  // pushes zero increments so the median's last (w - 1) / 2 inputs reach p_SO
+  void Flush();
+  double HeadingRad() const;
+
+  EstimatorParams params_;
+  double k_m_per_count_ = 0.0;
+  double phi_offset_rad_ = 0.0;
+  TiltSource tilt_source_ = TiltSource::kEeImu;
+
+  // contact state
+  ContactPhase phase_ = ContactPhase::kBeforeContact;
+  int64_t t_contact_us_ = -1;
+  int64_t segment_start_us_ = 0;  ///< samples stamped at or before it only set the baseline
+  int64_t stop_us_ = 0;           ///< samples stamped after it are dropped while kContactLost
+  bool flush_pending_ = false;
+  int contact_losses_ = 0;
+
+  // held inputs
+  JointSample joints_;
+  AttitudeSample ee_attitude_;
+  AttitudeSample body_attitude_;
+  int64_t joint_samples_ = 0;
+  int64_t ee_attitude_samples_ = 0;
+  int64_t body_attitude_samples_ = 0;
+
+  // trackball
+  bool has_prev_counts_ = false;
+  int64_t prev_counts_x_ = 0;
+  int64_t prev_counts_z_ = 0;
+  MedianFilter<int64_t> median_x_;
+  MedianFilter<int64_t> median_z_;
+  std::array<double, kMaxMedianWindow> heading_history_rad_{};
+  int heading_next_ = 0;
+
+  // estimate and per-call accumulators
+  Eigen::Vector3d p_SO_ = Eigen::Vector3d::Zero();
+  double path_length_m_ = 0.0;
+  int64_t samples_integrated_ = 0;
+  int64_t samples_dropped_ = 0;
+  int64_t call_m_x_ = 0;
+  int64_t call_m_z_ = 0;
+  double call_heading_rad_ = 0.0;
+  Eigen::Vector3d call_dp_SO_ = Eigen::Vector3d::Zero();
+  EstimatorOutput output_;
+};
+
+}  // namespace tacsim::estimator

@@ -1,0 +1,8 @@
+# tacsim_metrics: run logs (in memory and CSV), the paper's error metrics, the estimator replay,
+# calibration and report tables. No MuJoCo, so any run - or a replayed real-flight log - can be
+# scored.
+tacsim_library(tacsim_metrics tacsim_core tacsim_estimator tacsim_control tacsim_sensors
+               nlohmann_json::nlohmann_json)
+# where `tacsim report` finds scripts/plot_*.py unless told otherwise
+target_compile_definitions(tacsim_metrics PRIVATE
+                           TACSIM_DEFAULT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -1,0 +1,36 @@
+#pragma once
+// Ground truth of the contact phase in the wall frame S (paper eq 17), from the logged mocap
+// poses of body and wall and the measured joints, as the paper's evaluation did.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/kinematics.h"
+#include "metrics/contact_phase.h"
+#include "metrics/run_log.h"
+
+namespace tacsim::metrics {
+
+struct WallFrameTruth {
+  int64_t t_us = 0;
+  Eigen::Vector3d p_SO = Eigen::Vector3d::Zero();  ///< TCP in S (eq 17)
+  Eigen::Vector3d p_SB = Eigen::Vector3d::Zero();  ///< body in S
+  double gamma_SB_rad = 0.0;                       ///< body yaw relative to the wall
+};
+
+/// The true wall frame S in W: orientation of the mocap wall at t_c, origin the true TCP
+/// p_WO,true(t_c) (forward kinematics of the mocap body pose and the measured joints, eq 10).
+struct TrueWallFrame {
+  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_WS = Eigen::Vector3d::Zero();
+};
+
+/// TrueWallFrame from the row `contact` (the first row at or after t_c).
+TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry);
+
+/// Truth in S for every row from the row at t_contact_us on (empty when there is no contact).
+/// S: origin p_WO,true(t_c), orientation the mocap wall's.
+std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
+                                               int64_t t_contact_us, const EeGeometry& geometry);
+
+}  // namespace tacsim::metrics

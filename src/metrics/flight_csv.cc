@@ -1,0 +1,233 @@
+#include "metrics/flight_csv.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/rotation.h"
+#include "sensors/attitude_filter.h"
+
+namespace tacsim::metrics {
+namespace {
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    // tolerate spaces and a CR from other tools
+    const size_t a = field.find_first_not_of(" \t\r");
+    const size_t b = field.find_last_not_of(" \t\r");
+    fields.push_back(a == std::string::npos ? std::string() : field.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+class Table {
+ public:
+  Table(const std::string& path, const std::vector<std::string>& header) : path_(path) {
+    for (size_t i = 0; i < header.size(); ++i) index_[header[i]] = i;
+  }
+  bool Has(const std::string& name) const { return index_.count(name) > 0; }
+  void Require(const std::string& name) const {
+    if (!Has(name)) throw std::runtime_error(path_ + ":1: missing column '" + name + "'");
+  }
+  double Get(const std::vector<std::string>& fields, const std::string& name, int line) const {
+    const size_t i = index_.at(name);
+    const std::string text = i < fields.size() ? fields[i] : std::string();
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+      throw std::runtime_error(path_ + ":" + std::to_string(line) + ": column " + name +
+                               ": not a number '" + text + "'");
+    }
+    return value;
+  }
+
+ private:
+  std::string path_;
+  std::map<std::string, size_t> index_;
+};
+
+int64_t Micros(double t_s) { return std::llround(t_s * 1e6); }
+
+Eigen::Quaterniond Quaternion(const Table& table, const std::vector<std::string>& fields,
+                              const std::string& prefix, int line, const std::string& path) {
+  Eigen::Quaterniond q(
+      table.Get(fields, prefix + "qw", line), table.Get(fields, prefix + "qx", line),
+      table.Get(fields, prefix + "qy", line), table.Get(fields, prefix + "qz", line));
+  if (!(q.norm() > 0.5)) {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": quaternion " + prefix +
+                             "q* is not a rotation (norm " + std::to_string(q.norm()) + ")");
+  }
+  return q.normalized();
+}
+
+}  // namespace
+
+TrackballAxisMap ParseTrackballAxisMap(const std::string& text) {
+  TrackballAxisMap map;
+  bool have_x = false, have_z = false;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq + 1 >= item.size()) {
+      throw std::invalid_argument("trackball axis map '" + text + "': expected x=+Y,z=+X");
+    }
+    const std::string target = item.substr(0, eq);
+    std::string source = item.substr(eq + 1);
+    int sign = 1;
+    if (source[0] == '+' || source[0] == '-') {
+      sign = source[0] == '-' ? -1 : 1;
+      source = source.substr(1);
+    }
+    if (source != "X" && source != "Y") {
+      throw std::invalid_argument("trackball axis map '" + text + "': source must be X or Y");
+    }
+    const int axis = source == "X" ? 0 : 1;
+    if (target == "x") {
+      map.x_source = axis;
+      map.x_sign = sign;
+      have_x = true;
+    } else if (target == "z") {
+      map.z_source = axis;
+      map.z_sign = sign;
+      have_z = true;
+    } else {
+      throw std::invalid_argument("trackball axis map '" + text + "': target must be x or z");
+    }
+  }
+  if (!have_x || !have_z || map.x_source == map.z_source) {
+    throw std::invalid_argument("trackball axis map '" + text +
+                                "': give x and z, each from a different mouse axis");
+  }
+  return map;
+}
+
+bool IsFlightCsvHeader(const std::vector<std::string>& header) {
+  bool has_t = false, has_theta = false;
+  for (const std::string& name : header) {
+    has_t = has_t || name == "t_s";
+    has_theta = has_theta || name == "joint_theta_code_rad";
+  }
+  return has_t && has_theta;
+}
+
+std::vector<std::string> ReadCsvHeader(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open log");
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw std::runtime_error(path + ":1: empty log");
+  return Split(line);
+}
+
+std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open log");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
+  const Table table(path, Split(line));
+  for (const char* name : {"t_s",      "joint_d_m", "joint_theta_code_rad",
+                           "imu_qw",   "imu_qx",    "imu_qy",
+                           "imu_qz",   "body_x_m",  "body_y_m",
+                           "body_z_m", "body_qw",   "body_qx",
+                           "body_qy",  "body_qz",   "wall_x_m",
+                           "wall_y_m", "wall_z_m",  "wall_qw",
+                           "wall_qx",  "wall_qy",   "wall_qz"}) {
+    table.Require(name);
+  }
+  const bool metres = table.Has("tb_mouse_x_m") && table.Has("tb_mouse_y_m");
+  const bool counts = table.Has("tb_mouse_x_counts") && table.Has("tb_mouse_y_counts");
+  if (metres == counts) {
+    throw std::runtime_error(path +
+                             ":1: give the trackball as tb_mouse_x_m,tb_mouse_y_m (cumulative "
+                             "metres) or tb_mouse_x_counts,tb_mouse_y_counts, not both or neither");
+  }
+  const bool has_contact = table.Has("in_contact");
+  if (!has_contact && options.t_contact_s < 0.0) {
+    throw std::runtime_error(path +
+                             ":1: no in_contact column: give the contact time (--t-contact)");
+  }
+  if (!(options.trackball_m_per_count > 0.0)) {
+    throw std::invalid_argument("trackball metres per count must be > 0");
+  }
+  const Eigen::Matrix3d R_wall_offset = Rz(options.wall_yaw_offset_deg * kDegToRad);
+
+  std::vector<LogRow> rows;
+  int line_number = 1;
+  int64_t previous_t_us = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> f = Split(line);
+    LogRow row;
+    row.t_us = Micros(table.Get(f, "t_s", line_number));
+    if (!rows.empty() && row.t_us < previous_t_us) {
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": t_s goes backwards");
+    }
+    previous_t_us = row.t_us;
+    // trackball: cumulative mouse axes -> O axes
+    int64_t mouse[2];
+    if (metres) {
+      mouse[0] =
+          std::llround(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count);
+      mouse[1] =
+          std::llround(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count);
+    } else {
+      mouse[0] = std::llround(table.Get(f, "tb_mouse_x_counts", line_number));
+      mouse[1] = std::llround(table.Get(f, "tb_mouse_y_counts", line_number));
+    }
+    const TrackballAxisMap& map = options.axis_map;
+    row.tb_t_us = row.t_us;
+    row.tb_counts_x = map.x_sign * mouse[map.x_source];
+    row.tb_counts_z = map.z_sign * mouse[map.z_source];
+    // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
+    row.joint_t_us =
+        table.Has("joint_t_s") ? Micros(table.Get(f, "joint_t_s", line_number)) : row.t_us;
+    row.joint_d_m = table.Get(f, "joint_d_m", line_number);
+    row.joint_theta_rad = -table.Get(f, "joint_theta_code_rad", line_number);
+    // EE IMU: gravity-referenced angles of the quaternion, as the simulated EE attitude
+    row.imu_t_us = table.Has("imu_t_s") ? Micros(table.Get(f, "imu_t_s", line_number)) : row.t_us;
+    const sensors::GravityAngles angles =
+        sensors::GravityAnglesOf(Quaternion(table, f, "imu_", line_number, path));
+    row.phi_imu_rad = angles.phi_rad;
+    row.theta_imu_rad = angles.theta_rad;
+    // motion capture (also the "truth" columns: a real flight has no other)
+    row.mocap_p_WB = {table.Get(f, "body_x_m", line_number), table.Get(f, "body_y_m", line_number),
+                      table.Get(f, "body_z_m", line_number)};
+    row.mocap_q_WB = Quaternion(table, f, "body_", line_number, path);
+    row.mocap_p_W_wall = {table.Get(f, "wall_x_m", line_number),
+                          table.Get(f, "wall_y_m", line_number),
+                          table.Get(f, "wall_z_m", line_number)};
+    row.mocap_q_W_wall = Eigen::Quaterniond(
+        Quaternion(table, f, "wall_", line_number, path).toRotationMatrix() * R_wall_offset);
+    row.p_WB = row.mocap_p_WB;
+    row.p_WO =
+        ForwardKinematics(options.geometry, row.mocap_p_WB, row.mocap_q_WB.toRotationMatrix(),
+                          row.joint_d_m, row.joint_theta_rad)
+            .p_WO;
+    row.q_WB = row.mocap_q_WB;
+    row.d_m = row.joint_d_m;
+    row.theta_rad = row.joint_theta_rad;
+    row.p_W_wall = row.mocap_p_W_wall;
+    row.yaw_W_wall_rad = YawOf(row.mocap_q_W_wall.toRotationMatrix());
+    if (has_contact) {
+      row.in_contact = table.Get(f, "in_contact", line_number) != 0.0;
+    } else {
+      // compare in whole microseconds, as the phase does
+      row.in_contact = row.t_us >= Micros(options.t_contact_s) &&
+                       (options.t_end_s < 0.0 || row.t_us < Micros(options.t_end_s));
+    }
+    row.trajectory_active = row.in_contact;
+    rows.push_back(row);
+  }
+  if (rows.empty()) throw std::runtime_error(path + ": no data rows");
+  return rows;
+}
+
+}  // namespace tacsim::metrics

@@ -1,0 +1,86 @@
+#include "metrics/replay.h"
+
+#include <cstring>
+
+#include "estimator/tactile_odometry.h"
+
+namespace tacsim::metrics {
+namespace {
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+bool SameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
+}
+
+}  // namespace
+
+std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
+                                    const estimator::EstimatorParams& params,
+                                    const std::vector<ContactTransition>& transitions,
+                                    std::string* warning) {
+  estimator::EstimatorParams effective = params;
+  if (effective.tilt_source == "body_imu") {
+    effective.tilt_source = "ee_imu";
+    if (warning != nullptr) {
+      *warning =
+          "estimator.tilt_source is body_imu but log.csv holds no body attitude: eq 1 uses the EE "
+          "attitude in this replay, so p_SB differs from the flown estimate";
+    }
+  }
+  estimator::TactileOdometry odometry(effective);
+  std::vector<LogRow> out = rows;
+  size_t next_transition = 0;
+  estimator::EstimatorOutput estimate;
+  for (LogRow& row : out) {
+    JointSample joints;
+    joints.t_us = row.joint_t_us;
+    joints.d_m = row.joint_d_m;
+    joints.d_vel_mps = row.joint_d_vel_mps;
+    joints.theta_rad = row.joint_theta_rad;
+    joints.theta_vel_radps = row.joint_theta_vel_radps;
+    odometry.OnJoints(joints);
+    AttitudeSample attitude;
+    attitude.t_us = row.imu_t_us;
+    attitude.phi_rad = row.phi_imu_rad;
+    attitude.theta_rad = row.theta_imu_rad;
+    odometry.OnEeAttitude(attitude);
+    // the planner runs before the estimator within a tick
+    while (next_transition < transitions.size() && transitions[next_transition].t_us <= row.t_us) {
+      const ContactTransition& transition = transitions[next_transition++];
+      if (transition.start) {
+        odometry.StartContact(transition.t_us);
+      } else {
+        odometry.StopContact(transition.t_us);
+      }
+    }
+    TrackballSample trackball;
+    trackball.t_us = row.tb_t_us;
+    trackball.counts_x = row.tb_counts_x;
+    trackball.counts_z = row.tb_counts_z;
+    odometry.OnTrackball(trackball, &estimate);
+    row.est_valid = estimate.valid;
+    row.p_SO_est = estimate.p_SO;
+    row.p_SB_est = estimate.p_SB;
+    row.gamma_SB_est_rad = estimate.yaw_SB_rad;
+  }
+  return out;
+}
+
+int CountEstimateDifferences(const std::vector<LogRow>& a, const std::vector<LogRow>& b,
+                             size_t* first_difference) {
+  int count = a.size() != b.size() ? 1 : 0;
+  bool first = true;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    const bool same = a[i].est_valid == b[i].est_valid && SameBits(a[i].p_SO_est, b[i].p_SO_est) &&
+                      SameBits(a[i].p_SB_est, b[i].p_SB_est) &&
+                      SameBits(a[i].gamma_SB_est_rad, b[i].gamma_SB_est_rad);
+    if (same) continue;
+    ++count;
+    if (first && first_difference != nullptr) *first_difference = i;
+    first = false;
+  }
+  return count;
+}
+
+}  // namespace tacsim::metrics

@@ -1,0 +1,305 @@
+#include "metrics/report.h"
+
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "metrics/metrics_json.h"
+
+namespace tacsim::metrics {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string Fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
+GroupSummary Summarize(const std::string& name, const std::string& paper_set,
+                       const std::vector<const ReportRun*>& runs,
+                       const std::vector<double>& lengths_m, bool calibrated) {
+  GroupSummary g;
+  g.name = name;
+  g.paper_set = paper_set;
+  g.runs = static_cast<int>(runs.size());
+  std::vector<double> yaw, coverage;
+  std::vector<SegmentError> raw, cal;
+  for (const ReportRun* run : runs) {
+    if (!run->scored) {
+      g.failed.push_back(run->dir + ": " + run->failure);
+      continue;
+    }
+    yaw.push_back(run->yaw_error_mean_deg);
+    coverage.push_back(run->coverage_pct);
+    raw.insert(raw.end(), run->segments_raw.begin(), run->segments_raw.end());
+    cal.insert(cal.end(), run->segments_calibrated.begin(), run->segments_calibrated.end());
+  }
+  g.n = static_cast<int>(yaw.size());
+  g.yaw_error_deg = ComputeStats(yaw);
+  g.coverage_mean_pct = ComputeStats(coverage).mean;
+  g.raw = SummarizeTrackErrors(raw, lengths_m);
+  if (calibrated) g.calibrated = SummarizeTrackErrors(cal, lengths_m);
+  g.paper = paper_set.empty() ? nullptr : FindPaperSet(paper_set);
+  return g;
+}
+
+Json StatsJson(const Stats& s) {
+  return {{"mean", s.mean}, {"min", s.min}, {"max", s.max}, {"std", s.std}};
+}
+
+Json TrackJson(const std::vector<TrackErrorSummary>& summaries, bool on_track) {
+  Json j = Json::object();
+  for (const TrackErrorSummary& s : summaries) {
+    j[LengthKey(s.length_m)] = BoxStatsJson(on_track ? s.on_track_pct : s.off_track_pct);
+  }
+  return j;
+}
+
+Json GroupJson(const GroupSummary& g) {
+  Json j;
+  j["name"] = g.name;
+  j["paper_set"] = g.paper_set.empty() ? Json(nullptr) : Json(g.paper_set);
+  j["runs"] = g.runs;
+  j["n"] = g.n;
+  j["failed"] = g.failed;
+  j["yaw_error_deg"] = g.n > 0 ? StatsJson(g.yaw_error_deg) : Json(nullptr);
+  j["coverage_pct_mean"] = g.n > 0 ? Json(g.coverage_mean_pct) : Json(nullptr);
+  if (g.paper != nullptr) {
+    j["paper"] = {{"n", g.paper->n},
+                  {"yaw_error_deg",
+                   {{"mean", g.paper->yaw_mean_deg},
+                    {"min", g.paper->yaw_min_deg},
+                    {"max", g.paper->yaw_max_deg},
+                    {"std", g.paper->yaw_std_deg}}},
+                  {"coverage_pct_mean", g.paper->coverage_pct}};
+  } else {
+    j["paper"] = nullptr;
+  }
+  j["on_track_pct"] = {
+      {"raw", TrackJson(g.raw, true)},
+      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, true)}};
+  j["off_track_pct"] = {
+      {"raw", TrackJson(g.raw, false)},
+      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)}};
+  return j;
+}
+
+std::string CsvNumber(double value, bool present) { return present ? Fixed(value, 4) : ""; }
+
+void TableIIMarkdownRow(const GroupSummary& g, std::ostringstream* out) {
+  std::ostringstream& o = *out;
+  o << "| " << g.name << " | " << (g.paper_set.empty() ? "-" : g.paper_set) << " | " << g.n;
+  if (g.n > 0) {
+    o << " | " << Fixed(g.yaw_error_deg.mean, 2) << " | " << Fixed(g.yaw_error_deg.min, 2) << " | "
+      << Fixed(g.yaw_error_deg.max, 2) << " | " << Fixed(g.yaw_error_deg.std, 2) << " | "
+      << Fixed(g.coverage_mean_pct, 1);
+  } else {
+    o << " | - | - | - | - | -";
+  }
+  if (g.paper != nullptr) {
+    o << " | " << g.paper->n << " | " << Fixed(g.paper->yaw_mean_deg, 1) << " | "
+      << Fixed(g.paper->yaw_min_deg, 1) << " | " << Fixed(g.paper->yaw_max_deg, 1) << " | "
+      << Fixed(g.paper->yaw_std_deg, 1) << " | " << Fixed(g.paper->coverage_pct, 1);
+  } else {
+    o << " | | | | | | ";
+  }
+  o << " | " << g.failed.size() << " |\n";
+}
+
+void TrackMarkdown(const GroupSummary& g, std::ostringstream* out) {
+  std::ostringstream& o = *out;
+  const bool cal = !g.calibrated.empty();
+  o << "\n### " << g.name << ": on-track / off-track error [% of segment length]\n\n";
+  o << "| l [m] | variant | n | on p10 | p25 | p50 | p75 | p90 | out | off p10 | p25 | p50 | p75 "
+       "| p90 | out |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < g.raw.size(); ++i) {
+    for (int variant = 0; variant < (cal ? 2 : 1); ++variant) {
+      const TrackErrorSummary& s = variant == 0 ? g.raw[i] : g.calibrated[i];
+      o << "| " << LengthKey(s.length_m) << " | " << (variant == 0 ? "raw" : "calibrated") << " | "
+        << s.segments;
+      for (const BoxStats* b : {&s.on_track_pct, &s.off_track_pct}) {
+        if (b->count == 0) {
+          o << " | - | - | - | - | - | -";
+          continue;
+        }
+        o << " | " << Fixed(b->p10, 2) << " | " << Fixed(b->p25, 2) << " | " << Fixed(b->p50, 2)
+          << " | " << Fixed(b->p75, 2) << " | " << Fixed(b->p90, 2) << " | " << b->outliers;
+      }
+      o << " |\n";
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<PaperSetRow>& PaperTableII() {
+  static const std::vector<PaperSetRow> table = {
+      {"set1", "Line (0 deg), no alignment/distance control", 7, 5.5, 1.8, 11.9, 4.3, 99.9},
+      {"set2", "Line (0 deg)", 8, 2.8, 0.9, 5.2, 1.7, 100.0},
+      {"set3", "Line (15 deg)", 4, -3.3, -3.7, -3.0, 0.3, 60.1},
+      {"set4", "Line (-10 deg)", 7, 2.0, -3.1, 4.3, 2.4, 83.1},
+      {"set5", "Sine (0 deg), no alignment/distance control", 6, 5.3, -1.2, 14.5, 6.9, 93.3},
+      {"total", "all", 32, 2.9, -3.7, 14.8, 4.6, 90.0},
+  };
+  return table;
+}
+
+const PaperSetRow* FindPaperSet(const std::string& set) {
+  for (const PaperSetRow& row : PaperTableII()) {
+    if (row.set == set) return &row;
+  }
+  return nullptr;
+}
+
+Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>& lengths_m,
+                   const CalibrationResult* calibration) {
+  Report report;
+  report.segment_lengths_m = lengths_m;
+  report.calibrated = calibration != nullptr;
+  if (calibration != nullptr) report.calibration = *calibration;
+  std::vector<std::string> names;
+  for (const ReportRun& run : runs) {
+    bool known = false;
+    for (const std::string& name : names) known = known || name == run.name;
+    if (!known) names.push_back(run.name);
+  }
+  std::set<std::string> paper_sets;
+  for (const std::string& name : names) {
+    std::vector<const ReportRun*> group;
+    std::string paper_set;
+    for (const ReportRun& run : runs) {
+      if (run.name != name) continue;
+      group.push_back(&run);
+      if (paper_set.empty()) paper_set = run.paper_set;
+    }
+    if (FindPaperSet(paper_set) != nullptr) paper_sets.insert(paper_set);
+    report.scenarios.push_back(Summarize(name, paper_set, group, lengths_m, report.calibrated));
+  }
+  std::vector<const ReportRun*> all;
+  for (const ReportRun& run : runs) all.push_back(&run);
+  const bool all_sets = paper_sets.size() == 5 && paper_sets.count("total") == 0;
+  report.total = Summarize("total", all_sets ? "total" : "", all, lengths_m, report.calibrated);
+  return report;
+}
+
+std::string ReportMarkdown(const Report& report) {
+  std::ostringstream o;
+  o << "# tacsim report\n\n";
+  o << "## Table II: yaw error and coverage\n\n";
+  o << "Yaw error = gamma_SB,est - gamma_SB,true: per run the mean over the contact phase, then "
+       "mean/min/max/std (sample) across the N scored runs; coverage = mean of the per-run "
+       "coverage. Paper values (Schuster et al., IROS 2024, Table II) beside ours where the "
+       "scenario reproduces a paper set.\n\n";
+  o << "| scenario | paper set | N | yaw mean [deg] | min | max | std | coverage [%] | paper N | "
+       "paper mean | min | max | std | coverage | not scored |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const GroupSummary& g : report.scenarios) TableIIMarkdownRow(g, &o);
+  TableIIMarkdownRow(report.total, &o);
+
+  o << "\n## On-track and off-track errors (paper Fig. 6)\n\n";
+  o << "Consecutive segments of constant true path length l over the contact phase, pooled over "
+       "the runs; errors in percent of the segment's true length (on-track = L_true - L_odom, "
+       "positive = odometry too short; off-track = tan(angle) |chord_true|, positive = estimate "
+       "turned counter-clockwise seen from the UAV). raw = the estimate as flown";
+  if (report.calibrated) {
+    o << "; calibrated = re-estimated with k_scale " << Fixed(report.calibration.k_scale, 5)
+      << ", phi_offset_deg " << Fixed(report.calibration.phi_offset_deg, 4) << " and a "
+      << report.calibration.median_window << "-sample median (fit on this batch, "
+      << report.calibration.segments << " segments)";
+    if (report.calibration.k_scale_at_bound || report.calibration.phi_offset_at_bound) {
+      o << " - WARNING: the fit sits at the end of its search range (no value zeroes the median "
+           "error), so these runs are far from calibrated operation";
+    }
+  }
+  o << ". Paper: calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % "
+       "off-track.\n";
+  for (const GroupSummary& g : report.scenarios) TrackMarkdown(g, &o);
+  if (report.scenarios.size() > 1) TrackMarkdown(report.total, &o);
+
+  bool any_failed = false;
+  for (const GroupSummary& g : report.scenarios) any_failed = any_failed || !g.failed.empty();
+  if (any_failed) {
+    o << "\n## Runs not scored\n\n";
+    for (const GroupSummary& g : report.scenarios) {
+      for (const std::string& f : g.failed) o << "- " << f << "\n";
+    }
+  }
+  return o.str();
+}
+
+std::string ReportCsv(const Report& report) {
+  std::ostringstream o;
+  o << "scenario,paper_set,runs,n,not_scored,yaw_error_mean_deg,yaw_error_min_deg,"
+       "yaw_error_max_deg,yaw_error_std_deg,coverage_mean_pct,paper_n,paper_yaw_error_mean_deg,"
+       "paper_yaw_error_min_deg,paper_yaw_error_max_deg,paper_yaw_error_std_deg,"
+       "paper_coverage_mean_pct\n";
+  std::vector<const GroupSummary*> groups;
+  for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
+  groups.push_back(&report.total);
+  for (const GroupSummary* g : groups) {
+    const bool ours = g->n > 0;
+    const bool paper = g->paper != nullptr;
+    o << g->name << ',' << g->paper_set << ',' << g->runs << ',' << g->n << ',' << g->failed.size()
+      << ',' << CsvNumber(g->yaw_error_deg.mean, ours) << ','
+      << CsvNumber(g->yaw_error_deg.min, ours) << ',' << CsvNumber(g->yaw_error_deg.max, ours)
+      << ',' << CsvNumber(g->yaw_error_deg.std, ours) << ','
+      << CsvNumber(g->coverage_mean_pct, ours) << ',' << (paper ? std::to_string(g->paper->n) : "")
+      << ',' << CsvNumber(paper ? g->paper->yaw_mean_deg : 0, paper) << ','
+      << CsvNumber(paper ? g->paper->yaw_min_deg : 0, paper) << ','
+      << CsvNumber(paper ? g->paper->yaw_max_deg : 0, paper) << ','
+      << CsvNumber(paper ? g->paper->yaw_std_deg : 0, paper) << ','
+      << CsvNumber(paper ? g->paper->coverage_pct : 0, paper) << '\n';
+  }
+  return o.str();
+}
+
+std::string TrackErrorsCsv(const Report& report) {
+  std::ostringstream o;
+  o << "scenario,variant,metric,length_m,n,p10,p25,p50,p75,p90,outliers\n";
+  std::vector<const GroupSummary*> groups;
+  for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
+  groups.push_back(&report.total);
+  for (const GroupSummary* g : groups) {
+    for (int variant = 0; variant < 2; ++variant) {
+      const std::vector<TrackErrorSummary>& list = variant == 0 ? g->raw : g->calibrated;
+      for (const TrackErrorSummary& s : list) {
+        for (int metric = 0; metric < 2; ++metric) {
+          const BoxStats& b = metric == 0 ? s.on_track_pct : s.off_track_pct;
+          const bool present = b.count > 0;
+          o << g->name << ',' << (variant == 0 ? "raw" : "calibrated") << ','
+            << (metric == 0 ? "on_track_pct" : "off_track_pct") << ',' << LengthKey(s.length_m)
+            << ',' << b.count << ',' << CsvNumber(b.p10, present) << ','
+            << CsvNumber(b.p25, present) << ',' << CsvNumber(b.p50, present) << ','
+            << CsvNumber(b.p75, present) << ',' << CsvNumber(b.p90, present) << ',' << b.outliers
+            << '\n';
+        }
+      }
+    }
+  }
+  return o.str();
+}
+
+Json ReportJson(const Report& report) {
+  Json j;
+  Json lengths = Json::array();
+  for (double l : report.segment_lengths_m) lengths.push_back(l);
+  j["segment_lengths_m"] = lengths;
+  if (report.calibrated) {
+    j["calibration"] = {{"k_scale", report.calibration.k_scale},
+                        {"phi_offset_deg", report.calibration.phi_offset_deg},
+                        {"median_window", report.calibration.median_window},
+                        {"segments", report.calibration.segments}};
+  } else {
+    j["calibration"] = nullptr;
+  }
+  Json scenarios = Json::array();
+  for (const GroupSummary& g : report.scenarios) scenarios.push_back(GroupJson(g));
+  j["scenarios"] = scenarios;
+  j["total"] = GroupJson(report.total);
+  return j;
+}
+
+}  // namespace tacsim::metrics

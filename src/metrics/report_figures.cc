@@ -1,0 +1,138 @@
+#include "metrics/report_figures.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/rotation.h"
+
+namespace tacsim::metrics {
+namespace {
+
+std::string Num(double value) {
+  char text[40];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
+}
+
+// continuous angle sequence in degrees
+class Unwrapper {
+ public:
+  double Next(double angle_rad) {
+    if (!started_) {
+      value_ = angle_rad;
+      started_ = true;
+    } else {
+      value_ += WrapAngle(angle_rad - last_);
+    }
+    last_ = angle_rad;
+    return value_ * kRadToDeg;
+  }
+
+ private:
+  bool started_ = false;
+  double last_ = 0.0, value_ = 0.0;
+};
+
+}  // namespace
+
+const char* DefaultPlotScriptsDir() {
+#ifdef TACSIM_DEFAULT_SCRIPTS_DIR
+  return TACSIM_DEFAULT_SCRIPTS_DIR;
+#else
+  return "scripts";
+#endif
+}
+
+std::string Fig6SegmentsCsv(const std::vector<ReportRun>& runs) {
+  std::ostringstream o;
+  o << "variant,scenario,run,length_m,on_track_m,off_track_m,on_track_pct,off_track_pct,"
+       "angle_defined\n";
+  for (const ReportRun& run : runs) {
+    if (!run.scored) continue;
+    for (int variant = 0; variant < 2; ++variant) {
+      const std::vector<SegmentError>& list =
+          variant == 0 ? run.segments_raw : run.segments_calibrated;
+      for (const SegmentError& e : list) {
+        o << (variant == 0 ? "raw" : "calibrated") << ',' << run.name << ',' << run.dir << ','
+          << Num(e.nominal_length_m) << ',' << Num(e.on_track_m) << ',' << Num(e.off_track_m) << ','
+          << Num(e.on_track_pct()) << ',' << Num(e.off_track_pct()) << ','
+          << (e.angle_defined ? 1 : 0) << '\n';
+      }
+    }
+  }
+  return o.str();
+}
+
+std::string Fig7StationsCsv(const std::vector<FigureRun>& runs, double station_m) {
+  std::ostringstream o;
+  o << "group,run,station_m,true_x_m,true_z_m,est_x_m,est_z_m\n";
+  for (const FigureRun& run : runs) {
+    const PhaseSamples& p = run.samples;
+    if (p.size() < 2) continue;
+    size_t i = 0;
+    for (int k = 0;; ++k) {
+      const double s = k * station_m;
+      if (s > p.s_true_m.back()) break;
+      while (i + 1 < p.size() && p.s_true_m[i + 1] < s) ++i;
+      const size_t j = std::min(i + 1, p.size() - 1);
+      const double ds = p.s_true_m[j] - p.s_true_m[i];
+      const double a = ds > 0.0 ? (s - p.s_true_m[i]) / ds : 0.0;
+      const Eigen::Vector2d t = p.p_true_xz[i] + a * (p.p_true_xz[j] - p.p_true_xz[i]);
+      const Eigen::Vector2d e = p.p_est_xz[i] + a * (p.p_est_xz[j] - p.p_est_xz[i]);
+      o << run.group << ',' << run.label << ',' << Num(s) << ',' << Num(t.x()) << ',' << Num(t.y())
+        << ',' << Num(e.x()) << ',' << Num(e.y()) << '\n';
+    }
+  }
+  return o.str();
+}
+
+std::string Fig8BodyErrorCsv(const std::vector<FigureRun>& runs) {
+  std::ostringstream o;
+  o << "run,s_m,ex_m,ey_m,ez_m\n";
+  for (const FigureRun& run : runs) {
+    const PhaseSamples& p = run.samples;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d e = p.rows[i].p_SB_est - p.truth[i].p_SB;
+      o << run.label << ',' << Num(p.s_true_m[i]) << ',' << Num(e.x()) << ',' << Num(e.y()) << ','
+        << Num(e.z()) << '\n';
+    }
+  }
+  return o.str();
+}
+
+std::string Fig9YawCsv(const std::vector<LogRow>& rows, const PhaseTimes& phase, double before_s) {
+  std::ostringstream o;
+  o << "t_s,yaw_WB_deg,yaw_WS_deg,theta_deg\n";
+  const int64_t from_us =
+      phase.t_contact_us < 0 ? 0 : phase.t_contact_us - std::llround(before_s * 1e6);
+  Unwrapper body, wall;
+  bool first = true;
+  double wall_shift_deg = 0.0;
+  for (const LogRow& row : rows) {
+    if (row.t_us < from_us) continue;
+    const double yaw_WB = body.Next(YawOf(row.mocap_q_WB.toRotationMatrix()));
+    const double yaw_WS = wall.Next(YawOf(row.mocap_q_W_wall.toRotationMatrix()));
+    if (first) {
+      wall_shift_deg = 360.0 * std::round((yaw_WB - yaw_WS) / 360.0);
+      first = false;
+    }
+    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(yaw_WB) << ','
+      << Num(yaw_WS + wall_shift_deg) << ',' << Num(row.joint_theta_rad * kRadToDeg) << '\n';
+  }
+  return o.str();
+}
+
+std::string Fig10TopViewCsv(const PhaseSamples& samples) {
+  std::ostringstream o;
+  o << "t_s,true_x_m,true_y_m,est_x_m,est_y_m\n";
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const LogRow& row = samples.rows[i];
+    const Eigen::Vector3d p_WB_est = samples.frame.p_WS + samples.frame.R_WS * row.p_SB_est;
+    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(row.mocap_p_WB.x()) << ','
+      << Num(row.mocap_p_WB.y()) << ',' << Num(p_WB_est.x()) << ',' << Num(p_WB_est.y()) << '\n';
+  }
+  return o.str();
+}
+
+}  // namespace tacsim::metrics

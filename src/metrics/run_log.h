@@ -1,0 +1,77 @@
+#pragma once
+// The run log: one row per estimator tick (each trackball sample, 20 Hz by default) holding
+// ground truth in W, the sensor samples the onboard software received, its estimate and the
+// controller's state. Rows are preallocated for the whole run and written out after it (or when
+// it fails), so the hot loop never allocates or touches the disk.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tacsim::metrics {
+
+struct LogRow {
+  int64_t t_us = 0;
+  int mission_state = 0;
+  // truth in W
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
+  double d_m = 0.0, theta_rad = 0.0;
+  Eigen::Vector3d p_W_wall = Eigen::Vector3d::Zero();
+  double yaw_W_wall_rad = 0.0;
+  double normal_force_n[2] = {0, 0};
+  double slip_speed_mps = 0.0;  ///< sensing ball, material at contact rel. wall
+  bool ball_contact[2] = {false, false};
+  // samples received onboard
+  int64_t tb_counts_x = 0, tb_counts_z = 0;    ///< X19 cumulative
+  int64_t tb2_counts_x = 0, tb2_counts_z = 0;  ///< X13 cumulative
+  int64_t tb_t_us = 0;
+  double joint_d_m = 0.0, joint_d_vel_mps = 0.0, joint_theta_rad = 0.0, joint_theta_vel_radps = 0.0;
+  int64_t joint_t_us = 0;
+  double phi_imu_rad = 0.0, theta_imu_rad = 0.0;
+  int64_t imu_t_us = 0;
+  Eigen::Vector3d mocap_p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond mocap_q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d mocap_p_W_wall = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond mocap_q_W_wall = Eigen::Quaterniond::Identity();
+  // estimate (wall frame S)
+  bool est_valid = false;
+  Eigen::Vector3d p_SO_est = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_SB_est = Eigen::Vector3d::Zero();
+  double gamma_SB_est_rad = 0.0;
+  // controller
+  Eigen::Vector3d p_WB_des = Eigen::Vector3d::Zero();
+  double yaw_des_rad = 0.0;
+  double pid_offset_m = 0.0;
+  bool in_contact = false, aligned = false, trajectory_active = false;
+  uint32_t fault_flags = 0;  ///< bit i: fault i of the scenario active
+};
+
+/// Names of the log.csv columns, in order.
+const std::vector<std::string>& LogColumns();
+
+class RunLog {
+ public:
+  void Reserve(size_t rows) { rows_.reserve(rows); }
+  /// Appends a row; false (and nothing stored) if the preallocated capacity is exhausted.
+  bool Append(const LogRow& row) {
+    if (rows_.size() == rows_.capacity()) return false;
+    rows_.push_back(row);
+    return true;
+  }
+  const std::vector<LogRow>& rows() const { return rows_; }
+  std::vector<LogRow>& mutable_rows() { return rows_; }
+
+ private:
+  std::vector<LogRow> rows_;
+};
+
+/// Writes the rows as CSV (full precision, so a replay reproduces the estimate exactly).
+void WriteLogCsv(const std::vector<LogRow>& rows, const std::string& path);
+/// Reads a log.csv written by WriteLogCsv; throws with file:line on malformed input.
+std::vector<LogRow> ReadLogCsv(const std::string& path);
+
+}  // namespace tacsim::metrics

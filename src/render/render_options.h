@@ -1,0 +1,45 @@
+#pragma once
+// Plain options of off-screen rendering and the viewer: which camera, which GL backend, the frame
+// size and rate, and the quality switches. No GL, no MuJoCo.
+
+#include <optional>
+#include <string>
+
+namespace tacsim::render {
+
+/// The camera framings (render/camera_rig.h).
+enum class CameraMode {
+  kSide,    ///< along the wall surface from the side: drone, EE and wall in view
+  kTop,     ///< from above, fixed over the take-off point and the wall
+  kFollow,  ///< behind and above the body, tracking it
+  kFree,    ///< viewer only: mouse orbit, never behind the wall
+};
+
+/// Where the off-screen GL context comes from.
+enum class Backend {
+  kOsmesa,  ///< Mesa's software rasteriser, no display, no GPU (default)
+  kEgl,     ///< EGL device platform, surfaceless (GPU when there is one)
+};
+
+/// fast: no shadows, no reflections, no MSAA (about 3x faster); high: all three on.
+enum class Quality { kFast, kHigh };
+
+const char* ToString(CameraMode mode);
+const char* ToString(Backend backend);
+const char* ToString(Quality quality);
+std::optional<CameraMode> ParseCameraMode(const std::string& text);
+std::optional<Backend> ParseBackend(const std::string& text);
+std::optional<Quality> ParseQuality(const std::string& text);
+
+/// What one rendered frame looks like.
+struct FrameOptions {
+  int width = 640;    ///< [px]
+  int height = 480;   ///< [px]
+  double fps = 30.0;  ///< frames per second of simulated time
+  CameraMode camera = CameraMode::kSide;
+  Quality quality = Quality::kFast;
+  bool text_panel = true;  ///< time, mission state, d, theta, odometry error
+  bool paths = true;       ///< true and estimated TCP paths, contact-force arrow
+};
+
+}  // namespace tacsim::render

@@ -1,0 +1,33 @@
+#pragma once
+// Facts about scenario keys that the Serialize lists cannot express: required keys and the valid
+// values of the enum-like strings.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tacsim {
+
+/// Keys without a default: a scenario file must give them.
+inline bool IsRequiredKey(std::string_view key_path) { return key_path == "name"; }
+
+/// Valid `mission.trajectory.type` values.
+inline const std::vector<std::string>& TrajectoryTypes() {
+  static const std::vector<std::string> kTypes = {"line", "sine", "circle", "rectangle"};
+  return kTypes;
+}
+
+/// Valid `faults[].type` values.
+inline const std::vector<std::string>& FaultTypes() {
+  static const std::vector<std::string> kTypes = {
+      "slip", "tick_loss", "sample_drop", "encoder_read_failure", "contact_loss", "sensor_bias"};
+  return kTypes;
+}
+
+/// Valid `paper_set` values ("" = not a paper set).
+inline const std::vector<std::string>& PaperSets() {
+  static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};
+  return kSets;
+}
+
+}  // namespace tacsim

@@ -1,0 +1,381 @@
+#include "scenario/scenario_validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "core/time.h"
+#include "scenario/did_you_mean.h"
+#include "scenario/scenario_geometry.h"
+#include "scenario/scenario_keys.h"
+#include "scenario/yaml_format.h"
+
+namespace tacsim {
+namespace {
+
+std::string Num(double value) { return FormatNumber(value); }
+
+// computed lengths: 6 significant digits, round-off around zero shown as 0
+std::string Approx(double value) {
+  if (std::abs(value) < 1e-9) return "0";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+// Collects problems attributed to key paths.
+class Checker {
+ public:
+  Checker(const KeyLocations& locations, std::vector<Diagnostic>* out)
+      : locations_(locations), out_(out) {}
+
+  // reports at the first of `key_paths` that came from the file (else at the first one, with no
+  // position), so the key path and the position always agree
+  void Error(std::initializer_list<std::string> key_paths, std::string message) {
+    for (const std::string& path : key_paths) {
+      if (const SourceLocation* where = locations_.Find(path)) {
+        out_->push_back(Diagnostic{*where, path, std::move(message)});
+        return;
+      }
+    }
+    const std::string& first = *key_paths.begin();
+    out_->push_back(Diagnostic{locations_.LocationOf(first), first, std::move(message)});
+  }
+
+  void Error(const std::string& key_path, std::string message) {
+    Error({key_path}, std::move(message));
+  }
+
+  // a problem of `key_path` shown at `near_path` when the key itself is not in the file (the
+  // missing `type` of a fault is shown at that fault)
+  void ErrorNear(const std::string& key_path, const std::string& near_path, std::string message) {
+    const SourceLocation* where = locations_.Find(key_path);
+    if (where == nullptr) where = locations_.Find(near_path);
+    out_->push_back(Diagnostic{where != nullptr ? *where : locations_.LocationOf(key_path),
+                               key_path, std::move(message)});
+  }
+
+  void Positive(const std::string& key_path, double value) {
+    if (!(value > 0.0)) Error(key_path, "must be > 0, got " + Num(value));
+  }
+
+  void NonNegative(const std::string& key_path, double value) {
+    if (!(value >= 0.0)) Error(key_path, "must be >= 0, got " + Num(value));
+  }
+
+  void InRange(const std::string& key_path, double value, double min, double max) {
+    if (!(value >= min && value <= max)) {
+      Error(key_path, "must be in [" + Num(min) + ", " + Num(max) + "], got " + Num(value));
+    }
+  }
+
+  void Probability(const std::string& key_path, double value) { InRange(key_path, value, 0, 1); }
+
+  // a periodic task of the tick clock: positive and a whole number of physics ticks
+  void Rate(const std::string& key_path, double rate_hz, int physics_rate_hz, bool physics_ok) {
+    if (!(rate_hz > 0.0)) {
+      Error(key_path, "must be > 0, got " + Num(rate_hz));
+      return;
+    }
+    if (!physics_ok) return;
+    // a rate that is not in the file may fail because of the physics rate that is
+    if (rate_hz > physics_rate_hz) {
+      ErrorNear(key_path, "physics.rate_hz",
+                Num(rate_hz) + " Hz is faster than the " + std::to_string(physics_rate_hz) +
+                    " Hz physics rate (physics.rate_hz)");
+      return;
+    }
+    if (PeriodTicks(rate_hz, physics_rate_hz) == 0) {
+      ErrorNear(key_path, "physics.rate_hz",
+                Num(rate_hz) + " Hz does not divide the " + std::to_string(physics_rate_hz) +
+                    " Hz physics rate (the period must be a whole number of ticks); " +
+                    NearestRates(rate_hz, physics_rate_hz));
+    }
+  }
+
+  // a string that must be one of `valid`
+  void OneOf(const std::string& key_path, const std::string& value, const char* what,
+             const std::vector<std::string>& valid) {
+    if (std::find(valid.begin(), valid.end(), value) != valid.end()) return;
+    std::string message =
+        "unknown " + std::string(what) + " '" + value + "'; valid values: " + JoinWords(valid);
+    const std::string suggestion = ClosestMatch(value, valid);
+    if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+    Error(key_path, std::move(message));
+  }
+
+ private:
+  // the closest whole-hertz rates below and above `rate_hz` whose period is whole ticks
+  static std::string NearestRates(double rate_hz, int physics_rate_hz) {
+    int below = 0;
+    int above = 0;
+    for (int ticks = 1; ticks <= physics_rate_hz; ++ticks) {
+      if (physics_rate_hz % ticks != 0) continue;
+      const int candidate = physics_rate_hz / ticks;
+      if (candidate < rate_hz && candidate > below) below = candidate;
+      if (candidate > rate_hz && (above == 0 || candidate < above)) above = candidate;
+    }
+    std::string text = "nearest valid rates:";
+    if (below > 0) text += " " + std::to_string(below) + " Hz";
+    if (below > 0 && above > 0) text += ",";
+    if (above > 0) text += " " + std::to_string(above) + " Hz";
+    return text;
+  }
+
+  const KeyLocations& locations_;
+  std::vector<Diagnostic>* out_;
+};
+
+void CheckTopLevel(const Scenario& s, Checker* c) {
+  if (s.name.empty()) {
+    c->Error("name", "must not be empty");
+  } else if (s.name.find_first_of("/\\") != std::string::npos) {
+    c->Error("name",
+             "must not contain '/' or '\\' (it names the run folder), got '" + s.name + "'");
+  }
+  c->Positive("duration_s", s.duration_s);
+  if (s.trials < 1) c->Error("trials", "must be >= 1, got " + std::to_string(s.trials));
+  if (!s.paper_set.empty()) c->OneOf("paper_set", s.paper_set, "paper set", PaperSets());
+}
+
+// returns whether the physics rate is usable for the divisibility checks
+bool CheckPhysics(const sim::PhysicsParams& physics, Checker* c) {
+  bool ok = true;
+  if (physics.rate_hz <= 0) {
+    c->Error("physics.rate_hz", "must be > 0, got " + std::to_string(physics.rate_hz));
+    ok = false;
+  } else if (1000000 % physics.rate_hz != 0) {
+    c->Error("physics.rate_hz", std::to_string(physics.rate_hz) +
+                                    " Hz does not divide 1000000 (the physics step must be a "
+                                    "whole number of microseconds)");
+    ok = false;
+  }
+  c->Positive("physics.contact_solref_steps", physics.contact_solref_steps);
+  return ok;
+}
+
+void CheckRates(const Scenario& s, bool physics_ok, Checker* c) {
+  const int physics_hz = s.physics.rate_hz;
+  c->Rate("sensors.trackball.rate_hz", s.sensors.trackball.rate_hz, physics_hz, physics_ok);
+  c->Rate("sensors.encoders.rate_hz", s.sensors.encoders.rate_hz, physics_hz, physics_ok);
+  c->Rate("sensors.ee_imu.rate_hz", s.sensors.ee_imu.rate_hz, physics_hz, physics_ok);
+  c->Rate("sensors.body_imu.rate_hz", s.sensors.body_imu.rate_hz, physics_hz, physics_ok);
+  c->Rate("mission.planner_rate_hz", s.mission.planner_rate_hz, physics_hz, physics_ok);
+  c->Rate("flight_control.position_rate_hz", s.flight_control.position_rate_hz, physics_hz,
+          physics_ok);
+  c->Rate("flight_control.attitude_rate_hz", s.flight_control.attitude_rate_hz, physics_hz,
+          physics_ok);
+  // asynchronous streams and sensor-internal rates: positive only
+  c->Positive("sensors.mocap.rate_hz", s.sensors.mocap.rate_hz);
+  c->Positive("sensors.trackball.packet_rate_hz", s.sensors.trackball.packet_rate_hz);
+}
+
+// a few core physical parameters only: this file names fields of other folders' params
+// structs, so every extra check is a compile-time coupling to their field names
+void CheckVehicle(const Scenario& s, Checker* c) {
+  const sim::VehicleParams& v = s.vehicle;
+  c->Positive("vehicle.mass_kg", v.mass_kg);
+  for (size_t i = 0; i < v.inertia_kgm2.size(); ++i) {
+    c->Positive("vehicle.inertia_kgm2[" + std::to_string(i) + "]", v.inertia_kgm2[i]);
+  }
+  c->Positive("vehicle.rotor_max_thrust_n", v.rotor_max_thrust_n);
+  c->Positive("end_effector.spring_stiffness_npm", s.end_effector.spring_stiffness_npm);
+  c->Positive("end_effector.stroke_m", s.end_effector.stroke_m);
+}
+
+void CheckWall(const Scenario& s, Checker* c) {
+  const sim::WallParams& wall = s.wall;
+  c->NonNegative("wall.friction", wall.friction);
+  c->InRange("wall.yaw_deg", wall.yaw_deg, -kMaxWallYaw_deg, kMaxWallYaw_deg);
+  c->Positive("wall.width_m", wall.width_m);
+  c->Positive("wall.height_m", wall.height_m);
+
+  const RandomizeParams& r = s.randomize;
+  c->NonNegative("randomize.wall_yaw_deg", r.wall_yaw_deg);
+  c->NonNegative("randomize.initial_yaw_deg", r.initial_yaw_deg);
+  c->NonNegative("randomize.friction", r.friction);
+  if (std::abs(wall.yaw_deg) <= kMaxWallYaw_deg && r.wall_yaw_deg >= 0.0 &&
+      std::abs(wall.yaw_deg) + r.wall_yaw_deg > kMaxWallYaw_deg) {
+    c->Error({"randomize.wall_yaw_deg", "wall.yaw_deg"},
+             "wall.yaw_deg " + Num(wall.yaw_deg) + " +- " + Num(r.wall_yaw_deg) +
+                 " leaves the range +-" + Num(kMaxWallYaw_deg) + " deg");
+  }
+  if (wall.friction >= 0.0 && r.friction > wall.friction) {
+    c->Error({"randomize.friction", "wall.friction"},
+             "the friction jitter " + Num(r.friction) + " exceeds wall.friction " +
+                 Num(wall.friction) + " (the friction would become negative)");
+  }
+}
+
+void CheckSensors(const sensors::SensorParams& sensors, Checker* c) {
+  c->Positive("sensors.trackball.counts_per_rev", sensors.trackball.counts_per_rev);
+  c->Positive("sensors.trackball.ball_diameter_m", sensors.trackball.ball_diameter_m);
+  c->NonNegative("sensors.mocap.latency_s", sensors.mocap.latency_s);
+}
+
+void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
+  c->Positive("estimator.k_scale", e.k_scale);
+  if (e.median_window < 1 || e.median_window > 9 || e.median_window % 2 == 0) {
+    c->Error("estimator.median_window",
+             "must be an odd number in 1..9 (1 = off), got " + std::to_string(e.median_window));
+  }
+  c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
+  c->Positive("estimator.counts_per_rev", e.counts_per_rev);
+}
+
+void CheckMission(const Scenario& s, Checker* c) {
+  const control::MissionParams& m = s.mission;
+  c->Positive("mission.takeoff_altitude_m", m.takeoff_altitude_m);
+  c->Positive("mission.approach_speed_mps", m.approach_speed_mps);
+  if (s.end_effector.stroke_m > 0.0 &&
+      !(m.d_setpoint_m <= 0.0 && m.d_setpoint_m >= -s.end_effector.stroke_m)) {
+    const std::string range = "[" + Num(-s.end_effector.stroke_m) + ", 0]";
+    c->Error("mission.d_setpoint_m", "must be in [-end_effector.stroke_m, 0] = " + range +
+                                         " (d <= 0 in compression), got " + Num(m.d_setpoint_m));
+  }
+
+  const control::TrajectoryParams& t = m.trajectory;
+  c->OneOf("mission.trajectory.type", t.type, "trajectory type", TrajectoryTypes());
+  c->Positive("mission.trajectory.speed_mps", t.speed_mps);
+  if (t.type == "line" || t.type == "sine" || t.type == "rectangle") {
+    c->Positive("mission.trajectory.length_m", t.length_m);
+  }
+  if (t.type == "sine") {
+    c->NonNegative("mission.trajectory.amplitude_m", t.amplitude_m);
+    c->Positive("mission.trajectory.wavelength_m", t.wavelength_m);
+  }
+  if (t.type == "circle") c->Positive("mission.trajectory.radius_m", t.radius_m);
+  if (t.type == "rectangle") c->Positive("mission.trajectory.height_m", t.height_m);
+
+  const control::FlightControlParams& f = s.flight_control;
+  if (!(f.max_tilt_deg > 0.0 && f.max_tilt_deg < 90.0)) {
+    c->Error("flight_control.max_tilt_deg", "must be in (0, 90), got " + Num(f.max_tilt_deg));
+  }
+}
+
+void CheckFaults(const Scenario& s, Checker* c) {
+  for (size_t i = 0; i < s.faults.size(); ++i) {
+    const faults::FaultSpec& f = s.faults[i];
+    const std::string prefix = "faults[" + std::to_string(i) + "]";
+    if (f.type.empty()) {
+      c->ErrorNear(prefix + ".type", prefix,
+                   "missing fault type; valid values: " + JoinWords(FaultTypes()));
+    } else {
+      c->OneOf(prefix + ".type", f.type, "fault type", FaultTypes());
+    }
+    c->NonNegative(prefix + ".start_s", f.start_s);
+    if (f.end_s >= 0.0 && f.start_s >= 0.0 && !(f.end_s > f.start_s)) {
+      c->Error({prefix + ".end_s", prefix + ".start_s", prefix},
+               "end_s " + Num(f.end_s) + " must be after start_s " + Num(f.start_s) +
+                   " (or < 0 for the end of the run)");
+    }
+    c->Probability(prefix + ".probability", f.probability);
+    c->Probability(prefix + ".severity", f.severity);
+  }
+}
+
+void CheckExpect(const Scenario& s, Checker* c) {
+  for (const auto& [metric, band] : s.expect) {
+    const std::string prefix = "expect." + metric;
+    if (!band.min && !band.max && !band.band) {
+      c->Error(prefix, "empty band: give min, max or band");
+    }
+    if (band.min && band.max && *band.min > *band.max) {
+      c->Error({prefix + ".max", prefix + ".min", prefix},
+               "max " + Num(*band.max) + " is below min " + Num(*band.min));
+    }
+    if (band.band && !(*band.band >= 0.0)) {
+      c->Error(prefix + ".band", "must be >= 0, got " + Num(*band.band));
+    }
+  }
+}
+
+// the trajectory key that sets the path's extent (where a path that leaves the wall is shown)
+std::string TrajectorySizeKey(const std::string& type, bool leaves_vertically) {
+  if (type == "circle") return "mission.trajectory.radius_m";
+  if (type == "sine" && leaves_vertically) return "mission.trajectory.amplitude_m";
+  if (type == "rectangle" && leaves_vertically) return "mission.trajectory.height_m";
+  return "mission.trajectory.length_m";
+}
+
+// the take-off point on the UAV's side of the wall, and the path on the wall
+void CheckWorldSetup(const Scenario& s, Checker* c) {
+  const sim::WallParams& wall = s.wall;
+  if (!(std::abs(wall.yaw_deg) <= kMaxWallYaw_deg)) return;
+  const double clearance_m = StartClearance_m(s);
+  if (!(clearance_m >= kMinStartClearance_m)) {
+    const auto& p = s.vehicle.start_position_m;
+    const std::string where = clearance_m < -1e-9 ? "behind the wall plane, " +
+                                                        Approx(-clearance_m) + " m on the far side"
+                                                  : Approx(clearance_m) + " m from the wall plane";
+    c->Error({"vehicle.start_position_m", "wall.position_m", "wall.yaw_deg"},
+             "the take-off point (" + Num(p[0]) + ", " + Num(p[1]) + ") is " + where +
+                 " (wall.position_m (" + Num(wall.position_m[0]) + ", " + Num(wall.position_m[1]) +
+                 "), wall.yaw_deg " + Num(wall.yaw_deg) +
+                 "); it must be on the UAV's side with at least " + Num(kMinStartClearance_m) +
+                 " m clearance");
+    return;
+  }
+  if (!(wall.width_m > 0.0 && wall.height_m > 0.0)) return;
+
+  // the wall in its own plane: x in [-width/2, width/2] around wall.position_m, z in [0, height]
+  const double half_width_m = 0.5 * wall.width_m;
+  const double contact_x_m = ContactOffsetAlongWall_m(s);
+  const double contact_z_m = s.mission.takeoff_altitude_m;
+  constexpr double kSlack_m = 1e-9;
+  const std::string wall_span = "the wall spans x [" + Approx(-half_width_m) + ", " +
+                                Approx(half_width_m) + "] m and z [0, " + Num(wall.height_m) +
+                                "] m (wall.width_m, wall.height_m; x along the wall from "
+                                "wall.position_m, to the left)";
+  if (std::abs(contact_x_m) > half_width_m + kSlack_m || contact_z_m < -kSlack_m ||
+      contact_z_m > wall.height_m + kSlack_m) {
+    c->Error({"mission.takeoff_altitude_m", "vehicle.start_position_m", "wall.position_m",
+              "wall.width_m", "wall.height_m"},
+             "the UAV would miss the wall: it meets the wall plane at x " + Approx(contact_x_m) +
+                 " m, z " + Approx(contact_z_m) + " m, but " + wall_span);
+    return;
+  }
+
+  const control::TrajectoryParams& t = s.mission.trajectory;
+  const auto& types = TrajectoryTypes();
+  if (std::find(types.begin(), types.end(), t.type) == types.end()) return;
+  const PathExtent path = TrajectoryExtent(t);
+  const double x_min = contact_x_m + path.x_min_m;
+  const double x_max = contact_x_m + path.x_max_m;
+  const double z_min = contact_z_m + path.z_min_m;
+  const double z_max = contact_z_m + path.z_max_m;
+  if (x_min < -half_width_m - kSlack_m || x_max > half_width_m + kSlack_m || z_min < -kSlack_m ||
+      z_max > wall.height_m + kSlack_m) {
+    const bool leaves_vertically = z_min < 0.0 || z_max > wall.height_m;
+    const std::string size_key = TrajectorySizeKey(t.type, leaves_vertically);
+    c->Error({size_key, "mission.trajectory.type", "mission.trajectory", "wall.width_m",
+              "wall.height_m", "mission.takeoff_altitude_m"},
+             "the " + t.type + " path leaves the wall: starting at the contact point (x " +
+                 Approx(contact_x_m) + " m, z " + Approx(contact_z_m) + " m) it spans x [" +
+                 Approx(x_min) + ", " + Approx(x_max) + "] m and z [" + Approx(z_min) + ", " +
+                 Approx(z_max) + "] m, but " + wall_span);
+  }
+}
+
+}  // namespace
+
+std::vector<Diagnostic> ValidateScenario(const Scenario& scenario, const KeyLocations& locations) {
+  std::vector<Diagnostic> diagnostics;
+  Checker checker(locations, &diagnostics);
+  CheckTopLevel(scenario, &checker);
+  const bool physics_ok = CheckPhysics(scenario.physics, &checker);
+  CheckRates(scenario, physics_ok, &checker);
+  CheckVehicle(scenario, &checker);
+  CheckWall(scenario, &checker);
+  CheckSensors(scenario.sensors, &checker);
+  CheckEstimator(scenario.estimator, &checker);
+  CheckMission(scenario, &checker);
+  CheckFaults(scenario, &checker);
+  CheckExpect(scenario, &checker);
+  CheckWorldSetup(scenario, &checker);
+  return diagnostics;
+}
+
+}  // namespace tacsim

@@ -1,0 +1,111 @@
+#pragma once
+// All sensor models of the vehicle behind one per-tick call: ground truth in, exactly the samples
+// the onboard software receives out.
+
+#include <cstdint>
+
+#include "core/samples.h"
+#include "core/time.h"
+#include "core/truth.h"
+#include "sensors/attitude_filter.h"
+#include "sensors/imu_sensor.h"
+#include "sensors/joint_encoder_sensor.h"
+#include "sensors/mocap_sensor.h"
+#include "sensors/sensor_faults.h"
+#include "sensors/sensor_params.h"
+#include "sensors/trackball_sensor.h"
+
+namespace tacsim::sensors {
+
+/// The newest sample of every stream (default-constructed until the first one arrives).
+struct SensorReadings {
+  TrackballSample trackball[2];  ///< [0] X19 sensing ball, [1] X13 second ball
+  JointSample joints;
+  ImuSample ee_imu;
+  AttitudeSample ee_attitude;  ///< attitude filter on the EE IMU (phi_IMU, theta_IMU)
+  ImuSample body_imu;
+  AttitudeSample body_attitude;  ///< attitude filter on the body IMU
+  MocapSample mocap_body;
+  MocapSample mocap_wall;
+};
+
+/// One flag per stream of SensorReadings.
+struct SensorFlags {
+  bool trackball[2] = {false, false};
+  bool joints = false;
+  bool ee_imu = false;
+  bool ee_attitude = false;
+  bool body_imu = false;
+  bool body_attitude = false;
+  bool mocap_body = false;
+  bool mocap_wall = false;
+};
+
+/// Owns the two trackballs, the joint encoders, the EE and body IMUs with their attitude filters
+/// and the body and wall motion capture, built from SensorParams, the physics rate and the run
+/// seed (each model on its own StreamId, so changing one never shifts another). The sim loop calls
+/// Update once per physics tick, after filling the truth of that tick.
+class SensorSuite {
+ public:
+  /// Throws std::invalid_argument on bad parameters (e.g. a rate that does not divide the physics
+  /// rate); allocates everything here.
+  SensorSuite(const SensorParams& params, int64_t physics_rate_hz, uint64_t seed);
+
+  /// Back to the just-constructed state (all streams restarted, filters uninitialised).
+  void Reset();
+
+  /// Advances every model by one physics tick. Allocation-free.
+  void Update(const Truth& truth, Tick tick);
+  void Update(const Truth& truth, Tick tick, const SensorFaults& faults);
+
+  /// Rotary-encoder zero at the current angle (call at take-off).
+  void ZeroRotary(const Truth& truth) { joints_.ZeroRotary(truth); }
+  /// The trackball driver's setZero service on both balls.
+  void ZeroTrackballs();
+
+  /// Newest samples, and which of them are new this tick / have arrived at least once.
+  const SensorReadings& latest() const { return latest_; }
+  const SensorFlags& updated() const { return updated_; }
+  const SensorFlags& received() const { return received_; }
+
+  const TrackballSample& trackball(int index = 0) const { return latest_.trackball[index]; }
+  bool trackball_new(int index = 0) const { return updated_.trackball[index]; }
+  const JointSample& joints() const { return latest_.joints; }
+  bool joints_new() const { return updated_.joints; }
+  const ImuSample& ee_imu() const { return latest_.ee_imu; }
+  bool ee_imu_new() const { return updated_.ee_imu; }
+  const AttitudeSample& ee_attitude() const { return latest_.ee_attitude; }
+  bool ee_attitude_new() const { return updated_.ee_attitude; }
+  const ImuSample& body_imu() const { return latest_.body_imu; }
+  bool body_imu_new() const { return updated_.body_imu; }
+  const AttitudeSample& body_attitude() const { return latest_.body_attitude; }
+  bool body_attitude_new() const { return updated_.body_attitude; }
+  const MocapSample& mocap_body() const { return latest_.mocap_body; }
+  bool mocap_body_new() const { return updated_.mocap_body; }
+  const MocapSample& mocap_wall() const { return latest_.mocap_wall; }
+  bool mocap_wall_new() const { return updated_.mocap_wall; }
+
+  /// The models, e.g. for their schedules (rate()) and resolutions.
+  const TrackballSensor& trackball_sensor(int index) const { return trackballs_[index]; }
+  const JointEncoderSensor& joint_sensor() const { return joints_; }
+  const ImuSensor& ee_imu_sensor() const { return ee_imu_; }
+  const ImuSensor& body_imu_sensor() const { return body_imu_; }
+  const MocapSensor& mocap_body_sensor() const { return mocap_body_; }
+  const MocapSensor& mocap_wall_sensor() const { return mocap_wall_; }
+
+ private:
+  TrackballSensor trackballs_[2];
+  JointEncoderSensor joints_;
+  ImuSensor ee_imu_;
+  ImuSensor body_imu_;
+  AttitudeFilter ee_filter_;
+  AttitudeFilter body_filter_;
+  MocapSensor mocap_body_;
+  MocapSensor mocap_wall_;
+
+  SensorReadings latest_;
+  SensorFlags updated_;
+  SensorFlags received_;
+};
+
+}  // namespace tacsim::sensors

@@ -1,0 +1,295 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/rng.h"
+#include "core/rotation.h"
+
+namespace tacsim::sim {
+namespace {
+
+ModelSpec MakeModelSpec(const Scenario& scenario) {
+  ModelSpec spec;
+  spec.physics = scenario.physics;
+  spec.vehicle = scenario.vehicle;
+  spec.end_effector = scenario.end_effector;
+  spec.wall = scenario.wall;
+  spec.geometry = scenario.estimator.geometry;
+  spec.sensing_ball_diameter_m = scenario.sensors.trackball.ball_diameter_m;
+  spec.second_ball_diameter_m = scenario.sensors.trackball.second_ball_diameter_m;
+  if (!scenario.physics.model_dir.empty()) spec.model_dir = scenario.physics.model_dir;
+  return spec;
+}
+
+control::AirframeModel MakeAirframe(const VehiclePlant& plant, const Scenario& scenario) {
+  // the controller's configuration: the nominal airframe it was built for (mass and inertia of
+  // the vehicle with its end-effector), not a live readout of the simulator
+  control::AirframeModel airframe;
+  airframe.mass_kg = plant.world().VehicleMass();
+  double inertia[9];
+  plant.world().VehicleInertia(inertia);
+  airframe.inertia_B_kgm2 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(inertia);
+  airframe.rotors = XRotorLayout(scenario.vehicle.rotor_arm_m);
+  airframe.torque_coeff_m = scenario.vehicle.rotor_torque_coeff_m;
+  airframe.max_thrust_n = scenario.vehicle.rotor_max_thrust_n;
+  return airframe;
+}
+
+Rate MakeRate(double rate_hz, int physics_rate_hz, const char* key) {
+  const int64_t period = PeriodTicks(rate_hz, physics_rate_hz);
+  if (period <= 0) {
+    throw std::invalid_argument(std::string(key) + ": rate " + std::to_string(rate_hz) +
+                                " Hz does not divide the physics rate");
+  }
+  return Rate{period, 0};
+}
+
+}  // namespace
+
+Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn) {
+  Scenario effective = scenario;
+  RandomStream stream(static_cast<uint64_t>(scenario.seed), StreamId::kInitialPerturbation);
+  // always draw all three, so enabling one jitter never changes another's value
+  const double u_wall = stream.Uniform(-1.0, 1.0);
+  const double u_yaw = stream.Uniform(-1.0, 1.0);
+  const double u_friction = stream.Uniform(-1.0, 1.0);
+  drawn->wall_yaw_deg = u_wall * scenario.randomize.wall_yaw_deg;
+  drawn->initial_yaw_deg = u_yaw * scenario.randomize.initial_yaw_deg;
+  drawn->friction = u_friction * scenario.randomize.friction;
+  effective.wall.yaw_deg += drawn->wall_yaw_deg;
+  effective.vehicle.start_yaw_deg += drawn->initial_yaw_deg;
+  effective.wall.friction = std::max(0.0, effective.wall.friction + drawn->friction);
+  return effective;
+}
+
+static VehiclePlant MakePlant(const Scenario& scenario) {
+  try {
+    return VehiclePlant(MakeModelSpec(scenario));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("physics.model_dir: ") + e.what());
+  }
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(ApplyRandomization(scenario, &randomization_)),
+      plant_(MakePlant(scenario_)),
+      sensors_(scenario_.sensors, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
+      odometry_(scenario_.estimator),
+      mission_(scenario_.mission, scenario_.estimator.geometry),
+      state_filter_(scenario_.flight_control.velocity_filter_hz),
+      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_)) {
+  const int rate = scenario_.physics.rate_hz;
+  planner_rate_ = MakeRate(scenario_.mission.planner_rate_hz, rate, "mission.planner_rate_hz");
+  position_rate_ =
+      MakeRate(scenario_.flight_control.position_rate_hz, rate, "flight_control.position_rate_hz");
+  attitude_rate_ =
+      MakeRate(scenario_.flight_control.attitude_rate_hz, rate, "flight_control.attitude_rate_hz");
+  position_dt_s_ = static_cast<double>(position_rate_.period_ticks) / rate;
+  attitude_dt_s_ = static_cast<double>(attitude_rate_.period_ticks) / rate;
+  end_tick_ = static_cast<Tick>(std::llround(scenario_.duration_s * rate));
+
+  const double trackball_rate = scenario_.sensors.trackball.rate_hz;
+  log_.Reserve(static_cast<size_t>(scenario_.duration_s * trackball_rate) + 2);
+  result_.events.reserve(256);
+  result_.randomization = randomization_;
+  result_.R_WS_true = Rz(kPi + scenario_.wall.yaw_deg * kDegToRad);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::Fail(const std::string& reason) {
+  if (!result_.ok) return;
+  result_.ok = false;
+  result_.failure = reason;
+  result_.failure_time_s = plant_.clock().ToSeconds(tick_);
+  result_.events.push_back({plant_.clock().ToMicros(tick_), "run_failed", reason});
+  finished_ = true;
+}
+
+bool Simulation::CheckEnvelope() {
+  const Truth& truth = plant_.truth();
+  const Eigen::Vector3d& p = truth.p_WB;
+  if (std::abs(p.x()) > 30.0 || std::abs(p.y()) > 30.0 || p.z() > 15.0 || p.z() < -0.5) {
+    Fail("left the bounding box");
+    return false;
+  }
+  const double tilt_cos = (truth.q_WB * Eigen::Vector3d::UnitZ()).z();
+  if (tilt_cos < std::cos(75.0 * kDegToRad)) {
+    Fail("attitude lost (tilt above 75 deg)");
+    return false;
+  }
+  // an airborne vehicle that comes down on the floor fast has crashed
+  if (started_ && mission_.state() != control::MissionState::kTakeoff &&
+      mission_.state() != control::MissionState::kLand &&
+      mission_.state() != control::MissionState::kDone &&
+      p.z() < scenario_.vehicle.leg_height_m + 0.02 && truth.v_WB_W.z() < -0.5) {
+    Fail("crashed into the floor");
+    return false;
+  }
+  return true;
+}
+
+void Simulation::RecordMissionEvents() {
+  for (const control::MissionEvent& event : mission_output_.events) {
+    std::string detail;
+    if (event.type == control::MissionEventType::kStateChanged) {
+      detail = std::string(control::ToString(event.from)) + "->" + control::ToString(event.to);
+    }
+    result_.events.push_back({event.t_us, control::ToString(event.type), detail});
+  }
+}
+
+void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
+  const Truth& truth = plant_.truth();
+  const sensors::SensorReadings& s = sensors_.latest();
+  metrics::LogRow row;
+  row.t_us = truth.t_us;
+  row.mission_state = static_cast<int>(mission_output_.state);
+  row.p_WB = truth.p_WB;
+  row.q_WB = truth.q_WB;
+  row.p_WO = truth.p_WO;
+  row.d_m = truth.d_m;
+  row.theta_rad = truth.theta_rad;
+  row.p_W_wall = truth.p_W_wall;
+  row.yaw_W_wall_rad = YawOf(truth.q_W_wall.toRotationMatrix());
+  for (int i = 0; i < 2; ++i) {
+    row.normal_force_n[i] = truth.ball[i].normal_force_n;
+    row.ball_contact[i] = truth.ball[i].in_contact;
+  }
+  row.slip_speed_mps = truth.ball[0].v_slip_W.norm();
+  row.tb_t_us = s.trackball[0].t_us;
+  row.tb_counts_x = s.trackball[0].counts_x;
+  row.tb_counts_z = s.trackball[0].counts_z;
+  row.tb2_counts_x = s.trackball[1].counts_x;
+  row.tb2_counts_z = s.trackball[1].counts_z;
+  row.joint_t_us = s.joints.t_us;
+  row.joint_d_m = s.joints.d_m;
+  row.joint_d_vel_mps = s.joints.d_vel_mps;
+  row.joint_theta_rad = s.joints.theta_rad;
+  row.joint_theta_vel_radps = s.joints.theta_vel_radps;
+  row.imu_t_us = s.ee_attitude.t_us;
+  row.phi_imu_rad = s.ee_attitude.phi_rad;
+  row.theta_imu_rad = s.ee_attitude.theta_rad;
+  row.mocap_p_WB = s.mocap_body.p_W;
+  row.mocap_q_WB = s.mocap_body.q_W;
+  row.mocap_p_W_wall = s.mocap_wall.p_W;
+  row.mocap_q_W_wall = s.mocap_wall.q_W;
+  row.est_valid = estimate.valid;
+  row.p_SO_est = estimate.p_SO;
+  row.p_SB_est = estimate.p_SB;
+  row.gamma_SB_est_rad = estimate.yaw_SB_rad;
+  row.p_WB_des = mission_output_.p_WB_des;
+  row.yaw_des_rad = mission_output_.yaw_des_rad;
+  row.pid_offset_m = mission_output_.pid_offset_m;
+  row.in_contact = mission_output_.in_contact;
+  row.aligned = mission_output_.aligned;
+  row.trajectory_active = mission_output_.trajectory_active;
+  if (!log_.Append(row) && result_.ok) Fail("log capacity exhausted");
+}
+
+bool Simulation::Step() {
+  if (finished_) return false;
+  if (tick_ >= end_tick_) {
+    finished_ = true;
+    return false;
+  }
+  const int64_t t_us = plant_.clock().ToMicros(tick_);
+  if (!plant_.BeginTick(tick_)) {
+    Fail(plant_.divergence().reason);
+    return false;
+  }
+  const Truth& truth = plant_.truth();
+  if (!CheckEnvelope()) return false;
+
+  if (!started_) {
+    // power-up: encoders zeroed at take-off, trackball driver reset (system-spec 2.1, 2.2)
+    sensors_.ZeroRotary(truth);
+    sensors_.ZeroTrackballs();
+  }
+  sensors_.Update(truth, tick_);
+  const sensors::SensorReadings& s = sensors_.latest();
+  if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
+  if (sensors_.updated().mocap_body) state_filter_.OnMocap(s.mocap_body);
+  if (sensors_.joints_new()) odometry_.OnJoints(s.joints);
+  if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
+  if (sensors_.updated().body_attitude) odometry_.OnBodyAttitude(s.body_attitude);
+
+  if (planner_rate_.Due(tick_)) {
+    control::MissionInputs inputs;
+    inputs.t_us = t_us;
+    inputs.body = s.mocap_body;
+    inputs.joint = s.joints;
+    inputs.trackball = s.trackball[0];
+    if (!started_) {
+      const control::MissionSetup setup = control::MakeApproachSetup(
+          scenario_.mission, scenario_.estimator.geometry, truth.p_WB,
+          scenario_.vehicle.start_yaw_deg * kDegToRad,
+          Eigen::Vector2d(scenario_.wall.position_m[0], scenario_.wall.position_m[1]),
+          (scenario_.wall.yaw_deg - randomization_.wall_yaw_deg) * kDegToRad);
+      mission_.Reset(setup, inputs);
+      started_ = true;
+    }
+    mission_output_ = mission_.Step(inputs);
+    RecordMissionEvents();
+    if (mission_.ContactStartedThisTick()) {
+      odometry_.StartContact(t_us);
+      result_.t_contact_us = t_us;
+    }
+    if (mission_output_.events.Contains(control::MissionEventType::kContactLost)) {
+      odometry_.StopContact(t_us);
+    }
+    if (mission_output_.events.Contains(control::MissionEventType::kContactRegained)) {
+      odometry_.StartContact(t_us);
+    }
+    if (result_.t_aligned_us < 0 && mission_output_.t_aligned_us >= 0) {
+      result_.t_aligned_us = mission_output_.t_aligned_us;
+    }
+    setpoint_.p_WB = mission_output_.p_WB_des;
+    setpoint_.v_WB_W_ff = mission_output_.v_WB_ff_mps;
+    setpoint_.yaw_rad = mission_output_.yaw_des_rad;
+  }
+
+  if (sensors_.trackball_new(0)) {
+    estimator::EstimatorOutput estimate;
+    odometry_.OnTrackball(s.trackball[0], &estimate);
+    AppendLogRow(estimate);
+  }
+
+  const bool motors_off = mission_.done();
+  if (position_rate_.Due(tick_) && state_filter_.state().valid && !motors_off) {
+    flight_controller_.UpdatePosition(state_filter_.state(), setpoint_, position_dt_s_);
+  }
+  if (attitude_rate_.Due(tick_)) {
+    const control::RotorCommand command =
+        motors_off ? flight_controller_.Idle()
+                   : flight_controller_.UpdateAttitude(state_filter_.state(), attitude_dt_s_);
+    for (int i = 0; i < 4; ++i) rotor_command_n_[i] = command.thrust_n[i];
+  }
+  if (!plant_.EndTick(rotor_command_n_)) {
+    Fail(plant_.divergence().reason);
+    return false;
+  }
+  ++tick_;
+  if (mission_.done()) {
+    result_.mission_complete = true;
+    finished_ = true;
+    return false;
+  }
+  return true;
+}
+
+RunResult Simulation::Finish() {
+  finished_ = true;
+  result_.sim_time_s = plant_.clock().ToSeconds(tick_);
+  result_.log = log_.rows();
+  return result_;
+}
+
+RunResult Simulation::Run() {
+  while (Step()) {
+  }
+  return Finish();
+}
+
+}  // namespace tacsim::sim

@@ -1,0 +1,111 @@
+#pragma once
+// One run: the physics plant, the sensor models and the onboard software (tactile odometry,
+// mission planner, flight controller) on one integer tick clock.
+//
+// Order inside a tick (fixed; style-anchors 3.5):
+//   1. mj_step1: kinematics of the current state; ground truth of the tick
+//   2. sensor models sample the truth (each at its own rate; mocap asynchronous)
+//   3. onboard: state filter (mocap, gyro), estimator inputs (joints, EE attitude)
+//   4. planner (20 Hz): mission step; first stable contact starts the odometry
+//   5. estimator on a new trackball sample; one log row
+//   6. position loop, attitude/rate loop -> rotor thrust commands
+//   7. motor lag, mj_step2: integration
+// Accelerometers are read from the previous tick's mj_step2 (one physics step stale).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/flight_controller.h"
+#include "control/mission.h"
+#include "control/state_filter.h"
+#include "estimator/tactile_odometry.h"
+#include "metrics/run_log.h"
+#include "scenario/scenario.h"
+#include "sensors/sensor_suite.h"
+#include "sim/vehicle_plant.h"
+
+namespace tacsim::sim {
+
+/// A mission, fault or run event for events.csv.
+struct RunEvent {
+  int64_t t_us = 0;
+  std::string type;
+  std::string detail;
+};
+
+/// Per-trial values drawn from the seed (scenario `randomize:`).
+struct Randomization {
+  double wall_yaw_deg = 0.0;
+  double initial_yaw_deg = 0.0;
+  double friction = 0.0;
+};
+
+struct RunResult {
+  bool ok = true;
+  std::string failure;          ///< reason when !ok
+  double failure_time_s = 0.0;
+  double sim_time_s = 0.0;
+  bool mission_complete = false;
+  int64_t t_contact_us = -1;
+  int64_t t_aligned_us = -1;
+  Randomization randomization;
+  Eigen::Matrix3d R_WS_true = Eigen::Matrix3d::Identity();  ///< the wall's true frame
+  std::vector<RunEvent> events;
+  std::vector<metrics::LogRow> log;
+};
+
+/// The scenario with its per-trial randomisation applied (wall yaw, take-off heading, friction).
+Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn);
+
+class Simulation {
+ public:
+  /// Builds the model and all components; throws std::runtime_error / std::invalid_argument on a
+  /// bad model or parameters.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+
+  /// Runs until the mission is done, the duration is reached, or the run diverges.
+  RunResult Run();
+
+  /// One tick; false when the run has ended (done, diverged or out of time).
+  bool Step();
+
+  const VehiclePlant& plant() const { return plant_; }
+  VehiclePlant& plant() { return plant_; }
+  const Scenario& scenario() const { return scenario_; }
+  const control::MissionOutput& mission_output() const { return mission_output_; }
+  const estimator::EstimatorOutput& estimate() const { return odometry_.output(); }
+  Tick tick() const { return tick_; }
+  const RunResult& result() const { return result_; }
+  /// Ends the run early (viewer / renderer).
+  RunResult Finish();
+
+ private:
+  void Fail(const std::string& reason);
+  void RecordMissionEvents();
+  void AppendLogRow(const estimator::EstimatorOutput& estimate);
+  bool CheckEnvelope();
+
+  Scenario scenario_;
+  Randomization randomization_;
+  VehiclePlant plant_;
+  sensors::SensorSuite sensors_;
+  estimator::TactileOdometry odometry_;
+  control::Mission mission_;
+  control::MocapStateFilter state_filter_;
+  control::FlightController flight_controller_;
+  Rate planner_rate_, position_rate_, attitude_rate_;
+  double position_dt_s_ = 0.01, attitude_dt_s_ = 0.002;
+  Tick end_tick_ = 0;
+  Tick tick_ = 0;
+  bool started_ = false;
+  bool finished_ = false;
+  control::MissionOutput mission_output_;
+  control::PositionSetpoint setpoint_;
+  std::array<double, 4> rotor_command_n_{0, 0, 0, 0};
+  metrics::RunLog log_;
+  RunResult result_;
+};
+
+}  // namespace tacsim::sim

@@ -1,0 +1,17 @@
+# bad input gives exit status 2 and a message naming the key
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TACSIM} run ${SCENARIO} --out ${OUT} RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "expected exit status 2, got ${rc}: ${out}${err}")
+endif()
+file(STRINGS ${EXPECT_FILE} expected)
+string(FIND "${err}" "${expected}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "error message lacks '${expected}': ${err}")
+endif()
+get_filename_component(name ${SCENARIO} NAME)
+string(FIND "${err}" "${name}" at_file)
+if(at_file EQUAL -1)
+  message(FATAL_ERROR "error message does not name the file ${name}: ${err}")
+endif()

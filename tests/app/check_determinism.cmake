@@ -1,0 +1,21 @@
+# the same scenario and seed run twice give a bit-identical log.csv
+file(REMOVE_RECURSE ${OUT})
+foreach(i 1 2)
+  execute_process(COMMAND ${TACSIM} run ${SCENARIO} --out ${OUT}/run${i} RESULT_VARIABLE rc
+                  OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run ${i} exited ${rc}: ${err}")
+  endif()
+endforeach()
+file(SHA256 ${OUT}/run1/log.csv a)
+file(SHA256 ${OUT}/run2/log.csv b)
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "log.csv differs between two runs of the same seed")
+endif()
+# and a different seed gives a different log (the seed reaches the random streams)
+execute_process(COMMAND ${TACSIM} run ${SCENARIO} --out ${OUT}/run3 --seed 8
+                        --set randomize.initial_yaw_deg=3 RESULT_VARIABLE rc OUTPUT_QUIET)
+file(SHA256 ${OUT}/run3/log.csv c)
+if(a STREQUAL c)
+  message(FATAL_ERROR "a different seed gave the same log.csv")
+endif()

@@ -1,0 +1,3 @@
+name: bad_rate
+sensors:
+  trackball: {rate_hz: 30}

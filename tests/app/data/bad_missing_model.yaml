@@ -1,0 +1,3 @@
+name: missing_model
+physics:
+  model_dir: /nonexistent/models

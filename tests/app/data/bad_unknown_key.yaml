@@ -1,0 +1,3 @@
+name: unknown_key
+sensors:
+  trackball: {rate_hx: 20}

@@ -1,0 +1,15 @@
+# The onboard libraries (src/estimator, src/control) must not see MuJoCo, yaml-cpp, GL/GLFW or
+# file I/O. This test preprocesses every one of their sources with only src/ and Eigen on the
+# include path and fails on any such header in the full transitive include list, and it checks
+# that their CMake targets link nothing but tacsim_core and Eigen.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_est_links tacsim_estimator LINK_LIBRARIES)
+get_target_property(_ctl_links tacsim_control LINK_LIBRARIES)
+add_test(NAME build_isolation.onboard_libraries
+  COMMAND ${CMAKE_COMMAND}
+          -DCXX=${CMAKE_CXX_COMPILER}
+          -DSRC=${PROJECT_SOURCE_DIR}/src
+          -DEIGEN_INC=${_eigen_inc}
+          "-DLINKS=${_est_links}|${_ctl_links}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isolation.cmake)
+set_tests_properties(build_isolation.onboard_libraries PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,71 @@
+#include "control/mission_params.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <type_traits>
+
+namespace tacsim::control {
+namespace {
+
+// walks Serialize like the YAML reader does, collecting keys and the docs of numeric fields
+struct KeyCollector {
+  std::set<std::string> keys;
+  std::vector<std::string> undocumented_units;
+
+  template <typename T>
+  void Visit(const char* key, T* value, const char* doc) {
+    keys.insert(key);
+    if constexpr (std::is_same_v<T, double>) {
+      if (std::string(doc).find('[') == std::string::npos) undocumented_units.push_back(key);
+    } else if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string>) {
+      value->Serialize(this);
+    }
+  }
+};
+
+TEST(MissionParamsTest, DefaultsAreValid) {
+  EXPECT_EQ(CheckMissionParams(MissionParams{}), "");
+  // k0 = pi D / N for the X19: 1.4045e-4 m per count
+  EXPECT_NEAR(MissionParams{}.trackball_k_m_per_count, 1.40447e-4, 1e-9);
+}
+
+TEST(MissionParamsTest, EveryFieldIsVisitedAndEveryNumberHasAUnit) {
+  MissionParams params;
+  KeyCollector collector;
+  params.Serialize(&collector);
+  for (const char* key :
+       {"takeoff_speed_mps", "approach_timeout_s", "trackball_k_m_per_count",
+        "align_initial_yaw_compat", "align_timeout_s", "depart_speed_mps", "depart_hold_s",
+        "land_speed_mps", "land_settle_s", "contact_regain_hold_s", "reapproach_speed_mps",
+        "reapproach_max_m", "contact_lost_s", "pid_reference_compat_sign"}) {
+    EXPECT_EQ(collector.keys.count(key), 1u) << "mission." << key << " is not visited";
+  }
+  for (const std::string& key : collector.undocumented_units) {
+    ADD_FAILURE() << "mission." << key << ": doc without a [unit]";
+  }
+}
+
+TEST(MissionParamsTest, BadValuesNameTheirKey) {
+  MissionParams p;
+  p.planner_rate_hz = 0.0;
+  EXPECT_EQ(CheckMissionParams(p).rfind("mission.planner_rate_hz:", 0), 0u)
+      << CheckMissionParams(p);
+  p = MissionParams{};
+  p.d_setpoint_m = 0.002;
+  EXPECT_EQ(CheckMissionParams(p).rfind("mission.d_setpoint_m:", 0), 0u) << CheckMissionParams(p);
+  p = MissionParams{};
+  p.trajectory.type = "zigzag";
+  EXPECT_EQ(CheckMissionParams(p).rfind("mission.trajectory.type:", 0), 0u)
+      << CheckMissionParams(p);
+  p = MissionParams{};
+  p.trajectory.type = "circle";
+  p.trajectory.radius_m = -1.0;
+  EXPECT_EQ(CheckMissionParams(p).rfind("mission.trajectory.radius_m:", 0), 0u)
+      << CheckMissionParams(p);
+}
+
+}  // namespace
+}  // namespace tacsim::control

@@ -1,0 +1,12 @@
+# estimator: median filter, the paper's equations by hand, reproduced paths, contact handling,
+# parameter validation, and the no-allocation hot path
+tacsim_add_test(NAME estimator_unit_tests
+  SOURCES
+    median_filter_test.cc
+    equations_test.cc
+    path_test.cc
+    contact_test.cc
+    params_test.cc
+    no_alloc_test.cc
+  LIBS tacsim_estimator
+  LABELS unit)

@@ -1,0 +1,89 @@
+// The hot path (sample callbacks, contact edges, OnTrackball) must not touch the heap. malloc is
+// interposed (glibc) to count calls while a guard is active; operator new ends in malloc too.
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+
+#include "odometry_rig.h"
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define TACSIM_COUNT_MALLOC 1
+extern "C" void* __libc_malloc(size_t size);
+extern "C" void* __libc_calloc(size_t n, size_t size);
+extern "C" void* __libc_realloc(void* ptr, size_t size);
+
+namespace {
+bool g_counting = false;
+long g_allocations = 0;
+}  // namespace
+
+extern "C" void* malloc(size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(size_t n, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* ptr, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(ptr, size);
+}
+#endif
+
+namespace tacsim::estimator {
+namespace {
+
+using odometry_test::kDeg;
+using odometry_test::OdometryRig;
+
+TEST(OdometryNoAllocTest, HotPathDoesNotAllocate) {
+#ifndef TACSIM_COUNT_MALLOC
+  GTEST_SKIP() << "malloc counting needs glibc without sanitizers";
+#else
+  EstimatorParams params;
+  params.median_window = 5;
+  OdometryRig rig(params);  // construction may allocate (the params' string)
+  AttitudeSample attitude;
+  JointSample joints;
+  TrackballSample ball;
+  EstimatorOutput out;
+
+  // self-check: the counter sees a heap allocation
+  g_counting = true;
+  void* volatile probe = malloc(16);
+  g_counting = false;
+  free(probe);
+  ASSERT_EQ(g_allocations, 1) << "allocations counted by the probe";
+  g_allocations = 0;
+
+  g_counting = true;
+  for (int i = 0; i < 400; ++i) {
+    const int64_t t_us = 50000 * i;
+    attitude.t_us = t_us;
+    attitude.phi_rad = 0.2 * kDeg * i;
+    attitude.theta_rad = 0.01;
+    joints.t_us = t_us;
+    joints.d_m = -0.003;
+    joints.theta_rad = 0.05;
+    rig.odometry.OnEeAttitude(attitude);
+    rig.odometry.OnBodyAttitude(attitude);
+    rig.odometry.OnJoints(joints);
+    ball.t_us = t_us;
+    ball.counts_x += 30;
+    ball.counts_z -= 7;
+    rig.odometry.OnTrackball(ball, &out);
+    if (i == 10) rig.odometry.StartContact(t_us);
+    if (i == 200) rig.odometry.StopContact(t_us);
+    if (i == 250) rig.odometry.StartContact(t_us);
+  }
+  rig.odometry.Reset();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0) << "heap allocations in 400 hot-path cycles";
+  EXPECT_GT(out.p_SO.norm(), 0.0) << "|p_SO| (the loop did integrate)";
+#endif
+}
+
+}  // namespace
+}  // namespace tacsim::estimator

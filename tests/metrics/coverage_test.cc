@@ -1,0 +1,78 @@
+// Coverage on synthetic contact phases: a gap without odometry, lost compression, and the
+// sensitivity to the "functional" ratio.
+
+#include "metrics/coverage.h"
+
+#include <gtest/gtest.h>
+
+#include "metrics/run_metrics.h"
+#include "synthetic_log.h"
+
+namespace tacsim::metrics {
+namespace {
+
+// 1 m line; between s = 0.4 and 0.6 m the odometry moves at `gap_rate` of the true speed
+std::vector<CoverageSample> LineWithGap(double gap_rate, double gap_d_m = -0.003) {
+  std::vector<CoverageSample> samples;
+  Eigen::Vector2d est = Eigen::Vector2d::Zero();
+  const std::vector<Eigen::Vector2d> truth = test::Line(1.0);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    CoverageSample s;
+    s.p_true = truth[i];
+    const bool in_gap = truth[i].x() > 0.4 && truth[i].x() <= 0.6;
+    if (i > 0) est += (in_gap ? gap_rate : 1.0) * (truth[i] - truth[i - 1]);
+    s.p_est = est;
+    s.d_m = in_gap ? gap_d_m : -0.003;
+    s.est_valid = true;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+TEST(CoverageTest, TwentyPercentGapWithoutOdometryGivesEightyPercentCoverage) {
+  const double coverage = CoveragePct(LineWithGap(0.0), CoverageParams{});
+  EXPECT_NEAR(coverage, 80.0, 2.5) << "coverage_pct with a 0.2 m dead stretch in 1 m";
+  EXPECT_NEAR(CoveragePct(LineWithGap(1.0), CoverageParams{}), 100.0, 1e-9)
+      << "coverage_pct without a gap";
+}
+
+TEST(CoverageTest, LostCompressionIsNotFunctionalEvenWhenTheOdometryMoves) {
+  // d = 0 (no compression) in the gap although the estimate follows the truth
+  EXPECT_NEAR(CoveragePct(LineWithGap(1.0, 0.0), CoverageParams{}), 80.0, 2.5)
+      << "coverage_pct with 0.2 m uncompressed";
+}
+
+TEST(CoverageTest, RatioSensitivityBracketsAPartlySlippingStretch) {
+  // the odometry sees 60 % of the gap's length: functional at ratio 0.25 and 0.5, not at 0.75
+  const std::vector<CoverageSample> samples = LineWithGap(0.6);
+  CoverageParams params;
+  params.min_ratio = 0.25;
+  EXPECT_NEAR(CoveragePct(samples, params), 100.0, 1e-9) << "coverage_pct at ratio 0.25";
+  params.min_ratio = 0.5;
+  EXPECT_NEAR(CoveragePct(samples, params), 100.0, 1e-9) << "coverage_pct at ratio 0.5";
+  params.min_ratio = 0.75;
+  EXPECT_NEAR(CoveragePct(samples, params), 80.0, 2.5) << "coverage_pct at ratio 0.75";
+}
+
+TEST(CoverageTest, RunMetricsReportCoverageAndItsSensitivity) {
+  const std::vector<Eigen::Vector2d> truth = test::Line(1.0);
+  std::vector<Eigen::Vector2d> estimate;
+  Eigen::Vector2d est = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0)
+      est += (truth[i].x() > 0.4 && truth[i].x() <= 0.6 ? 0.6 : 1.0) * (truth[i] - truth[i - 1]);
+    estimate.push_back(est);
+  }
+  const std::vector<LogRow> rows = test::MakeLog(truth, estimate);
+  const RunMetrics m =
+      ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{}, MetricsConfig{});
+  EXPECT_NEAR(m.coverage_pct, 100.0, 1e-6) << "coverage_pct (ratio 0.5)";
+  ASSERT_EQ(m.coverage_sensitivity.size(), 2u);
+  EXPECT_EQ(m.coverage_sensitivity[0].min_ratio, 0.25);
+  EXPECT_NEAR(m.coverage_sensitivity[0].coverage_pct, 100.0, 1e-6) << "coverage at ratio 0.25";
+  EXPECT_EQ(m.coverage_sensitivity[1].min_ratio, 0.75);
+  EXPECT_NEAR(m.coverage_sensitivity[1].coverage_pct, 80.0, 2.5) << "coverage at ratio 0.75";
+}
+
+}  // namespace
+}  // namespace tacsim::metrics

@@ -1,0 +1,106 @@
+// The batch report tables: N, yaw-error statistics across runs, mean coverage, the paper's
+// Table II values beside ours, and the runs that are not scored.
+
+#include "metrics/report.h"
+
+#include <gtest/gtest.h>
+
+namespace tacsim::metrics {
+namespace {
+
+ReportRun MakeRun(const std::string& name, const std::string& set, double yaw, double coverage) {
+  ReportRun run;
+  run.dir = name + "-" + std::to_string(yaw);
+  run.name = name;
+  run.paper_set = set;
+  run.scored = true;
+  run.yaw_error_mean_deg = yaw;
+  run.coverage_pct = coverage;
+  SegmentError e;
+  e.nominal_length_m = 0.1;
+  e.length_true_m = 0.1;
+  e.length_odom_m = 0.1 - yaw * 1e-3;
+  e.on_track_m = yaw * 1e-3;
+  e.angle_defined = true;
+  run.segments_raw = {e};
+  return run;
+}
+
+TEST(ReportTest, TwoRunsGiveTheRightNAndMeans) {
+  std::vector<ReportRun> runs = {MakeRun("set2_line_0deg", "set2", 2.0, 90.0),
+                                 MakeRun("set2_line_0deg", "set2", 4.0, 100.0)};
+  ReportRun failed = MakeRun("set2_line_0deg", "set2", 50.0, 0.0);
+  failed.scored = false;
+  failed.failure = "status failed (crashed into the floor)";
+  runs.push_back(failed);
+  const Report report = BuildReport(runs, {0.1, 0.25}, nullptr);
+  ASSERT_EQ(report.scenarios.size(), 1u);
+  const GroupSummary& g = report.scenarios[0];
+  EXPECT_EQ(g.runs, 3);
+  EXPECT_EQ(g.n, 2) << "N counts the scored runs";
+  EXPECT_DOUBLE_EQ(g.yaw_error_deg.mean, 3.0) << "yaw error mean of the per-run means";
+  EXPECT_DOUBLE_EQ(g.yaw_error_deg.min, 2.0);
+  EXPECT_DOUBLE_EQ(g.yaw_error_deg.max, 4.0);
+  EXPECT_NEAR(g.yaw_error_deg.std, std::sqrt(2.0), 1e-15) << "sample std of 2 and 4";
+  EXPECT_DOUBLE_EQ(g.coverage_mean_pct, 95.0) << "mean coverage";
+  ASSERT_EQ(g.failed.size(), 1u);
+  EXPECT_NE(g.failed[0].find("crashed"), std::string::npos);
+  ASSERT_NE(g.paper, nullptr);
+  EXPECT_EQ(g.paper->n, 8) << "paper set 2 N";
+  EXPECT_DOUBLE_EQ(g.paper->yaw_mean_deg, 2.8);
+  EXPECT_DOUBLE_EQ(g.paper->coverage_pct, 100.0);
+  EXPECT_EQ(g.raw[0].segments, 2) << "segments pooled over the runs";
+  EXPECT_NEAR(g.raw[0].on_track_pct.p50, 3.0, 1e-9) << "pooled on-track median";
+  EXPECT_EQ(g.raw[1].segments, 0);
+  EXPECT_EQ(report.total.paper, nullptr) << "no paper total for one set";
+
+  const nlohmann::ordered_json j = ReportJson(report);
+  EXPECT_EQ(j["scenarios"][0]["n"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(j["scenarios"][0]["yaw_error_deg"]["mean"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j["scenarios"][0]["paper"]["yaw_error_deg"]["mean"].get<double>(), 2.8);
+  EXPECT_TRUE(j["scenarios"][0]["on_track_pct"]["raw"].contains("0.1"));
+  const std::string md = ReportMarkdown(report);
+  EXPECT_NE(md.find("| set2_line_0deg | set2 | 2 | 3.00 | 2.00 | 4.00 | 1.41 | 95.0 | 8 | 2.8"),
+            std::string::npos)
+      << md;
+  const std::string csv = ReportCsv(report);
+  EXPECT_NE(csv.find("set2_line_0deg,set2,3,2,1,3.0000,2.0000,4.0000,1.4142,95.0000,8,2.8000"),
+            std::string::npos)
+      << csv;
+}
+
+TEST(ReportTest, TotalRowPoolsEveryScenarioAndGetsThePaperTotalWithAllFiveSets) {
+  std::vector<ReportRun> runs;
+  for (int set = 1; set <= 5; ++set) {
+    runs.push_back(
+        MakeRun("s" + std::to_string(set), "set" + std::to_string(set), set, 80.0 + set));
+  }
+  const Report report = BuildReport(runs, {0.1}, nullptr);
+  EXPECT_EQ(report.scenarios.size(), 5u);
+  EXPECT_EQ(report.total.n, 5);
+  EXPECT_DOUBLE_EQ(report.total.yaw_error_deg.mean, 3.0);
+  EXPECT_DOUBLE_EQ(report.total.coverage_mean_pct, 83.0);
+  ASSERT_NE(report.total.paper, nullptr);
+  EXPECT_EQ(report.total.paper->n, 32);
+  EXPECT_DOUBLE_EQ(report.total.paper->coverage_pct, 90.0);
+}
+
+TEST(ReportTest, PaperTableIIMatchesThePaper) {
+  // Table II cross-check (system-spec 7.5): the N-weighted mean of the set means is 2.92 deg and
+  // of the set coverages 90.04 %
+  double yaw = 0.0, coverage = 0.0;
+  int n = 0;
+  for (const PaperSetRow& row : PaperTableII()) {
+    if (row.set == "total") continue;
+    yaw += row.n * row.yaw_mean_deg;
+    coverage += row.n * row.coverage_pct;
+    n += row.n;
+  }
+  EXPECT_EQ(n, 32);
+  EXPECT_NEAR(yaw / n, 2.92, 0.01);
+  EXPECT_NEAR(coverage / n, 90.04, 0.01);
+  EXPECT_EQ(FindPaperSet("set6"), nullptr);
+}
+
+}  // namespace
+}  // namespace tacsim::metrics

@@ -1,0 +1,11 @@
+tacsim_add_test(NAME scenario_unit_tests
+  SOURCES
+    yaml_read_archive_test.cc
+    scenario_read_test.cc
+    scenario_validate_test.cc
+    scenario_overrides_test.cc
+    scenario_write_test.cc
+    scenario_reference_test.cc
+    malformed_corpus_test.cc
+  LIBS tacsim_scenario
+  LABELS unit)

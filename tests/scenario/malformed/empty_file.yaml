@@ -1,0 +1,1 @@
+# expected error: 1:1: name: missing required key 'name'

@@ -1,0 +1,271 @@
+// Semantic validation: every rule, reported by key path at the key's file:line:col (or at the
+// `--set` override that gave it, or at the bare file name for defaults).
+
+#include "scenario/scenario_validate.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scenario/scenario_io.h"
+#include "scenario_test_util.h"
+
+namespace tacsim {
+namespace {
+
+using test::LoadError;
+using test::Named;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+
+// problems of the minimal scenario with `overrides`, as messages ("" when it loads)
+std::string WithSet(const std::vector<std::string>& overrides) {
+  try {
+    LoadScenarioString("name: t\n", test::kFile, overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<std::string> Problems(const Scenario& scenario) {
+  std::vector<std::string> lines;
+  for (const Diagnostic& d : ValidateScenario(scenario, KeyLocations("gen.yaml"))) {
+    lines.push_back(d.ToString());
+  }
+  return lines;
+}
+
+Scenario Valid() {
+  Scenario s;
+  s.name = "valid";
+  return s;
+}
+
+GTEST_TEST(ScenarioValidateTest, DefaultsAreValid) {
+  EXPECT_THAT(Problems(Valid()), IsEmpty());
+  EXPECT_EQ(WithSet({}), "");
+}
+
+GTEST_TEST(ScenarioValidateTest, ProblemsOfDefaultsNameOnlyTheFile) {
+  Scenario s = Valid();
+  s.duration_s = 0.0;
+  s.sensors.trackball.rate_hz = 30.0;
+  EXPECT_THAT(Problems(s),
+              ElementsAre("gen.yaml: duration_s: must be > 0, got 0",
+                          HasSubstr("gen.yaml: sensors.trackball.rate_hz: 30 Hz does not divide")));
+  // without a KeyLocations the file is "<scenario>"
+  EXPECT_EQ(ValidateScenario(s).front().ToString(), "<scenario>: duration_s: must be > 0, got 0");
+}
+
+GTEST_TEST(ScenarioValidateTest, RatesMustBePositive) {
+  EXPECT_EQ(LoadError(Named("sensors:\n  trackball: {rate_hz: -5}\n")),
+            "bad.yaml:3:24: sensors.trackball.rate_hz: must be > 0, got -5");
+  EXPECT_EQ(LoadError(Named("sensors:\n  mocap: {rate_hz: 0}\n")),
+            "bad.yaml:3:20: sensors.mocap.rate_hz: must be > 0, got 0");
+}
+
+GTEST_TEST(ScenarioValidateTest, MocapAt120HzAcceptedButTrackballAt30HzRejected) {
+  // mocap is an asynchronous stream (core/time.h AsyncRate): any positive rate
+  EXPECT_NO_THROW(LoadScenarioString(Named("sensors:\n  mocap: {rate_hz: 120}\n"), "ok.yaml"));
+  EXPECT_NO_THROW(LoadScenarioString(Named("sensors:\n  mocap: {rate_hz: 7.3}\n"), "ok.yaml"));
+  EXPECT_EQ(LoadError(Named("sensors:\n  trackball: {rate_hz: 30}\n")),
+            "bad.yaml:3:24: sensors.trackball.rate_hz: 30 Hz does not divide the 1000 Hz physics "
+            "rate (the period must be a whole number of ticks); nearest valid rates: 25 Hz, 40 Hz");
+}
+
+GTEST_TEST(ScenarioValidateTest, EveryPeriodicRateMustDivideThePhysicsRate) {
+  for (const std::string path :
+       {"sensors.trackball.rate_hz", "sensors.encoders.rate_hz", "sensors.ee_imu.rate_hz",
+        "sensors.body_imu.rate_hz", "mission.planner_rate_hz", "flight_control.position_rate_hz",
+        "flight_control.attitude_rate_hz"}) {
+    SCOPED_TRACE(path);
+    EXPECT_THAT(WithSet({path + "=30"}), HasSubstr("--set " + path + "=30: " + path +
+                                                   ": 30 Hz does not divide the 1000 "
+                                                   "Hz physics rate"));
+    EXPECT_EQ(WithSet({path + "=40"}), "");
+    EXPECT_THAT(WithSet({path + "=2000"}),
+                HasSubstr(path + ": 2000 Hz is faster than the 1000 Hz physics rate"));
+  }
+  EXPECT_EQ(WithSet({"sensors.mocap.rate_hz=30"}), "");
+}
+
+GTEST_TEST(ScenarioValidateTest, PhysicsRateMustDivideOneMillion) {
+  EXPECT_EQ(LoadError(Named("physics: {rate_hz: 1024}\n")),
+            "bad.yaml:2:20: physics.rate_hz: 1024 Hz does not divide 1000000 (the physics step "
+            "must be a whole number of microseconds)");
+  EXPECT_THAT(WithSet({"physics.rate_hz=0"}), HasSubstr("physics.rate_hz: must be > 0, got 0"));
+  EXPECT_EQ(WithSet({"physics.rate_hz=500"}), "");
+  EXPECT_EQ(WithSet({"physics.rate_hz=2000"}), "");
+  // at 400 Hz physics the 250 Hz IMUs no longer fit
+  // ... shown at the physics rate that made the difference
+  EXPECT_THAT(WithSet({"physics.rate_hz=400"}),
+              HasSubstr("--set physics.rate_hz=400: sensors.ee_imu.rate_hz: 250 Hz does not "
+                        "divide the 400 Hz physics rate"));
+}
+
+GTEST_TEST(ScenarioValidateTest, FrictionNonNegative) {
+  EXPECT_EQ(LoadError(Named("wall:\n  friction: -0.1\n")),
+            "bad.yaml:3:13: wall.friction: must be >= 0, got -0.1");
+  EXPECT_EQ(WithSet({"wall.friction=0"}), "");
+  EXPECT_THAT(WithSet({"randomize.friction=0.9"}),
+              HasSubstr("randomize.friction: the friction jitter 0.9 exceeds wall.friction 0.8"));
+}
+
+GTEST_TEST(ScenarioValidateTest, WallYawWithin89Degrees) {
+  // (moved aside: at +-89 deg the wall through (0, 2) would pass 3.5 cm from the take-off point)
+  EXPECT_EQ(WithSet({"wall.yaw_deg=89", "wall.position_m=[-1, 1]"}), "");
+  EXPECT_EQ(WithSet({"wall.yaw_deg=-89", "wall.position_m=[1, 1]"}), "");
+  EXPECT_EQ(LoadError(Named("wall: {yaw_deg: 89.5}\n")),
+            "bad.yaml:2:17: wall.yaw_deg: must be in [-89, 89], got 89.5");
+  EXPECT_THAT(WithSet({"wall.yaw_deg=-90"}), HasSubstr("wall.yaw_deg: must be in [-89, 89]"));
+  EXPECT_THAT(WithSet({"wall.yaw_deg=80", "randomize.wall_yaw_deg=10"}),
+              HasSubstr("randomize.wall_yaw_deg: wall.yaw_deg 80 +- 10 leaves the range +-89"));
+}
+
+GTEST_TEST(ScenarioValidateTest, DurationPositiveAndAtLeastOneTrial) {
+  EXPECT_EQ(LoadError(Named("duration_s: 0\n")), "bad.yaml:2:13: duration_s: must be > 0, got 0");
+  EXPECT_EQ(LoadError(Named("trials: 0\n")), "bad.yaml:2:9: trials: must be >= 1, got 0");
+}
+
+GTEST_TEST(ScenarioValidateTest, MedianWindowOddFrom1To9) {
+  for (const int window : {1, 3, 5, 7, 9}) {
+    EXPECT_EQ(WithSet({"estimator.median_window=" + std::to_string(window)}), "");
+  }
+  for (const int window : {-1, 0, 2, 4, 11}) {
+    EXPECT_THAT(WithSet({"estimator.median_window=" + std::to_string(window)}),
+                HasSubstr("estimator.median_window: must be an odd number in 1..9 (1 = off), "
+                          "got " +
+                          std::to_string(window)));
+  }
+}
+
+GTEST_TEST(ScenarioValidateTest, TrajectoryTypeListsValidValues) {
+  EXPECT_EQ(LoadError(Named("mission: {trajectory: {type: lines}}\n")),
+            "bad.yaml:2:30: mission.trajectory.type: unknown trajectory type 'lines'; valid "
+            "values: line, sine, circle, rectangle (did you mean 'line'?)");
+  for (const std::string type : {"line", "sine", "circle", "rectangle"}) {
+    EXPECT_EQ(WithSet({"mission.trajectory.type=" + type}), "") << type;
+  }
+}
+
+GTEST_TEST(ScenarioValidateTest, FaultTypeListsValidValues) {
+  EXPECT_EQ(LoadError(Named("faults:\n  - {type: slipp}\n")),
+            "bad.yaml:3:12: faults[0].type: unknown fault type 'slipp'; valid values: slip, "
+            "tick_loss, sample_drop, encoder_read_failure, contact_loss, sensor_bias (did you "
+            "mean 'slip'?)");
+  // a fault without a type is shown at the fault
+  EXPECT_EQ(LoadError(Named("faults:\n  - {type: slip}\n  - {probability: 0.1}\n")),
+            "bad.yaml:4:5: faults[1].type: missing fault type; valid values: slip, tick_loss, "
+            "sample_drop, encoder_read_failure, contact_loss, sensor_bias");
+  for (const std::string type : {"slip", "tick_loss", "sample_drop", "encoder_read_failure",
+                                 "contact_loss", "sensor_bias"}) {
+    EXPECT_EQ(WithSet({"faults=[{type: " + type + "}]"}), "") << type;
+  }
+}
+
+GTEST_TEST(ScenarioValidateTest, ProbabilityAndSeverityInUnitInterval) {
+  const ScenarioError e = test::LoadFailure(
+      Named("faults:\n  - {type: tick_loss, probability: 1.5}\n  - {type: slip, severity: "
+            "-0.1}\n"));
+  ASSERT_EQ(e.diagnostics().size(), 2u);
+  EXPECT_EQ(e.diagnostics()[0].ToString(),
+            "bad.yaml:3:36: faults[0].probability: must be in [0, 1], got 1.5");
+  EXPECT_EQ(e.diagnostics()[1].ToString(),
+            "bad.yaml:4:28: faults[1].severity: must be in [0, 1], got -0.1");
+  EXPECT_EQ(WithSet({"faults=[{type: slip, probability: 0, severity: 1}]"}), "");
+}
+
+GTEST_TEST(ScenarioValidateTest, FaultWindowEndsAfterItStarts) {
+  EXPECT_THAT(WithSet({"faults=[{type: slip, start_s: 5, end_s: 3}]"}),
+              HasSubstr("faults[0].end_s: end_s 3 must be after start_s 5 (or < 0 for the end "
+                        "of the run)"));
+  EXPECT_EQ(WithSet({"faults=[{type: slip, start_s: 5, end_s: -1}]"}), "");
+}
+
+GTEST_TEST(ScenarioValidateTest, WallMustClearTheStartPosition) {
+  EXPECT_EQ(LoadError(Named("wall:\n  position_m: [0, 0.5]\n")),
+            "bad.yaml:3:15: wall.position_m: the take-off point (0, 0) is 0.5 m from the wall "
+            "plane (wall.position_m (0, 0.5), wall.yaw_deg 0); it must be on the UAV's side with "
+            "at least 0.8 m clearance");
+  EXPECT_EQ(WithSet({"wall.position_m=[0, 0.8]"}), "");
+  EXPECT_THAT(WithSet({"wall.position_m=[0, -2]"}),
+              HasSubstr("is behind the wall plane, 2 m on the far side"));
+  // the take-off point's own key when the file (or an override) gives it
+  EXPECT_THAT(WithSet({"vehicle.start_position_m=[0, 1.5, 0]"}),
+              HasSubstr("--set vehicle.start_position_m=[0, 1.5, 0]: vehicle.start_position_m: "
+                        "the take-off point (0, 1.5) is 0.5 m from the wall plane"));
+}
+
+GTEST_TEST(ScenarioValidateTest, WallNormalFollowsYaw) {
+  // n = Rz(yaw) * (0, -1): at +45 deg the wall through (1, 1) passes through the origin, the one
+  // through (-1, 1) is 1.41 m away; mirrored at -45 deg
+  EXPECT_THAT(WithSet({"wall.yaw_deg=45", "wall.position_m=[1, 1]"}),
+              HasSubstr("is 0 m from the wall plane"));
+  EXPECT_EQ(WithSet({"wall.yaw_deg=45", "wall.position_m=[-1, 1]"}), "");
+  EXPECT_EQ(WithSet({"wall.yaw_deg=-45", "wall.position_m=[1, 1]"}), "");
+  EXPECT_THAT(WithSet({"wall.yaw_deg=-45", "wall.position_m=[-1, 1]"}),
+              HasSubstr("is 0 m from the wall plane"));
+}
+
+GTEST_TEST(ScenarioValidateTest, TrajectoryMustStayOnTheWall) {
+  // 6 m x 4 m wall, contact 1.65 m up in front of the wall's centre
+  EXPECT_EQ(WithSet({"mission.trajectory.length_m=2.9"}), "");
+  EXPECT_EQ(LoadError(Named("mission:\n  trajectory: {type: line, length_m: 4}\n")),
+            "bad.yaml:3:38: mission.trajectory.length_m: the line path leaves the wall: starting "
+            "at the contact point (x 0 m, z 1.65 m) it spans x [0, 4] m and z [1.65, 1.65] m, "
+            "but the wall spans x [-3, 3] m and z [0, 4] m (wall.width_m, wall.height_m; x along "
+            "the wall from wall.position_m, to the left)");
+  EXPECT_EQ(WithSet({"mission.trajectory.direction_deg=180", "mission.trajectory.length_m=2.9"}),
+            "");
+  EXPECT_THAT(WithSet({"mission.trajectory.direction_deg=90", "mission.trajectory.length_m=3"}),
+              HasSubstr("mission.trajectory.length_m: the line path leaves the wall"));
+  EXPECT_THAT(WithSet({"mission.trajectory={type: circle, radius_m: 1}"}),
+              HasSubstr("mission.trajectory.radius_m: the circle path leaves the wall"));
+  EXPECT_THAT(WithSet({"mission.trajectory={type: sine, amplitude_m: 2.5}"}),
+              HasSubstr("mission.trajectory.amplitude_m: the sine path leaves the wall"));
+  EXPECT_THAT(WithSet({"mission.trajectory={type: rectangle, height_m: 2.5}"}),
+              HasSubstr("mission.trajectory.height_m: the rectangle path leaves the wall"));
+  // a narrower wall is reported at the key that made the difference
+  EXPECT_THAT(WithSet({"wall.width_m=1.5"}),
+              HasSubstr("--set wall.width_m=1.5: wall.width_m: the line path leaves the wall"));
+  EXPECT_THAT(WithSet({"mission.takeoff_altitude_m=5"}),
+              HasSubstr("mission.takeoff_altitude_m: the UAV would miss the wall: it meets the "
+                        "wall plane at x 0 m, z 5 m"));
+}
+
+GTEST_TEST(ScenarioValidateTest, DistanceSetpointInsideTheStroke) {
+  EXPECT_THAT(WithSet({"mission.d_setpoint_m=0.01"}),
+              HasSubstr("mission.d_setpoint_m: must be in [-end_effector.stroke_m, 0] = [-0.05, "
+                        "0] (d <= 0 in compression), got 0.01"));
+}
+
+GTEST_TEST(ScenarioValidateTest, ExpectBands) {
+  EXPECT_EQ(LoadError(Named("expect:\n  coverage_pct: {min: 90, max: 80}\n")),
+            "bad.yaml:3:32: expect.coverage_pct.max: max 80 is below min 90");
+  EXPECT_EQ(LoadError(Named("expect:\n  coverage_pct: {}\n")),
+            "bad.yaml:3:17: expect.coverage_pct: empty band: give min, max or band");
+  EXPECT_THAT(WithSet({"expect.on_track_pct.band=-1"}),
+              HasSubstr("expect.on_track_pct.band: must be >= 0, got -1"));
+}
+
+GTEST_TEST(ScenarioValidateTest, NameAndPaperSet) {
+  EXPECT_THAT(WithSet({"name=a/b"}), HasSubstr("name: must not contain '/'"));
+  EXPECT_EQ(WithSet({"paper_set=set3"}), "");
+  EXPECT_THAT(WithSet({"paper_set=set6"}),
+              HasSubstr("paper_set: unknown paper set 'set6'; valid values: set1, set2, set3, "
+                        "set4, set5"));
+}
+
+GTEST_TEST(ScenarioValidateTest, PhysicalParametersPositive) {
+  EXPECT_THAT(WithSet({"vehicle.mass_kg=0"}), HasSubstr("vehicle.mass_kg: must be > 0, got 0"));
+  EXPECT_THAT(WithSet({"vehicle.inertia_kgm2=[0.02, -1, 0.04]"}),
+              HasSubstr("vehicle.inertia_kgm2[1]: must be > 0, got -1"));
+  EXPECT_THAT(WithSet({"sensors.trackball.counts_per_rev=0"}),
+              HasSubstr("sensors.trackball.counts_per_rev: must be > 0, got 0"));
+  EXPECT_THAT(WithSet({"estimator.k_scale=-1e-3"}),
+              HasSubstr("estimator.k_scale: must be > 0, got -0.001"));
+}
+
+}  // namespace
+}  // namespace tacsim
