@@ -1,6 +1,7 @@
 // tacsim calibrate RUN_DIR|BATCH_DIR ... [--json] [--median-window N] [--set key=value ...]
 // Fits estimator.k_scale and estimator.phi_offset_deg as the paper did (section VI-B) by
 // re-running the estimator on each run's log.csv.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -25,7 +26,17 @@ int Calibrate(const CalibrateOptions& options) {
     for (const std::string& dir : options.dirs) {
       for (const std::string& run_dir : FindRunFolders(dir, "log.csv")) {
         LoadedRun loaded = LoadRunFolder(run_dir, false, options.overrides);
-        if (!loaded.has_scenario_file && !options.json) {
+        std::error_code error;
+        if (std::filesystem::exists(std::filesystem::path(run_dir) / "metrics.json", error)) {
+          const nlohmann::json metrics = LoadMetricsJson(run_dir);
+          const std::string status = metrics.value("status", std::string("ok"));
+          if (status != "ok") {
+            std::cerr << "tacsim calibrate: warning: " << run_dir << " has status " << status
+                      << ": skipped\n";
+            continue;
+          }
+        }
+        if (!loaded.has_scenario_file) {
           std::cerr << "tacsim calibrate: warning: " << run_dir
                     << " has no scenario.yaml: default estimator parameters assumed\n";
         }

@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/run_folder.h"
+#include "app/run_video.h"
 #include "scenario/diagnostics.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
@@ -18,6 +19,7 @@ struct RunOptions {
   bool seed_given = false;
   std::vector<std::string> overrides;
   bool force = false;
+  std::string video;  ///< also record an MP4 while running
 };
 
 int RunScenario(const RunOptions& options) {
@@ -32,9 +34,9 @@ int RunScenario(const RunOptions& options) {
     return 2;
   }
   if (options.seed_given) scenario.seed = options.seed;
-  const std::string out_dir = options.out_dir.empty()
-                                  ? "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed)
-                                  : options.out_dir;
+  const std::string out_dir =
+      options.out_dir.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed)
+                              : options.out_dir;
   try {
     PrepareRunFolder(out_dir, options.force);
   } catch (const std::exception& e) {
@@ -49,17 +51,34 @@ int RunScenario(const RunOptions& options) {
     std::cerr << options.scenario_path << ": " << e.what() << "\n";
     return 2;
   }
+  std::unique_ptr<RunVideo> video;
+  if (!options.video.empty()) {
+    std::string message;
+    int code = 0;
+    video = StartRunVideo(*simulation, options.video, &message, &code);
+    if (!video) {
+      std::cerr << "tacsim run: " << message << "\n";
+      return code;
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
-  const sim::RunResult result = simulation->Run();
+  while (simulation->Step()) {
+    if (video) video->OnTick(*simulation);
+  }
+  const sim::RunResult result = simulation->Finish();
+  std::string video_error;
+  if (video && !video->Finish(&video_error)) {
+    std::cerr << "tacsim run: video: " << video_error << "\n";
+  }
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
     const metrics::RunMetrics metrics = ScoreRun(result, scenario);
     WriteRunFolder(out_dir, scenario, simulation->plant().xml(), result, metrics, wall_time_s);
     std::cout << "tacsim run: " << scenario.name << " seed " << scenario.seed << ": "
-              << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", "
-              << result.sim_time_s << " s simulated in " << wall_time_s << " s; coverage "
-              << metrics.coverage_pct << " %, yaw error mean " << metrics.yaw_error_deg.mean
+              << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", " << result.sim_time_s
+              << " s simulated in " << wall_time_s << " s; coverage " << metrics.coverage_pct
+              << " %, yaw error mean " << metrics.yaw_error_deg.mean
               << " deg\n  results: " << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "tacsim run: cannot write results: " << e.what() << "\n";
@@ -78,6 +97,8 @@ void RegisterRunCommand(CLI::App* app) {
   run->add_option("--seed", options->seed, "random seed (overrides the scenario's)");
   run->add_option("--set", options->overrides, "override key.path=value (YAML value)");
   run->add_flag("--force", options->force, "replace an existing run folder");
+  run->add_option("--video", options->video,
+                  "also record an MP4 while running (side camera, 640x480, 30 fps)");
   run->callback([options, run]() {
     options->seed_given = run->count("--seed") > 0;
     SetExitCode(RunScenario(*options));

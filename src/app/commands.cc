@@ -7,11 +7,14 @@ int exit_code = 0;
 
 void RegisterCommands(CLI::App* app) {
   RegisterRunCommand(app);
+  RegisterKeysCommand(app);
   RegisterReplayCommand(app);
   RegisterCalibrateCommand(app);
   RegisterReportCommand(app);
   RegisterRenderCommand(app);
   RegisterViewCommand(app);
+  RegisterBatchCommand(app);
+  RegisterMergeCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

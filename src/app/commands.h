@@ -11,10 +11,13 @@ int ExitCode();
 void SetExitCode(int code);
 
 void RegisterRunCommand(CLI::App* app);
+void RegisterKeysCommand(CLI::App* app);
 void RegisterReplayCommand(CLI::App* app);
 void RegisterCalibrateCommand(CLI::App* app);
 void RegisterReportCommand(CLI::App* app);
 void RegisterRenderCommand(CLI::App* app);
 void RegisterViewCommand(CLI::App* app);
+void RegisterBatchCommand(CLI::App* app);
+void RegisterMergeCommand(CLI::App* app);
 
 }  // namespace tacsim::app

@@ -128,7 +128,8 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   metrics::AppendRunMetricsJson(m, metrics::MetricsConfig{}, &j);
   j["randomization"] = {{"wall_yaw_deg", result.randomization.wall_yaw_deg},
                         {"initial_yaw_deg", result.randomization.initial_yaw_deg},
-                        {"friction", result.randomization.friction}};
+                        {"friction", result.randomization.friction},
+                        {"hinge_rest_deg", result.randomization.hinge_rest_deg}};
   WriteFileAtomic((folder / "metrics.json").string(), j.dump(2) + "\n");
 }
 

@@ -19,7 +19,7 @@ double CoveragePct(const std::vector<CoverageSample>& samples, const CoveragePar
       functional = true;
     }
   }
-  return total > 0.0 ? 100.0 * covered / total : 0.0;
+  return total > 0.0 ? 100.0 * (covered / total) : 0.0;
 }
 
 }  // namespace tacsim::metrics

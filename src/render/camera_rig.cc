@@ -13,7 +13,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kSideLeft = 1.9, kSideNormal = 0.7, kSideUp = 0.3;
 constexpr double kFollowLeft = 0.5, kFollowNormal = 1.4, kFollowUp = 0.6;
 // the side view looks from the body toward the wall by this share of its distance, at most
-// kSideTowardWallMax, so the wall stays in view during the approach and the drone stays large
+// kSideTowardWallMax_m, so the wall stays in view during the approach and the drone stays large
 constexpr double kSideTowardWall = 0.4, kSideTowardWallMax_m = 0.5;
 // low-pass time constants of the tracking framings [s] (simulated time)
 constexpr double kSideTau = 0.5, kFollowTau = 0.15;

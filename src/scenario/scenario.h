@@ -20,12 +20,19 @@ struct RandomizeParams {
   double wall_yaw_deg = 0.0;     ///< +- uniform jitter added to wall.yaw_deg
   double initial_yaw_deg = 0.0;  ///< +- uniform jitter of the UAV heading at take-off
   double friction = 0.0;         ///< +- uniform jitter of wall.friction
+  /// +- uniform jitter of the angle the unsprung revolute EE joint rests at on the ground. The
+  /// rotary encoder is zeroed at take-off, so this angle becomes a constant theta offset (and a
+  /// constant yaw error) for the whole flight.
+  double hinge_rest_deg = 0.0;
 
   template <typename A>
   void Serialize(A* a) {
     a->Visit("wall_yaw_deg", &wall_yaw_deg, "+- uniform jitter of wall.yaw_deg [deg]");
     a->Visit("initial_yaw_deg", &initial_yaw_deg, "+- uniform jitter of the take-off heading [deg]");
     a->Visit("friction", &friction, "+- uniform jitter of wall.friction");
+    a->Visit("hinge_rest_deg", &hinge_rest_deg,
+             "+- uniform jitter of the revolute EE joint's rest angle on the ground; the encoder "
+             "is zeroed there at take-off, so it is a constant theta offset [deg]");
   }
 };
 

@@ -273,6 +273,15 @@ void CheckFaults(const Scenario& s, Checker* c) {
     }
     c->Probability(prefix + ".probability", f.probability);
     c->Probability(prefix + ".severity", f.severity);
+    if (!(f.k_scale_error > -1.0)) {
+      c->Error(prefix + ".k_scale_error", "must be > -1, got " + Num(f.k_scale_error));
+    }
+    c->InRange(prefix + ".phi_bias_deg", f.phi_bias_deg, -90.0, 90.0);
+    c->NonNegative(prefix + ".push_force_n", f.push_force_n);
+  }
+  // one LogRow::fault_flags bit per fault
+  if (s.faults.size() > 32) {
+    c->Error("faults", "at most 32 faults, got " + std::to_string(s.faults.size()));
   }
 }
 

@@ -1,5 +1,5 @@
 # tacsim_sim: the MuJoCo adapter, model builder, multi-rate loop, truth extraction and logging.
 # The only library that touches MuJoCo.
 tacsim_library(tacsim_sim tacsim_scenario_types tacsim_estimator tacsim_control tacsim_sensors
-               tacsim_metrics mujoco::mujoco nlohmann_json::nlohmann_json)
+               tacsim_faults tacsim_metrics mujoco::mujoco nlohmann_json::nlohmann_json)
 target_compile_definitions(tacsim_sim PUBLIC TACSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")

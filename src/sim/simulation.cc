@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,9 +55,11 @@ Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn) {
   const double u_wall = stream.Uniform(-1.0, 1.0);
   const double u_yaw = stream.Uniform(-1.0, 1.0);
   const double u_friction = stream.Uniform(-1.0, 1.0);
+  const double u_hinge = stream.Uniform(-1.0, 1.0);  // drawn last: earlier draws keep their values
   drawn->wall_yaw_deg = u_wall * scenario.randomize.wall_yaw_deg;
   drawn->initial_yaw_deg = u_yaw * scenario.randomize.initial_yaw_deg;
   drawn->friction = u_friction * scenario.randomize.friction;
+  drawn->hinge_rest_deg = u_hinge * scenario.randomize.hinge_rest_deg;
   effective.wall.yaw_deg += drawn->wall_yaw_deg;
   effective.vehicle.start_yaw_deg += drawn->initial_yaw_deg;
   effective.wall.friction = std::max(0.0, effective.wall.friction + drawn->friction);
@@ -78,7 +81,9 @@ Simulation::Simulation(const Scenario& scenario)
       odometry_(scenario_.estimator),
       mission_(scenario_.mission, scenario_.estimator.geometry),
       state_filter_(scenario_.flight_control.velocity_filter_hz),
-      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_)) {
+      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_)),
+      faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
+      fault_physics_(&plant_.world()) {
   const int rate = scenario_.physics.rate_hz;
   planner_rate_ = MakeRate(scenario_.mission.planner_rate_hz, rate, "mission.planner_rate_hz");
   position_rate_ =
@@ -93,7 +98,13 @@ Simulation::Simulation(const Scenario& scenario)
   log_.Reserve(static_cast<size_t>(scenario_.duration_s * trackball_rate) + 2);
   result_.events.reserve(256);
   result_.randomization = randomization_;
+  // the unsprung revolute joint rests wherever it was left; the encoder is zeroed at take-off,
+  // so this angle becomes a constant theta offset of the whole flight
+  const double hinge_limit_deg = scenario_.end_effector.hinge_range_deg;
+  plant_.SetHingeAngle(
+      std::clamp(randomization_.hinge_rest_deg, -hinge_limit_deg, hinge_limit_deg) * kDegToRad);
   result_.R_WS_true = Rz(kPi + scenario_.wall.yaw_deg * kDegToRad);
+  n_W_away_ = result_.R_WS_true * Eigen::Vector3d::UnitY();
 }
 
 Simulation::~Simulation() = default;
@@ -137,6 +148,14 @@ void Simulation::RecordMissionEvents() {
       detail = std::string(control::ToString(event.from)) + "->" + control::ToString(event.to);
     }
     result_.events.push_back({event.t_us, control::ToString(event.type), detail});
+  }
+}
+
+void Simulation::RecordFaultEvents(int64_t t_us) {
+  for (int k = 0; k < faults_.transition_count(); ++k) {
+    const faults::FaultTransition& transition = faults_.transition(k);
+    result_.events.push_back(
+        {t_us, transition.started ? "fault_start" : "fault_stop", faults_.Describe(transition)});
   }
 }
 
@@ -185,6 +204,7 @@ void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
   row.in_contact = mission_output_.in_contact;
   row.aligned = mission_output_.aligned;
   row.trajectory_active = mission_output_.trajectory_active;
+  row.fault_flags = faults_.active_flags();
   if (!log_.Append(row) && result_.ok) Fail("log capacity exhausted");
 }
 
@@ -195,6 +215,11 @@ bool Simulation::Step() {
     return false;
   }
   const int64_t t_us = plant_.clock().ToMicros(tick_);
+  // faults of this tick; the physics ones must be in the model before mj_step1 builds contacts
+  faults_.Update(tick_, {sensors_.trackball_sensor(0).rate().Due(tick_),
+                         sensors_.joint_sensor().rate().Due(tick_)});
+  RecordFaultEvents(t_us);
+  fault_physics_.Apply(faults_.physics_faults(), n_W_away_);
   if (!plant_.BeginTick(tick_)) {
     Fail(plant_.divergence().reason);
     return false;
@@ -207,7 +232,7 @@ bool Simulation::Step() {
     sensors_.ZeroRotary(truth);
     sensors_.ZeroTrackballs();
   }
-  sensors_.Update(truth, tick_);
+  sensors_.Update(truth, tick_, faults_.sensor_faults());
   const sensors::SensorReadings& s = sensors_.latest();
   if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
   if (sensors_.updated().mocap_body) state_filter_.OnMocap(s.mocap_body);
@@ -281,6 +306,9 @@ bool Simulation::Step() {
 
 RunResult Simulation::Finish() {
   finished_ = true;
+  // windows still open at the end of the run stop here, so every start has its stop
+  faults_.StopAll();
+  RecordFaultEvents(plant_.clock().ToMicros(tick_));
   result_.sim_time_s = plant_.clock().ToSeconds(tick_);
   result_.log = log_.rows();
   return result_;

@@ -3,6 +3,8 @@
 // mission planner, flight controller) on one integer tick clock.
 //
 // Order inside a tick (fixed; style-anchors 3.5):
+//   0. faults: schedule and draws of the tick; physics overrides (slip friction/damping,
+//      contact-loss push-off) written to the model before mj_step1 (sim/fault_physics.h)
 //   1. mj_step1: kinematics of the current state; ground truth of the tick
 //   2. sensor models sample the truth (each at its own rate; mocap asynchronous)
 //   3. onboard: state filter (mocap, gyro), estimator inputs (joints, EE attitude)
@@ -20,9 +22,11 @@
 #include "control/mission.h"
 #include "control/state_filter.h"
 #include "estimator/tactile_odometry.h"
+#include "faults/fault_injector.h"
 #include "metrics/run_log.h"
 #include "scenario/scenario.h"
 #include "sensors/sensor_suite.h"
+#include "sim/fault_physics.h"
 #include "sim/vehicle_plant.h"
 
 namespace tacsim::sim {
@@ -39,11 +43,12 @@ struct Randomization {
   double wall_yaw_deg = 0.0;
   double initial_yaw_deg = 0.0;
   double friction = 0.0;
+  double hinge_rest_deg = 0.0;  ///< angle the unsprung revolute joint rests at before take-off
 };
 
 struct RunResult {
   bool ok = true;
-  std::string failure;          ///< reason when !ok
+  std::string failure;  ///< reason when !ok
   double failure_time_s = 0.0;
   double sim_time_s = 0.0;
   bool mission_complete = false;
@@ -76,6 +81,7 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const control::MissionOutput& mission_output() const { return mission_output_; }
   const estimator::EstimatorOutput& estimate() const { return odometry_.output(); }
+  const faults::FaultInjector& fault_injector() const { return faults_; }
   Tick tick() const { return tick_; }
   const RunResult& result() const { return result_; }
   /// Ends the run early (viewer / renderer).
@@ -84,6 +90,7 @@ class Simulation {
  private:
   void Fail(const std::string& reason);
   void RecordMissionEvents();
+  void RecordFaultEvents(int64_t t_us);
   void AppendLogRow(const estimator::EstimatorOutput& estimate);
   bool CheckEnvelope();
 
@@ -95,6 +102,9 @@ class Simulation {
   control::Mission mission_;
   control::MocapStateFilter state_filter_;
   control::FlightController flight_controller_;
+  faults::FaultInjector faults_;
+  FaultPhysics fault_physics_;
+  Eigen::Vector3d n_W_away_ = Eigen::Vector3d::UnitY();  ///< true wall normal, away from the wall
   Rate planner_rate_, position_rate_, attitude_rate_;
   double position_dt_s_ = 0.01, attitude_dt_s_ = 0.002;
   Tick end_tick_ = 0;

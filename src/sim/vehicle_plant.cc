@@ -90,6 +90,13 @@ void VehiclePlant::SetBodyPose(const Eigen::Vector3d& p_WB, const Eigen::Quatern
   mj_forward(world_->model(), d);
 }
 
+void VehiclePlant::SetHingeAngle(double theta_rad) {
+  mjData* d = world_->data();
+  d->qpos[world_->ids().revolute_qpos] = theta_rad;
+  d->qvel[world_->ids().revolute_qvel] = 0.0;
+  mj_forward(world_->model(), d);
+}
+
 void VehiclePlant::SetDriverWeld(bool active) {
   world_->model()->eq_active[world_->ids().driver_weld] = active ? 1 : 0;
 }

@@ -34,6 +34,8 @@ class VehiclePlant {
 
   /// Teleports the body to a pose at rest (test set-up; joints keep their values).
   void SetBodyPose(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB);
+  /// Sets the revolute joint angle at rest (before the first tick).
+  void SetHingeAngle(double theta_rad);
   /// Welds the body to the kinematic driver (mocap-driven tests) or releases it.
   void SetDriverWeld(bool active);
   /// Pose of the kinematic driver body.

@@ -103,7 +103,8 @@ class RecordedRun : public ::testing::Test {
 
 Recording* RecordedRun::recording_ = nullptr;
 
-TEST_F(RecordedRun, WritesOneFramePerPeriodOfSimulatedTime) {
+// (gtest_discover_tests runs every test in its own process, and each records once: few tests)
+TEST_F(RecordedRun, WritesAnH264Mp4AndPngsWithOneFramePerPeriod) {
   EXPECT_TRUE(recording_->closed) << recording_->close_error.message;
   EXPECT_TRUE(recording_->result.ok) << recording_->result.failure;
   EXPECT_EQ(recording_->frames, kExpectedFrames);
@@ -112,9 +113,7 @@ TEST_F(RecordedRun, WritesOneFramePerPeriodOfSimulatedTime) {
     if (entry.path().extension() == ".png") ++pngs;
   }
   EXPECT_EQ(pngs, static_cast<size_t>(kExpectedFrames));
-}
 
-TEST_F(RecordedRun, Mp4IsH264WithTheRightSizeAndFrameCount) {
   if (!HaveProgram("ffprobe")) GTEST_SKIP() << "ffprobe not installed";
   std::string output;
   ASSERT_EQ(RunCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
@@ -131,13 +130,16 @@ TEST_F(RecordedRun, Mp4IsH264WithTheRightSizeAndFrameCount) {
   EXPECT_EQ(values.at("nb_read_frames"), std::to_string(kExpectedFrames));
 }
 
-TEST_F(RecordedRun, FramesAreNotBlank) {
+TEST_F(RecordedRun, FramesShowTheDroneClimbingTheRightWayUp) {
   for (int index : {0, kExpectedFrames / 2, kExpectedFrames - 1}) {
-    EXPECT_GT(PixelStdDev(PngFrame(index)), 10.0) << "frame " << index;
+    EXPECT_GT(PixelStdDev(PngFrame(index)), 10.0) << "frame " << index << " is blank";
   }
-}
+  // the fixed camera sees the drone move: near the ground at 0.2 s, climbing at 1.47 s
+  const std::vector<unsigned char> early = PngFrame(6);
+  const std::vector<unsigned char> late = PngFrame(kExpectedFrames - 1);
+  EXPECT_GT(ChangedPixelShare(early, late), 0.005);
+  EXPECT_EQ(ChangedPixelShare(late, PngFrame(kExpectedFrames - 1)), 0.0);
 
-TEST_F(RecordedRun, DecodedMp4FrameMatchesThePngTheRightWayUp) {
   if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
   const int index = 30;
   std::string decoded;
@@ -147,21 +149,13 @@ TEST_F(RecordedRun, DecodedMp4FrameMatchesThePngTheRightWayUp) {
             0);
   ASSERT_EQ(decoded.size(), static_cast<size_t>(kWidth) * kHeight * 3);
   const std::vector<unsigned char> mp4(decoded.begin(), decoded.end());
-  EXPECT_GT(PixelStdDev(mp4), 10.0);
+  EXPECT_GT(PixelStdDev(mp4), 10.0) << "decoded MP4 frame is blank";
   const std::vector<unsigned char> png = PngFrame(index);
-  // H.264 at yuv420p is lossy, an upside-down frame is far off
+  // H.264 at yuv420p is lossy; an upside-down frame is far off
   double sum = 0.0;
   for (size_t i = 0; i < png.size(); ++i) sum += std::abs(int{png[i]} - int{mp4[i]});
   EXPECT_LT(sum / static_cast<double>(png.size()), 6.0) << "mean abs difference MP4 vs PNG";
   EXPECT_LT(ChangedPixelShare(png, mp4, 48), 0.02);
-}
-
-TEST_F(RecordedRun, DroneVisiblyClimbsBetweenFrames) {
-  const std::vector<unsigned char> early = PngFrame(6);                   // 0.2 s, near the ground
-  const std::vector<unsigned char> late = PngFrame(kExpectedFrames - 1);  // 1.47 s, climbing
-  const std::vector<unsigned char> late_too = PngFrame(kExpectedFrames - 1);
-  EXPECT_GT(ChangedPixelShare(early, late), 0.005) << "the fixed camera sees the drone move";
-  EXPECT_EQ(ChangedPixelShare(late, late_too), 0.0);
 }
 
 TEST_F(RecordedRun, RecordingDoesNotChangeTheRun) {

@@ -74,8 +74,15 @@ Flight Fly(const Scenario& scenario) {
   return flight;
 }
 
+// a paper set as flown nominally: its wall, path and mission options, but noise-free default
+// sensors, no faults and the revolute joint resting at 0 (the paper's error mechanisms off)
 Scenario LoadPaperSet(const std::string& name) {
-  return LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml");
+  Scenario scenario =
+      LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml");
+  scenario.faults.clear();
+  scenario.sensors = sensors::SensorParams();
+  scenario.randomize.hinge_rest_deg = 0.0;
+  return scenario;
 }
 
 std::vector<Sample> InState(const Flight& flight, MissionState state) {

@@ -1,0 +1,10 @@
+# Dropped trackball messages: whole 20 Hz samples are lost in transport with `probability`. The
+# driver publishes cumulative counts, so the next sample carries the distance: almost nothing is
+# lost (compare tick_loss.yaml), only rows of the log are missing.
+name: fault_sample_drop
+seed: 1
+duration_s: 60
+mission:
+  trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
+faults:
+  - {type: sample_drop, probability: 0.1}  # per trackball sample, whole run

@@ -1,0 +1,10 @@
+# Slip without a fault: on a slippery wall mu N r is below the ball bearing's friction torque, so
+# the ball slides by itself (~24 % of the path lost at mu = 0.02 with the default press). Compare
+# the on-track error with the nominal run.
+name: fault_slip_low_friction
+seed: 1
+duration_s: 60
+wall:
+  friction: 0.02
+mission:
+  trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}

@@ -1,0 +1,104 @@
+#include "app/batch_summary.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/batch_runner.h"
+#include "app/run_folder.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Json BatchJson(const std::vector<RunOutcome>& outcomes) {
+  int complete = 0, ok = 0;
+  Json failed = Json::array();
+  for (const RunOutcome& o : outcomes) {
+    complete += o.complete ? 1 : 0;
+    ok += o.ok ? 1 : 0;
+    if (!o.ok) failed.push_back({{"dir", o.dir}, {"status", o.status}, {"reason", o.reason}});
+  }
+  return {{"runs", outcomes.size()}, {"complete", complete}, {"ok", ok}, {"failed", failed}};
+}
+
+std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
+  int ok = 0;
+  for (const RunOutcome& o : outcomes) ok += o.ok ? 1 : 0;
+  std::string md = "\n## Batch\n\n" + std::to_string(outcomes.size()) + " runs, " +
+                   std::to_string(ok) + " ok, " + std::to_string(outcomes.size() - ok) +
+                   " failed.\n";
+  if (ok == static_cast<int>(outcomes.size())) return md;
+  md += "\n| run | status | reason |\n|---|---|---|\n";
+  for (const RunOutcome& o : outcomes) {
+    if (!o.ok) md += "| " + o.dir + " | " + o.status + " | " + o.reason + " |\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+bool WriteBatchSummary(const std::string& batch_dir, const std::vector<RunOutcome>& outcomes,
+                       const std::string& exe, std::string* error) {
+  const fs::path dir(batch_dir);
+  const std::string log = (dir / "report.log").string();
+  bool any_complete = false;
+  for (const RunOutcome& o : outcomes) any_complete = any_complete || o.complete;
+  std::string md;
+  Json summary;
+  if (any_complete) {
+    const ChildResult report = RunChild({{exe, "report", batch_dir, "--no-plots"}, log});
+    if (report.signal != 0 || report.exit_code != 0) {
+      *error = "tacsim report failed (see " + log + ")";
+      return false;
+    }
+    md = ReadText(dir / "summary.md");
+    try {
+      summary = Json::parse(ReadText(dir / "summary.json"));
+    } catch (const std::exception& e) {
+      *error = (dir / "summary.json").string() + ": " + e.what();
+      return false;
+    }
+  } else {
+    // nothing the report could score: the failures are the summary
+    md = "# Batch summary\n\nNo run completed.\n";
+    WriteFileAtomic((dir / "summary.csv").string(), "");
+  }
+  summary["batch"] = BatchJson(outcomes);
+  WriteFileAtomic((dir / "summary.md").string(), md + BatchMarkdown(outcomes));
+  WriteFileAtomic((dir / "summary.json").string(), summary.dump(2) + "\n");
+  return true;
+}
+
+std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {
+  size_t width = 3;
+  for (const RunOutcome& o : outcomes) width = std::max(width, o.dir.size());
+  std::string table;
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-*s  %-10s %8s %12s %10s  %s\n", static_cast<int>(width),
+                "run", "status", "wall s", "yaw mean deg", "coverage %", "note");
+  table += line;
+  for (const RunOutcome& o : outcomes) {
+    char yaw[32] = "-", coverage[32] = "-";
+    if (o.yaw_error_mean_deg) std::snprintf(yaw, sizeof(yaw), "%.2f", *o.yaw_error_mean_deg);
+    if (o.coverage_pct) std::snprintf(coverage, sizeof(coverage), "%.1f", *o.coverage_pct);
+    const std::string status = o.ok ? "ok" : "FAILED";
+    const std::string note = !o.ok ? o.reason : (o.skipped ? "complete before (skipped)" : "");
+    std::snprintf(line, sizeof(line), "%-*s  %-10s %8.1f %12s %10s  %s\n", static_cast<int>(width),
+                  o.dir.c_str(), status.c_str(), o.wall_time_s, yaw, coverage, note.c_str());
+    table += line;
+  }
+  return table;
+}
+
+}  // namespace tacsim::app

@@ -1,0 +1,222 @@
+// tacsim batch SCENARIO.yaml|DIR ... [--trials N] [-j JOBS] [--out DIR] [--shard K/N]
+//   [--seed-base N] [--set key.path=value ...] [--quiet] [--timing]
+// Expands scenarios x trials into an ordered run list, runs each as its own `tacsim run` process
+// with a pool of -j workers, resumes into an existing batch folder (runs with metrics.json are
+// skipped), and writes summary.md/csv/json (docs/batch.md).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/batch_manifest.h"
+#include "app/batch_plan.h"
+#include "app/batch_runner.h"
+#include "app/batch_summary.h"
+#include "app/commands.h"
+#include "app/progress.h"
+#include "app/run_folder.h"
+#include "app/run_inputs.h"
+#include "app/run_outcome.h"
+#include "scenario/diagnostics.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct BatchOptions {
+  BatchRequest request;
+  int trials = 0;
+  int64_t seed_base = 0;
+  int jobs = 0;
+  std::string out_dir;
+  std::string shard = "1/1";
+  bool quiet = false;
+  bool timing = false;
+};
+
+// runs/<first input's stem>, with the shard appended when sharded
+std::string DefaultOutDir(const BatchOptions& options, const Shard& shard) {
+  std::string stem = fs::path(options.request.inputs.front()).lexically_normal().stem().string();
+  if (stem.empty() || stem == ".") stem = "batch";
+  if (shard.n > 1) stem += "-shard" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
+  return (fs::path("runs") / stem).string();
+}
+
+// writes batch.json, or checks that the folder holds this very batch (resume)
+void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest) {
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) throw InputError(out + ": cannot create batch folder: " + error.message());
+  if (fs::exists(fs::path(out) / "batch.json", error)) {
+    if (!SameBatch(LoadManifest(out), manifest)) {
+      throw InputError(out +
+                       ": holds a different batch (other scenarios, seeds, --set or shard);"
+                       " use another --out");
+    }
+    return;
+  }
+  WriteFileAtomic((fs::path(out) / "batch.json").string(), ManifestToJson(manifest).dump(2) + "\n");
+}
+
+int Batch(BatchOptions options, CLI::App* cmd) {
+  if (cmd->count("--trials") > 0) options.request.trials = options.trials;
+  if (cmd->count("--seed-base") > 0) options.request.seed_base = options.seed_base;
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  BatchManifest manifest;
+  std::string out;
+  std::vector<PlannedRun> runs;
+  try {
+    manifest.shard = ParseShard(options.shard);
+    manifest.plan = MakeBatchPlan(options.request);
+    manifest.overrides = options.request.overrides;
+    runs = ShardRuns(manifest.plan, manifest.shard);
+    for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
+    out = options.out_dir.empty() ? DefaultOutDir(options, manifest.shard) : options.out_dir;
+    PrepareBatchFolder(out, manifest);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string exe = SelfExecutable();
+
+  // complete runs are kept (resume); the others are (re)run from scratch
+  std::vector<RunOutcome> outcomes(runs.size());
+  std::vector<ChildCommand> commands;
+  std::vector<size_t> todo;
+  try {
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const fs::path run_dir = fs::path(out) / runs[i].dir;
+      if (RunComplete(run_dir.string())) {
+        outcomes[i] = ReadCompleteRun(run_dir.string());
+        outcomes[i].skipped = true;
+        continue;
+      }
+      std::error_code error;
+      fs::remove(run_dir / "run_failure.json", error);
+      fs::create_directories(run_dir, error);
+      if (error) throw InputError(run_dir.string() + ": cannot create: " + error.message());
+      ChildCommand command;
+      command.argv = {exe,
+                      "run",
+                      runs[i].scenario_file,
+                      "--seed",
+                      std::to_string(runs[i].seed),
+                      "--out",
+                      run_dir.string(),
+                      "--force"};
+      for (const std::string& set : options.request.overrides) {
+        command.argv.push_back("--set");
+        command.argv.push_back(set);
+      }
+      command.log_path = (run_dir / "run.log").string();
+      commands.push_back(std::move(command));
+      todo.push_back(i);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+    return 2;
+  }
+  const size_t skipped = runs.size() - todo.size();
+  if (!options.quiet) {
+    std::cerr << "tacsim batch: " << runs.size() << " runs";
+    if (manifest.shard.n > 1) {
+      std::cerr << " (shard " << manifest.shard.k << "/" << manifest.shard.n << " of "
+                << manifest.plan.runs.size() << ")";
+    }
+    std::cerr << " in " << out << ": " << skipped << " complete before (skipped), " << todo.size()
+              << " to run with -j " << jobs << "\n";
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress(static_cast<int>(todo.size()), jobs, options.quiet, &std::cerr);
+  double cpu_s = 0.0;
+  bool finished = false;
+  try {
+    finished = RunPool(
+        commands, jobs, [&](size_t k) { progress.Started(runs[todo[k]].dir); },
+        [&](size_t k, const ChildResult& child) {
+          const size_t i = todo[k];
+          outcomes[i] = FinishRun(runs[i], (fs::path(out) / runs[i].dir).string(),
+                                  commands[k].log_path, child);
+          cpu_s += child.cpu_time_s;
+          progress.Finished(outcomes[i]);
+        });
+  } catch (const std::exception& e) {
+    progress.Close();
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+    return 1;
+  }
+  progress.Close();
+  const double runs_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!finished) {
+    std::cerr << "tacsim batch: interrupted; run the same command again to resume (complete runs "
+                 "are kept)\n";
+    return 130;
+  }
+
+  std::string error;
+  const bool summary_ok = WriteBatchSummary(out, outcomes, exe, &error);
+  const double total_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest.timing = {{"jobs", jobs},
+                     {"runs_started", todo.size()},
+                     {"runs_wall_s", runs_wall_s},
+                     {"runs_cpu_s", cpu_s},
+                     {"total_wall_s", total_wall_s}};
+  try {
+    WriteFileAtomic((fs::path(out) / "batch.json").string(),
+                    ManifestToJson(manifest).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+  }
+
+  int failed = 0;
+  for (const RunOutcome& o : outcomes) failed += o.ok ? 0 : 1;
+  if (!options.quiet) std::cout << OutcomeTable(outcomes);
+  std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
+            << failed << " failed (" << todo.size() << " run now, " << skipped << " skipped)\n";
+  if (options.timing) {
+    std::printf(
+        "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "
+        "summary %.1f s; total %.1f s\n",
+        todo.size(), jobs, runs_wall_s, cpu_s, total_wall_s - runs_wall_s, total_wall_s);
+    std::fflush(stdout);
+  }
+  if (!summary_ok) {
+    std::cerr << "tacsim batch: no summary: " << error << "\n";
+    return 1;
+  }
+  std::cout << "  summary: " << (fs::path(out) / "summary.md").string() << "\n";
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void RegisterBatchCommand(CLI::App* app) {
+  auto options = std::make_shared<BatchOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "batch", "run scenarios x trials headless, one process per run, into a batch folder");
+  cmd->add_option("scenarios", options->request.inputs,
+                  "scenario files, or folders (every *.yaml in them)")
+      ->required();
+  cmd->add_option("--trials", options->trials, "runs per scenario (default: its `trials:`)");
+  cmd->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");
+  cmd->add_option("--out", options->out_dir,
+                  "batch folder (default runs/<first input's name>[-shardKofN])");
+  cmd->add_option("--shard", options->shard, "run only shard K of N (K/N, 1-based)");
+  cmd->add_option("--seed-base", options->seed_base,
+                  "first seed of every scenario (default: its `seed:`)");
+  cmd->add_option("--set", options->request.overrides,
+                  "override key.path=value in every run (YAML value)");
+  cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
+  cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
+  cmd->callback([options, cmd]() { SetExitCode(Batch(*options, cmd)); });
+}
+
+}  // namespace tacsim::app

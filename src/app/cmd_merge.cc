@@ -1,0 +1,62 @@
+// tacsim merge SHARD_DIR ... --out DIR [--copy]
+// Combines the shard folders of one batch (`tacsim batch --shard K/N`) into one batch folder with
+// one summary, the same as the unsharded batch's (docs/batch.md).
+#include <filesystem>
+#include <iostream>
+
+#include "app/batch_merge.h"
+#include "app/batch_runner.h"
+#include "app/batch_summary.h"
+#include "app/commands.h"
+#include "app/run_inputs.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct MergeOptions {
+  std::vector<std::string> shard_dirs;
+  std::string out_dir;
+  bool copy = false;
+  bool quiet = false;
+};
+
+int Merge(const MergeOptions& options) {
+  MergeResult merged;
+  try {
+    merged = MergeShards(options.shard_dirs, options.out_dir, options.copy);
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim merge: " << e.what() << "\n";
+    return 2;
+  }
+  std::string error;
+  const bool summary_ok =
+      WriteBatchSummary(options.out_dir, merged.outcomes, SelfExecutable(), &error);
+  int failed = 0;
+  for (const RunOutcome& o : merged.outcomes) failed += o.ok ? 0 : 1;
+  if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);
+  std::cout << "tacsim merge: " << options.shard_dirs.size() << " shards, "
+            << merged.outcomes.size() << " runs, " << merged.outcomes.size() - failed << " ok, "
+            << failed << " failed\n";
+  if (!summary_ok) {
+    std::cerr << "tacsim merge: no summary: " << error << "\n";
+    return 1;
+  }
+  std::cout << "  summary: " << (fs::path(options.out_dir) / "summary.md").string() << "\n";
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void RegisterMergeCommand(CLI::App* app) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "merge", "combine the shard folders of a batch (--shard K/N) into one batch folder");
+  cmd->add_option("shards", options->shard_dirs, "shard batch folders")->required();
+  cmd->add_option("--out", options->out_dir, "merged batch folder")->required();
+  cmd->add_flag("--copy", options->copy, "copy run folders instead of hard-linking them");
+  cmd->add_flag("--quiet", options->quiet, "no per-run table");
+  cmd->callback([options]() { SetExitCode(Merge(*options)); });
+}
+
+}  // namespace tacsim::app

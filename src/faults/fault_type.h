@@ -1,0 +1,23 @@
+#pragma once
+// The fault types of the scenario's `faults[].type`.
+
+#include <string>
+
+namespace tacsim::faults {
+
+enum class FaultType {
+  kSlip,                ///< the sensing ball slides (physics: run-time friction and damping)
+  kTickLoss,            ///< trackball count increments lost, per physics step
+  kSampleDrop,          ///< whole trackball samples lost in transport, per sample
+  kEncoderReadFailure,  ///< rotary read returns raw 0, per joint message
+  kContactLoss,         ///< push-off force away from the wall for the window
+  kSensorBias,          ///< constant phi_IMU offset and trackball scale error for the window
+};
+
+/// Parses a `faults[].type` string; throws std::invalid_argument on an unknown one.
+FaultType ParseFaultType(const std::string& name);
+const char* ToString(FaultType type);
+/// True for the types drawn per sample with `probability`.
+bool IsPerSample(FaultType type);
+
+}  // namespace tacsim::faults

@@ -1,0 +1,15 @@
+# a bad scenario among good ones: file:line:col on stderr, exit 2, no run started
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TACSIM} batch ${DATA}/tiny_a.yaml ${DATA}/bad.yaml --out ${OUT}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "tacsim batch exited ${rc} (expected 2): ${out}${err}")
+endif()
+string(FIND "${err}" "bad.yaml:6:3: mission.trajectori" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "stderr lacks 'bad.yaml:6:3: mission.trajectori': ${err}")
+endif()
+file(GLOB runs ${OUT}/*)
+if(runs)
+  message(FATAL_ERROR "the batch started anyway: ${runs}")
+endif()

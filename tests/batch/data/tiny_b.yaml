@@ -1,0 +1,9 @@
+# a tiny line mission (0.2 m) on a 5 deg wall for the batch tests
+name: tiny_b
+seed: 21
+trials: 2
+duration_s: 35
+wall: {yaw_deg: 5}
+randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0}
+mission:
+  trajectory: {type: line, length_m: 0.2, speed_mps: 0.1}
