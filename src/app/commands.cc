@@ -8,6 +8,7 @@ int exit_code = 0;
 void RegisterCommands(CLI::App* app) {
   RegisterRunCommand(app);
   RegisterKeysCommand(app);
+  RegisterBenchCommand(app);
   RegisterReplayCommand(app);
   RegisterCalibrateCommand(app);
   RegisterReportCommand(app);

@@ -12,6 +12,7 @@ void SetExitCode(int code);
 
 void RegisterRunCommand(CLI::App* app);
 void RegisterKeysCommand(CLI::App* app);
+void RegisterBenchCommand(CLI::App* app);
 void RegisterReplayCommand(CLI::App* app);
 void RegisterCalibrateCommand(CLI::App* app);
 void RegisterReportCommand(CLI::App* app);

@@ -94,8 +94,9 @@ class Simulation {
   void AppendLogRow(const estimator::EstimatorOutput& estimate);
   bool CheckEnvelope();
 
-  Scenario scenario_;
+  // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;
+  Scenario scenario_;
   VehiclePlant plant_;
   sensors::SensorSuite sensors_;
   estimator::TactileOdometry odometry_;

@@ -29,3 +29,8 @@ add_test(NAME app.scenario_key_reference_is_current
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DDOC=${PROJECT_SOURCE_DIR}/docs/scenario-keys.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_key_reference.cmake)
 set_tests_properties(app.scenario_key_reference_is_current PROPERTIES LABELS unit TIMEOUT 60)
+
+# `tacsim bench --json` prints the documented keys (figures themselves are benchmarks, not tests)
+add_test(NAME app.bench_json_has_the_documented_keys
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
+set_tests_properties(app.bench_json_has_the_documented_keys PROPERTIES LABELS integration TIMEOUT 300)

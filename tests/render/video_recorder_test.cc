@@ -5,6 +5,7 @@
 #include "render/video_recorder.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
@@ -50,7 +51,9 @@ class RecordedRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     recording_ = new Recording();
-    const fs::path dir = fs::path(RENDER_TEST_OUT) / "recorded_run";
+    // ctest runs every case as its own process, possibly in parallel: one folder per process
+    const fs::path dir =
+        fs::path(RENDER_TEST_OUT) / ("recorded_run_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     recording_->mp4 = (dir / "run.mp4").string();
