@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "metrics/contact_truth.h"
 #include "metrics/metrics_json.h"
+#include "metrics/tum.h"
 #include "scenario/scenario_io.h"
 
 namespace tacsim::app {
@@ -17,9 +17,11 @@ namespace fs = std::filesystem;
 void PrepareRunFolder(const std::string& dir, bool overwrite) {
   std::error_code error;
   if (fs::exists(dir, error)) {
-    if (!fs::is_directory(dir, error)) throw std::runtime_error(dir + ": exists and is not a folder");
+    if (!fs::is_directory(dir, error))
+      throw std::runtime_error(dir + ": exists and is not a folder");
     if (!fs::is_empty(dir, error) && !overwrite) {
-      throw std::runtime_error(dir + ": run folder exists and is not empty (use --force to replace)");
+      throw std::runtime_error(dir +
+                               ": run folder exists and is not empty (use --force to replace)");
     }
   }
   fs::create_directories(dir, error);
@@ -55,30 +57,6 @@ std::string EventsCsv(const sim::RunResult& result) {
   return out.str();
 }
 
-// TUM format: t x y z qx qy qz qw, in S, over the contact phase
-std::string Tum(const std::vector<metrics::WallFrameTruth>& truth,
-                const std::vector<metrics::LogRow>& rows, size_t first, bool estimate, bool body) {
-  std::ostringstream out;
-  out.precision(9);
-  for (size_t i = 0; i < truth.size(); ++i) {
-    const metrics::LogRow& row = rows[first + i];
-    Eigen::Vector3d p;
-    double yaw;
-    if (estimate) {
-      p = body ? row.p_SB_est : row.p_SO_est;
-      yaw = row.gamma_SB_est_rad;
-    } else {
-      p = body ? truth[i].p_SB : truth[i].p_SO;
-      yaw = truth[i].gamma_SB_rad;
-    }
-    if (!body) yaw = 0.0;
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    out << std::fixed << 1e-6 * row.t_us << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << ' '
-        << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
-  }
-  return out.str();
-}
-
 }  // namespace
 
 metrics::RunMetrics ScoreRun(const sim::RunResult& result, const Scenario& scenario) {
@@ -105,13 +83,13 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   }
   WriteFileAtomic((folder / "events.csv").string(), EventsCsv(result));
 
-  const std::vector<metrics::WallFrameTruth> truth = metrics::WallFrameTruthFrom(
-      result.log, result.t_contact_us, scenario.estimator.geometry);
-  const size_t first = metrics::FirstRowAt(result.log, result.t_contact_us);
-  WriteFileAtomic((folder / "tcp_true.tum").string(), Tum(truth, result.log, first, false, false));
-  WriteFileAtomic((folder / "tcp_est.tum").string(), Tum(truth, result.log, first, true, false));
-  WriteFileAtomic((folder / "body_true.tum").string(), Tum(truth, result.log, first, false, true));
-  WriteFileAtomic((folder / "body_est.tum").string(), Tum(truth, result.log, first, true, true));
+  for (const metrics::TumTrack track :
+       {metrics::TumTrack::kTcpTrue, metrics::TumTrack::kTcpEstimate, metrics::TumTrack::kBodyTrue,
+        metrics::TumTrack::kBodyEstimate}) {
+    WriteFileAtomic(
+        (folder / metrics::TumFileName(track)).string(),
+        metrics::TumText(result.log, result.t_contact_us, scenario.estimator.geometry, track));
+  }
 
   nlohmann::ordered_json j;
   j["name"] = scenario.name;

@@ -23,20 +23,6 @@ ModelSpec MakeModelSpec(const Scenario& scenario) {
   return spec;
 }
 
-control::AirframeModel MakeAirframe(const VehiclePlant& plant, const Scenario& scenario) {
-  // the controller's configuration: the nominal airframe it was built for (mass and inertia of
-  // the vehicle with its end-effector), not a live readout of the simulator
-  control::AirframeModel airframe;
-  airframe.mass_kg = plant.world().VehicleMass();
-  double inertia[9];
-  plant.world().VehicleInertia(inertia);
-  airframe.inertia_B_kgm2 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(inertia);
-  airframe.rotors = XRotorLayout(scenario.vehicle.rotor_arm_m);
-  airframe.torque_coeff_m = scenario.vehicle.rotor_torque_coeff_m;
-  airframe.max_thrust_n = scenario.vehicle.rotor_max_thrust_n;
-  return airframe;
-}
-
 Rate MakeRate(double rate_hz, int physics_rate_hz, const char* key) {
   const int64_t period = PeriodTicks(rate_hz, physics_rate_hz);
   if (period <= 0) {
@@ -47,6 +33,20 @@ Rate MakeRate(double rate_hz, int physics_rate_hz, const char* key) {
 }
 
 }  // namespace
+
+control::AirframeModel MakeAirframe(const VehiclePlant& plant, const VehicleParams& vehicle) {
+  // the controller's configuration: the nominal airframe it was built for (mass and inertia of
+  // the vehicle with its end-effector), not a live readout of the simulator
+  control::AirframeModel airframe;
+  airframe.mass_kg = plant.world().VehicleMass();
+  double inertia[9];
+  plant.world().VehicleInertia(inertia);
+  airframe.inertia_B_kgm2 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(inertia);
+  airframe.rotors = XRotorLayout(vehicle.rotor_arm_m);
+  airframe.torque_coeff_m = vehicle.rotor_torque_coeff_m;
+  airframe.max_thrust_n = vehicle.rotor_max_thrust_n;
+  return airframe;
+}
 
 Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn) {
   Scenario effective = scenario;
@@ -81,7 +81,7 @@ Simulation::Simulation(const Scenario& scenario)
       odometry_(scenario_.estimator),
       mission_(scenario_.mission, scenario_.estimator.geometry),
       state_filter_(scenario_.flight_control.velocity_filter_hz),
-      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_)),
+      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_.vehicle)),
       faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       fault_physics_(&plant_.world()) {
   const int rate = scenario_.physics.rate_hz;

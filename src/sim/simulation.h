@@ -60,6 +60,9 @@ struct RunResult {
   std::vector<metrics::LogRow> log;
 };
 
+/// The flight controller's airframe configuration for a plant (mass and inertia with the EE).
+control::AirframeModel MakeAirframe(const VehiclePlant& plant, const VehicleParams& vehicle);
+
 /// The scenario with its per-trial randomisation applied (wall yaw, take-off heading, friction).
 Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn);
 

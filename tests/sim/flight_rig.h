@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/flight_controller.h"
+#include "sim/simulation.h"
 #include "sim/vehicle_plant.h"
 
 namespace tacsim::sim::testing {
@@ -15,22 +16,10 @@ inline ModelSpec DefaultSpec() {
   return spec;
 }
 
-inline control::AirframeModel AirframeOf(const VehiclePlant& plant, const ModelSpec& spec) {
-  control::AirframeModel airframe;
-  airframe.mass_kg = plant.world().VehicleMass();
-  double inertia[9];
-  plant.world().VehicleInertia(inertia);
-  airframe.inertia_B_kgm2 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(inertia);
-  airframe.rotors = XRotorLayout(spec.vehicle.rotor_arm_m);
-  airframe.torque_coeff_m = spec.vehicle.rotor_torque_coeff_m;
-  airframe.max_thrust_n = spec.vehicle.rotor_max_thrust_n;
-  return airframe;
-}
-
 class FlightRig {
  public:
   explicit FlightRig(const ModelSpec& spec, control::FlightControlParams params = {})
-      : spec_(spec), plant_(spec), controller_(params, AirframeOf(plant_, spec)) {
+      : spec_(spec), plant_(spec), controller_(params, MakeAirframe(plant_, spec.vehicle)) {
     position_period_ = spec.physics.rate_hz / static_cast<int>(params.position_rate_hz);
     attitude_period_ = spec.physics.rate_hz / static_cast<int>(params.attitude_rate_hz);
   }
