@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/rotation.h"
+#include "metrics/run_metrics.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
 
@@ -109,6 +110,19 @@ TEST_P(PaperSet, MissionCompletesInContactAndOdometryFollowsTheTcp) {
   }
   EXPECT_GE(100.0 * in_contact / follow.size(), 95.0)
       << GetParam() << ": share of the path with the sensing ball in contact [%]";
+  // the paper's coverage metric (functional odometry) over the contact phase, t_c to path end
+  metrics::PhaseTimes phase;
+  phase.t_contact_us = flight.result.t_contact_us;
+  phase.t_aligned_us = flight.result.t_aligned_us;
+  for (const RunEvent& event : flight.result.events) {
+    if (event.type == "trajectory_finished") {
+      phase.t_end_us = event.t_us;
+      break;
+    }
+  }
+  const metrics::RunMetrics scores =
+      metrics::ComputeRunMetrics(flight.result.log, phase, EeGeometry());
+  EXPECT_GE(scores.coverage_pct, 95.0) << GetParam() << ": coverage [%] without faults";
   // no faults, noise-free sensors: the odometry stays within 3 mm per metre (+1 mm) of the true
   // TCP path. Not 1 mm/m: pushing tilts the vehicle and the rigidly mounted plate by ~3 deg, so
   // the ball's rolling axis is ~3 deg off the sensor axes (cos 3 deg = 0.14 % short, mujoco
