@@ -18,8 +18,8 @@ mission:
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
   encoders: {rotary_noise_counts: 0.5, pot_noise_lsb: 0.5}
-  # ee_imu noise left at 0: with any gyro/accel noise density the measured off-track error
-  # explodes (|p50| > 10 %, p10/p90 > 100 %) -- to be investigated in src/sensors (see docs/batch.md)
+  # ee_imu noise left at 0 for now: the blow-up seen with it (the attitude filter started from
+  # the free-fall sample at t = 0) is fixed, but the campaign has not been re-measured with it
   body_imu: {gyro_noise_density: 5.0e-5, accel_noise_density: 7.0e-4}
   mocap: {position_noise_m: 0.0003, angle_noise_deg: 0.05}
 faults:

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/rotation.h"
 #include "sensors/so3.h"
 
 namespace tacsim::sensors {
@@ -45,7 +46,9 @@ void AttitudeFilter::Reset() {
 bool AttitudeFilter::Update(const ImuSample& imu, AttitudeSample* attitude) {
   const double accel_norm = imu.accel_mps2.norm();
   if (!initialized_) {
-    if (!(accel_norm > 0.0)) return false;
+    // start only from a near-static sample: one taken in free fall (the vehicle settling onto its
+    // feet at t = 0) is pure noise and would start the filter tens of degrees off
+    if (!(accel_norm > 0.5 * kGravity_mps2 && accel_norm < 1.5 * kGravity_mps2)) return false;
     // smallest rotation taking the measured up direction onto the world's e_z
     q_WI_ =
         Eigen::Quaterniond::FromTwoVectors(imu.accel_mps2 / accel_norm, Eigen::Vector3d::UnitZ());

@@ -74,6 +74,18 @@ TEST(AttitudeFilterTest, InitialisesFromTheFirstAccelerometerSample) {
   EXPECT_NEAR((up_I - R_WI.transpose().col(2)).norm(), 0.0, 1e-12) << "initial up direction";
 }
 
+TEST(AttitudeFilterTest, IgnoresFreeFallSamplesWhenInitialising) {
+  // at t = 0 the vehicle settles onto its feet: the accelerometer reads only noise
+  AttitudeFilter filter(0.02, 0.0);
+  AttitudeSample out;
+  ImuSample free_fall;
+  free_fall.accel_mps2 = Eigen::Vector3d(0.03, -0.02, 0.01);
+  EXPECT_FALSE(filter.Update(free_fall, &out)) << "initialised from a free-fall sample";
+  const Eigen::Matrix3d R_WI = testing::PlateOnWall(0.2, 10.0 * kDegToRad);
+  ASSERT_TRUE(filter.Update(RestingSample(R_WI, 4000), &out));
+  EXPECT_NEAR(out.phi_rad * kRadToDeg, 10.0, 1e-9) << "phi after a free-fall start";
+}
+
 TEST(AttitudeFilterTest, TracksARotationThroughTheGyro) {
   AttitudeFilter filter(0.02, 0.0);
   AttitudeSample out;
