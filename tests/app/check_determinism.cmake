@@ -14,7 +14,11 @@ if(NOT a STREQUAL b)
 endif()
 # and a different seed gives a different log (the seed reaches the random streams)
 execute_process(COMMAND ${TACSIM} run ${SCENARIO} --out ${OUT}/run3 --seed 8
-                        --set randomize.initial_yaw_deg=3 RESULT_VARIABLE rc OUTPUT_QUIET)
+                        --set randomize.initial_yaw_deg=3 RESULT_VARIABLE rc OUTPUT_QUIET
+                        ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run with seed 8 exited ${rc}: ${err}")
+endif()
 file(SHA256 ${OUT}/run3/log.csv c)
 if(a STREQUAL c)
   message(FATAL_ERROR "a different seed gave the same log.csv")

@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/kinematics.h"
 #include "core/rotation.h"
@@ -97,10 +95,6 @@ SlideResult SlideAlongWall(double wall_yaw_deg, double body_yaw_offset_deg) {
       d_sum += truth.d_m;
       ++d_count;
     }
-    if (std::getenv("TACSIM_DEBUG") && tick % 100 == 0)
-      std::printf("t %.2f d %.4f theta %.2f deg n0 %.2f n1 %.2f p_WB %.3f %.3f %.3f\n", t_s,
-                  truth.d_m, truth.theta_rad * kRadToDeg, truth.ball[0].normal_force_n,
-                  truth.ball[1].normal_force_n, truth.p_WB.x(), truth.p_WB.y(), truth.p_WB.z());
     q_prev = q_PBall;
     EXPECT_TRUE(plant.EndTick(motors_off));
   }
