@@ -8,3 +8,8 @@ mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
   - {type: contact_loss, start_s: 19.7, end_s: 21.2, push_force_n: 6.0}
+# regression bands: the push-off loses contact (nominal coverage ~99 %), the mission recovers
+# and completes (status ok), and the odometry misses the lost stretch
+expect:
+  coverage_pct: {max: 80}
+  tcp_error_final_m: {min: 0.03}

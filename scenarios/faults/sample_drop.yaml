@@ -8,3 +8,8 @@ mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
   - {type: sample_drop, probability: 0.1}  # per trackball sample, whole run
+# regression bands: cumulative counts, so the next sample carries the distance: the odometry
+# loses almost nothing (the contrast to tick_loss)
+expect:
+  on_track_pct: {band: 3, min_length_m: 0.1}
+  coverage_pct: {min: 95}

@@ -8,5 +8,11 @@ duration_s: 60
 mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
-  # FOLLOW starts at ~17.7 s on this path; severity = share of motion lost
-  - {type: slip, start_s: 18.7, end_s: 22.7, severity: 0.5}
+  # 4 s of the 6 s path, from 1 s after it starts; severity = share of motion lost
+  - {type: slip, anchor: path_start, start_s: 1.0, end_s: 5.0, severity: 0.5}
+# regression bands (`tacsim check`, ctest -L regression): the odometry must come out short; the
+# nominal run reads on-track ~0 % at 0.5 m, coverage 100 %, 0.6 m of odometry
+expect:
+  on_track_pct@0.5.p50: {min: 20}
+  coverage_pct: {max: 85}
+  path_length_odom_m: {max: 0.5}

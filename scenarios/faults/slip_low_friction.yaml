@@ -8,3 +8,7 @@ wall:
   friction: 0.02
 mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
+# regression bands: slip without a fault (nominal friction 0.8: on-track ~0 %, 0.6 m of odometry)
+expect:
+  on_track_pct@0.5.p50: {min: 15}
+  path_length_odom_m: {max: 0.5}

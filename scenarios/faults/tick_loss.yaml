@@ -7,3 +7,7 @@ mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
   - {type: tick_loss, probability: 0.1}   # per physics step, whole run
+# regression bands: the odometry is short by the lost share (0.1 -> 10 %), coverage unaffected
+expect:
+  on_track_pct.p50: {min: 7, max: 13, min_length_m: 0.1}
+  coverage_pct: {min: 95}

@@ -8,8 +8,10 @@ duration_s: 120
 wall: {yaw_deg: 15, position_m: [0.0, 2.0], friction: 0.8}
 # per-trial variation drawn from the seed: wall angle, take-off heading, friction and the angle
 # the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
-# zeroed at take-off)
-randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0, friction: 0.1, hinge_rest_deg: 5}
+# zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
+# the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
+# contact over 1 m (README, "The paper campaign")
+randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0, friction: 0.1, hinge_rest_deg: 1.0}
 mission:
   alignment: true
   distance_control: true
@@ -19,13 +21,14 @@ mission:
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
   encoders: {rotary_noise_counts: 0.5, pot_noise_lsb: 0.5}
-  # ee_imu noise left at 0 for now: the blow-up seen with it (the attitude filter started from
-  # the free-fall sample at t = 0) is fixed, but the campaign has not been re-measured with it
+  # EE IMU of the BNO055/ICM-20948 class: gyro 0.015 deg/s/sqrt(Hz), accel 200 ug/sqrt(Hz)
+  ee_imu: {gyro_noise_density: 2.6e-4, accel_noise_density: 2.0e-3}
   body_imu: {gyro_noise_density: 5.0e-5, accel_noise_density: 7.0e-4}
   mocap: {position_noise_m: 0.0003, angle_noise_deg: 0.05}
 faults:
   - {type: encoder_read_failure, probability: 0.01}
-  # large initial angle: many phases of weak contact and slip (P:246, Table II coverage 60 %)
-  - {type: slip, start_s: 18.0, end_s: 21.0, severity: 0.8}
-  - {type: slip, start_s: 23.0, end_s: 24.5, severity: 0.8}
-  - {type: slip, start_s: 27.0, end_s: 29.0, severity: 0.8}
+  # large initial angle: many phases of weak contact and slip (P:246, Table II coverage 60 %):
+  # 4 s of the 10 s path with the sensing ball sliding (severity 0.8), counted from the path start
+  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.5, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 3.5, end_s: 5.0, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 8.5, end_s: 9.5, severity: 0.8}

@@ -46,7 +46,7 @@ std::string DefaultOutDir(const BatchOptions& options, const Shard& shard) {
 void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest) {
   std::error_code error;
   fs::create_directories(out, error);
-  if (error) throw InputError(out + ": cannot create batch folder: " + error.message());
+  if (error) throw OutputError(out + ": cannot create batch folder: " + error.message());
   if (fs::exists(fs::path(out) / "batch.json", error)) {
     if (!SameBatch(LoadManifest(out), manifest)) {
       throw InputError(out +
@@ -78,6 +78,9 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "tacsim batch: " << e.what() << "\n";
     return 2;
@@ -99,7 +102,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
       std::error_code error;
       fs::remove(run_dir / "run_failure.json", error);
       fs::create_directories(run_dir, error);
-      if (error) throw InputError(run_dir.string() + ": cannot create: " + error.message());
+      if (error) throw OutputError(run_dir.string() + ": cannot create: " + error.message());
       ChildCommand command;
       command.argv = {exe,
                       "run",
@@ -117,6 +120,9 @@ int Batch(BatchOptions options, CLI::App* cmd) {
       commands.push_back(std::move(command));
       todo.push_back(i);
     }
+  } catch (const OutputError& e) {
+    std::cerr << "tacsim batch: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "tacsim batch: " << e.what() << "\n";
     return 2;

@@ -1,10 +1,16 @@
-// tacsim bench [--json] [--scenario FILE] [--steps N]: the full SIL loop against a bare mj_step
-// loop on the same compiled model, in the same process, both in contact with the wall.
+// tacsim bench [--json] [--scenario FILE] [--steps N] [--set key=value ...]: the full SIL loop
+// against a bare mj_step loop on the same compiled model, in the same process, both in contact
+// with the wall; and the same full loop with logging off, to give what logging costs.
 #include <sys/resource.h>
+#include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "scenario/scenario_io.h"
@@ -16,12 +22,52 @@ namespace {
 
 struct BenchOptions {
   std::string scenario_path;
+  std::vector<std::string> overrides;
   int64_t steps = 20000;
   bool json = false;
 };
 
 double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// the logged and the unlogged loop take turns in chunks this long, so a disturbance from other
+// processes (this VM is shared) falls on both alike instead of on one of them
+constexpr int64_t kChunkSteps = 100;
+
+// flies until the path runs, so every loop is measured in contact; false if it never does
+bool FlyToFollow(sim::Simulation* simulation) {
+  while (simulation->Step() &&
+         simulation->mission_output().state != control::MissionState::kFollow) {
+  }
+  return simulation->mission_output().state == control::MissionState::kFollow;
+}
+
+// CPU time of this thread: unlike the wall clock it does not count the time other processes
+// hold the core, which on a shared VM is most of the noise
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct LoopTime {
+  int64_t steps = 0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+
+// up to `steps` more ticks, timed into *time; returns the ticks run
+int64_t TimeSteps(sim::Simulation* simulation, int64_t steps, LoopTime* time) {
+  int64_t done = 0;
+  const double cpu_start_s = ThreadCpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  for (; done < steps && simulation->Step(); ++done) {
+  }
+  time->wall_s += Seconds(start);
+  time->cpu_s += ThreadCpuSeconds() - cpu_start_s;
+  time->steps += done;
+  return done;
 }
 
 int RunBench(const BenchOptions& options) {
@@ -32,41 +78,54 @@ int RunBench(const BenchOptions& options) {
                          "name: bench\nduration_s: 600\n"
                          "mission: {trajectory: {type: line, length_m: 4.0, speed_mps: 0.1}}\n"
                          "wall: {width_m: 12}\n",
-                         "bench")
-                   : LoadScenarioFile(options.scenario_path);
+                         "bench", options.overrides)
+                   : LoadScenarioFile(options.scenario_path, options.overrides);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 2;
   }
   sim::Simulation simulation(scenario);
-  // fly until the path runs, so both loops are measured in contact
-  while (simulation.Step() && simulation.mission_output().state != control::MissionState::kFollow) {
-  }
-  if (simulation.mission_output().state != control::MissionState::kFollow) {
+  // the same run with logging off (logging does not feed back); freed after its timing, so the
+  // peak RSS stays that of one run plus the bare loop's replay
+  auto unlogged = std::make_unique<sim::Simulation>(scenario);
+  if (!FlyToFollow(&simulation) || !FlyToFollow(unlogged.get())) {
     std::cerr << "tacsim bench: the mission never reached FOLLOW\n";
     return 1;
   }
-  // first pass: the full loop, recording the rotor commands it applies
+  unlogged->set_logging(false);
   sim::BareStepTimer bare(simulation.plant().world(), options.steps);
-  int64_t full_steps = 0;
-  const auto full_start = std::chrono::steady_clock::now();
-  for (; full_steps < options.steps && simulation.Step(); ++full_steps) {
+  // the full loop with and without logging, in turns, each going first every other turn
+  LoopTime full, no_log;
+  for (int64_t turn = 0; full.steps < options.steps; ++turn) {
+    const int64_t chunk = std::min(kChunkSteps, options.steps - full.steps);
+    int64_t done = 0;
+    if (turn % 2 == 0) {
+      done = TimeSteps(&simulation, chunk, &full);
+      TimeSteps(unlogged.get(), done, &no_log);
+    } else {
+      done = TimeSteps(&simulation, TimeSteps(unlogged.get(), chunk, &no_log), &full);
+    }
+    if (done < chunk) break;  // the run ended
   }
-  const double full_s = Seconds(full_start);
+  const int64_t full_steps = full.steps;
+  unlogged.reset();
   const bool in_contact = simulation.plant().truth().ball[0].in_contact;
   // the recording is outside the timed pass (it would bill the bare loop's bookkeeping to the
   // full loop): replay the same stretch to record, untimed
   {
     sim::Simulation replay(scenario);
-    while (replay.Step() && replay.mission_output().state != control::MissionState::kFollow) {
-    }
+    FlyToFollow(&replay);
     for (int64_t i = 0; i < full_steps && replay.Step(); ++i) bare.Record(replay.plant().world());
   }
   const double bare_s = bare.Replay();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const double steps_per_s = full_steps / full_s;
+  const double steps_per_s = full_steps / full.wall_s;
   const double bare_steps_per_s = full_steps / bare_s;
+  const double unlogged_steps_per_s = no_log.steps / no_log.wall_s;
+  // extra CPU time per step of the logged loop over the unlogged one
+  const double logging_cost_pct =
+      100.0 * ((full.cpu_s / full.steps) / (no_log.cpu_s / no_log.steps) - 1.0);
   const double dt_s = 1.0 / scenario.physics.rate_hz;
   nlohmann::ordered_json j;
   j["steps"] = full_steps;
@@ -74,6 +133,8 @@ int RunBench(const BenchOptions& options) {
   j["steps_per_s"] = steps_per_s;
   j["bare_steps_per_s"] = bare_steps_per_s;
   j["ratio"] = steps_per_s / bare_steps_per_s;
+  j["steps_per_s_no_log"] = unlogged_steps_per_s;
+  j["logging_cost_pct"] = logging_cost_pct;
   j["realtime_factor"] = steps_per_s * dt_s;
   j["bare_realtime_factor"] = bare_steps_per_s * dt_s;
   j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
@@ -84,7 +145,8 @@ int RunBench(const BenchOptions& options) {
     std::cout << "full SIL loop: " << steps_per_s << " steps/s (" << steps_per_s * dt_s
               << "x real time)\nbare mj_step: " << bare_steps_per_s << " steps/s\nratio "
               << steps_per_s / bare_steps_per_s << ", peak RSS " << usage.ru_maxrss / 1024.0
-              << " MB\n";
+              << " MB\nlogging off: " << unlogged_steps_per_s << " steps/s (logging costs "
+              << logging_cost_pct << " %)\n";
   }
   return 0;
 }
@@ -97,6 +159,8 @@ void RegisterBenchCommand(CLI::App* app) {
       app->add_subcommand("bench", "full SIL loop against bare mj_step on the same model");
   bench->add_option("--scenario", options->scenario_path, "scenario (default: a long line)");
   bench->add_option("--steps", options->steps, "physics steps to time (default 20000)");
+  bench->add_option("--set", options->overrides,
+                    "override key.path=value (YAML value), e.g. physics.rate_hz=2000");
   bench->add_flag("--json", options->json, "print one JSON object");
   bench->callback([options]() { SetExitCode(RunBench(*options)); });
 }

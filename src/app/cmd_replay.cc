@@ -155,6 +155,9 @@ int Replay(const ReplayOptions& options) {
                        "--t-contact");
     }
     PrepareRunFolder(options.out_dir, options.force);
+  } catch (const OutputError& e) {
+    std::cerr << "tacsim replay: " << e.what() << "\n";
+    return 1;
   } catch (const InputError& e) {
     std::cerr << "tacsim replay: " << e.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/run_folder.h"
+#include "app/test_switches.h"
 #include "app/run_video.h"
 #include "scenario/diagnostics.h"
 #include "scenario/scenario_io.h"
@@ -26,6 +27,7 @@ int RunScenario(const RunOptions& options) {
   Scenario scenario;
   try {
     scenario = LoadScenarioFile(options.scenario_path, options.overrides);
+    scenario.estimator.sabotage = EstimatorSabotageFromEnvironment();
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -39,6 +41,9 @@ int RunScenario(const RunOptions& options) {
                               : options.out_dir;
   try {
     PrepareRunFolder(out_dir, options.force);
+  } catch (const OutputError& e) {
+    std::cerr << "tacsim run: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "tacsim run: " << e.what() << "\n";
     return 2;

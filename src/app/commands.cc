@@ -16,6 +16,7 @@ void RegisterCommands(CLI::App* app) {
   RegisterViewCommand(app);
   RegisterBatchCommand(app);
   RegisterMergeCommand(app);
+  RegisterCheckCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

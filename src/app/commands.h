@@ -20,5 +20,6 @@ void RegisterRenderCommand(CLI::App* app);
 void RegisterViewCommand(CLI::App* app);
 void RegisterBatchCommand(CLI::App* app);
 void RegisterMergeCommand(CLI::App* app);
+void RegisterCheckCommand(CLI::App* app);
 
 }  // namespace tacsim::app

@@ -1,6 +1,8 @@
 #include "app/run_folder.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,31 +19,54 @@ namespace fs = std::filesystem;
 void PrepareRunFolder(const std::string& dir, bool overwrite) {
   std::error_code error;
   if (fs::exists(dir, error)) {
-    if (!fs::is_directory(dir, error))
-      throw std::runtime_error(dir + ": exists and is not a folder");
+    if (!fs::is_directory(dir, error)) {
+      throw OutputError(dir + ": cannot create run folder: exists and is not a folder");
+    }
     if (!fs::is_empty(dir, error) && !overwrite) {
       throw std::runtime_error(dir +
                                ": run folder exists and is not empty (use --force to replace)");
     }
   }
   fs::create_directories(dir, error);
-  if (error) throw std::runtime_error(dir + ": cannot create run folder: " + error.message());
+  if (error) throw OutputError(dir + ": cannot create run folder: " + error.message());
   // a stale metrics.json would make a rerun look complete before it is
   fs::remove(fs::path(dir) / "metrics.json", error);
+  // fail now, not after the run, when nothing can be written here (as root, permission bits do
+  // not stop us, but a read-only or special file system does)
+  const fs::path probe = fs::path(dir) / ".tacsim-write-test";
+  std::FILE* file = std::fopen(probe.c_str(), "w");
+  if (file == nullptr) {
+    throw OutputError(dir + ": cannot write in run folder: " + std::strerror(errno));
+  }
+  std::fclose(file);
+  fs::remove(probe, error);
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (folder not writable?)");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed (disk full?)");
+  // the message with errno's text, after removing what was written so far
+  const auto fail = [&](const std::string& what) {
+    const std::string reason = std::strerror(errno);
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw OutputError(path + ": " + what + ": " + reason);
+  };
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) fail("cannot write");
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int write_errno = errno;
+  // fclose flushes: a full disk can show up only here
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    if (!written) errno = write_errno;
+    fail("write failed");
   }
   std::error_code error;
   fs::rename(temporary, path, error);
-  if (error) throw std::runtime_error(path + ": cannot rename into place: " + error.message());
+  if (error) {
+    fs::remove(temporary, error);
+    throw OutputError(path + ": cannot rename into place: " + error.message());
+  }
 }
 
 namespace {
@@ -78,8 +103,16 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   WriteFileAtomic((folder / "model.xml").string(), model_xml);
   {
     const std::string log_path = (folder / "log.csv").string();
-    metrics::WriteLogCsv(result.log, log_path + ".tmp");
-    fs::rename(log_path + ".tmp", log_path);
+    try {
+      metrics::WriteLogCsv(result.log, log_path + ".tmp");
+    } catch (const std::exception& e) {
+      std::error_code ignored;
+      fs::remove(log_path + ".tmp", ignored);
+      throw OutputError(e.what());
+    }
+    std::error_code error;
+    fs::rename(log_path + ".tmp", log_path, error);
+    if (error) throw OutputError(log_path + ": cannot rename into place: " + error.message());
   }
   WriteFileAtomic((folder / "events.csv").string(), EventsCsv(result));
 

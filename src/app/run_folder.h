@@ -4,6 +4,7 @@
 // comes last, so a folder with metrics.json is a complete run and an interrupted one never looks
 // complete.
 
+#include <stdexcept>
 #include <string>
 
 #include "metrics/run_metrics.h"
@@ -12,10 +13,21 @@
 
 namespace tacsim::app {
 
-/// Creates `dir` (and parents). Refuses an existing non-empty folder unless `overwrite`.
+/// Results cannot be written where asked (folder cannot be created or written, disk full): exit
+/// status 1 (README), unlike bad input (2). The message names the path and the system's reason.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Creates `dir` (and parents) and checks that a file can be created in it.
+/// @throws OutputError when it cannot be created or written (also before a long run starts);
+///         std::runtime_error when it exists and is not empty, unless `overwrite` (bad input).
 void PrepareRunFolder(const std::string& dir, bool overwrite);
 
-/// Writes `text` to `path` atomically (temporary file + rename); throws naming the path.
+/// Writes `text` to `path` atomically (temporary file + rename): on any failure `path` is left as
+/// it was (absent, or the previous complete file) and the temporary file is removed.
+/// @throws OutputError naming the path and the system's reason (e.g. "No space left on device").
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
 /// Scores a finished run (contact phase from t_c to the end of the path).

@@ -7,10 +7,20 @@
 
 namespace tacsim::estimator {
 
+/// Deliberate estimator defects for the regression suite's self-test (ctest -L regression shows
+/// that the suite fails on each). Never a scenario key: only the TACSIM_TEST_BREAK_ESTIMATOR
+/// environment variable of the `tacsim` binary sets it (src/app/test_switches.h).
+enum class EstimatorSabotage {
+  kNone,
+  kThetaSign,     ///< eq 1 with the wrong sign of theta (the authors' code convention)
+  kKScale5Pct,    ///< trackball constant 5 % too large
+  kPhiOffset2Deg  ///< EE-IMU heading off by 2 deg
+};
+
 struct EstimatorParams {
-  double k_scale = 1.0;          ///< k = k_scale * pi * D / N (paper calibrated 1.04)
-  double phi_offset_deg = 0.0;   ///< added to phi_IMU (paper calibrated 1 deg)
-  int median_window = 1;         ///< 1 = off, 3 = the paper's 3-sample median
+  double k_scale = 1.0;         ///< k = k_scale * pi * D / N (paper calibrated 1.04)
+  double phi_offset_deg = 0.0;  ///< added to phi_IMU (paper calibrated 1 deg)
+  int median_window = 1;        ///< 1 = off, 3 = the paper's 3-sample median
   double ball_diameter_m = 0.019;
   int counts_per_rev = 425;
   /// With median_window > 1: an increment within this many counts of its window's median is
@@ -26,6 +36,7 @@ struct EstimatorParams {
   /// EE IMU.
   std::string tilt_source = "ee_imu";
   EeGeometry geometry;
+  EstimatorSabotage sabotage = EstimatorSabotage::kNone;  ///< test only, not serialized
 
   template <typename A>
   void Serialize(A* a) {

@@ -9,6 +9,8 @@ namespace tacsim::faults {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr Tick kNoAnchor = -1;
+constexpr Tick kEndOfRun = std::numeric_limits<Tick>::max();
 
 Tick SecondsToTick(double t_s, int64_t physics_rate_hz) {
   return static_cast<Tick>(std::llround(t_s * static_cast<double>(physics_rate_hz)));
@@ -35,11 +37,11 @@ FaultInjector::FaultInjector(const std::vector<FaultSpec>& specs, int64_t physic
     Entry entry;
     entry.spec = spec;
     entry.type = ParseFaultType(spec.type);
-    entry.start_tick = SecondsToTick(std::max(0.0, spec.start_s), physics_rate_hz);
-    entry.end_tick = spec.end_s < 0.0 ? std::numeric_limits<Tick>::max()
-                                      : SecondsToTick(spec.end_s, physics_rate_hz);
+    entry.anchor = ParseFaultAnchor(spec.anchor.empty() ? "run" : spec.anchor);
+    entry.start_offset = SecondsToTick(std::max(0.0, spec.start_s), physics_rate_hz);
+    entry.end_offset = spec.end_s < 0.0 ? kEndOfRun : SecondsToTick(spec.end_s, physics_rate_hz);
     // a window shorter than a tick still lasts one tick, so it starts and stops once
-    if (entry.end_tick <= entry.start_tick) entry.end_tick = entry.start_tick + 1;
+    if (entry.end_offset <= entry.start_offset) entry.end_offset = entry.start_offset + 1;
     if (entry.type == FaultType::kSlip) entry.slip = SlipSettingForSeverity(spec.severity);
     entries_.push_back(entry);
   }
@@ -53,10 +55,17 @@ void FaultInjector::Reset() {
     entry.active = false;
     entry.hits = 0;
   }
+  anchor_tick_.fill(kNoAnchor);
+  anchor_tick_[static_cast<int>(FaultAnchor::kRun)] = 0;
   sensor_faults_ = sensors::SensorFaults{};
   physics_faults_ = PhysicsFaults{};
   active_flags_ = 0;
   transition_count_ = 0;
+}
+
+void FaultInjector::MarkAnchor(FaultAnchor anchor, Tick tick) {
+  Tick& anchor_tick = anchor_tick_[static_cast<int>(anchor)];
+  if (anchor_tick == kNoAnchor) anchor_tick = tick;
 }
 
 void FaultInjector::AddTransition(int index, bool started) {
@@ -74,7 +83,10 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
   double slip_severity = -1.0;
   for (int i = 0; i < size(); ++i) {
     Entry& entry = entries_[i];
-    const bool active = tick >= entry.start_tick && tick < entry.end_tick;
+    const Tick anchor_tick = anchor_tick_[static_cast<int>(entry.anchor)];
+    const Tick since_anchor = tick - anchor_tick;
+    const bool active = anchor_tick != kNoAnchor && since_anchor >= entry.start_offset &&
+                        (entry.end_offset == kEndOfRun || since_anchor < entry.end_offset);
     if (active != entry.active) {
       entry.active = active;
       AddTransition(i, active);

@@ -2,7 +2,9 @@
 // The run's fault schedule: which faults are active at a tick, their per-sample draws, and what
 // they ask of the sensor models (sensors::SensorFaults) and of the physics (PhysicsFaults).
 //
-// Windows are [start_s, end_s) on the physics tick clock (end_s < 0 = to the end of the run).
+// Windows are [start_s, end_s) on the physics tick clock (end_s < 0 = to the end of the run),
+// counted from the fault's anchor: tick 0, or the tick MarkAnchor reports for the first stable
+// contact or the path start (a window whose anchor has not happened is closed).
 // Each fault i draws from its own stream RandomStream(seed, kFaultBase + i), and only at the
 // ticks where its kind of sample exists, so adding a fault or changing one's probability never
 // shifts another's draws:
@@ -53,6 +55,10 @@ class FaultInjector {
   /// Back to the just-constructed state (streams restarted, nothing active).
   void Reset();
 
+  /// The anchor event happened at `tick` (the first call per anchor counts; kRun is tick 0).
+  /// Windows anchored to it open from the next Update on.
+  void MarkAnchor(FaultAnchor anchor, Tick tick);
+
   /// Advances to `tick` (call once per tick, increasing): opens and closes windows, draws the
   /// per-sample faults, and fills sensor_faults(), physics_faults(), active_flags() and the
   /// transitions of this tick. Allocation-free.
@@ -83,8 +89,9 @@ class FaultInjector {
   struct Entry {
     FaultSpec spec;
     FaultType type = FaultType::kSlip;
-    Tick start_tick = 0;
-    Tick end_tick = 0;  // exclusive
+    FaultAnchor anchor = FaultAnchor::kRun;
+    Tick start_offset = 0;  // ticks after the anchor
+    Tick end_offset = 0;    // exclusive; max = end of run
     SlipSetting slip;
     RandomStream rng;
     bool active = false;
@@ -94,6 +101,7 @@ class FaultInjector {
   void AddTransition(int index, bool started);
 
   std::vector<Entry> entries_;
+  std::array<Tick, kFaultAnchorCount> anchor_tick_{};  // kNoAnchor until the event happens
   uint64_t seed_ = 0;
   sensors::SensorFaults sensor_faults_;
   PhysicsFaults physics_faults_;

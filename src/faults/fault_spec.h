@@ -1,15 +1,18 @@
 #pragma once
 // One entry of the scenario's `faults:` list. A fault is active in [start_s, end_s) (end_s < 0 =
-// to the end of the run). The per-sample faults (tick_loss, sample_drop, encoder_read_failure)
-// hit each draw inside the window with `probability`; the others act for the whole window.
+// to the end of the run), measured from its `anchor`: the start of the run, the first stable
+// contact or the start of the path. A window anchored to an event that never happens never opens.
+// The per-sample faults (tick_loss, sample_drop, encoder_read_failure) hit each draw inside the
+// window with `probability`; the others act for the whole window.
 
 #include <string>
 
 namespace tacsim::faults {
 
 struct FaultSpec {
-  std::string type;  ///< slip | tick_loss | sample_drop | encoder_read_failure |
-                     ///< contact_loss | sensor_bias
+  std::string type;            ///< slip | tick_loss | sample_drop | encoder_read_failure |
+                               ///< contact_loss | sensor_bias
+  std::string anchor = "run";  ///< run | contact | path_start: where start_s and end_s count from
   double start_s = 0.0;
   double end_s = -1.0;         ///< < 0: until the end of the run
   double probability = 1.0;    ///< per-draw probability inside the window (per-sample faults only)
@@ -23,8 +26,11 @@ struct FaultSpec {
     a->Visit("type", &type,
              "slip | tick_loss | sample_drop | encoder_read_failure | "
              "contact_loss | sensor_bias");
-    a->Visit("start_s", &start_s, "window start [s]");
-    a->Visit("end_s", &end_s, "window end [s], < 0 = end of run");
+    a->Visit("anchor", &anchor,
+             "what start_s and end_s count from: run (t = 0) | contact (first stable contact) | "
+             "path_start (the trajectory starts)");
+    a->Visit("start_s", &start_s, "window start [s] after the anchor");
+    a->Visit("end_s", &end_s, "window end [s] after the anchor, < 0 = end of run");
     a->Visit("probability", &probability,
              "per-draw probability inside the window: tick_loss per physics step, sample_drop per "
              "trackball sample, encoder_read_failure per joint message (ignored by the others)");

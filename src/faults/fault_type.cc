@@ -32,6 +32,25 @@ const char* ToString(FaultType type) {
   return "?";
 }
 
+FaultAnchor ParseFaultAnchor(const std::string& name) {
+  if (name == "run") return FaultAnchor::kRun;
+  if (name == "contact") return FaultAnchor::kContact;
+  if (name == "path_start") return FaultAnchor::kPathStart;
+  throw std::invalid_argument("unknown fault anchor '" + name + "'");
+}
+
+const char* ToString(FaultAnchor anchor) {
+  switch (anchor) {
+    case FaultAnchor::kRun:
+      return "run";
+    case FaultAnchor::kContact:
+      return "contact";
+    case FaultAnchor::kPathStart:
+      return "path_start";
+  }
+  return "?";
+}
+
 bool IsPerSample(FaultType type) {
   return type == FaultType::kTickLoss || type == FaultType::kSampleDrop ||
          type == FaultType::kEncoderReadFailure;

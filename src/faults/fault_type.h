@@ -14,6 +14,18 @@ enum class FaultType {
   kSensorBias,          ///< constant phi_IMU offset and trackball scale error for the window
 };
 
+/// What a fault window's start_s and end_s count from (`faults[].anchor`).
+enum class FaultAnchor {
+  kRun,        ///< t = 0
+  kContact,    ///< the first stable contact (t_c)
+  kPathStart,  ///< the trajectory starts (FOLLOW begins)
+};
+constexpr int kFaultAnchorCount = 3;
+
+/// Parses a `faults[].anchor` string; throws std::invalid_argument on an unknown one.
+FaultAnchor ParseFaultAnchor(const std::string& name);
+const char* ToString(FaultAnchor anchor);
+
 /// Parses a `faults[].type` string; throws std::invalid_argument on an unknown one.
 FaultType ParseFaultType(const std::string& name);
 const char* ToString(FaultType type);

@@ -1,17 +1,37 @@
 #include "metrics/contact_truth.h"
 
+#include <algorithm>
+
 #include "core/rotation.h"
 
 namespace tacsim::metrics {
+namespace {
 
-TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry) {
+// The measured theta of row i, median of rows i-1..i+1: a rotary read failure (raw 0 -> +14.59
+// deg, system-spec 2.2) is one 25 Hz sample, so it lands in one 20 Hz row at most, and without
+// this the truth's TCP would jump by centimetres and back (a false path length of several cm per
+// failure, and windows counted as not functional).
+double TruthThetaRad(const std::vector<LogRow>& rows, size_t i) {
+  if (i == 0 || i + 1 >= rows.size()) return rows[i].joint_theta_rad;
+  double a = rows[i - 1].joint_theta_rad, b = rows[i].joint_theta_rad,
+         c = rows[i + 1].joint_theta_rad;
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
+}
+
+TrueWallFrame WallFrameAt(const LogRow& contact, double theta_rad, const EeGeometry& geometry) {
   TrueWallFrame frame;
   frame.R_WS = contact.mocap_q_W_wall.toRotationMatrix();
   frame.p_WS =
       ForwardKinematics(geometry, contact.mocap_p_WB, contact.mocap_q_WB.toRotationMatrix(),
-                        contact.joint_d_m, contact.joint_theta_rad)
+                        contact.joint_d_m, theta_rad)
           .p_WO;
   return frame;
+}
+
+}  // namespace
+
+TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry) {
+  return WallFrameAt(contact, contact.joint_theta_rad, geometry);
 }
 
 std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
@@ -20,14 +40,15 @@ std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
   if (t_contact_us < 0) return truth;
   const size_t first = FirstRowAt(rows, t_contact_us);
   if (first >= rows.size()) return truth;
-  const TrueWallFrame frame = TrueWallFrameAt(rows[first], geometry);
+  const TrueWallFrame frame = WallFrameAt(rows[first], TruthThetaRad(rows, first), geometry);
   const double yaw_WS = YawOf(frame.R_WS);
   truth.reserve(rows.size() - first);
   for (size_t i = first; i < rows.size(); ++i) {
     const LogRow& row = rows[i];
     const Eigen::Matrix3d R_WB = row.mocap_q_WB.toRotationMatrix();
     const Eigen::Vector3d p_WO =
-        ForwardKinematics(geometry, row.mocap_p_WB, R_WB, row.joint_d_m, row.joint_theta_rad).p_WO;
+        ForwardKinematics(geometry, row.mocap_p_WB, R_WB, row.joint_d_m, TruthThetaRad(rows, i))
+            .p_WO;
     WallFrameTruth t;
     t.t_us = row.t_us;
     t.p_SO = frame.R_WS.transpose() * (p_WO - frame.p_WS);

@@ -29,7 +29,8 @@ struct TrueWallFrame {
 TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry);
 
 /// Truth in S for every row from the row at t_contact_us on (empty when there is no contact).
-/// S: origin p_WO,true(t_c), orientation the mocap wall's.
+/// S: origin p_WO,true(t_c), orientation the mocap wall's. The measured theta enters the forward
+/// kinematics as the median of the row and its neighbours (rejects rotary read failures).
 std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
                                                int64_t t_contact_us, const EeGeometry& geometry);
 

@@ -47,6 +47,15 @@ class Table {
     }
     return value;
   }
+  // `value` of column `name` rounded to an integer (microseconds, counts), within
+  // +-kMaxLogInteger so that later differences cannot overflow
+  int64_t Integer(double value, const std::string& name, int line) const {
+    if (!(std::abs(value) <= kMaxLogInteger)) {
+      throw std::runtime_error(path_ + ":" + std::to_string(line) + ": column " + name +
+                               ": out of range");
+    }
+    return std::llround(value);
+  }
 
  private:
   std::string path_;
@@ -129,6 +138,11 @@ std::vector<std::string> ReadCsvHeader(const std::string& path) {
 std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOptions& options) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open log");
+  return ParseFlightCsv(in, path, options);
+}
+
+std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
+                                   const FlightCsvOptions& options) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
   const Table table(path, Split(line));
@@ -166,7 +180,7 @@ std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOption
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> f = Split(line);
     LogRow row;
-    row.t_us = Micros(table.Get(f, "t_s", line_number));
+    row.t_us = table.Integer(table.Get(f, "t_s", line_number) * 1e6, "t_s", line_number);
     if (!rows.empty() && row.t_us < previous_t_us) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": t_s goes backwards");
     }
@@ -175,12 +189,16 @@ std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOption
     int64_t mouse[2];
     if (metres) {
       mouse[0] =
-          std::llround(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count);
+          table.Integer(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count,
+                        "tb_mouse_x_m", line_number);
       mouse[1] =
-          std::llround(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count);
+          table.Integer(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count,
+                        "tb_mouse_y_m", line_number);
     } else {
-      mouse[0] = std::llround(table.Get(f, "tb_mouse_x_counts", line_number));
-      mouse[1] = std::llround(table.Get(f, "tb_mouse_y_counts", line_number));
+      mouse[0] = table.Integer(table.Get(f, "tb_mouse_x_counts", line_number), "tb_mouse_x_counts",
+                               line_number);
+      mouse[1] = table.Integer(table.Get(f, "tb_mouse_y_counts", line_number), "tb_mouse_y_counts",
+                               line_number);
     }
     const TrackballAxisMap& map = options.axis_map;
     row.tb_t_us = row.t_us;
@@ -188,11 +206,15 @@ std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOption
     row.tb_counts_z = map.z_sign * mouse[map.z_source];
     // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
     row.joint_t_us =
-        table.Has("joint_t_s") ? Micros(table.Get(f, "joint_t_s", line_number)) : row.t_us;
+        table.Has("joint_t_s")
+            ? table.Integer(table.Get(f, "joint_t_s", line_number) * 1e6, "joint_t_s", line_number)
+            : row.t_us;
     row.joint_d_m = table.Get(f, "joint_d_m", line_number);
     row.joint_theta_rad = -table.Get(f, "joint_theta_code_rad", line_number);
     // EE IMU: gravity-referenced angles of the quaternion, as the simulated EE attitude
-    row.imu_t_us = table.Has("imu_t_s") ? Micros(table.Get(f, "imu_t_s", line_number)) : row.t_us;
+    row.imu_t_us = table.Has("imu_t_s") ? table.Integer(table.Get(f, "imu_t_s", line_number) * 1e6,
+                                                        "imu_t_s", line_number)
+                                        : row.t_us;
     const sensors::GravityAngles angles =
         sensors::GravityAnglesOf(Quaternion(table, f, "imu_", line_number, path));
     row.phi_imu_rad = angles.phi_rad;

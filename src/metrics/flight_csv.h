@@ -5,6 +5,7 @@
 // system-spec section 1 lives here and nowhere else), so `tacsim replay` scores a real flight with
 // the same estimator and metrics as a simulated one.
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -48,5 +49,8 @@ std::vector<std::string> ReadCsvHeader(const std::string& path);
 /// Reads the real-flight CSV; throws std::runtime_error naming file:line (and the column) on
 /// missing columns, non-numbers, times that go backwards, or no contact information.
 std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOptions& options);
+/// ReadFlightCsv on an open stream; `name` is the file name used in the messages.
+std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& name,
+                                   const FlightCsvOptions& options);
 
 }  // namespace tacsim::metrics

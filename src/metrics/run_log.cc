@@ -1,10 +1,13 @@
 #include "metrics/run_log.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -82,8 +85,12 @@ struct Writer {
     // times: exact microseconds written as seconds with 6 decimals
     char text[32];
     if (scale == 1e-6) {
-      std::snprintf(text, sizeof(text), "%lld.%06lld", static_cast<long long>(v / 1000000),
-                    static_cast<long long>(v % 1000000));
+      // sign, then the magnitude: "-0.291231", not "0.-291231" (a replayed real flight can hold
+      // negative times)
+      const unsigned long long magnitude =
+          v < 0 ? 0ull - static_cast<unsigned long long>(v) : static_cast<unsigned long long>(v);
+      std::snprintf(text, sizeof(text), "%s%llu.%06llu", v < 0 ? "-" : "", magnitude / 1000000,
+                    magnitude % 1000000);
     } else {
       std::snprintf(text, sizeof(text), "%lld", static_cast<long long>(v));
     }
@@ -111,19 +118,38 @@ struct Reader {
     const std::string& text = Next(name);
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') {
+    // the whole field (a NUL inside it is not the end)
+    if (text.empty() || end != text.c_str() + text.size()) {
       if (error.empty()) error = std::string("column ") + name + ": not a number '" + text + "'";
     }
     return value;
   }
+  // an integer column (times rounded from seconds, other columns as before: int64 rounded, the
+  // rest truncated); casting a value outside the type, or NaN, would be undefined behaviour
+  template <typename Int>
+  Int ParseInteger(const char* name, double scale, bool round) {
+    const double value = Parse(name) / scale;
+    const double cast = round ? value + (value >= 0 ? 0.5 : -0.5) : value;
+    // [min, 2^digits) and |v| <= 2^53: all bounds are exact in a double
+    const double min =
+        std::max(static_cast<double>(std::numeric_limits<Int>::min()), -kMaxLogInteger);
+    const double end = std::ldexp(1.0, std::numeric_limits<Int>::digits);
+    if (!(cast >= min && cast < end && cast <= kMaxLogInteger)) {
+      if (error.empty()) {
+        error =
+            std::string("column ") + name + ": integer out of range '" + (*fields)[index - 1] + "'";
+      }
+      return 0;
+    }
+    return static_cast<Int>(cast);
+  }
   void operator()(const char* name, double& v) { v = Parse(name); }
   void operator()(const char* name, int64_t& v, double scale) {
-    const double value = Parse(name);
-    v = static_cast<int64_t>(value / scale + (value >= 0 ? 0.5 : -0.5));
+    v = ParseInteger<int64_t>(name, scale, true);
   }
   void operator()(const char* name, int64_t& v) { (*this)(name, v, 1.0); }
-  void operator()(const char* name, int& v) { v = static_cast<int>(Parse(name)); }
-  void operator()(const char* name, uint32_t& v) { v = static_cast<uint32_t>(Parse(name)); }
+  void operator()(const char* name, int& v) { v = ParseInteger<int>(name, 1.0, false); }
+  void operator()(const char* name, uint32_t& v) { v = ParseInteger<uint32_t>(name, 1.0, false); }
   void operator()(const char* name, bool& v) { v = Parse(name) != 0.0; }
 };
 
@@ -167,14 +193,25 @@ void WriteLogCsv(const std::vector<LogRow>& rows, const std::string& path) {
     buffer[writer.used++] = '\n';
     std::fwrite(buffer.data(), 1, writer.used, file);
   }
-  const bool ok = std::fflush(file) == 0 && !std::ferror(file);
-  std::fclose(file);
-  if (!ok) throw std::runtime_error(path + ": write failed (disk full?)");
+  // a full disk shows up at the latest when the buffer is flushed; keep errno's reason
+  errno = 0;
+  const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
+  int reason = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!closed && reason == 0) reason = errno;
+  if (!flushed || !closed) {
+    throw std::runtime_error(path +
+                             ": cannot write log: " + std::strerror(reason != 0 ? reason : EIO));
+  }
 }
 
 std::vector<LogRow> ReadLogCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open log");
+  return ParseLogCsv(in, path);
+}
+
+std::vector<LogRow> ParseLogCsv(std::istream& in, const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
   const std::vector<std::string> header = SplitCsv(line);

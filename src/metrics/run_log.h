@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct LogRow {
   uint32_t fault_flags = 0;  ///< bit i: fault i of the scenario active
 };
 
+/// Largest magnitude of an integer column (times in microseconds, counts) the log readers accept:
+/// 2^53, the last integer a parsed double holds exactly; the difference of two such values
+/// cannot overflow the int64 arithmetic of the estimator and the metrics.
+constexpr double kMaxLogInteger = 9007199254740992.0;
+
 /// Names of the log.csv columns, in order.
 const std::vector<std::string>& LogColumns();
 
@@ -71,7 +77,10 @@ class RunLog {
 
 /// Writes the rows as CSV (full precision, so a replay reproduces the estimate exactly).
 void WriteLogCsv(const std::vector<LogRow>& rows, const std::string& path);
-/// Reads a log.csv written by WriteLogCsv; throws with file:line on malformed input.
+/// Reads a log.csv written by WriteLogCsv; throws std::runtime_error with file:line on malformed
+/// input (and nothing else, whatever the bytes: fuzz/fuzz_log_csv.cc).
 std::vector<LogRow> ReadLogCsv(const std::string& path);
+/// ReadLogCsv on an open stream; `name` is the file name used in the messages.
+std::vector<LogRow> ParseLogCsv(std::istream& in, const std::string& name);
 
 }  // namespace tacsim::metrics

@@ -28,7 +28,8 @@ struct RandomizeParams {
   template <typename A>
   void Serialize(A* a) {
     a->Visit("wall_yaw_deg", &wall_yaw_deg, "+- uniform jitter of wall.yaw_deg [deg]");
-    a->Visit("initial_yaw_deg", &initial_yaw_deg, "+- uniform jitter of the take-off heading [deg]");
+    a->Visit("initial_yaw_deg", &initial_yaw_deg,
+             "+- uniform jitter of the take-off heading [deg]");
     a->Visit("friction", &friction, "+- uniform jitter of wall.friction");
     a->Visit("hinge_rest_deg", &hinge_rest_deg,
              "+- uniform jitter of the revolute EE joint's rest angle on the ground; the encoder "
@@ -41,17 +42,20 @@ struct ExpectBand {
   std::optional<double> min;
   std::optional<double> max;
   std::optional<double> band;
+  std::optional<double> min_length_m;
 
   template <typename A>
   void Serialize(A* a) {
     a->Visit("min", &min, "lower bound");
     a->Visit("max", &max, "upper bound");
     a->Visit("band", &band, "symmetric bound: p10 and p90 inside +-band");
+    a->Visit("min_length_m", &min_length_m,
+             "on/off-track only: check the segment lengths >= this [m] (default: every length)");
   }
 };
 
 struct Scenario {
-  std::string name;        ///< required
+  std::string name;  ///< required
   int64_t seed = 1;
   int trials = 1;
   double duration_s = 120.0;
@@ -66,7 +70,7 @@ struct Scenario {
   estimator::EstimatorParams estimator;
   std::vector<faults::FaultSpec> faults;
   std::map<std::string, ExpectBand> expect;
-  std::string paper_set;   ///< "set1".."set5" when the scenario reproduces a Table II set
+  std::string paper_set;  ///< "set1".."set5" when the scenario reproduces a Table II set
 
   template <typename A>
   void Serialize(A* a) {

@@ -29,7 +29,7 @@ YAML::Node Parse(const std::string& yaml, const std::string& file) {
     // yaml-cpp marks are 0-based, -1 when unknown
     SourceLocation where{file, 0, 0};
     if (e.mark.line >= 0 && e.mark.column >= 0) where = {file, e.mark.line + 1, e.mark.column + 1};
-    throw ScenarioError({Diagnostic{where, "", "malformed YAML: " + e.msg}});
+    throw ScenarioError({Diagnostic{where, "", "malformed YAML: " + YamlErrorText(e)}});
   }
 }
 

@@ -24,6 +24,12 @@ inline const std::vector<std::string>& FaultTypes() {
   return kTypes;
 }
 
+/// Valid `faults[].anchor` values.
+inline const std::vector<std::string>& FaultAnchors() {
+  static const std::vector<std::string> kAnchors = {"run", "contact", "path_start"};
+  return kAnchors;
+}
+
 /// Valid `paper_set` values ("" = not a paper set).
 inline const std::vector<std::string>& PaperSets() {
   static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};

@@ -42,6 +42,8 @@ std::optional<std::vector<PathToken>> ParsePath(const std::string& path) {
       for (const char c : digits) {
         if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
       }
+      // no list has a billion entries, and std::stoull would throw past 2^64
+      if (digits.size() > 9) return std::nullopt;
       tokens.push_back(PathToken{true, "", static_cast<size_t>(std::stoull(digits))});
       i = close + 1;
     }
@@ -155,7 +157,7 @@ void ApplyOverrides(const std::vector<std::string>& overrides, YAML::Node* root,
     try {
       value = YAML::Load(text.substr(equals + 1));
     } catch (const YAML::Exception& e) {
-      applier.Fail(path, "malformed YAML value: " + e.msg);
+      applier.Fail(path, "malformed YAML value: " + YamlErrorText(e));
       continue;
     }
     applier.Apply(*tokens, value, root);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/time.h"
+#include "metrics/expect_check.h"
 #include "scenario/did_you_mean.h"
 #include "scenario/scenario_geometry.h"
 #include "scenario/scenario_keys.h"
@@ -265,6 +266,7 @@ void CheckFaults(const Scenario& s, Checker* c) {
     } else {
       c->OneOf(prefix + ".type", f.type, "fault type", FaultTypes());
     }
+    c->OneOf(prefix + ".anchor", f.anchor, "fault anchor", FaultAnchors());
     c->NonNegative(prefix + ".start_s", f.start_s);
     if (f.end_s >= 0.0 && f.start_s >= 0.0 && !(f.end_s > f.start_s)) {
       c->Error({prefix + ".end_s", prefix + ".start_s", prefix},
@@ -288,6 +290,18 @@ void CheckFaults(const Scenario& s, Checker* c) {
 void CheckExpect(const Scenario& s, Checker* c) {
   for (const auto& [metric, band] : s.expect) {
     const std::string prefix = "expect." + metric;
+    if (!metrics::IsKnownExpectMetric(metric)) {
+      std::string message = "unknown metric '" + metric +
+                            "'; valid: " + JoinWords(metrics::ExpectMetricNames()) +
+                            " (distributions also as NAME@LENGTH, NAME.pXX, NAME@LENGTH.pXX)";
+      const std::string suggestion = ClosestMatch(metric, metrics::ExpectMetricNames());
+      if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+      c->Error(prefix, std::move(message));
+      continue;
+    }
+    if (band.min_length_m && !(*band.min_length_m > 0.0)) {
+      c->Error(prefix + ".min_length_m", "must be > 0, got " + Num(*band.min_length_m));
+    }
     if (!band.min && !band.max && !band.band) {
       c->Error(prefix, "empty band: give min, max or band");
     }

@@ -1,5 +1,7 @@
 #include "scenario/yaml_read_archive.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -63,6 +65,15 @@ bool ReadInteger(const YAML::Node& node, const std::string& path, YamlReadContex
 }
 
 }  // namespace
+
+std::string YamlErrorText(const YAML::Exception& error) {
+  // measured with yaml-cpp 0.7.0: its parser counts several frames per level and stops at 2000
+  if (dynamic_cast<const YAML::DeepRecursion*>(&error) != nullptr) {
+    return "collections nested too deeply (yaml-cpp stops at about 500 levels; a scenario needs "
+           "fewer than 10)";
+  }
+  return error.msg;
+}
 
 YamlReadContext::YamlReadContext(std::string file, const KeyLocations* override_origins,
                                  KeyLocations* locations, std::vector<Diagnostic>* errors)

@@ -203,6 +203,10 @@ class YamlReadArchive {
   std::vector<std::string> known_keys_;  // every key Visit asked for, in Serialize order
 };
 
+/// The explanation of a yaml-cpp parse error: its own message, except for yaml-cpp's guard
+/// against deep nesting (which protects the stack but only says "bad file").
+std::string YamlErrorText(const YAML::Exception& error);
+
 /// Reads a whole document into `*value`: `root` must be a map (or empty: all defaults).
 template <typename T>
 void ReadYamlDocument(const YAML::Node& root, YamlReadContext* context, T* value) {

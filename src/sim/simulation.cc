@@ -97,6 +97,7 @@ Simulation::Simulation(const Scenario& scenario)
   const double trackball_rate = scenario_.sensors.trackball.rate_hz;
   log_.Reserve(static_cast<size_t>(scenario_.duration_s * trackball_rate) + 2);
   result_.events.reserve(256);
+  pending_events_.reserve(1024);
   result_.randomization = randomization_;
   // the unsprung revolute joint rests wherever it was left; the encoder is zeroed at take-off,
   // so this angle becomes a constant theta offset of the whole flight
@@ -114,6 +115,7 @@ void Simulation::Fail(const std::string& reason) {
   result_.ok = false;
   result_.failure = reason;
   result_.failure_time_s = plant_.clock().ToSeconds(tick_);
+  FlushEvents();  // the events of the run so far come before the failure
   result_.events.push_back({plant_.clock().ToMicros(tick_), "run_failed", reason});
   finished_ = true;
 }
@@ -143,20 +145,38 @@ bool Simulation::CheckEnvelope() {
 
 void Simulation::RecordMissionEvents() {
   for (const control::MissionEvent& event : mission_output_.events) {
-    std::string detail;
-    if (event.type == control::MissionEventType::kStateChanged) {
-      detail = std::string(control::ToString(event.from)) + "->" + control::ToString(event.to);
-    }
-    result_.events.push_back({event.t_us, control::ToString(event.type), detail});
+    PendingEvent pending;
+    pending.t_us = event.t_us;
+    pending.mission = event;
+    pending_events_.push_back(pending);
   }
 }
 
 void Simulation::RecordFaultEvents(int64_t t_us) {
   for (int k = 0; k < faults_.transition_count(); ++k) {
-    const faults::FaultTransition& transition = faults_.transition(k);
-    result_.events.push_back(
-        {t_us, transition.started ? "fault_start" : "fault_stop", faults_.Describe(transition)});
+    PendingEvent pending;
+    pending.t_us = t_us;
+    pending.is_fault = true;
+    pending.fault = faults_.transition(k);
+    pending_events_.push_back(pending);
   }
+}
+
+void Simulation::FlushEvents() {
+  for (const PendingEvent& pending : pending_events_) {
+    if (pending.is_fault) {
+      result_.events.push_back({pending.t_us, pending.fault.started ? "fault_start" : "fault_stop",
+                                faults_.Describe(pending.fault)});
+      continue;
+    }
+    const control::MissionEvent& event = pending.mission;
+    std::string detail;
+    if (event.type == control::MissionEventType::kStateChanged) {
+      detail = std::string(control::ToString(event.from)) + "->" + control::ToString(event.to);
+    }
+    result_.events.push_back({pending.t_us, control::ToString(event.type), detail});
+  }
+  pending_events_.clear();  // keeps the capacity
 }
 
 void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
@@ -260,6 +280,10 @@ bool Simulation::Step() {
     if (mission_.ContactStartedThisTick()) {
       odometry_.StartContact(t_us);
       result_.t_contact_us = t_us;
+      faults_.MarkAnchor(faults::FaultAnchor::kContact, tick_);
+    }
+    if (mission_output_.events.Contains(control::MissionEventType::kTrajectoryStarted)) {
+      faults_.MarkAnchor(faults::FaultAnchor::kPathStart, tick_);
     }
     if (mission_output_.events.Contains(control::MissionEventType::kContactLost)) {
       odometry_.StopContact(t_us);
@@ -278,7 +302,7 @@ bool Simulation::Step() {
   if (sensors_.trackball_new(0)) {
     estimator::EstimatorOutput estimate;
     odometry_.OnTrackball(s.trackball[0], &estimate);
-    AppendLogRow(estimate);
+    if (logging_) AppendLogRow(estimate);
   }
 
   const bool motors_off = mission_.done();
@@ -309,6 +333,7 @@ RunResult Simulation::Finish() {
   // windows still open at the end of the run stop here, so every start has its stop
   faults_.StopAll();
   RecordFaultEvents(plant_.clock().ToMicros(tick_));
+  FlushEvents();
   result_.sim_time_s = plant_.clock().ToSeconds(tick_);
   result_.log = log_.rows();
   return result_;

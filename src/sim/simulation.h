@@ -79,6 +79,9 @@ class Simulation {
   /// One tick; false when the run has ended (done, diverged or out of time).
   bool Step();
 
+  /// Log rows on (default) or off; off only to measure what logging costs (`tacsim bench`).
+  void set_logging(bool enabled) { logging_ = enabled; }
+
   const VehiclePlant& plant() const { return plant_; }
   VehiclePlant& plant() { return plant_; }
   const Scenario& scenario() const { return scenario_; }
@@ -86,14 +89,26 @@ class Simulation {
   const estimator::EstimatorOutput& estimate() const { return odometry_.output(); }
   const faults::FaultInjector& fault_injector() const { return faults_; }
   Tick tick() const { return tick_; }
+  /// The result so far; its events are complete only after Finish() (the tick loop records them
+  /// as plain data and turns them into text outside the loop) or a failure.
   const RunResult& result() const { return result_; }
   /// Ends the run early (viewer / renderer).
   RunResult Finish();
 
  private:
+  // an event as the tick loop records it: plain data, no strings, so recording never allocates
+  struct PendingEvent {
+    int64_t t_us = 0;
+    bool is_fault = false;
+    control::MissionEvent mission;  ///< when !is_fault
+    faults::FaultTransition fault;  ///< when is_fault
+  };
+
   void Fail(const std::string& reason);
   void RecordMissionEvents();
   void RecordFaultEvents(int64_t t_us);
+  /// Turns the pending events into result_.events (allocates: outside the tick loop only).
+  void FlushEvents();
   void AppendLogRow(const estimator::EstimatorOutput& estimate);
   bool CheckEnvelope();
 
@@ -115,10 +130,12 @@ class Simulation {
   Tick tick_ = 0;
   bool started_ = false;
   bool finished_ = false;
+  bool logging_ = true;
   control::MissionOutput mission_output_;
   control::PositionSetpoint setpoint_;
   std::array<double, 4> rotor_command_n_{0, 0, 0, 0};
   metrics::RunLog log_;
+  std::vector<PendingEvent> pending_events_;  ///< reserved at construction
   RunResult result_;
 };
 

@@ -34,3 +34,23 @@ set_tests_properties(app.scenario_key_reference_is_current PROPERTIES LABELS uni
 add_test(NAME app.bench_json_has_the_documented_keys
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.cmake)
 set_tests_properties(app.bench_json_has_the_documented_keys PROPERTIES LABELS integration TIMEOUT 300)
+
+# results that cannot be written (a path under a file, /proc, a full disk via /dev/full): exit 1
+# with the path named, no crash, no folder that looks complete
+add_test(NAME app.unwritable_output_exits_1
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
+          -DOUT=${_out}/unwritable -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unwritable_out.cmake)
+set_tests_properties(app.unwritable_output_exits_1 PROPERTIES LABELS integration TIMEOUT 300)
+
+# WriteFileAtomic and PrepareRunFolder on their own (run_folder.cc is part of the tacsim
+# executable, so it is compiled in here; nothing calls MuJoCo)
+tacsim_add_test(NAME app_unit_tests
+  SOURCES run_folder_test.cc ${PROJECT_SOURCE_DIR}/src/app/run_folder.cc
+  LIBS tacsim_sim tacsim_scenario tacsim_metrics nlohmann_json::nlohmann_json
+  LABELS unit)
+
+# `tacsim check` exit codes and messages (regression bands of issue 9)
+add_test(NAME app.check_lists_failed_bands
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
+          -DOUT=${_out}/check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_check_command.cmake)
+set_tests_properties(app.check_lists_failed_bands PROPERTIES LABELS integration TIMEOUT 300)

@@ -21,7 +21,12 @@ add_test(NAME batch.resume_reruns_only_unfinished
 # shards 1/2 and 2/2 merged: the same summary as the unsharded batch
 add_test(NAME batch.merged_shards_match_unsharded
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_shards.sh ${_tacsim} ${_data} ${_out}/shards)
+# -j 1 and -j 2 give bit-identical logs
+add_test(NAME batch.logs_identical_across_job_counts
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DDATA=${_data} -DOUT=${_out}/jobs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_jobs_determinism.cmake)
 
 set_tests_properties(batch.small_batch_end_to_end batch.failed_runs_are_reported
+  batch.logs_identical_across_job_counts
   batch.bad_scenario_does_not_start batch.resume_reruns_only_unfinished
   batch.merged_shards_match_unsharded PROPERTIES LABELS integration TIMEOUT 300)

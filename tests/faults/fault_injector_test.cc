@@ -43,6 +43,45 @@ TEST(FaultInjector, WindowOpensAndClosesOnTheTickClockWithOneTransitionEach) {
   EXPECT_EQ(stops, std::vector<Tick>{2500});
 }
 
+TEST(FaultInjector, AnchoredWindowCountsFromItsEventAndStaysClosedBeforeIt) {
+  FaultSpec at_contact = Spec("slip", 0.5, 1.5);
+  at_contact.anchor = "contact";
+  FaultSpec at_path = Spec("tick_loss", 0.0, -1.0);
+  at_path.anchor = "path_start";
+  FaultInjector injector({at_contact, at_path}, kRateHz, 1);
+  const Tick contact_tick = 1700, path_tick = 3000;
+  for (Tick tick = 0; tick < 5000; ++tick) {
+    injector.Update(tick, Due(tick));
+    const bool slip_open = tick >= contact_tick + 500 && tick < contact_tick + 1500;
+    const bool loss_open = tick >= path_tick;
+    EXPECT_EQ(injector.active_flags(), (slip_open ? 1u : 0u) | (loss_open ? 2u : 0u))
+        << "tick " << tick << ": slip window is [contact + 0.5 s, contact + 1.5 s), tick loss "
+        << "from the path start on";
+    // the events are reported after the tick's Update, as Simulation::Step does
+    if (tick == contact_tick) injector.MarkAnchor(FaultAnchor::kContact, tick);
+    if (tick == path_tick - 1) injector.MarkAnchor(FaultAnchor::kPathStart, tick + 1);
+    // a later report of the same event does not move the window
+    if (tick == contact_tick + 200) injector.MarkAnchor(FaultAnchor::kContact, tick);
+  }
+}
+
+TEST(FaultInjector, WindowAnchoredToAnEventThatNeverHappensNeverOpens) {
+  FaultSpec spec = Spec("slip", 0.0, -1.0);
+  spec.anchor = "path_start";
+  FaultInjector injector({spec}, kRateHz, 1);
+  for (Tick tick = 0; tick < 3000; ++tick) {
+    injector.Update(tick, Due(tick));
+    ASSERT_EQ(injector.active_flags(), 0u) << "tick " << tick;
+  }
+  injector.Reset();
+  injector.MarkAnchor(FaultAnchor::kPathStart, 10);
+  injector.Update(10, Due(10));
+  EXPECT_EQ(injector.active_flags(), 1u) << "opens at its anchor";
+  injector.Reset();
+  injector.Update(11, Due(11));
+  EXPECT_EQ(injector.active_flags(), 0u) << "Reset forgets the anchors";
+}
+
 TEST(FaultInjector, OpenWindowStopsAtStopAllAndFlagsUseOneBitPerFault) {
   FaultInjector injector({Spec("sensor_bias", 0.0), Spec("tick_loss", 0.5, -1.0, 0.0)}, kRateHz, 1);
   injector.Update(0, Due(0));
@@ -194,6 +233,12 @@ TEST(FaultInjector, DescribesTransitionsForEvents) {
   for (Tick tick = 1; tick <= 200; ++tick) injector.Update(tick, Due(tick));
   ASSERT_EQ(injector.transition_count(), 1);
   EXPECT_EQ(injector.Describe(injector.transition(0)), "faults[0] sample_drop hits=4");
+}
+
+TEST(FaultInjector, RejectsUnknownAnchors) {
+  FaultSpec spec = Spec("slip");
+  spec.anchor = "landing";
+  EXPECT_THROW(FaultInjector({spec}, kRateHz, 1), std::invalid_argument);
 }
 
 TEST(FaultInjector, RejectsUnknownTypesAndTooManyFaults) {

@@ -7,11 +7,13 @@ tacsim_add_test(NAME metrics_unit_tests
     statistics_test.cc
     track_errors_test.cc
     coverage_test.cc
+    expect_check_test.cc
     run_metrics_test.cc
     contact_phase_test.cc
     calibration_test.cc
     flight_csv_test.cc
     report_test.cc
+    log_csv_test.cc
   LIBS tacsim_metrics
   LABELS unit)
 

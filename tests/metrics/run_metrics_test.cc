@@ -31,6 +31,18 @@ TEST(RunMetricsTest, PerfectEstimateScoresZeroErrorsAndFullCoverage) {
   EXPECT_EQ(m.track_errors[7].segments, 1) << "segments of 1 m in 1.2 m";
 }
 
+TEST(RunMetricsTest, IsolatedRotaryReadFailuresDoNotMoveTheTruth) {
+  // a read failure logs theta = +14.59 deg for one row; the truth's forward kinematics must not
+  // follow it (the estimate is perfect, so the path lengths and the coverage must stay exact)
+  const std::vector<Eigen::Vector2d> truth = test::Line(1.2, 0.11);
+  std::vector<LogRow> rows = test::MakeLog(truth, truth);
+  for (size_t i = 20; i + 1 < rows.size(); i += 37) rows[i].joint_theta_rad = 14.59 * kDeg;
+  const RunMetrics m = ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{});
+  EXPECT_NEAR(m.path_length_true_m, 218 * 0.0055, 1e-9) << "path_length_true_m";
+  EXPECT_NEAR(m.coverage_pct, 100.0, 1e-9) << "coverage_pct";
+  EXPECT_NEAR(m.track_errors[1].on_track_pct.p90, 0.0, 1e-9) << "on_track_pct p90 at 0.1 m";
+}
+
 TEST(RunMetricsTest, YawErrorIsEstimateMinusTruthMeanOverTheContactPhase) {
   // the joint reads theta but the body is aligned with the wall (theta_true = 0): the estimate
   // gamma_SB = -theta is off by -theta

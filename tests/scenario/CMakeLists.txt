@@ -7,5 +7,6 @@ tacsim_add_test(NAME scenario_unit_tests
     scenario_write_test.cc
     scenario_reference_test.cc
     malformed_corpus_test.cc
+    fuzz_findings_test.cc
   LIBS tacsim_scenario
   LABELS unit)

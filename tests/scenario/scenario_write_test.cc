@@ -74,8 +74,11 @@ GTEST_TEST(ScenarioWriteTest, TrickyValuesRoundTripExactly) {
   s.mission.trajectory.speed_mps = 0.123456789012345678;
   s.paper_set = "set5";
   s.faults[1].end_s = 1e20;
-  s.expect["with space: colon"].max = -2.5;
-  s.expect["true"].band = 0.0;
+  // map keys with YAML-significant characters (the bool-like and spaced keys of the archive are
+  // covered in yaml_read_archive_test; expect: only takes metric names)
+  s.expect["on_track_pct@0.1.p90"].max = -2.5;
+  s.expect["off_track_pct"].band = 0.0;
+  s.expect["off_track_pct"].min_length_m = 0.25;
   const Scenario again = RoundTrip(s);
   EXPECT_EQ(FieldList::Of(again), FieldList::Of(s)) << ScenarioToYaml(s);
 }

@@ -9,7 +9,16 @@
 #include "sensors/sensor_suite.h"
 #include "synthetic_truth.h"
 
-#if defined(__GLIBC__)
+// sanitizers own malloc (interposing it as well breaks their runtime): gcc says so with
+// __SANITIZE_ADDRESS__, clang 14 only through __has_feature
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define TACSIM_SANITIZED_MALLOC 1
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && \
+    !defined(TACSIM_SANITIZED_MALLOC)
+#define TACSIM_COUNT_MALLOC 1
 extern "C" {
 void* __libc_malloc(size_t size);
 void* __libc_calloc(size_t count, size_t size);
@@ -55,8 +64,8 @@ namespace tacsim::sensors {
 namespace {
 
 TEST(SensorSuiteAllocationTest, UpdateDoesNotAllocate) {
-#if !defined(__GLIBC__)
-  GTEST_SKIP() << "allocation counting needs glibc";
+#if !defined(TACSIM_COUNT_MALLOC)
+  GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
 #else
   SensorParams params;
   params.trackball.packet_clamp = true;

@@ -7,3 +7,8 @@ tacsim_add_test(NAME closed_loop_integration_tests
   LIBS tacsim_sim tacsim_scenario
   LABELS integration
   TIMEOUT 600)
+# the whole tick loop allocates nothing after initialisation (operator new / malloc counting hooks)
+tacsim_add_test(NAME loop_alloc_tests
+  SOURCES loop_alloc_test.cc
+  LIBS tacsim_sim tacsim_scenario
+  LABELS integration)

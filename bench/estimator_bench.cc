@@ -1,0 +1,83 @@
+// TactileOdometry, one 20 Hz trackball sample with the inputs it holds (joints, EE and body
+// attitude), on a realistic contact: the ball rolling along the wall at 0.1 m/s with a slight
+// vertical wobble (about 36 counts per sample along x_O), d near -3 mm, theta and phi_IMU
+// drifting by a degree. Args: median window (1 = off, 3 = the paper's median).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "estimator/tactile_odometry.h"
+
+namespace tacsim::estimator {
+namespace {
+
+constexpr int kTraceSamples = 2400;  // 120 s at 20 Hz; the benchmark cycles through it
+constexpr int64_t kSamplePeriodUs = 50000;
+constexpr double kPi = 3.14159265358979323846;
+
+struct SampleInputs {
+  int64_t m_x = 0, m_z = 0;  // count increments of the sample
+  double d_m = 0.0, theta_rad = 0.0, phi_rad = 0.0, theta_imu_rad = 0.0;
+};
+
+std::vector<SampleInputs> MakeTrace() {
+  const double k_m_per_count = kPi * 0.019 / 425.0;
+  std::vector<SampleInputs> trace(kTraceSamples);
+  double carry_x = 0.0, carry_z = 0.0;
+  for (int i = 0; i < kTraceSamples; ++i) {
+    const double t_s = 0.05 * i;
+    // travel of one sample in the O axes, quantised with the remainder carried
+    carry_x += 0.1 * 0.05 / k_m_per_count;
+    carry_z += 0.01 * std::sin(0.5 * t_s) * 0.05 / k_m_per_count;
+    SampleInputs& s = trace[i];
+    s.m_x = std::llround(carry_x);
+    s.m_z = std::llround(carry_z);
+    carry_x -= static_cast<double>(s.m_x);
+    carry_z -= static_cast<double>(s.m_z);
+    s.d_m = -0.003 + 0.0002 * std::sin(3.0 * t_s);
+    s.theta_rad = 0.02 * std::sin(0.2 * t_s);
+    s.phi_rad = 0.017 * std::sin(0.1 * t_s);
+    s.theta_imu_rad = 0.05 + 0.005 * std::sin(0.3 * t_s);
+  }
+  return trace;
+}
+
+void BM_OdometrySample(benchmark::State& state) {
+  EstimatorParams params;
+  params.median_window = static_cast<int>(state.range(0));
+  TactileOdometry odometry(params);
+  const std::vector<SampleInputs> trace = MakeTrace();
+  TrackballSample ball;
+  JointSample joints;
+  AttitudeSample attitude;
+  EstimatorOutput out;
+  odometry.OnTrackball(ball, &out);  // the baseline sample at t_c
+  odometry.StartContact(0);
+  int64_t k = 0;
+  for (auto _ : state) {
+    const SampleInputs& s = trace[k % kTraceSamples];
+    ++k;
+    const int64_t t_us = k * kSamplePeriodUs;
+    joints.t_us = t_us;
+    joints.d_m = s.d_m;
+    joints.theta_rad = s.theta_rad;
+    attitude.t_us = t_us;
+    attitude.phi_rad = s.phi_rad;
+    attitude.theta_rad = s.theta_imu_rad;
+    odometry.OnJoints(joints);
+    odometry.OnEeAttitude(attitude);
+    odometry.OnBodyAttitude(attitude);
+    ball.t_us = t_us;
+    ball.counts_x += s.m_x;
+    ball.counts_z += s.m_z;
+    odometry.OnTrackball(ball, &out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OdometrySample)->ArgName("median_window")->Arg(1)->Arg(3);
+
+}  // namespace
+}  // namespace tacsim::estimator

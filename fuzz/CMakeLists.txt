@@ -1,0 +1,19 @@
+# libFuzzer targets (TACSIM_BUILD_FUZZERS=ON, clang; scripts/fuzz builds and runs them). Every
+# tacsim library of this build is instrumented by cmake/TacsimSanitizers.cmake (coverage, ASan,
+# UBSan); only these executables link libFuzzer's main.
+function(tacsim_add_fuzzer name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  tacsim_target_warnings(${name})
+endfunction()
+
+# scenario text -> Scenario + validation: only ScenarioError may come out
+# seeds: scenarios/**/*.yaml, tests/scenario/malformed, fuzz/corpus/scenario
+tacsim_add_fuzzer(fuzz_scenario tacsim_scenario)
+
+# tacsim log.csv and real-flight CSV -> rows -> estimator replay and metrics (tacsim replay)
+# seeds: fuzz/corpus/log_csv
+tacsim_add_fuzzer(fuzz_log_csv tacsim_metrics)
+
+add_custom_target(fuzzers DEPENDS fuzz_scenario fuzz_log_csv)

@@ -1,0 +1,30 @@
+#include "app/test_switches.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+namespace tacsim::app {
+
+estimator::EstimatorSabotage EstimatorSabotageFromEnvironment() {
+  const char* value = std::getenv("TACSIM_TEST_BREAK_ESTIMATOR");
+  if (value == nullptr || *value == '\0') return estimator::EstimatorSabotage::kNone;
+  const std::string name = value;
+  estimator::EstimatorSabotage sabotage;
+  if (name == "theta_sign") {
+    sabotage = estimator::EstimatorSabotage::kThetaSign;
+  } else if (name == "k_scale_5pct") {
+    sabotage = estimator::EstimatorSabotage::kKScale5Pct;
+  } else if (name == "phi_offset_2deg") {
+    sabotage = estimator::EstimatorSabotage::kPhiOffset2Deg;
+  } else {
+    throw std::invalid_argument("TACSIM_TEST_BREAK_ESTIMATOR: unknown value '" + name +
+                                "'; valid values: theta_sign, k_scale_5pct, phi_offset_2deg");
+  }
+  std::cerr << "tacsim: warning: TACSIM_TEST_BREAK_ESTIMATOR=" << name
+            << ": the estimator is broken on purpose (regression self-test)\n";
+  return sabotage;
+}
+
+}  // namespace tacsim::app

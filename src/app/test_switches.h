@@ -1,0 +1,17 @@
+#pragma once
+// Test-only switches of the `tacsim` binary, set through the environment so no scenario or
+// command-line user can hit them by accident.
+//
+//   TACSIM_TEST_BREAK_ESTIMATOR=theta_sign|k_scale_5pct|phi_offset_2deg
+//       breaks the estimator on purpose (estimator::EstimatorSabotage); ctest -L regression
+//       runs the nominal bands with each and requires `tacsim check` to fail.
+
+#include "estimator/estimator_params.h"
+
+namespace tacsim::app {
+
+/// The sabotage asked for by TACSIM_TEST_BREAK_ESTIMATOR (kNone when unset). Prints a warning
+/// to stderr when set; throws std::invalid_argument on an unknown value.
+estimator::EstimatorSabotage EstimatorSabotageFromEnvironment();
+
+}  // namespace tacsim::app

@@ -1,0 +1,27 @@
+# The same batch with -j 1 and -j 2: every run's log.csv is bit-identical (one process per run,
+# no threads inside a run, every random stream from (seed, stream id)).
+file(REMOVE_RECURSE ${OUT})
+foreach(jobs 1 2)
+  execute_process(COMMAND ${TACSIM} batch ${DATA}/tiny_a.yaml ${DATA}/tiny_b.yaml -j ${jobs}
+                          --out ${OUT}/j${jobs}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "tacsim batch -j ${jobs} exited ${rc}: ${out}${err}")
+  endif()
+endforeach()
+file(GLOB logs RELATIVE ${OUT}/j1 ${OUT}/j1/*/log.csv)
+list(LENGTH logs n)
+if(n LESS 4)
+  message(FATAL_ERROR "expected 4 run logs in the -j 1 batch, found ${n}")
+endif()
+foreach(log IN LISTS logs)
+  file(SHA256 ${OUT}/j1/${log} a)
+  if(NOT EXISTS ${OUT}/j2/${log})
+    message(FATAL_ERROR "${log} is missing from the -j 2 batch")
+  endif()
+  file(SHA256 ${OUT}/j2/${log} b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${log} differs between the -j 1 and the -j 2 batch")
+  endif()
+endforeach()
+message(STATUS "${n} logs bit-identical across -j 1 and -j 2")

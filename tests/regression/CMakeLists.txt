@@ -1,0 +1,38 @@
+# Regression suite (label regression): the paper sets (nominal, short trials) and the fault
+# scenarios meet their expect: bands, and the bands catch a broken estimator.
+set(_tacsim $<TARGET_FILE:tacsim>)
+set(_scenarios ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/check_bands.cmake)
+
+file(GLOB _nominal ${_scenarios}/paper_set*_nominal.yaml)
+string(REPLACE ";" "," _nominal "${_nominal}")
+add_test(NAME regression.paper_sets_nominal_meet_bands
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_nominal}" -DOUT=${_out}/nominal
+          -DEXPECT=pass -P ${_check})
+
+file(GLOB _faults ${PROJECT_SOURCE_DIR}/scenarios/faults/*.yaml)
+string(REPLACE ";" "," _faults "${_faults}")
+add_test(NAME regression.fault_scenarios_degrade_as_documented
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_faults}" -DOUT=${_out}/faults
+          -DEXPECT=pass -P ${_check})
+
+# the suite's self-test: each deliberate estimator defect must fail the nominal bands (sets 2
+# and 4: aligned, one of them through a 10 deg alignment)
+set(_subset ${_scenarios}/paper_set2_nominal.yaml,${_scenarios}/paper_set4_nominal.yaml)
+foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset_2deg;off_track_pct")
+  list(GET _case 0 _break)
+  list(GET _case 1 _metric)
+  add_test(NAME regression.catches_broken_estimator_${_break}
+    COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
+            -DOUT=${_out}/broken_${_break} -DEXPECT=fail -DBREAK=${_break} -DMUST_FAIL=${_metric}
+            -P ${_check})
+  list(APPEND _broken regression.catches_broken_estimator_${_break})
+endforeach()
+
+set_tests_properties(regression.paper_sets_nominal_meet_bands
+  regression.fault_scenarios_degrade_as_documented ${_broken}
+  PROPERTIES LABELS regression TIMEOUT 600)
+# each runs a -j 2 batch: let ctest count them as two processors
+set_tests_properties(regression.paper_sets_nominal_meet_bands
+  regression.fault_scenarios_degrade_as_documented ${_broken} PROPERTIES PROCESSORS 2)
