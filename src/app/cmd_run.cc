@@ -4,8 +4,8 @@
 
 #include "app/commands.h"
 #include "app/run_folder.h"
-#include "app/test_switches.h"
 #include "app/run_video.h"
+#include "app/test_switches.h"
 #include "scenario/diagnostics.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"

@@ -9,16 +9,8 @@
 #include "sensors/sensor_suite.h"
 #include "synthetic_truth.h"
 
-// sanitizers own malloc (interposing it as well breaks their runtime): gcc says so with
-// __SANITIZE_ADDRESS__, clang 14 only through __has_feature
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define TACSIM_SANITIZED_MALLOC 1
-#endif
-#endif
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && \
-    !defined(TACSIM_SANITIZED_MALLOC)
-#define TACSIM_COUNT_MALLOC 1
+#include "common/malloc_interposition.h"
+#if defined(TACSIM_COUNT_MALLOC)
 extern "C" {
 void* __libc_malloc(size_t size);
 void* __libc_calloc(size_t count, size_t size);

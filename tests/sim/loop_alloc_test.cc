@@ -47,8 +47,8 @@ __attribute__((noinline)) void CountAllocation(long* counter) {
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define TACSIM_COUNT_MALLOC 1
+#include "common/malloc_interposition.h"
+#if defined(TACSIM_COUNT_MALLOC)
 extern "C" {
 void* __libc_malloc(size_t size);
 void* __libc_calloc(size_t count, size_t size);
