@@ -5,9 +5,8 @@
 
 #include <cstddef>
 
-#include "odometry_rig.h"
-
 #include "common/malloc_interposition.h"
+#include "odometry_rig.h"
 #if defined(TACSIM_COUNT_MALLOC)
 extern "C" void* __libc_malloc(size_t size);
 extern "C" void* __libc_calloc(size_t n, size_t size);

@@ -5,11 +5,10 @@
 
 #include <cstddef>
 
+#include "common/malloc_interposition.h"
 #include "core/rotation.h"
 #include "sensors/sensor_suite.h"
 #include "synthetic_truth.h"
-
-#include "common/malloc_interposition.h"
 #if defined(TACSIM_COUNT_MALLOC)
 extern "C" {
 void* __libc_malloc(size_t size);

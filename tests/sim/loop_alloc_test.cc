@@ -44,10 +44,9 @@ __attribute__((noinline)) void CountAllocation(long* counter) {
 #include <Eigen/Core>
 #include <string>
 
+#include "common/malloc_interposition.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
-
-#include "common/malloc_interposition.h"
 #if defined(TACSIM_COUNT_MALLOC)
 extern "C" {
 void* __libc_malloc(size_t size);
