@@ -35,6 +35,7 @@ add_subdirectory(src/app)
 if(TACSIM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+include(TacsimInstall)  # cmake --install, the build tree's share/tacsim, find_package(tacsim)
 
 if(TACSIM_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "metrics/report_figures.h"
+#include "sim/share_dir.h"
 
 extern char** environ;
 
@@ -46,7 +46,7 @@ PlotRunner::PlotRunner(std::string python, std::string scripts_dir)
   }
   if (scripts_dir_.empty()) {
     const char* env = std::getenv("TACSIM_SCRIPTS_DIR");
-    scripts_dir_ = env != nullptr && *env != '\0' ? env : metrics::DefaultPlotScriptsDir();
+    scripts_dir_ = env != nullptr && *env != '\0' ? env : sim::FindShareDir("scripts");
   }
 }
 
@@ -55,7 +55,9 @@ bool PlotRunner::Available() {
   available_ = 0;
   std::error_code error;
   if (!fs::exists(fs::path(scripts_dir_) / "plot_common.py", error)) {
-    error_ = "plot scripts not found in " + scripts_dir_ + " (set --scripts or TACSIM_SCRIPTS_DIR)";
+    const std::string where =
+        scripts_dir_.empty() ? "../share/tacsim/scripts beside the tacsim binary" : scripts_dir_;
+    error_ = "plot scripts not found in " + where + " (set --scripts or TACSIM_SCRIPTS_DIR)";
     return false;
   }
   const int status =

@@ -11,7 +11,8 @@ namespace tacsim::app {
 class PlotRunner {
  public:
   /// `python` and `scripts_dir` empty: $TACSIM_PYTHON, else /usr/bin/python3 when it exists, else
-  /// python3 on PATH; $TACSIM_SCRIPTS_DIR, else the source tree's scripts/.
+  /// python3 on PATH; $TACSIM_SCRIPTS_DIR, else share/tacsim/scripts next to the
+  /// binary (sim::FindShareDir).
   PlotRunner(std::string python, std::string scripts_dir);
 
   /// Checks once that python imports matplotlib and numpy and that the scripts exist; false (and

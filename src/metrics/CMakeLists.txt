@@ -3,6 +3,3 @@
 # scored.
 tacsim_library(tacsim_metrics tacsim_core tacsim_estimator tacsim_control tacsim_sensors
                nlohmann_json::nlohmann_json)
-# where `tacsim report` finds scripts/plot_*.py unless told otherwise
-target_compile_definitions(tacsim_metrics PRIVATE
-                           TACSIM_DEFAULT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

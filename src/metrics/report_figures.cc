@@ -36,14 +36,6 @@ class Unwrapper {
 
 }  // namespace
 
-const char* DefaultPlotScriptsDir() {
-#ifdef TACSIM_DEFAULT_SCRIPTS_DIR
-  return TACSIM_DEFAULT_SCRIPTS_DIR;
-#else
-  return "scripts";
-#endif
-}
-
 std::string Fig6SegmentsCsv(const std::vector<ReportRun>& runs) {
   std::ostringstream o;
   o << "variant,scenario,run,length_m,on_track_m,off_track_m,on_track_pct,off_track_pct,"

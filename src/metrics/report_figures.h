@@ -12,9 +12,6 @@
 
 namespace tacsim::metrics {
 
-/// Folder of scripts/plot_*.py in the source tree this binary was built from.
-const char* DefaultPlotScriptsDir();
-
 /// A scored run as the figures need it.
 struct FigureRun {
   std::string label;  ///< run folder name

@@ -2,4 +2,3 @@
 # The only library that touches MuJoCo.
 tacsim_library(tacsim_sim tacsim_scenario_types tacsim_estimator tacsim_control tacsim_sensors
                tacsim_faults tacsim_metrics mujoco::mujoco nlohmann_json::nlohmann_json)
-target_compile_definitions(tacsim_sim PUBLIC TACSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -9,6 +9,7 @@
 
 #include "core/airframe.h"
 #include "core/rotation.h"
+#include "sim/share_dir.h"
 
 namespace tacsim::sim {
 namespace {
@@ -70,6 +71,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
   const EndEffectorParams& ee = spec.end_effector;
   const WallParams& wall = spec.wall;
   const double dt_s = 1.0 / spec.physics.rate_hz;
+  const std::string model_dir = spec.model_dir.empty() ? DefaultModelDir() : spec.model_dir;
 
   // wall frame: the surface orientation of S, Rz(pi + yaw) (y_S = -y_W at yaw 0)
   const double wall_yaw_rad = kPi + wall.yaw_deg * kDegToRad;
@@ -82,7 +84,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
       {"wall_half_size", Vec(wall.width_m / 2, wall_thickness_m / 2, wall.height_m / 2)},
       {"mu", Num(wall.friction)},
   };
-  const std::string wall_path = spec.model_dir + "/wall.xml";
+  const std::string wall_path = model_dir + "/wall.xml";
   const std::string wall_xml = FillTemplate(ReadFile(wall_path), wall_values, wall_path);
 
   // end-effector points in B (d = 0, theta = 0) for the centre-of-mass balance
@@ -150,7 +152,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
     values.push_back({id + "y", Num(rotors[i].y_m)});
     values.push_back({id + "k", Num(rotors[i].yaw_sign * vehicle.rotor_torque_coeff_m)});
   }
-  const std::string quad_path = spec.model_dir + "/tactile_quad.xml";
+  const std::string quad_path = model_dir + "/tactile_quad.xml";
   return FillTemplate(ReadFile(quad_path), values, quad_path);
 }
 

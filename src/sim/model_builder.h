@@ -19,7 +19,8 @@ struct ModelSpec {
   EeGeometry geometry;
   double sensing_ball_diameter_m = 0.019;
   double second_ball_diameter_m = 0.013;
-  std::string model_dir = TACSIM_MODEL_DIR;  ///< folder holding tactile_quad.xml and wall.xml
+  /// folder holding tactile_quad.xml and wall.xml; empty = DefaultModelDir() (sim/share_dir.h)
+  std::string model_dir;
 };
 
 /// Fills the {{key}} markers of the model pieces. Throws std::runtime_error naming the file when a

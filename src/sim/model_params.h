@@ -11,7 +11,7 @@ struct PhysicsParams {
   int rate_hz = 1000;                 ///< physics step rate; must divide 1 MHz
   double contact_solref_steps = 2.0;  ///< ball-wall solref time constant in physics steps
   std::array<double, 3> contact_solimp{0.95, 0.99, 0.0001};  ///< ball-wall solimp
-  std::string model_dir;  ///< folder of the MJCF pieces; empty = the built-in models/
+  std::string model_dir;  ///< folder of the MJCF pieces; empty = sim::DefaultModelDir()
 
   template <typename A>
   void Serialize(A* a) {
@@ -20,7 +20,8 @@ struct PhysicsParams {
              "ball-wall contact time constant in physics steps (2 = MuJoCo's safe minimum)");
     a->Visit("contact_solimp", &contact_solimp, "ball-wall contact solimp (dmin, dmax, width [m])");
     a->Visit("model_dir", &model_dir,
-             "folder with tactile_quad.xml and wall.xml; empty = tacsim's models/");
+             "folder with tactile_quad.xml and wall.xml; empty = $TACSIM_MODEL_DIR, else "
+             "share/tacsim/models next to the tacsim binary");
   }
 };
 

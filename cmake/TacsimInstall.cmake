@@ -1,0 +1,64 @@
+# The install layout, its mirror in the build tree, and the exported CMake package.
+#
+#   <prefix>/bin/tacsim
+#   <prefix>/share/tacsim/{models,scripts,scenarios}   found by the binary from its own location
+#   <prefix>/include/tacsim/{core,estimator,control}    the onboard headers
+#   <prefix>/lib/libtacsim_{core,estimator,control}.a
+#   <prefix>/lib/cmake/tacsim/                          find_package(tacsim): tacsim::core,
+#                                                        tacsim::estimator, tacsim::control
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Build tree: <build>/share/tacsim mirrors the installed share folder, so build/src/app/tacsim
+# and the test binaries find the models and plot scripts the way an installed binary does
+# (sim/share_dir.h); copied at configure time, re-copied whenever a source file changes.
+set(TACSIM_STAGE_DIR "${PROJECT_BINARY_DIR}/share/tacsim")
+file(GLOB _tacsim_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.xml")
+file(GLOB _tacsim_plot_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scripts/plot_*.py")
+foreach(_file IN LISTS _tacsim_models)
+  get_filename_component(_name "${_file}" NAME)
+  configure_file("${_file}" "${TACSIM_STAGE_DIR}/models/${_name}" COPYONLY)
+endforeach()
+foreach(_file IN LISTS _tacsim_plot_scripts)
+  get_filename_component(_name "${_file}" NAME)
+  configure_file("${_file}" "${TACSIM_STAGE_DIR}/scripts/${_name}" COPYONLY)
+endforeach()
+
+# the share folder must sit at <bindir>/../share for the binary to find it
+if(NOT CMAKE_INSTALL_BINDIR STREQUAL "bin" OR NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
+  message(WARNING "tacsim finds its data at <bin>/../share/tacsim; CMAKE_INSTALL_BINDIR="
+                  "${CMAKE_INSTALL_BINDIR} and CMAKE_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR} "
+                  "need TACSIM_MODEL_DIR and TACSIM_SCRIPTS_DIR at run time")
+endif()
+
+install(TARGETS tacsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${_tacsim_models} "${PROJECT_SOURCE_DIR}/models/README.md"
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/models)
+install(FILES ${_tacsim_plot_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scripts)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/" DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scenarios
+        FILES_MATCHING PATTERN "*.yaml")
+
+# The onboard libraries: what a companion computer links (Eigen only; no MuJoCo, yaml-cpp or GL,
+# which tests/build_isolation and the package test check).
+set(_tacsim_onboard tacsim_core tacsim_estimator tacsim_control)
+set_target_properties(tacsim_core PROPERTIES EXPORT_NAME core)
+set_target_properties(tacsim_estimator PROPERTIES EXPORT_NAME estimator)
+set_target_properties(tacsim_control PROPERTIES EXPORT_NAME control)
+foreach(_dir core estimator control)
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/${_dir}/"
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(TARGETS ${_tacsim_onboard} EXPORT tacsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim)
+set(TACSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tacsim)
+install(EXPORT tacsimTargets NAMESPACE tacsim:: DESTINATION ${TACSIM_CMAKE_DIR})
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/tacsimConfig.cmake.in"
+                              "${PROJECT_BINARY_DIR}/tacsimConfig.cmake"
+                              INSTALL_DESTINATION ${TACSIM_CMAKE_DIR})
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/tacsimConfig.cmake"
+              "${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"
+        DESTINATION ${TACSIM_CMAKE_DIR})

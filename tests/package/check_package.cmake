@@ -1,0 +1,96 @@
+# Installs the build tree into a temporary prefix, moves that prefix, and checks that
+#   1. the install holds the binary, the model templates, the plot scripts, the example
+#      scenarios, the onboard headers and the CMake package;
+#   2. the moved binary flies a short scenario with the models of its own prefix (a marker
+#      comment put into the moved wall.xml must show up in the run's model.xml), with
+#      TACSIM_MODEL_DIR unset and from a working directory outside the source tree;
+#   3. a lone copy of the binary says how to point it at the models, and runs with
+#      TACSIM_MODEL_DIR;
+#   4. `tacsim report` of the moved prefix finds its plot scripts;
+#   5. an out-of-tree consumer builds against the moved package with find_package(tacsim) and
+#      its odometry matches the analytic answer.
+# Inputs: -DBUILD_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
+cmake_minimum_required(VERSION 3.16)
+
+function(expect_ok what result)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "${what} failed (exit ${result}):\n${ARGN}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(prefix "${WORK}/prefix")
+set(moved "${WORK}/moved")
+
+# 1. install
+execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("cmake --install ${BUILD_DIR} --prefix ${prefix}" "${rc}" "${out}${err}")
+foreach(file bin/tacsim share/tacsim/models/tactile_quad.xml share/tacsim/models/wall.xml
+        share/tacsim/scripts/plot_common.py share/tacsim/scripts/plot_fig6_track_errors.py
+        share/tacsim/scenarios/examples/quick_line.yaml share/tacsim/scenarios/paper/set2_line_0deg.yaml
+        include/tacsim/estimator/tactile_odometry.h include/tacsim/control/mixer.h
+        include/tacsim/core/samples.h lib/cmake/tacsim/tacsimConfig.cmake
+        lib/cmake/tacsim/tacsimConfigVersion.cmake lib/cmake/tacsim/tacsimTargets.cmake)
+  if(NOT EXISTS "${prefix}/${file}")
+    message(FATAL_ERROR "the install has no ${file} (prefix ${prefix})")
+  endif()
+endforeach()
+file(GLOB_RECURSE leaked RELATIVE "${prefix}" "${prefix}/include/*mujoco*" "${prefix}/include/*yaml*")
+if(leaked)
+  message(FATAL_ERROR "the install's onboard headers include simulator headers: ${leaked}")
+endif()
+
+# 2. the moved prefix runs a short scenario from its own models
+file(RENAME "${prefix}" "${moved}")
+set(marker "tacsim package test: models of the moved prefix")
+file(APPEND "${moved}/share/tacsim/models/wall.xml" "<!-- ${marker} -->\n")
+set(scenario "${moved}/share/tacsim/scenarios/examples/quick_line.yaml")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=TACSIM_MODEL_DIR --unset=TACSIM_SCRIPTS_DIR
+                        "${moved}/bin/tacsim" run "${scenario}" --set duration_s=2 --out "${WORK}/run"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("the moved tacsim run" "${rc}" "${out}${err}")
+file(READ "${WORK}/run/model.xml" model)
+string(FIND "${model}" "${marker}" at)
+if(at LESS 0)
+  message(FATAL_ERROR "the moved binary did not read the models of its prefix: "
+                      "${WORK}/run/model.xml lacks the marker put into ${moved}/share/tacsim/models")
+endif()
+
+# 3. a lone copy: a clear error without TACSIM_MODEL_DIR, a run with it
+file(COPY "${moved}/bin/tacsim" DESTINATION "${WORK}/lone")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=TACSIM_MODEL_DIR
+                        "${WORK}/lone/tacsim" run "${scenario}" --set duration_s=1 --out "${WORK}/lone_run"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "TACSIM_MODEL_DIR")
+  message(FATAL_ERROR "a lone binary without models: want exit 2 and a message naming "
+                      "TACSIM_MODEL_DIR, got exit ${rc}:\n${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env "TACSIM_MODEL_DIR=${moved}/share/tacsim/models"
+                        "${WORK}/lone/tacsim" run "${scenario}" --set duration_s=1 --out "${WORK}/lone_run"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("a lone binary with TACSIM_MODEL_DIR" "${rc}" "${out}${err}")
+
+# 4. the report finds the plot scripts of the moved prefix
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=TACSIM_SCRIPTS_DIR
+                        "${moved}/bin/tacsim" report "${WORK}/run"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("the moved tacsim report" "${rc}" "${out}${err}")
+if(err MATCHES "plot scripts not found")
+  message(FATAL_ERROR "the moved tacsim report did not find its plot scripts:\n${err}")
+endif()
+
+# 5. an out-of-tree consumer of the moved package
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK}/consumer"
+                        -G "${CMAKE_GENERATOR_NAME}" -DCMAKE_BUILD_TYPE=Release
+                        "-DCMAKE_PREFIX_PATH=${moved}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("configuring the consumer with find_package(tacsim)" "${rc}" "${out}${err}")
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/consumer"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("building the consumer" "${rc}" "${out}${err}")
+execute_process(COMMAND "${WORK}/consumer/odometry_consumer"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("the consumer's odometry check" "${rc}" "${out}${err}")
+message(STATUS "${out}")
