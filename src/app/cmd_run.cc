@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/exit_status.h"
 #include "app/run_folder.h"
 #include "app/run_video.h"
 #include "app/test_switches.h"
-#include "scenario/diagnostics.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
 
@@ -25,15 +25,12 @@ struct RunOptions {
 
 int RunScenario(const RunOptions& options) {
   Scenario scenario;
+  sim::EstimatorSabotage sabotage = sim::EstimatorSabotage::kNone;
   try {
     scenario = LoadScenarioFile(options.scenario_path, options.overrides);
-    scenario.estimator.sabotage = EstimatorSabotageFromEnvironment();
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
+    sabotage = EstimatorSabotageFromEnvironment();
   } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
+    return FailWith("tacsim run", e);
   }
   if (options.seed_given) scenario.seed = options.seed;
   const std::string out_dir =
@@ -41,17 +38,13 @@ int RunScenario(const RunOptions& options) {
                               : options.out_dir;
   try {
     PrepareRunFolder(out_dir, options.force);
-  } catch (const OutputError& e) {
-    std::cerr << "tacsim run: " << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "tacsim run: " << e.what() << "\n";
-    return 2;
+    return FailWith("tacsim run", e);
   }
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
-    simulation = std::make_unique<sim::Simulation>(scenario);
+    simulation = std::make_unique<sim::Simulation>(scenario, sabotage);
   } catch (const std::exception& e) {
     std::cerr << options.scenario_path << ": " << e.what() << "\n";
     return 2;

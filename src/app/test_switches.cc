@@ -7,17 +7,17 @@
 
 namespace tacsim::app {
 
-estimator::EstimatorSabotage EstimatorSabotageFromEnvironment() {
+sim::EstimatorSabotage EstimatorSabotageFromEnvironment() {
   const char* value = std::getenv("TACSIM_TEST_BREAK_ESTIMATOR");
-  if (value == nullptr || *value == '\0') return estimator::EstimatorSabotage::kNone;
+  if (value == nullptr || *value == '\0') return sim::EstimatorSabotage::kNone;
   const std::string name = value;
-  estimator::EstimatorSabotage sabotage;
+  sim::EstimatorSabotage sabotage;
   if (name == "theta_sign") {
-    sabotage = estimator::EstimatorSabotage::kThetaSign;
+    sabotage = sim::EstimatorSabotage::kThetaSign;
   } else if (name == "k_scale_5pct") {
-    sabotage = estimator::EstimatorSabotage::kKScale5Pct;
+    sabotage = sim::EstimatorSabotage::kKScale5Pct;
   } else if (name == "phi_offset_2deg") {
-    sabotage = estimator::EstimatorSabotage::kPhiOffset2Deg;
+    sabotage = sim::EstimatorSabotage::kPhiOffset2Deg;
   } else {
     throw std::invalid_argument("TACSIM_TEST_BREAK_ESTIMATOR: unknown value '" + name +
                                 "'; valid values: theta_sign, k_scale_5pct, phi_offset_2deg");

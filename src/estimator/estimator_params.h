@@ -7,20 +7,11 @@
 
 namespace tacsim::estimator {
 
-/// Deliberate estimator defects for the regression suite's self-test (ctest -L regression shows
-/// that the suite fails on each). Never a scenario key: only the TACSIM_TEST_BREAK_ESTIMATOR
-/// environment variable of the `tacsim` binary sets it (src/app/test_switches.h).
-enum class EstimatorSabotage {
-  kNone,
-  kThetaSign,     ///< eq 1 with the wrong sign of theta (the authors' code convention)
-  kKScale5Pct,    ///< trackball constant 5 % too large
-  kPhiOffset2Deg  ///< EE-IMU heading off by 2 deg
-};
-
 struct EstimatorParams {
   double k_scale = 1.0;         ///< k = k_scale * pi * D / N (paper calibrated 1.04)
   double phi_offset_deg = 0.0;  ///< added to phi_IMU (paper calibrated 1 deg)
   int median_window = 1;        ///< 1 = off, 3 = the paper's 3-sample median
+  // a scenario file without these keys takes the sensor's (src/scenario/hardware_mirror.h)
   double ball_diameter_m = 0.019;
   int counts_per_rev = 425;
   /// With median_window > 1: an increment within this many counts of its window's median is
@@ -36,15 +27,16 @@ struct EstimatorParams {
   /// EE IMU.
   std::string tilt_source = "ee_imu";
   EeGeometry geometry;
-  EstimatorSabotage sabotage = EstimatorSabotage::kNone;  ///< test only, not serialized
 
   template <typename A>
   void Serialize(A* a) {
     a->Visit("k_scale", &k_scale, "trackball constant scale, k = k_scale * pi * D / N");
     a->Visit("phi_offset_deg", &phi_offset_deg, "EE-IMU heading offset correction [deg]");
     a->Visit("median_window", &median_window, "median filter window on the increments (1 = off)");
-    a->Visit("ball_diameter_m", &ball_diameter_m, "trackball diameter D assumed onboard [m]");
-    a->Visit("counts_per_rev", &counts_per_rev, "trackball counts per revolution N onboard");
+    a->Visit("ball_diameter_m", &ball_diameter_m,
+             "trackball diameter D assumed onboard [m] (unset: sensors.trackball.ball_diameter_m)");
+    a->Visit("counts_per_rev", &counts_per_rev,
+             "trackball counts per revolution N onboard (unset: sensors.trackball.counts_per_rev)");
     a->Visit("median_spike_counts", &median_spike_counts,
              "keep an increment within this many counts of the median as measured (0 = pure "
              "median)");

@@ -48,10 +48,6 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
   k_m_per_count_ =
       params_.k_scale * kPi * params_.ball_diameter_m / static_cast<double>(params_.counts_per_rev);
   phi_offset_rad_ = params_.phi_offset_deg * kDegToRad;
-  // the regression suite's self-test (EstimatorSabotage): defects the suite must catch
-  if (params_.sabotage == EstimatorSabotage::kKScale5Pct) k_m_per_count_ *= 1.05;
-  if (params_.sabotage == EstimatorSabotage::kPhiOffset2Deg) phi_offset_rad_ += 2.0 * kDegToRad;
-  theta_sign_ = params_.sabotage == EstimatorSabotage::kThetaSign ? -1.0 : 1.0;
   tilt_source_ = params_.tilt_source == "body_imu" ? TiltSource::kBodyImu : TiltSource::kEeImu;
   Reset();
 }
@@ -192,7 +188,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
 
   // eq 1 from the held joints and attitude
   const AttitudeSample& tilt = tilt_source_ == TiltSource::kBodyImu ? body_attitude_ : ee_attitude_;
-  const double theta_rad = theta_sign_ * joints_.theta_rad;
+  const double theta_rad = joints_.theta_rad;
   const Eigen::Matrix3d R_SB = Rz(-theta_rad) * Ry(tilt.phi_rad) * Rx(tilt.theta_rad);
   // eqs 5-7
   const Eigen::Matrix3d R_SB_arm = params_.ik_use_tilt ? R_SB : Rz(-theta_rad);

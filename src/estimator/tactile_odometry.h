@@ -93,7 +93,6 @@ class TactileOdometry {
   EstimatorParams params_;
   double k_m_per_count_ = 0.0;
   double phi_offset_rad_ = 0.0;
-  double theta_sign_ = 1.0;  // -1 only for EstimatorSabotage::kThetaSign
   TiltSource tilt_source_ = TiltSource::kEeImu;
 
   // contact state

@@ -1,7 +1,8 @@
 # The onboard libraries (src/estimator, src/control) must not see MuJoCo, yaml-cpp, GL/GLFW or
-# file I/O. This test preprocesses every one of their sources with only src/ and Eigen on the
-# include path and fails on any such header in the full transitive include list, and it checks
-# that their CMake targets link nothing but tacsim_core and Eigen.
+# file I/O, nor hold a test-only switch. This test preprocesses every one of their sources with
+# only src/ and Eigen on the include path and fails on any such header in the full transitive
+# include list, on any mention of a sabotage switch, and it checks that their CMake targets link
+# nothing but tacsim_core and Eigen.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(_est_links tacsim_estimator LINK_LIBRARIES)
 get_target_property(_ctl_links tacsim_control LINK_LIBRARIES)

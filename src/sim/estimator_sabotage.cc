@@ -1,0 +1,13 @@
+#include "sim/estimator_sabotage.h"
+
+namespace tacsim::sim {
+
+estimator::EstimatorParams SabotagedParams(const estimator::EstimatorParams& params,
+                                           EstimatorSabotage sabotage) {
+  estimator::EstimatorParams broken = params;
+  if (sabotage == EstimatorSabotage::kKScale5Pct) broken.k_scale *= 1.05;
+  if (sabotage == EstimatorSabotage::kPhiOffset2Deg) broken.phi_offset_deg += 2.0;
+  return broken;
+}
+
+}  // namespace tacsim::sim
