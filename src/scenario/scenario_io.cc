@@ -7,9 +7,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "scenario/hardware_mirror.h"
 #include "scenario/scenario_overrides.h"
 #include "scenario/yaml_read_archive.h"
 #include "scenario/yaml_write_archive.h"
@@ -43,7 +45,8 @@ bool IsSameOrInside(const std::string& path, const std::string& ancestor) {
 }  // namespace
 
 Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for_errors,
-                            const std::vector<std::string>& overrides, KeyLocations* locations) {
+                            const std::vector<std::string>& overrides, KeyLocations* locations,
+                            std::vector<Diagnostic>* warnings) {
   const std::string& file = name_for_errors;
   YAML::Node root = Parse(yaml, file);
   std::vector<Diagnostic> errors;
@@ -61,6 +64,7 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for
   Scenario scenario;
   const bool is_map = !root.IsDefined() || root.IsNull() || root.IsMap();
   ReadYamlDocument(root, &context, &scenario);
+  std::vector<Diagnostic> mirror_warnings = MirrorHardwareConstants(&scenario, found);
 
   if (is_map) {
     if (found.Find("name") == nullptr) {
@@ -85,12 +89,17 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for
     SortDiagnostics(&errors);
     throw ScenarioError(std::move(errors));
   }
+  if (warnings != nullptr) {
+    *warnings = std::move(mirror_warnings);
+  } else {
+    for (const Diagnostic& w : mirror_warnings) std::cerr << w.ToString() << "\n";
+  }
   if (locations != nullptr) *locations = std::move(found);
   return scenario;
 }
 
 Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides,
-                          KeyLocations* locations) {
+                          KeyLocations* locations, std::vector<Diagnostic>* warnings) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) {
     ThrowOne(path, "is a directory, not a scenario file");
@@ -100,7 +109,7 @@ Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) ThrowOne(path, std::string("cannot read scenario file: ") + std::strerror(errno));
-  return LoadScenarioString(text.str(), path, overrides, locations);
+  return LoadScenarioString(text.str(), path, overrides, locations, warnings);
 }
 
 std::string ScenarioToYaml(const Scenario& scenario) {

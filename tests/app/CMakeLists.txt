@@ -54,3 +54,10 @@ add_test(NAME app.check_lists_failed_bands
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_check_command.cmake)
 set_tests_properties(app.check_lists_failed_bands PROPERTIES LABELS integration TIMEOUT 300)
+
+# estimator.counts_per_rev / ball_diameter_m follow sensors.trackball unless set; a mismatch warns
+add_test(NAME app.estimator_follows_trackball_constants
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
+          -DOUT=${_out}/hardware_mirror -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hardware_mirror.cmake)
+set_tests_properties(app.estimator_follows_trackball_constants
+  PROPERTIES LABELS integration TIMEOUT 120)

@@ -8,5 +8,6 @@ tacsim_add_test(NAME scenario_unit_tests
     scenario_reference_test.cc
     malformed_corpus_test.cc
     fuzz_findings_test.cc
+    hardware_mirror_test.cc
   LIBS tacsim_scenario
   LABELS unit)
