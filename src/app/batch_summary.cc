@@ -4,22 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "app/batch_runner.h"
+#include "app/report_writer.h"
 #include "app/run_folder.h"
 
 namespace tacsim::app {
 namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Json BatchJson(const std::vector<RunOutcome>& outcomes) {
   int complete = 0, ok = 0;
@@ -49,24 +41,26 @@ std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
 }  // namespace
 
 bool WriteBatchSummary(const std::string& batch_dir, const std::vector<RunOutcome>& outcomes,
-                       const std::string& exe, std::string* error) {
+                       bool figures, std::string* error, std::string* figures_dir) {
   const fs::path dir(batch_dir);
-  const std::string log = (dir / "report.log").string();
   bool any_complete = false;
   for (const RunOutcome& o : outcomes) any_complete = any_complete || o.complete;
   std::string md;
   Json summary;
+  if (figures_dir != nullptr) figures_dir->clear();
   if (any_complete) {
-    const ChildResult report = RunChild({{exe, "report", batch_dir, "--no-plots"}, log});
-    if (report.signal != 0 || report.exit_code != 0) {
-      *error = "tacsim report failed (see " + log + ")";
-      return false;
-    }
-    md = ReadText(dir / "summary.md");
+    const std::string log = (dir / "report.log").string();
+    std::ofstream warnings(log, std::ios::trunc);
+    ReportRequest request;
+    request.dir = batch_dir;
+    request.plots = figures;
     try {
-      summary = Json::parse(ReadText(dir / "summary.json"));
+      ReportResult report = WriteReport(request, warnings);
+      md = std::move(report.markdown);
+      summary = std::move(report.json);
+      if (figures_dir != nullptr) *figures_dir = report.figures_dir;
     } catch (const std::exception& e) {
-      *error = (dir / "summary.json").string() + ": " + e.what();
+      *error = std::string("report: ") + e.what();
       return false;
     }
   } else {

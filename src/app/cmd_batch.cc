@@ -1,8 +1,8 @@
 // tacsim batch SCENARIO.yaml|DIR ... [--trials N] [-j JOBS] [--out DIR] [--shard K/N]
-//   [--seed-base N] [--set key.path=value ...] [--quiet] [--timing]
+//   [--seed-base N] [--set key.path=value ...] [--plots] [--quiet] [--timing]
 // Expands scenarios x trials into an ordered run list, runs each as its own `tacsim run` process
 // with a pool of -j workers, resumes into an existing batch folder (runs with metrics.json are
-// skipped), and writes summary.md/csv/json (docs/batch.md).
+// skipped), and writes summary.md/csv/json, with --plots also the figures (docs/batch.md).
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -13,11 +13,11 @@
 #include "app/batch_runner.h"
 #include "app/batch_summary.h"
 #include "app/commands.h"
+#include "app/exit_status.h"
 #include "app/progress.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
 #include "app/run_outcome.h"
-#include "scenario/diagnostics.h"
 
 namespace tacsim::app {
 namespace {
@@ -32,6 +32,7 @@ struct BatchOptions {
   std::string shard = "1/1";
   bool quiet = false;
   bool timing = false;
+  bool plots = false;  ///< the report's figures too (PNG)
 };
 
 // runs/<first input's stem>, with the shard appended when sharded
@@ -75,15 +76,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
     out = options.out_dir.empty() ? DefaultOutDir(options, manifest.shard) : options.out_dir;
     PrepareBatchFolder(out, manifest);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
-    return 2;
+    return FailWith("tacsim batch", e);
   }
   const std::string exe = SelfExecutable();
 
@@ -120,12 +114,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
       commands.push_back(std::move(command));
       todo.push_back(i);
     }
-  } catch (const OutputError& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
-    return 2;
+    return FailWith("tacsim batch", e);
   }
   const size_t skipped = runs.size() - todo.size();
   if (!options.quiet) {
@@ -166,8 +156,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     return 130;
   }
 
-  std::string error;
-  const bool summary_ok = WriteBatchSummary(out, outcomes, exe, &error);
+  std::string error, figures_dir;
+  const bool summary_ok = WriteBatchSummary(out, outcomes, options.plots, &error, &figures_dir);
   const double total_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.timing = {{"jobs", jobs},
@@ -199,6 +189,11 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     return 1;
   }
   std::cout << "  summary: " << (fs::path(out) / "summary.md").string() << "\n";
+  if (!figures_dir.empty()) std::cout << "  figures: " << figures_dir << "\n";
+  if (options.plots && figures_dir.empty()) {
+    std::cerr << "tacsim batch: no figures drawn (see " << (fs::path(out) / "report.log").string()
+              << ")\n";
+  }
   return failed > 0 ? 1 : 0;
 }
 
@@ -222,6 +217,8 @@ void RegisterBatchCommand(CLI::App* app) {
                   "override key.path=value in every run (YAML value)");
   cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
   cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
+  cmd->add_flag("--plots", options->plots,
+                "also draw the report's figures (paper Figs. 6-10) into the batch folder's plots/");
   cmd->callback([options, cmd]() { SetExitCode(Batch(*options, cmd)); });
 }
 

@@ -1,11 +1,10 @@
-// tacsim merge SHARD_DIR ... --out DIR [--copy]
+// tacsim merge SHARD_DIR ... --out DIR [--copy] [--plots]
 // Combines the shard folders of one batch (`tacsim batch --shard K/N`) into one batch folder with
 // one summary, the same as the unsharded batch's (docs/batch.md).
 #include <filesystem>
 #include <iostream>
 
 #include "app/batch_merge.h"
-#include "app/batch_runner.h"
 #include "app/batch_summary.h"
 #include "app/commands.h"
 #include "app/run_inputs.h"
@@ -19,6 +18,7 @@ struct MergeOptions {
   std::string out_dir;
   bool copy = false;
   bool quiet = false;
+  bool plots = false;  ///< the report's figures too (PNG)
 };
 
 int Merge(const MergeOptions& options) {
@@ -29,9 +29,9 @@ int Merge(const MergeOptions& options) {
     std::cerr << "tacsim merge: " << e.what() << "\n";
     return 2;
   }
-  std::string error;
+  std::string error, figures_dir;
   const bool summary_ok =
-      WriteBatchSummary(options.out_dir, merged.outcomes, SelfExecutable(), &error);
+      WriteBatchSummary(options.out_dir, merged.outcomes, options.plots, &error, &figures_dir);
   int failed = 0;
   for (const RunOutcome& o : merged.outcomes) failed += o.ok ? 0 : 1;
   if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);
@@ -43,6 +43,7 @@ int Merge(const MergeOptions& options) {
     return 1;
   }
   std::cout << "  summary: " << (fs::path(options.out_dir) / "summary.md").string() << "\n";
+  if (!figures_dir.empty()) std::cout << "  figures: " << figures_dir << "\n";
   return failed > 0 ? 1 : 0;
 }
 
@@ -56,6 +57,9 @@ void RegisterMergeCommand(CLI::App* app) {
   cmd->add_option("--out", options->out_dir, "merged batch folder")->required();
   cmd->add_flag("--copy", options->copy, "copy run folders instead of hard-linking them");
   cmd->add_flag("--quiet", options->quiet, "no per-run table");
+  cmd->add_flag(
+      "--plots", options->plots,
+      "also draw the report's figures (paper Figs. 6-10) into the merged folder's plots/");
   cmd->callback([options]() { SetExitCode(Merge(*options)); });
 }
 

@@ -7,6 +7,10 @@ set(_out ${CMAKE_CURRENT_BINARY_DIR}/out)
 add_test(NAME batch.small_batch_end_to_end
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DDATA=${_data} -DOUT=${_out}/small
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_small_batch.cmake)
+# --plots: the figures too, drawn in-process, and their folder printed (scripts/run uses it)
+add_test(NAME batch.plots_draws_the_figures
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DDATA=${_data} -DOUT=${_out}/plots
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_batch_plots.cmake)
 # a diverging run and a run that exits without metrics.json fail alone; the rest completes; exit 1
 add_test(NAME batch.failed_runs_are_reported
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DDATA=${_data} -DOUT=${_out}/failed
@@ -27,6 +31,7 @@ add_test(NAME batch.logs_identical_across_job_counts
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_jobs_determinism.cmake)
 
 set_tests_properties(batch.small_batch_end_to_end batch.failed_runs_are_reported
+  batch.plots_draws_the_figures
   batch.logs_identical_across_job_counts
   batch.bad_scenario_does_not_start batch.resume_reruns_only_unfinished
   batch.merged_shards_match_unsharded PROPERTIES LABELS integration TIMEOUT 300)

@@ -1,0 +1,257 @@
+#include "app/report_writer.h"
+
+#include <filesystem>
+
+#include "app/plot_runner.h"
+#include "app/run_folder.h"
+#include "app/run_inputs.h"
+#include "core/rotation.h"
+#include "metrics/replay.h"
+#include "metrics/report.h"
+#include "metrics/report_figures.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+
+// a scored run with what the figures and the calibration need
+struct ScoredRun {
+  size_t report_index = 0;
+  LoadedRun loaded;
+  metrics::PhaseSamples samples;
+};
+
+std::string Str(double value) {
+  char text[40];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
+}
+
+double JsonNumber(const nlohmann::json& j, const std::string& key, const std::string& file) {
+  const nlohmann::json* value = &j;
+  size_t start = 0;
+  while (start <= key.size()) {
+    const size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!value->is_object() || !value->contains(part)) {
+      throw InputError(file + ": missing key '" + key + "'");
+    }
+    value = &(*value)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!value->is_number()) throw InputError(file + ": key '" + key + "' is not a number");
+  return value->get<double>();
+}
+
+// reads every run folder; the scored ones also get their log
+std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
+                                         std::vector<ScoredRun>* scored,
+                                         std::vector<std::string>* groups, std::ostream& warnings,
+                                         const std::string& who) {
+  std::vector<metrics::ReportRun> runs;
+  for (const std::string& dir : dirs) {
+    const std::string metrics_path = (fs::path(dir) / "metrics.json").string();
+    const nlohmann::json j = LoadMetricsJson(dir);
+    metrics::ReportRun run;
+    run.dir = fs::path(dir).filename().string();
+    if (!j.contains("name") || !j["name"].is_string()) {
+      throw InputError(metrics_path + ": missing key 'name'");
+    }
+    run.name = j["name"].get<std::string>();
+    run.seed = j.value("seed", int64_t{0});
+    const std::string status = j.value("status", std::string("?"));
+    const bool contact = j.contains("t_contact_s") && j["t_contact_s"].is_number();
+    bool has_scenario = false;
+    const Scenario scenario = LoadRunScenario(dir, {}, run.name, &has_scenario);
+    if (!has_scenario) {
+      warnings << who << ": warning: " << dir
+               << " has no scenario.yaml: default estimator parameters, no paper set\n";
+    }
+    run.paper_set = scenario.paper_set;
+    if (status != "ok") {
+      run.failure = "status " + status;
+      if (j.contains("failure") && j["failure"].is_object()) {
+        run.failure += " (" + j["failure"].value("reason", std::string()) + ")";
+      }
+    } else if (!contact) {
+      run.failure = "no stable contact";
+    } else {
+      run.scored = true;
+      run.yaw_error_mean_deg = JsonNumber(j, "yaw_error_deg.mean", metrics_path);
+      run.coverage_pct = JsonNumber(j, "coverage_pct", metrics_path);
+      ScoredRun s;
+      s.report_index = runs.size();
+      s.loaded = LoadRunFolder(dir, false);
+      s.samples = metrics::ExtractPhase(s.loaded.rows, s.loaded.phase,
+                                        s.loaded.scenario.estimator.geometry);
+      run.segments_raw =
+          metrics::AllSegmentErrors(s.samples, metrics::MetricsConfig{}.segment_lengths_m);
+      scored->push_back(std::move(s));
+      groups->push_back(scenario.mission.trajectory.type);
+    }
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+// the calibrated variant: one global fit on the batch (the paper's 3-sample median by default),
+// replayed into every scored run's segments_calibrated; false (and a warning) when it fails
+bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& scored,
+               std::vector<metrics::ReportRun>* runs, metrics::CalibrationResult* fit,
+               std::ostream& warnings, const std::string& who) {
+  if (!request.calibration || scored.empty()) return false;
+  std::vector<metrics::CalibrationRun> calibration_runs;
+  for (const ScoredRun& s : scored) {
+    calibration_runs.push_back({s.loaded.dir, s.loaded.rows, s.loaded.scenario.estimator,
+                                s.loaded.transitions, s.loaded.phase});
+  }
+  metrics::CalibrationOptions calibration;
+  calibration.median_window = request.median_window;
+  const std::vector<double> lengths = metrics::MetricsConfig{}.segment_lengths_m;
+  try {
+    *fit = metrics::Calibrate(calibration_runs, calibration);
+    for (const ScoredRun& s : scored) {
+      estimator::EstimatorParams params = s.loaded.scenario.estimator;
+      params.k_scale = fit->k_scale;
+      params.phi_offset_deg = fit->phi_offset_deg;
+      params.median_window = request.median_window;
+      const std::vector<metrics::LogRow> rows =
+          metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
+      (*runs)[s.report_index].segments_calibrated = metrics::AllSegmentErrors(
+          metrics::ExtractPhase(rows, s.loaded.phase, params.geometry), lengths);
+    }
+    return true;
+  } catch (const std::exception& e) {
+    warnings << who << ": warning: no calibrated variant: " << e.what() << "\n";
+    return false;
+  }
+}
+
+// the plot data, and the PNGs when asked; returns the PNG folder, empty when none were drawn
+std::string WriteFigures(const ReportRequest& request, const fs::path& out,
+                         const std::vector<metrics::ReportRun>& runs,
+                         const std::vector<ScoredRun>& scored,
+                         const std::vector<std::string>& groups, std::ostream& warnings,
+                         const std::string& who) {
+  const fs::path data = out / "plots" / "data";
+  std::error_code error;
+  fs::create_directories(data, error);
+  if (error) throw OutputError(data.string() + ": cannot create: " + error.message());
+
+  std::vector<metrics::FigureRun> figure_runs;
+  for (size_t i = 0; i < scored.size(); ++i) {
+    figure_runs.push_back({runs[scored[i].report_index].dir, groups[i], scored[i].samples});
+  }
+  // the Fig 9/10 run: plot_run, else the first scored run
+  size_t chosen = 0;
+  for (size_t i = 0; i < scored.size(); ++i) {
+    if (runs[scored[i].report_index].dir == request.plot_run) chosen = i;
+  }
+  if (!request.plot_run.empty() &&
+      (scored.empty() || runs[scored[chosen].report_index].dir != request.plot_run)) {
+    warnings << who << ": warning: --plot-run " << request.plot_run
+             << " is not a scored run; using the first one\n";
+    chosen = 0;
+  }
+  struct Job {
+    const char* script;
+    std::string data;
+    const char* png;
+    std::vector<std::string> extra;
+  };
+  std::vector<Job> jobs = {
+      {"plot_fig6_track_errors.py",
+       (data / "fig6_segments.csv").string(),
+       "fig6_track_errors.png",
+       {}},
+      {"plot_fig7_wall_paths.py", (data / "fig7_stations.csv").string(), "fig7_wall_paths.png", {}},
+      {"plot_fig8_body_error.py",
+       (data / "fig8_body_error.csv").string(),
+       "fig8_body_error.png",
+       {}},
+  };
+  WriteFileAtomic(jobs[0].data, metrics::Fig6SegmentsCsv(runs));
+  WriteFileAtomic(jobs[1].data, metrics::Fig7StationsCsv(figure_runs));
+  WriteFileAtomic(jobs[2].data, metrics::Fig8BodyErrorCsv(figure_runs));
+  if (!scored.empty()) {
+    const ScoredRun& run = scored[chosen];
+    const std::string label = runs[run.report_index].dir;
+    Job fig9{"plot_fig9_yaw.py", (data / "fig9_yaw.csv").string(), "fig9_yaw.png", {}};
+    Job fig10{
+        "plot_fig10_top_view.py", (data / "fig10_top_view.csv").string(), "fig10_top_view.png", {}};
+    WriteFileAtomic(fig9.data, metrics::Fig9YawCsv(run.loaded.rows, run.loaded.phase));
+    WriteFileAtomic(fig10.data, metrics::Fig10TopViewCsv(run.samples));
+    fig9.extra = {"--title", label, "--t-contact", Str(1e-6 * run.loaded.phase.t_contact_us)};
+    if (run.loaded.phase.t_aligned_us >= 0) {
+      fig9.extra.push_back("--t-aligned");
+      fig9.extra.push_back(Str(1e-6 * run.loaded.phase.t_aligned_us));
+    }
+    fig9.extra.push_back("--band-deg");
+    fig9.extra.push_back(Str(run.loaded.scenario.mission.align_band_deg));
+    fig10.extra = {"--title",        label,
+                   "--wall-x",       Str(run.samples.frame.p_WS.x()),
+                   "--wall-y",       Str(run.samples.frame.p_WS.y()),
+                   "--wall-yaw-deg", Str(YawOf(run.samples.frame.R_WS) * kRadToDeg)};
+    jobs.push_back(std::move(fig9));
+    jobs.push_back(std::move(fig10));
+  }
+  if (!request.plots) return {};
+  PlotRunner plots(request.python, request.scripts_dir);
+  if (!plots.Available()) {
+    warnings << who << ": warning: plots skipped: " << plots.error()
+             << " (tables and plot data written)\n";
+    return {};
+  }
+  const fs::path png = out / "plots";
+  for (const Job& job : jobs) {
+    std::vector<std::string> args = {job.data, (png / job.png).string()};
+    args.insert(args.end(), job.extra.begin(), job.extra.end());
+    if (!plots.Run(job.script, args)) warnings << who << ": warning: " << plots.error() << "\n";
+  }
+  return png.string();
+}
+
+}  // namespace
+
+ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
+                         const std::string& who) {
+  const fs::path out = request.out_dir.empty() ? fs::path(request.dir) : fs::path(request.out_dir);
+  std::vector<metrics::ReportRun> runs;
+  std::vector<ScoredRun> scored;
+  std::vector<std::string> groups;
+  try {
+    runs = LoadRuns(FindRunFolders(request.dir, "metrics.json"), &scored, &groups, warnings, who);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(e.what());  // anything unreadable in a run folder is bad input
+  }
+  ReportResult result;
+  result.calibrated = Calibrate(request, scored, &runs, &result.fit, warnings, who);
+  const metrics::Report report = metrics::BuildReport(
+      runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &result.fit : nullptr);
+  try {
+    std::error_code error;
+    fs::create_directories(out, error);
+    if (error) throw OutputError(out.string() + ": cannot create: " + error.message());
+    result.markdown = metrics::ReportMarkdown(report);
+    result.json = metrics::ReportJson(report);
+    result.summary_md_path = (out / "summary.md").string();
+    WriteFileAtomic(result.summary_md_path, result.markdown);
+    WriteFileAtomic((out / "summary.csv").string(), metrics::ReportCsv(report));
+    WriteFileAtomic((out / "summary_track_errors.csv").string(), metrics::TrackErrorsCsv(report));
+    WriteFileAtomic((out / "summary.json").string(), result.json.dump(2) + "\n");
+    result.figures_dir = WriteFigures(request, out, runs, scored, groups, warnings, who);
+  } catch (const OutputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());
+  }
+  result.runs = runs.size();
+  result.scored = scored.size();
+  result.scenarios = report.scenarios.size();
+  return result;
+}
+
+}  // namespace tacsim::app
