@@ -18,34 +18,16 @@ namespace {
 
 struct RenderCommandOptions {
   ScenarioArgs scenario;
+  FrameArgs frame;  // 640x480 at 30 fps, side camera, fast
   std::string out;
   std::string png_dir;
-  std::string camera = "side";
   std::string backend = "osmesa";
-  std::string quality = "fast";
-  int width = 640;
-  int height = 480;
-  double fps = 30.0;
   bool no_text = false;
   bool no_paths = false;
   bool benchmark = false;
 };
 
 #if TACSIM_HAVE_RENDER
-
-int ExitCodeOf(const render::RenderError& error) {
-  switch (error.kind) {
-    case render::RenderFailure::kNone:
-      return 0;
-    case render::RenderFailure::kBadOptions:
-      return 2;
-    case render::RenderFailure::kUnavailable:
-      return kExitRenderUnavailable;
-    case render::RenderFailure::kOutput:
-      return 1;
-  }
-  return 1;
-}
 
 void PrintBenchmark(const render::VideoOptions& options, const render::VideoRecorder& recorder,
                     double sim_wall_s, double total_wall_s) {
@@ -72,11 +54,7 @@ int RenderScenario(const RenderCommandOptions& options) {
   if (!simulation) return 2;
 
   render::VideoOptions video;
-  video.frame.width = options.width;
-  video.frame.height = options.height;
-  video.frame.fps = options.fps;
-  video.frame.camera = *render::ParseCameraMode(options.camera);
-  video.frame.quality = *render::ParseQuality(options.quality);
+  video.frame = ToFrameOptions(options.frame);
   video.frame.text_panel = !options.no_text;
   video.frame.paths = !options.no_paths;
   video.backend = *render::ParseBackend(options.backend);
@@ -87,12 +65,7 @@ int RenderScenario(const RenderCommandOptions& options) {
   render::RenderError error;
   std::unique_ptr<render::VideoRecorder> recorder =
       render::VideoRecorder::Create(*simulation, video, &error);
-  if (!recorder) {
-    std::cerr << "tacsim render: "
-              << (error.kind == render::RenderFailure::kUnavailable ? "rendering skipped: " : "")
-              << error.message << "\n";
-    return ExitCodeOf(error);
-  }
+  if (!recorder) return FailRender("tacsim render", error);
   double sim_wall_s = 0.0;
   while (true) {
     const auto step_start = std::chrono::steady_clock::now();
@@ -111,15 +84,12 @@ int RenderScenario(const RenderCommandOptions& options) {
   if (!options.png_dir.empty()) outputs += (outputs.empty() ? "" : " and ") + options.png_dir;
   std::cout << "tacsim render: " << simulation->scenario().name << " seed "
             << simulation->scenario().seed << ": " << recorder->frames_written() << " frames ("
-            << options.width << "x" << options.height << ", " << options.fps << " fps, "
-            << options.camera << " camera, " << recorder->context_description() << ") of "
-            << result.sim_time_s << " s simulated in " << total_wall_s << " s"
+            << options.frame.width << "x" << options.frame.height << ", " << options.frame.fps
+            << " fps, " << options.frame.camera << " camera, " << recorder->context_description()
+            << ") of " << result.sim_time_s << " s simulated in " << total_wall_s << " s"
             << (outputs.empty() ? "" : " -> " + outputs) << "\n";
   if (options.benchmark) PrintBenchmark(video, *recorder, sim_wall_s, total_wall_s);
-  if (!written) {
-    std::cerr << "tacsim render: " << error.message << "\n";
-    return ExitCodeOf(error);
-  }
+  if (!written) return FailRender("tacsim render", error);
   if (!result.ok) {
     std::cerr << "tacsim render: the run FAILED at " << result.failure_time_s
               << " s: " << result.failure << "\n";
@@ -139,18 +109,10 @@ void RegisterRenderCommand(CLI::App* app) {
   AddScenarioArgs(command, &options->scenario);
   command->add_option("--out", options->out, "H.264 MP4 to write (ffmpeg, libx264, yuv420p)");
   command->add_option("--png-dir", options->png_dir, "also/instead write frame_NNNNNN.png here");
-  command->add_option("--camera", options->camera, "side, top or follow")
-      ->check(CLI::IsMember({"side", "top", "follow"}))
-      ->capture_default_str();
-  command->add_option("--width", options->width, "frame width [px]")->capture_default_str();
-  command->add_option("--height", options->height, "frame height [px]")->capture_default_str();
-  command->add_option("--fps", options->fps, "frames per second of simulated time")
-      ->capture_default_str();
+  AddFrameArgs(command, &options->frame, {"side", "top", "follow"}, "frame",
+               "frames per second of simulated time");
   command->add_option("--backend", options->backend, "off-screen GL: osmesa or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}))
-      ->capture_default_str();
-  command->add_option("--quality", options->quality, "fast (no shadows, no MSAA) or high")
-      ->check(CLI::IsMember({"fast", "high"}))
       ->capture_default_str();
   command->add_flag("--no-text", options->no_text, "no text panel");
   command->add_flag("--no-paths", options->no_paths, "no TCP paths and force arrow");
@@ -165,9 +127,7 @@ void RegisterRenderCommand(CLI::App* app) {
     }
     SetExitCode(RenderScenario(*options));
 #else
-    std::cerr << "tacsim render: rendering skipped: tacsim was built without rendering "
-                 "(TACSIM_BUILD_RENDER=OFF)\n";
-    SetExitCode(kExitRenderUnavailable);
+    SetExitCode(RenderingNotBuilt("tacsim render"));
 #endif
   });
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/exit_status.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
 #include "metrics/flight_csv.h"
@@ -155,15 +156,8 @@ int Replay(const ReplayOptions& options) {
                        "--t-contact");
     }
     PrepareRunFolder(options.out_dir, options.force);
-  } catch (const OutputError& e) {
-    std::cerr << "tacsim replay: " << e.what() << "\n";
-    return 1;
-  } catch (const InputError& e) {
-    std::cerr << "tacsim replay: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "tacsim replay: " << e.what() << "\n";
-    return 2;
+    return FailWith("tacsim replay", e);
   }
 
   std::string warning;

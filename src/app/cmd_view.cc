@@ -15,11 +15,7 @@ namespace {
 
 struct ViewCommandOptions {
   ScenarioArgs scenario;
-  std::string camera = "side";
-  std::string quality = "fast";
-  int width = 1024;
-  int height = 768;
-  double fps = 30.0;
+  FrameArgs frame{"side", "fast", 1024, 768, 30.0};
   double speed = 1.0;
   bool paused = false;
   std::string screenshot;
@@ -32,29 +28,13 @@ int ViewScenario(const ViewCommandOptions& options) {
   std::unique_ptr<sim::Simulation> simulation = LoadSimulation(options.scenario, "tacsim view");
   if (!simulation) return 2;
   render::ViewerOptions viewer;
-  viewer.frame.width = options.width;
-  viewer.frame.height = options.height;
-  viewer.frame.fps = options.fps;
-  viewer.frame.camera = *render::ParseCameraMode(options.camera);
-  viewer.frame.quality = *render::ParseQuality(options.quality);
+  viewer.frame = ToFrameOptions(options.frame);
   viewer.speed = options.speed;
   viewer.start_paused = options.paused;
   viewer.screenshot_path = options.screenshot;
   viewer.frames = options.frames;
   const render::RenderError error = render::RunViewer(simulation.get(), viewer);
-  switch (error.kind) {
-    case render::RenderFailure::kNone:
-      break;
-    case render::RenderFailure::kBadOptions:
-      std::cerr << "tacsim view: " << error.message << "\n";
-      return 2;
-    case render::RenderFailure::kUnavailable:
-      std::cerr << "tacsim view: rendering skipped: " << error.message << "\n";
-      return kExitRenderUnavailable;
-    case render::RenderFailure::kOutput:
-      std::cerr << "tacsim view: " << error.message << "\n";
-      return 1;
-  }
+  if (!error.ok()) return FailRender("tacsim view", error);
   if (!options.screenshot.empty()) {
     std::cout << "tacsim view: " << options.frames << " frames, screenshot " << options.screenshot
               << "\n";
@@ -74,20 +54,12 @@ void RegisterViewCommand(CLI::App* app) {
   CLI::App* command = app->add_subcommand(
       "view", "watch a run live in a window (space pause, right step, +/- speed, c camera)");
   AddScenarioArgs(command, &options->scenario);
-  command->add_option("--camera", options->camera, "side, top, follow or free")
-      ->check(CLI::IsMember({"side", "top", "follow", "free"}))
-      ->capture_default_str();
-  command->add_option("--width", options->width, "window width [px]")->capture_default_str();
-  command->add_option("--height", options->height, "window height [px]")->capture_default_str();
-  command->add_option("--fps", options->fps, "single step / screenshot frame rate [1/s]")
-      ->capture_default_str();
+  AddFrameArgs(command, &options->frame, {"side", "top", "follow", "free"}, "window",
+               "single step / screenshot frame rate [1/s]");
   command->add_option("--speed", options->speed, "simulated seconds per real second (0.125-8)")
       ->check(CLI::Range(0.125, 8.0))
       ->capture_default_str();
   command->add_flag("--paused", options->paused, "start paused");
-  command->add_option("--quality", options->quality, "fast (no shadows, no MSAA) or high")
-      ->check(CLI::IsMember({"fast", "high"}))
-      ->capture_default_str();
   command->add_option("--screenshot", options->screenshot,
                       "render --frames frames without waiting, save the last as PNG, exit");
   command->add_option("--frames", options->frames, "frames before the screenshot")
@@ -97,9 +69,7 @@ void RegisterViewCommand(CLI::App* app) {
 #if TACSIM_HAVE_RENDER
     SetExitCode(ViewScenario(*options));
 #else
-    std::cerr << "tacsim view: rendering skipped: tacsim was built without rendering "
-                 "(TACSIM_BUILD_RENDER=OFF)\n";
-    SetExitCode(kExitRenderUnavailable);
+    SetExitCode(RenderingNotBuilt("tacsim view"));
 #endif
   });
 }

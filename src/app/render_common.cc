@@ -37,4 +37,60 @@ std::unique_ptr<sim::Simulation> LoadSimulation(const ScenarioArgs& args, const 
   }
 }
 
+void AddFrameArgs(CLI::App* command, FrameArgs* args, const std::vector<std::string>& cameras,
+                  const std::string& surface, const std::string& fps_help) {
+  std::string camera_help;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    camera_help += (i == 0 ? "" : i + 1 == cameras.size() ? " or " : ", ") + cameras[i];
+  }
+  command->add_option("--camera", args->camera, camera_help)
+      ->check(CLI::IsMember(cameras))
+      ->capture_default_str();
+  command->add_option("--width", args->width, surface + " width [px]")->capture_default_str();
+  command->add_option("--height", args->height, surface + " height [px]")->capture_default_str();
+  command->add_option("--fps", args->fps, fps_help)->capture_default_str();
+  command->add_option("--quality", args->quality, "fast (no shadows, no MSAA) or high")
+      ->check(CLI::IsMember({"fast", "high"}))
+      ->capture_default_str();
+}
+
+#if TACSIM_HAVE_RENDER
+render::FrameOptions ToFrameOptions(const FrameArgs& args) {
+  render::FrameOptions frame;
+  frame.width = args.width;
+  frame.height = args.height;
+  frame.fps = args.fps;
+  frame.camera = *render::ParseCameraMode(args.camera);
+  frame.quality = *render::ParseQuality(args.quality);
+  return frame;
+}
+#endif
+
+int RenderExitCode(const render::RenderError& error) {
+  switch (error.kind) {
+    case render::RenderFailure::kNone:
+      return 0;
+    case render::RenderFailure::kBadOptions:
+      return 2;
+    case render::RenderFailure::kUnavailable:
+      return kExitRenderUnavailable;
+    case render::RenderFailure::kOutput:
+      return 1;
+  }
+  return 1;
+}
+
+int FailRender(const char* command, const render::RenderError& error) {
+  const bool skipped = error.kind == render::RenderFailure::kUnavailable;
+  std::cerr << command << ": " << (skipped ? "rendering skipped: " : "") << error.message << "\n";
+  return RenderExitCode(error);
+}
+
+int RenderingNotBuilt(const char* command) {
+  std::cerr
+      << command
+      << ": rendering skipped: tacsim was built without rendering (TACSIM_BUILD_RENDER=OFF)\n";
+  return kExitRenderUnavailable;
+}
+
 }  // namespace tacsim::app
