@@ -4,8 +4,8 @@ Each plot script reads one CSV written by the C++ report (plots/data/*.csv) and 
 The numbers come from the C++ metrics; these scripts only draw. Debian's python3-matplotlib and
 python3-numpy are enough.
 """
+import argparse
 import csv
-import sys
 
 import matplotlib
 
@@ -59,6 +59,30 @@ def percentile_bands(x, y, bin_width):
     return np.array(centres), {q: np.array(v) for q, v in stats.items()}
 
 
-def usage(text):
-    print(text, file=sys.stderr)
-    sys.exit(2)
+def figure_args(doc, add_options=None):
+    """The command line every plot takes: the data CSV, the output PNG and --title, plus the
+    script's own options (`add_options(parser)`); a wrong command line exits 2 with `doc`."""
+    parser = argparse.ArgumentParser(usage=doc)
+    parser.add_argument("data")
+    parser.add_argument("out")
+    parser.add_argument("--title", default="")
+    if add_options is not None:
+        add_options(parser)
+    return parser.parse_args()
+
+
+def load_or_placeholder(args, key, text):
+    """The data CSV's columns, or None after writing a placeholder PNG saying `text` when its
+    column `key` is empty (nothing to draw)."""
+    data = read_csv(args.data)
+    if not data.get(key):
+        empty_figure(args.out, text)
+        return None
+    return data
+
+
+def grid_and_legend(axes, **legend):
+    """The report's axis style: a thin grid and a small legend on every axis."""
+    for ax in axes:
+        ax.grid(True, linewidth=0.3)
+        ax.legend(fontsize=8, **legend)

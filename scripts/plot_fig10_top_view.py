@@ -6,27 +6,24 @@ crosses the end; the wall is the line through the TCP at t_c along the wall fram
 usage: plot_fig10_top_view.py fig10_top_view.csv out.png [--title T] [--wall-x X] [--wall-y Y]
                               [--wall-yaw-deg D] [--every-s 3]
 """
-import argparse
 import sys
 
 import numpy as np
 
-from plot_common import empty_figure, floats, plt, read_csv, save
+from plot_common import figure_args, floats, grid_and_legend, load_or_placeholder, plt, save
 
 
-def main():
-    parser = argparse.ArgumentParser(usage=__doc__)
-    parser.add_argument("data")
-    parser.add_argument("out")
-    parser.add_argument("--title", default="")
+def add_options(parser):
     parser.add_argument("--wall-x", type=float, default=None)
     parser.add_argument("--wall-y", type=float, default=None)
     parser.add_argument("--wall-yaw-deg", type=float, default=None)
     parser.add_argument("--every-s", type=float, default=3.0)
-    args = parser.parse_args()
-    data = read_csv(args.data)
-    if not data.get("t_s"):
-        empty_figure(args.out, "no contact phase")
+
+
+def main():
+    args = figure_args(__doc__, add_options)
+    data = load_or_placeholder(args, "t_s", "no contact phase")
+    if data is None:
         return 0
     t = floats(data["t_s"])
     tx, ty = floats(data["true_x_m"]), floats(data["true_y_m"])
@@ -50,8 +47,7 @@ def main():
     ax.set_xlabel("x_W [m]")
     ax.set_ylabel("y_W [m]")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.grid(True, linewidth=0.3)
-    ax.legend(fontsize=8)
+    grid_and_legend((ax,))
     ax.set_title(f"top view: {args.title}")
     save(fig, args.out)
     return 0

@@ -8,15 +8,13 @@ import sys
 
 import numpy as np
 
-from plot_common import empty_figure, floats, plt, read_csv, save, usage
+from plot_common import figure_args, floats, load_or_placeholder, plt, save
 
 
 def main():
-    if len(sys.argv) != 3:
-        usage(__doc__)
-    data = read_csv(sys.argv[1])
-    if not data.get("variant"):
-        empty_figure(sys.argv[2], "no segments")
+    args = figure_args(__doc__)
+    data = load_or_placeholder(args, "variant", "no segments")
+    if data is None:
         return 0
     variant = np.array(data["variant"])
     length = floats(data["length_m"])
@@ -62,7 +60,7 @@ def main():
     axes[1].set_xticks(positions)
     axes[1].set_xticklabels([f"{l:g}" for l in lengths])
     axes[1].set_xlabel("segment length l [m]")
-    save(fig, sys.argv[2])
+    save(fig, args.out)
     return 0
 
 

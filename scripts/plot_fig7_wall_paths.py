@@ -11,15 +11,13 @@ import sys
 import numpy as np
 from matplotlib.patches import Ellipse
 
-from plot_common import empty_figure, floats, plt, read_csv, save, usage
+from plot_common import figure_args, floats, grid_and_legend, load_or_placeholder, plt, save
 
 
 def main():
-    if len(sys.argv) != 3:
-        usage(__doc__)
-    data = read_csv(sys.argv[1])
-    if not data.get("group"):
-        empty_figure(sys.argv[2], "no contact phase")
+    args = figure_args(__doc__)
+    data = load_or_placeholder(args, "group", "no contact phase")
+    if data is None:
         return 0
     group = np.array(data["group"])
     station = floats(data["station_m"])
@@ -57,9 +55,8 @@ def main():
         ax.set_xlabel("x_S [m] (left seen from the UAV)")
         ax.set_ylabel("z_S [m]")
         ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=8)
-    save(fig, sys.argv[2])
+    grid_and_legend(axes[0])
+    save(fig, args.out)
     return 0
 
 

@@ -6,15 +6,13 @@ usage: plot_fig8_body_error.py fig8_body_error.csv out.png
 """
 import sys
 
-from plot_common import empty_figure, floats, percentile_bands, plt, read_csv, save, usage
+from plot_common import figure_args, floats, load_or_placeholder, percentile_bands, plt, save
 
 
 def main():
-    if len(sys.argv) != 3:
-        usage(__doc__)
-    data = read_csv(sys.argv[1])
-    if not data.get("run"):
-        empty_figure(sys.argv[2], "no contact phase")
+    args = figure_args(__doc__)
+    data = load_or_placeholder(args, "run", "no contact phase")
+    if data is None:
         return 0
     s = floats(data["s_m"])
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
@@ -30,7 +28,7 @@ def main():
     axes[0].legend(fontsize=8, loc="upper left")
     axes[0].set_title(f"body error p_SB,est - p_SB,true ({len(set(data['run']))} runs)")
     axes[-1].set_xlabel("true distance travelled on the wall [m]")
-    save(fig, sys.argv[2])
+    save(fig, args.out)
     return 0
 
 

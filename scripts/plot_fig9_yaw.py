@@ -5,24 +5,21 @@ revolute joint theta over time for one run, with t_c, the alignment time and the
 usage: plot_fig9_yaw.py fig9_yaw.csv out.png [--title T] [--t-contact S] [--t-aligned S]
                         [--band-deg D]
 """
-import argparse
 import sys
 
-from plot_common import empty_figure, floats, plt, read_csv, save
+from plot_common import figure_args, floats, grid_and_legend, load_or_placeholder, plt, save
 
 
-def main():
-    parser = argparse.ArgumentParser(usage=__doc__)
-    parser.add_argument("data")
-    parser.add_argument("out")
-    parser.add_argument("--title", default="")
+def add_options(parser):
     parser.add_argument("--t-contact", type=float, default=None)
     parser.add_argument("--t-aligned", type=float, default=None)
     parser.add_argument("--band-deg", type=float, default=None)
-    args = parser.parse_args()
-    data = read_csv(args.data)
-    if not data.get("t_s"):
-        empty_figure(args.out, "no data")
+
+
+def main():
+    args = figure_args(__doc__, add_options)
+    data = load_or_placeholder(args, "t_s", "no data")
+    if data is None:
         return 0
     t = floats(data["t_s"])
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
@@ -39,8 +36,7 @@ def main():
         for value, label, style in ((args.t_contact, "t_c", "k:"), (args.t_aligned, "aligned", "m:")):
             if value is not None:
                 ax.axvline(value, color=style[0], linestyle=":", linewidth=1.0, label=label)
-        ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=8)
+    grid_and_legend((ax1, ax2))
     ax1.set_title(f"alignment: {args.title}")
     save(fig, args.out)
     return 0
