@@ -15,8 +15,22 @@ option(TACSIM_WERROR "Treat warnings as errors" OFF)
 option(TACSIM_BUILD_BENCHMARKS "Build the Google Benchmark targets in bench/ (if found)" ON)
 option(TACSIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz)" OFF)
 
+option(TACSIM_ONBOARD_ONLY
+       "Only the onboard libraries (core, estimator, control) and their CMake package, for a companion computer: Eigen only, no MuJoCo, yaml-cpp or GL"
+       OFF)
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(TacsimWarnings)
+
+if(TACSIM_ONBOARD_ONLY)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  add_subdirectory(src/core)
+  add_subdirectory(src/estimator)
+  add_subdirectory(src/control)
+  include(TacsimInstall)
+  return()
+endif()
+
 include(TacsimDependencies)
 include(TacsimSanitizers)  # TACSIM_SANITIZE, and the instrumentation TACSIM_BUILD_FUZZERS needs
 

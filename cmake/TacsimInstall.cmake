@@ -6,37 +6,40 @@
 #   <prefix>/lib/libtacsim_{core,estimator,control}.a
 #   <prefix>/lib/cmake/tacsim/                          find_package(tacsim): tacsim::core,
 #                                                        tacsim::estimator, tacsim::control
+# With TACSIM_ONBOARD_ONLY only the onboard part (headers, libraries, package).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# Build tree: <build>/share/tacsim mirrors the installed share folder, so build/src/app/tacsim
-# and the test binaries find the models and plot scripts the way an installed binary does
-# (sim/share_dir.h); copied at configure time, re-copied whenever a source file changes.
-set(TACSIM_STAGE_DIR "${PROJECT_BINARY_DIR}/share/tacsim")
-file(GLOB _tacsim_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.xml")
-file(GLOB _tacsim_plot_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scripts/plot_*.py")
-foreach(_file IN LISTS _tacsim_models)
-  get_filename_component(_name "${_file}" NAME)
-  configure_file("${_file}" "${TACSIM_STAGE_DIR}/models/${_name}" COPYONLY)
-endforeach()
-foreach(_file IN LISTS _tacsim_plot_scripts)
-  get_filename_component(_name "${_file}" NAME)
-  configure_file("${_file}" "${TACSIM_STAGE_DIR}/scripts/${_name}" COPYONLY)
-endforeach()
+if(NOT TACSIM_ONBOARD_ONLY)  # the simulator and its data
+  # Build tree: <build>/share/tacsim mirrors the installed share folder, so build/src/app/tacsim
+  # and the test binaries find the models and plot scripts the way an installed binary does
+  # (sim/share_dir.h); copied at configure time, re-copied whenever a source file changes.
+  set(TACSIM_STAGE_DIR "${PROJECT_BINARY_DIR}/share/tacsim")
+  file(GLOB _tacsim_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.xml")
+  file(GLOB _tacsim_plot_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scripts/plot_*.py")
+  foreach(_file IN LISTS _tacsim_models)
+    get_filename_component(_name "${_file}" NAME)
+    configure_file("${_file}" "${TACSIM_STAGE_DIR}/models/${_name}" COPYONLY)
+  endforeach()
+  foreach(_file IN LISTS _tacsim_plot_scripts)
+    get_filename_component(_name "${_file}" NAME)
+    configure_file("${_file}" "${TACSIM_STAGE_DIR}/scripts/${_name}" COPYONLY)
+  endforeach()
 
-# the share folder must sit at <bindir>/../share for the binary to find it
-if(NOT CMAKE_INSTALL_BINDIR STREQUAL "bin" OR NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
-  message(WARNING "tacsim finds its data at <bin>/../share/tacsim; CMAKE_INSTALL_BINDIR="
-                  "${CMAKE_INSTALL_BINDIR} and CMAKE_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR} "
-                  "need TACSIM_MODEL_DIR and TACSIM_SCRIPTS_DIR at run time")
+  # the share folder must sit at <bindir>/../share for the binary to find it
+  if(NOT CMAKE_INSTALL_BINDIR STREQUAL "bin" OR NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
+    message(WARNING "tacsim finds its data at <bin>/../share/tacsim; CMAKE_INSTALL_BINDIR="
+                    "${CMAKE_INSTALL_BINDIR} and CMAKE_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR} "
+                    "need TACSIM_MODEL_DIR and TACSIM_SCRIPTS_DIR at run time")
+  endif()
+
+  install(TARGETS tacsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${_tacsim_models} "${PROJECT_SOURCE_DIR}/models/README.md"
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/models)
+  install(FILES ${_tacsim_plot_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scripts)
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/"
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scenarios FILES_MATCHING PATTERN "*.yaml")
 endif()
-
-install(TARGETS tacsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${_tacsim_models} "${PROJECT_SOURCE_DIR}/models/README.md"
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/models)
-install(FILES ${_tacsim_plot_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scripts)
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/" DESTINATION ${CMAKE_INSTALL_DATADIR}/tacsim/scenarios
-        FILES_MATCHING PATTERN "*.yaml")
 
 # The onboard libraries: what a companion computer links (Eigen only; no MuJoCo, yaml-cpp or GL,
 # which tests/build_isolation and the package test check).

@@ -8,3 +8,13 @@ add_test(NAME package.install_and_consume
           "-DCMAKE_GENERATOR_NAME=${CMAKE_GENERATOR}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES LABELS integration TIMEOUT 300)
+# the companion-computer build (TACSIM_ONBOARD_ONLY): no MuJoCo, yaml-cpp or GL can be found,
+# the onboard libraries still build, install and serve the same consumer
+add_test(NAME package.onboard_only_build
+  COMMAND ${CMAKE_COMMAND}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/onboard_only
+          -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          "-DCMAKE_GENERATOR_NAME=${CMAKE_GENERATOR}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_onboard_only.cmake)
+set_tests_properties(package.onboard_only_build PROPERTIES LABELS integration TIMEOUT 600)

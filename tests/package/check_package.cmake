@@ -11,6 +11,7 @@
 #      its odometry matches the analytic answer.
 # Inputs: -DBUILD_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
 cmake_minimum_required(VERSION 3.16)
+include(${CMAKE_CURRENT_LIST_DIR}/consumer_check.cmake)
 
 function(expect_ok what result)
   if(NOT result EQUAL 0)
@@ -82,15 +83,4 @@ if(err MATCHES "plot scripts not found")
 endif()
 
 # 5. an out-of-tree consumer of the moved package
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK}/consumer"
-                        -G "${CMAKE_GENERATOR_NAME}" -DCMAKE_BUILD_TYPE=Release
-                        "-DCMAKE_PREFIX_PATH=${moved}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-expect_ok("configuring the consumer with find_package(tacsim)" "${rc}" "${out}${err}")
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/consumer"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-expect_ok("building the consumer" "${rc}" "${out}${err}")
-execute_process(COMMAND "${WORK}/consumer/odometry_consumer"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-expect_ok("the consumer's odometry check" "${rc}" "${out}${err}")
-message(STATUS "${out}")
+build_and_run_consumer("${moved}" "${WORK}/consumer")
