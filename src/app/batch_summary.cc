@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "app/report_writer.h"
@@ -40,38 +41,59 @@ std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
 
 }  // namespace
 
-bool WriteBatchSummary(const std::string& batch_dir, const std::vector<RunOutcome>& outcomes,
-                       bool figures, std::string* error, std::string* figures_dir) {
+BatchSummary WriteBatchSummary(const std::string& batch_dir,
+                               const std::vector<RunOutcome>& outcomes, bool figures) {
   const fs::path dir(batch_dir);
   bool any_complete = false;
   for (const RunOutcome& o : outcomes) any_complete = any_complete || o.complete;
-  std::string md;
-  Json summary;
-  if (figures_dir != nullptr) figures_dir->clear();
-  if (any_complete) {
-    const std::string log = (dir / "report.log").string();
-    std::ofstream warnings(log, std::ios::trunc);
-    ReportRequest request;
-    request.dir = batch_dir;
-    request.plots = figures;
-    try {
+  BatchSummary result;
+  try {
+    std::string md;
+    Json summary;
+    if (any_complete) {
+      std::ofstream warnings((dir / "report.log").string(), std::ios::trunc);
+      ReportRequest request;
+      request.dir = batch_dir;
+      request.plots = figures;
       ReportResult report = WriteReport(request, warnings);
       md = std::move(report.markdown);
       summary = std::move(report.json);
-      if (figures_dir != nullptr) *figures_dir = report.figures_dir;
-    } catch (const std::exception& e) {
-      *error = std::string("report: ") + e.what();
-      return false;
+      result.figures_dir = report.figures_dir;
+    } else {
+      // nothing the report could score: the failures are the summary
+      md = "# Batch summary\n\nNo run completed.\n";
+      WriteFileAtomic((dir / "summary.csv").string(), "");
     }
-  } else {
-    // nothing the report could score: the failures are the summary
-    md = "# Batch summary\n\nNo run completed.\n";
-    WriteFileAtomic((dir / "summary.csv").string(), "");
+    summary["batch"] = BatchJson(outcomes);
+    WriteFileAtomic((dir / "summary.md").string(), md + BatchMarkdown(outcomes));
+    WriteFileAtomic((dir / "summary.json").string(), summary.dump(2) + "\n");
+    result.ok = true;
+  } catch (const std::exception& e) {
+    result.error = e.what();
   }
-  summary["batch"] = BatchJson(outcomes);
-  WriteFileAtomic((dir / "summary.md").string(), md + BatchMarkdown(outcomes));
-  WriteFileAtomic((dir / "summary.json").string(), summary.dump(2) + "\n");
-  return true;
+  return result;
+}
+
+int CountFailed(const std::vector<RunOutcome>& outcomes) {
+  int failed = 0;
+  for (const RunOutcome& o : outcomes) failed += o.ok ? 0 : 1;
+  return failed;
+}
+
+int PrintSummaryPaths(const std::string& who, const std::string& batch_dir,
+                      const BatchSummary& summary, bool figures_asked,
+                      const std::vector<RunOutcome>& outcomes) {
+  if (!summary.ok) {
+    std::cerr << who << ": no summary: " << summary.error << "\n";
+    return 1;
+  }
+  const fs::path dir(batch_dir);
+  std::cout << "  summary: " << (dir / "summary.md").string() << "\n";
+  if (!summary.figures_dir.empty()) std::cout << "  figures: " << summary.figures_dir << "\n";
+  if (figures_asked && summary.figures_dir.empty()) {
+    std::cerr << who << ": no figures drawn (see " << (dir / "report.log").string() << ")\n";
+  }
+  return CountFailed(outcomes) > 0 ? 1 : 0;
 }
 
 std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {

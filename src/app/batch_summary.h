@@ -11,12 +11,28 @@
 
 namespace tacsim::app {
 
+/// What WriteBatchSummary did.
+struct BatchSummary {
+  bool ok = false;
+  std::string error;        ///< why there is no summary, when !ok
+  std::string figures_dir;  ///< where the PNGs are; empty when none were drawn
+};
+
 /// Writes the summary files into `batch_dir`; `outcomes` in plan order. With `figures`, also
-/// the PNGs of paper Figs. 6-10 into `batch_dir`/plots (their folder in `*figures_dir`, empty
-/// when they could not be drawn). The report's warnings go to `batch_dir`/report.log. Returns
-/// false and fills `error` when the report could not be written.
-bool WriteBatchSummary(const std::string& batch_dir, const std::vector<RunOutcome>& outcomes,
-                       bool figures, std::string* error, std::string* figures_dir = nullptr);
+/// the PNGs of paper Figs. 6-10 into `batch_dir`/plots. The report's warnings go to
+/// `batch_dir`/report.log.
+BatchSummary WriteBatchSummary(const std::string& batch_dir,
+                               const std::vector<RunOutcome>& outcomes, bool figures);
+
+/// Runs in `outcomes` that are not ok.
+int CountFailed(const std::vector<RunOutcome>& outcomes);
+
+/// The last lines of `tacsim batch` / `tacsim merge` (`who`): where the summary and the figures
+/// are, or why there is none. Returns the exit status: 1 when the summary could not be written
+/// or a run failed, else 0.
+int PrintSummaryPaths(const std::string& who, const std::string& batch_dir,
+                      const BatchSummary& summary, bool figures_asked,
+                      const std::vector<RunOutcome>& outcomes);
 
 /// One line per run: folder, status, wall time, yaw error mean, coverage, reason.
 std::string OutcomeTable(const std::vector<RunOutcome>& outcomes);

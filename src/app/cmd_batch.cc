@@ -156,8 +156,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     return 130;
   }
 
-  std::string error, figures_dir;
-  const bool summary_ok = WriteBatchSummary(out, outcomes, options.plots, &error, &figures_dir);
+  const BatchSummary summary = WriteBatchSummary(out, outcomes, options.plots);
   const double total_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.timing = {{"jobs", jobs},
@@ -172,8 +171,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     std::cerr << "tacsim batch: " << e.what() << "\n";
   }
 
-  int failed = 0;
-  for (const RunOutcome& o : outcomes) failed += o.ok ? 0 : 1;
+  const int failed = CountFailed(outcomes);
   if (!options.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
             << failed << " failed (" << todo.size() << " run now, " << skipped << " skipped)\n";
@@ -184,17 +182,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
         todo.size(), jobs, runs_wall_s, cpu_s, total_wall_s - runs_wall_s, total_wall_s);
     std::fflush(stdout);
   }
-  if (!summary_ok) {
-    std::cerr << "tacsim batch: no summary: " << error << "\n";
-    return 1;
-  }
-  std::cout << "  summary: " << (fs::path(out) / "summary.md").string() << "\n";
-  if (!figures_dir.empty()) std::cout << "  figures: " << figures_dir << "\n";
-  if (options.plots && figures_dir.empty()) {
-    std::cerr << "tacsim batch: no figures drawn (see " << (fs::path(out) / "report.log").string()
-              << ")\n";
-  }
-  return failed > 0 ? 1 : 0;
+  return PrintSummaryPaths("tacsim batch", out, summary, options.plots, outcomes);
 }
 
 }  // namespace

@@ -29,22 +29,14 @@ int Merge(const MergeOptions& options) {
     std::cerr << "tacsim merge: " << e.what() << "\n";
     return 2;
   }
-  std::string error, figures_dir;
-  const bool summary_ok =
-      WriteBatchSummary(options.out_dir, merged.outcomes, options.plots, &error, &figures_dir);
-  int failed = 0;
-  for (const RunOutcome& o : merged.outcomes) failed += o.ok ? 0 : 1;
+  const BatchSummary summary = WriteBatchSummary(options.out_dir, merged.outcomes, options.plots);
+  const int failed = CountFailed(merged.outcomes);
   if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);
   std::cout << "tacsim merge: " << options.shard_dirs.size() << " shards, "
             << merged.outcomes.size() << " runs, " << merged.outcomes.size() - failed << " ok, "
             << failed << " failed\n";
-  if (!summary_ok) {
-    std::cerr << "tacsim merge: no summary: " << error << "\n";
-    return 1;
-  }
-  std::cout << "  summary: " << (fs::path(options.out_dir) / "summary.md").string() << "\n";
-  if (!figures_dir.empty()) std::cout << "  figures: " << figures_dir << "\n";
-  return failed > 0 ? 1 : 0;
+  return PrintSummaryPaths("tacsim merge", options.out_dir, summary, options.plots,
+                           merged.outcomes);
 }
 
 }  // namespace
