@@ -3,6 +3,7 @@
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
           -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           "-DCMAKE_GENERATOR_NAME=${CMAKE_GENERATOR}"

@@ -1,6 +1,7 @@
 # Installs the build tree into a temporary prefix, moves that prefix, and checks that
 #   1. the install holds the binary, the model templates, the plot scripts, the example
-#      scenarios, the onboard headers and the CMake package;
+#      scenarios, the onboard headers and the CMake package, and the binary holds no path of
+#      the source tree's models or scripts;
 #   2. the moved binary flies a short scenario with the models of its own prefix (a marker
 #      comment put into the moved wall.xml must show up in the run's model.xml), with
 #      TACSIM_MODEL_DIR unset and from a working directory outside the source tree;
@@ -9,7 +10,7 @@
 #   4. `tacsim report` of the moved prefix finds its plot scripts;
 #   5. an out-of-tree consumer builds against the moved package with find_package(tacsim) and
 #      its odometry matches the analytic answer.
-# Inputs: -DBUILD_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
+# Inputs: -DBUILD_DIR -DSOURCE_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
 cmake_minimum_required(VERSION 3.16)
 include(${CMAKE_CURRENT_LIST_DIR}/consumer_check.cmake)
 
@@ -41,6 +42,12 @@ endforeach()
 file(GLOB_RECURSE leaked RELATIVE "${prefix}" "${prefix}/include/*mujoco*" "${prefix}/include/*yaml*")
 if(leaked)
   message(FATAL_ERROR "the install's onboard headers include simulator headers: ${leaked}")
+endif()
+
+# no path of the source tree is compiled into the binary
+file(STRINGS "${prefix}/bin/tacsim" source_paths REGEX "${SOURCE_DIR}/(models|scripts)")
+if(source_paths)
+  message(FATAL_ERROR "the installed tacsim holds source-tree paths: ${source_paths}")
 endif()
 
 # 2. the moved prefix runs a short scenario from its own models
