@@ -1,5 +1,6 @@
 #include "faults/fault_injector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -42,7 +43,10 @@ FaultInjector::FaultInjector(const std::vector<FaultSpec>& specs, int64_t physic
     entry.end_offset = spec.end_s < 0.0 ? kEndOfRun : SecondsToTick(spec.end_s, physics_rate_hz);
     // a window shorter than a tick still lasts one tick, so it starts and stops once
     if (entry.end_offset <= entry.start_offset) entry.end_offset = entry.start_offset + 1;
-    if (entry.type == FaultType::kSlip) entry.slip = SlipSettingForSeverity(spec.severity);
+    if (entry.type == FaultType::kSlip) {
+      entry.slip = SlipDutyCycle(spec.severity, physics_rate_hz);
+      entry.ball = ParseFaultBall(spec.ball.empty() ? "x19" : spec.ball);
+    }
     entries_.push_back(entry);
   }
   Reset();
@@ -80,7 +84,7 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
   sensor_faults_ = sensors::SensorFaults{};
   physics_faults_ = PhysicsFaults{};
   active_flags_ = 0;
-  double slip_severity = -1.0;
+  double slip_severity[2] = {0.0, 0.0};  // the strongest open slip window per ball
   for (int i = 0; i < size(); ++i) {
     Entry& entry = entries_[i];
     const Tick anchor_tick = anchor_tick_[static_cast<int>(entry.anchor)];
@@ -89,22 +93,26 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
                         (entry.end_offset == kEndOfRun || since_anchor < entry.end_offset);
     if (active != entry.active) {
       entry.active = active;
+      if (active) entry.window_start = tick;
       AddTransition(i, active);
     }
     if (!active) continue;
     active_flags_ |= 1u << i;
     const FaultSpec& spec = entry.spec;
     switch (entry.type) {
-      case FaultType::kSlip:
-        // the strongest slip of overlapping windows wins
-        if (entry.slip.severity > slip_severity && entry.slip.severity > 0.0) {
-          slip_severity = entry.slip.severity;
-          BallPhysicsOverride& ball = physics_faults_.ball[0];
-          ball.active = true;
-          ball.friction = entry.slip.friction;
-          ball.damping_nmspr = entry.slip.damping_nmspr;
+      case FaultType::kSlip: {
+        // severity 0 never touches the model; the strongest slip of overlapping windows wins
+        const bool lost = entry.slip.TractionLost(tick - entry.window_start);
+        for (int b = 0; b < 2; ++b) {
+          if (!Includes(entry.ball, b) || !(entry.slip.severity() > slip_severity[b])) continue;
+          slip_severity[b] = entry.slip.severity();
+          BallPhysicsOverride& ball = physics_faults_.ball[b];
+          ball.active = lost;
+          ball.friction = 0.0;
+          ball.damping_nmspr = kSlipBrakeNmspr;
         }
         break;
+      }
       case FaultType::kTickLoss:
         if (entry.rng.Bernoulli(spec.probability)) {
           sensor_faults_.trackball[0].increment_scale = 0.0;
@@ -156,8 +164,8 @@ std::string FaultInjector::Describe(const FaultTransition& transition) const {
   }
   switch (entry.type) {
     case FaultType::kSlip:
-      text += " severity=" + Num(spec.severity) + " friction=" + Num(entry.slip.friction) +
-              " damping_nmspr=" + Num(entry.slip.damping_nmspr);
+      text += " severity=" + Num(entry.slip.severity()) + " ball=" + ToString(entry.ball) +
+              " period_s=" + Num(kSlipPeriodS);
       break;
     case FaultType::kTickLoss:
     case FaultType::kSampleDrop:

@@ -13,8 +13,9 @@
 //   sample_drop           one draw per trackball publish tick: that 20 Hz sample is not sent
 //                         (cumulative counts: the next sample carries the distance)
 //   encoder_read_failure  one draw per joint-message publish tick: the rotary read returns raw 0
-// slip, contact_loss and sensor_bias act for the whole window. Overlapping faults combine:
-// increment scales multiply, biases and forces add, the strongest slip wins, drops OR.
+// contact_loss and sensor_bias act for the whole window; slip runs its traction-loss cycle
+// (slip_duty_cycle.h) from the window's start on the balls it names. Overlapping faults combine:
+// increment scales multiply, biases and forces add, the strongest slip of a ball wins, drops OR.
 
 #include <array>
 #include <cstdint>
@@ -26,7 +27,7 @@
 #include "faults/fault_spec.h"
 #include "faults/fault_type.h"
 #include "faults/physics_faults.h"
-#include "faults/slip_calibration.h"
+#include "faults/slip_duty_cycle.h"
 #include "sensors/sensor_faults.h"
 
 namespace tacsim::faults {
@@ -81,7 +82,7 @@ class FaultInjector {
   /// encoder_read_failure: failed reads).
   int64_t hits(int index) const { return entries_[index].hits; }
 
-  /// Text for an events.csv row, e.g. "faults[0] slip severity=0.5 friction=0.05 ...".
+  /// Text for an events.csv row, e.g. "faults[0] slip severity=0.5 ball=x19 period_s=0.2".
   /// Allocates: call at transitions only.
   std::string Describe(const FaultTransition& transition) const;
 
@@ -92,7 +93,9 @@ class FaultInjector {
     FaultAnchor anchor = FaultAnchor::kRun;
     Tick start_offset = 0;  // ticks after the anchor
     Tick end_offset = 0;    // exclusive; max = end of run
-    SlipSetting slip;
+    SlipDutyCycle slip;
+    FaultBall ball = FaultBall::kX19;
+    Tick window_start = 0;  // tick the window last opened (slip cycle phase)
     RandomStream rng;
     bool active = false;
     int64_t hits = 0;

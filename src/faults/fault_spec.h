@@ -16,7 +16,8 @@ struct FaultSpec {
   double start_s = 0.0;
   double end_s = -1.0;         ///< < 0: until the end of the run
   double probability = 1.0;    ///< per-draw probability inside the window (per-sample faults only)
-  double severity = 0.5;       ///< slip: share of motion lost
+  double severity = 0.5;       ///< slip: share of the ball's rolling lost against pure rolling
+  std::string ball = "x19";    ///< slip: x19 | x13 | both
   double phi_bias_deg = 0.0;   ///< sensor_bias: constant phi_IMU offset
   double k_scale_error = 0.0;  ///< sensor_bias: trackball scale error (0.02 = +2 %)
   double push_force_n = 6.0;   ///< contact_loss: push-off force away from the wall [N]
@@ -34,7 +35,10 @@ struct FaultSpec {
     a->Visit("probability", &probability,
              "per-draw probability inside the window: tick_loss per physics step, sample_drop per "
              "trackball sample, encoder_read_failure per joint message (ignored by the others)");
-    a->Visit("severity", &severity, "slip: share of motion lost (0..1)");
+    a->Visit("severity", &severity,
+             "slip: share of the ball's rolling lost against pure rolling (0..1): the ball has "
+             "no traction for that share of every 0.2 s");
+    a->Visit("ball", &ball, "slip: which trackball slides: x19 (sensing) | x13 | both");
     a->Visit("phi_bias_deg", &phi_bias_deg, "sensor_bias: phi_IMU offset [deg]");
     a->Visit("k_scale_error", &k_scale_error, "sensor_bias: trackball scale error (fraction)");
     a->Visit("push_force_n", &push_force_n,

@@ -51,6 +51,30 @@ const char* ToString(FaultAnchor anchor) {
   return "?";
 }
 
+FaultBall ParseFaultBall(const std::string& name) {
+  if (name == "x19") return FaultBall::kX19;
+  if (name == "x13") return FaultBall::kX13;
+  if (name == "both") return FaultBall::kBoth;
+  throw std::invalid_argument("unknown fault ball '" + name + "'");
+}
+
+const char* ToString(FaultBall ball) {
+  switch (ball) {
+    case FaultBall::kX19:
+      return "x19";
+    case FaultBall::kX13:
+      return "x13";
+    case FaultBall::kBoth:
+      return "both";
+  }
+  return "?";
+}
+
+bool Includes(FaultBall ball, int index) {
+  return ball == FaultBall::kBoth ||
+         (index == 0 ? ball == FaultBall::kX19 : ball == FaultBall::kX13);
+}
+
 bool IsPerSample(FaultType type) {
   return type == FaultType::kTickLoss || type == FaultType::kSampleDrop ||
          type == FaultType::kEncoderReadFailure;

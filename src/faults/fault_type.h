@@ -6,7 +6,7 @@
 namespace tacsim::faults {
 
 enum class FaultType {
-  kSlip,                ///< the sensing ball slides (physics: run-time friction and damping)
+  kSlip,                ///< a trackball slides (physics: intermittent traction loss)
   kTickLoss,            ///< trackball count increments lost, per physics step
   kSampleDrop,          ///< whole trackball samples lost in transport, per sample
   kEncoderReadFailure,  ///< rotary read returns raw 0, per joint message
@@ -25,6 +25,19 @@ constexpr int kFaultAnchorCount = 3;
 /// Parses a `faults[].anchor` string; throws std::invalid_argument on an unknown one.
 FaultAnchor ParseFaultAnchor(const std::string& name);
 const char* ToString(FaultAnchor anchor);
+
+/// Which trackball a slip fault acts on (`faults[].ball`).
+enum class FaultBall {
+  kX19,   ///< the 19 mm sensing ball (the odometry's)
+  kX13,   ///< the 13 mm second ball
+  kBoth,  ///< both balls, with the same traction-loss cycle
+};
+
+/// Parses a `faults[].ball` string; throws std::invalid_argument on an unknown one.
+FaultBall ParseFaultBall(const std::string& name);
+const char* ToString(FaultBall ball);
+/// True when `ball` includes trackball `index` (0 = X19, 1 = X13).
+bool Includes(FaultBall ball, int index);
 
 /// Parses a `faults[].type` string; throws std::invalid_argument on an unknown one.
 FaultType ParseFaultType(const std::string& name);

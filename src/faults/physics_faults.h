@@ -4,7 +4,8 @@
 
 namespace tacsim::faults {
 
-/// Run-time contact and bearing parameters of one trackball (slip injection, mujoco notes 5).
+/// Run-time contact and bearing parameters of one trackball (slip: traction lost, ball braked;
+/// slip_duty_cycle.h, mujoco notes 5b).
 struct BallPhysicsOverride {
   bool active = false;         ///< false: the model's nominal values
   double friction = 0.0;       ///< sliding friction of the ball geom (priority 1: it wins the mix)

@@ -30,6 +30,12 @@ inline const std::vector<std::string>& FaultAnchors() {
   return kAnchors;
 }
 
+/// Valid `faults[].ball` values.
+inline const std::vector<std::string>& FaultBalls() {
+  static const std::vector<std::string> kBalls = {"x19", "x13", "both"};
+  return kBalls;
+}
+
 /// Valid `paper_set` values ("" = not a paper set).
 inline const std::vector<std::string>& PaperSets() {
   static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};

@@ -267,6 +267,7 @@ void CheckFaults(const Scenario& s, Checker* c) {
       c->OneOf(prefix + ".type", f.type, "fault type", FaultTypes());
     }
     c->OneOf(prefix + ".anchor", f.anchor, "fault anchor", FaultAnchors());
+    c->OneOf(prefix + ".ball", f.ball, "fault ball", FaultBalls());
     c->NonNegative(prefix + ".start_s", f.start_s);
     if (f.end_s >= 0.0 && f.start_s >= 0.0 && !(f.end_s > f.start_s)) {
       c->Error({prefix + ".end_s", prefix + ".start_s", prefix},

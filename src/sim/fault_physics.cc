@@ -7,6 +7,7 @@ FaultPhysics::FaultPhysics(MujocoWorld* world) : world_(world) {
   const ModelIds& ids = world_->ids();
   for (int i = 0; i < 2; ++i) {
     nominal_friction_[i] = m->geom_friction[3 * ids.ball_geom[i]];
+    nominal_condim_[i] = m->geom_condim[ids.ball_geom[i]];
     for (int k = 0; k < 3; ++k) nominal_damping_[i][k] = m->dof_damping[ids.ball_qvel[i] + k];
   }
 }
@@ -19,10 +20,14 @@ void FaultPhysics::Apply(const faults::PhysicsFaults& faults, const Eigen::Vecto
     const faults::BallPhysicsOverride& o = faults.ball[i];
     if (o.active) {
       m->geom_friction[3 * ids.ball_geom[i]] = o.friction;
+      // no friction at all: a frictionless contact (condim 1, the ball's priority decides it);
+      // a pyramidal cone with mu ~ 0 is ill-conditioned and makes the ball chatter on the wall
+      m->geom_condim[ids.ball_geom[i]] = o.friction > 0.0 ? nominal_condim_[i] : 1;
       for (int k = 0; k < 3; ++k) m->dof_damping[ids.ball_qvel[i] + k] = o.damping_nmspr;
       ball_overridden_[i] = true;
     } else if (ball_overridden_[i]) {
       m->geom_friction[3 * ids.ball_geom[i]] = nominal_friction_[i];
+      m->geom_condim[ids.ball_geom[i]] = nominal_condim_[i];
       for (int k = 0; k < 3; ++k) m->dof_damping[ids.ball_qvel[i] + k] = nominal_damping_[i][k];
       ball_overridden_[i] = false;
     }

@@ -1,10 +1,11 @@
 #pragma once
-// Applies faults::PhysicsFaults to the MuJoCo model and data before mj_step1 of a tick: the
-// sensing ball's sliding friction (geom_friction, read in mj_collision; the ball geom has
-// priority 1 so its value wins the friction mix, mujoco notes P8) and its joint damping
-// (dof_damping of the ball's three dofs) for slip, and a push-off force on the body
-// (xfrc_applied) for contact loss. The nominal values are captured at construction and written
-// back once when an override ends; nothing is touched while no fault is active.
+// Applies faults::PhysicsFaults to the MuJoCo model and data before mj_step1 of a tick: a
+// trackball's sliding friction (geom_friction, read in mj_collision; the ball geom has
+// priority 1 so its value and condim win the mix, mujoco notes P8; friction 0 is made a condim-1
+// contact) and its joint damping (dof_damping of the ball's three dofs) for slip, and a push-off
+// force on the body (xfrc_applied) for contact loss. The nominal values are captured at
+// construction and written back once when an override ends; nothing is touched while no fault is
+// active.
 
 #include <Eigen/Core>
 
@@ -25,6 +26,7 @@ class FaultPhysics {
  private:
   MujocoWorld* world_;
   double nominal_friction_[2] = {0, 0};
+  int nominal_condim_[2] = {3, 3};
   double nominal_damping_[2][3] = {{0, 0, 0}, {0, 0, 0}};
   bool ball_overridden_[2] = {false, false};
   bool force_applied_ = false;

@@ -37,7 +37,9 @@ TEST(FaultInjector, WindowOpensAndClosesOnTheTickClockWithOneTransitionEach) {
     }
     const bool inside = tick >= 1000 && tick < 2500;
     EXPECT_EQ(injector.active_flags(), inside ? 1u : 0u) << "tick " << tick;
-    EXPECT_EQ(injector.physics_faults().ball[0].active, inside) << "tick " << tick;
+    // severity 0.5: no traction for the first 0.1 s of every 0.2 s from the window start
+    const bool lost = inside && (tick - 1000) % 200 < 100;
+    EXPECT_EQ(injector.physics_faults().ball[0].active, lost) << "tick " << tick;
   }
   EXPECT_EQ(starts, std::vector<Tick>{1000});
   EXPECT_EQ(stops, std::vector<Tick>{2500});
@@ -169,21 +171,72 @@ TEST(FaultInjector, ContactLossAsksForThePushOffForce) {
   EXPECT_EQ(injector.physics_faults().push_off_force_n, 0.0);
 }
 
-TEST(FaultInjector, SlipUsesTheCalibrationTableAndTheStrongestOverlapWins) {
+TEST(FaultInjector, SlipLosesTractionForItsShareOfEveryPeriodAndBrakesTheBall) {
+  for (double severity : {0.0, 0.25, 0.5, 0.8, 1.0}) {
+    FaultSpec slip = Spec("slip", 0.3, 2.3);
+    slip.severity = severity;
+    FaultInjector injector({slip}, kRateHz, 1);
+    int lost_ticks = 0;
+    for (Tick tick = 0; tick < 3000; ++tick) {
+      injector.Update(tick, Due(tick));
+      const BallPhysicsOverride& ball = injector.physics_faults().ball[0];
+      if (ball.active) {
+        ++lost_ticks;
+        EXPECT_EQ(ball.friction, 0.0) << "no traction while slipping";
+        EXPECT_EQ(ball.damping_nmspr, kSlipBrakeNmspr) << "the housing holds the ball";
+        EXPECT_GE(tick, 300);
+        EXPECT_LT(tick, 2300);
+      }
+      EXPECT_FALSE(injector.physics_faults().ball[1].active) << "x19 only by default";
+    }
+    EXPECT_EQ(lost_ticks, std::lround(2000 * severity)) << "share of the window without traction";
+  }
+}
+
+TEST(FaultInjector, SlipActsOnTheBallsItNames) {
+  for (const char* name : {"x19", "x13", "both"}) {
+    FaultSpec slip = Spec("slip");
+    slip.severity = 1.0;
+    slip.ball = name;
+    FaultInjector injector({slip}, kRateHz, 1);
+    injector.Update(0, Due(0));
+    const std::string ball = name;
+    EXPECT_EQ(injector.physics_faults().ball[0].active, ball != "x13") << ball;
+    EXPECT_EQ(injector.physics_faults().ball[1].active, ball != "x19") << ball;
+  }
+  FaultSpec bad = Spec("slip");
+  bad.ball = "x21";
+  EXPECT_THROW(FaultInjector({bad}, kRateHz, 1), std::invalid_argument);
+}
+
+TEST(FaultInjector, StrongestOverlappingSlipOfABallWins) {
   FaultSpec weak = Spec("slip", 0.0, 2.0);
   weak.severity = 0.2;
   FaultSpec strong = Spec("slip", 1.0, 3.0);
   strong.severity = 0.8;
-  FaultInjector injector({weak, strong}, kRateHz, 1);
-  injector.Update(500, Due(500));
-  EXPECT_DOUBLE_EQ(injector.physics_faults().ball[0].damping_nmspr,
-                   SlipSettingForSeverity(0.2).damping_nmspr);
-  injector.Update(1500, Due(1500));
-  EXPECT_DOUBLE_EQ(injector.physics_faults().ball[0].damping_nmspr,
-                   SlipSettingForSeverity(0.8).damping_nmspr);
-  EXPECT_DOUBLE_EQ(injector.physics_faults().ball[0].friction,
-                   SlipSettingForSeverity(0.8).friction);
-  EXPECT_FALSE(injector.physics_faults().ball[1].active);
+  FaultSpec other_ball = Spec("slip", 0.0, 3.0);
+  other_ball.severity = 0.1;
+  other_ball.ball = "x13";
+  FaultInjector injector({weak, strong, other_ball}, kRateHz, 1);
+  int lost_x19 = 0, lost_x13 = 0;
+  for (Tick tick = 0; tick < 3000; ++tick) {
+    injector.Update(tick, Due(tick));
+    if (tick >= 1000 && tick < 2000) lost_x19 += injector.physics_faults().ball[0].active;
+    lost_x13 += injector.physics_faults().ball[1].active;
+  }
+  EXPECT_EQ(lost_x19, 800) << "0.8 wins over 0.2 where they overlap";
+  EXPECT_EQ(lost_x13, 300) << "the x13 window keeps its own severity";
+}
+
+TEST(FaultInjector, DescribesSlipWithItsBallAndPeriod) {
+  FaultSpec slip = Spec("slip");
+  slip.severity = 0.3;
+  slip.ball = "both";
+  FaultInjector injector({slip}, kRateHz, 1);
+  injector.Update(0, Due(0));
+  ASSERT_EQ(injector.transition_count(), 1);
+  EXPECT_EQ(injector.Describe(injector.transition(0)),
+            "faults[0] slip severity=0.3 ball=both period_s=0.2");
 }
 
 std::vector<Tick> HitTicks(const std::vector<FaultSpec>& specs, uint64_t seed, int index) {
