@@ -1,7 +1,8 @@
-# Slip: the sensing ball slides instead of rolling for 4 s of the path. Done in the physics: the
-# ball's sliding friction drops to 0.05 and its bearing damping rises (calibrated table in
-# src/faults/slip_calibration.cc), so the odometry loses `severity` of the travel in the window
-# (calibrated at 0.1 m/s) and comes out short: a positive on-track error.
+# Slip: the sensing ball slides instead of rolling for 4 s of the path. Done in the physics: for
+# `severity` of every 0.2 s the ball's contact loses its traction and its housing brakes it
+# (src/faults/slip_duty_cycle.h), so the odometry loses `severity` of the travel in the window at
+# any speed, wall angle or direction and comes out short: a positive on-track error. `ball: x13`
+# or `both` would make the second ball (or both) slide instead.
 name: fault_slip
 seed: 1
 duration_s: 60
@@ -9,7 +10,7 @@ mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
   # 4 s of the 6 s path, from 1 s after it starts; severity = share of motion lost
-  - {type: slip, anchor: path_start, start_s: 1.0, end_s: 5.0, severity: 0.5}
+  - {type: slip, anchor: path_start, start_s: 1.0, end_s: 5.0, severity: 0.5, ball: x19}
 # regression bands (`tacsim check`, ctest -L regression): the odometry must come out short; the
 # nominal run reads on-track ~0 % at 0.5 m, coverage 100 %, 0.6 m of odometry
 expect:

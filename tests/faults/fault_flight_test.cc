@@ -115,39 +115,6 @@ TEST(FaultFlight, NominalFlightTimingAndOdometry) {
               result.sim_time_s, follow.true_m, follow.odom_m);
 }
 
-// calibration of the slip table (run by hand: --gtest_also_run_disabled_tests): a 4 s window in
-// FOLLOW with the sensing ball's friction and damping set from the test, share of motion lost
-RunResult FlyWithBallOverride(double friction, double damping, double t0_s, double t1_s) {
-  Simulation simulation(Base());
-  const ModelIds& ids = simulation.plant().world().ids();
-  mjModel* m = simulation.plant().world().model();
-  const double nominal_mu = m->geom_friction[3 * ids.ball_geom[0]];
-  const double nominal_c = m->dof_damping[ids.ball_qvel[0]];
-  const int64_t t0 = std::llround(t0_s * 1000), t1 = std::llround(t1_s * 1000);
-  while (true) {
-    const bool inside = simulation.tick() >= t0 && simulation.tick() < t1;
-    m->geom_friction[3 * ids.ball_geom[0]] = inside ? friction : nominal_mu;
-    for (int k = 0; k < 3; ++k) m->dof_damping[ids.ball_qvel[0] + k] = inside ? damping : nominal_c;
-    if (!simulation.Step()) break;
-  }
-  return simulation.Finish();
-}
-
-TEST(FaultFlight, DISABLED_SlipCalibrationSweep) {
-  const double t0 = kFollowStartS + 1.0, t1 = t0 + 4.0;
-  for (double mu : {0.05, 0.02, 0.01, 0.0}) {
-    for (double c : {1e-6, 1e-5, 2e-5, 3e-5, 5e-5, 7e-5, 1e-4, 1.5e-4, 2e-4, 3e-4, 5e-4, 1e-3}) {
-      const RunResult r = FlyWithBallOverride(mu, c, t0, t1);
-      const PathLengths w = Measure(r, [&](const metrics::LogRow& row) {
-        return row.t_us >= t0 * 1e6 && row.t_us < t1 * 1e6;
-      });
-      std::printf("mu %.3f damping %.2e: lost %.4f (true %.4f odom %.4f) ok %d done %d\n", mu, c,
-                  w.lost_share(), w.true_m, w.odom_m, r.ok, r.mission_complete);
-      std::fflush(stdout);
-    }
-  }
-}
-
 constexpr double kWindowStartS = kFollowStartS + 1.0;  // 4 s inside the 6 s of path motion
 constexpr double kWindowEndS = kWindowStartS + 4.0;
 
@@ -193,10 +160,136 @@ TEST_P(SlipSeverity, WindowLosesItsShareOfTheOdometryDistance) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Calibrated, SlipSeverity, ::testing::Values(0.25, 0.5, 0.8),
+INSTANTIATE_TEST_SUITE_P(Severities, SlipSeverity, ::testing::Values(0.25, 0.5, 0.8),
                          [](const ::testing::TestParamInfo<double>& info) {
                            return "pct" + std::to_string(std::lround(100 * info.param));
                          });
+
+// The user's case of issue 16 in closed loop: slip for the whole flight on a tilted wall at
+// another speed loses its severity of the odometry distance over FOLLOW (the old damping table
+// lost 16 % for 0.3 on the +30 deg wall), and the second ball keeps its counts.
+struct FlightCase {
+  double wall_yaw_deg;
+  double speed_mps;
+  double severity;
+};
+
+class SlipInFlight : public ::testing::TestWithParam<FlightCase> {};
+
+TEST_P(SlipInFlight, WholeFlightSlipLosesItsSeverityOfTheOdometryDistance) {
+  const FlightCase& c = GetParam();
+  Scenario scenario = Base();
+  scenario.wall.yaw_deg = c.wall_yaw_deg;
+  // take off facing the wall but 5 deg off, so ALIGN has something to do
+  scenario.vehicle.start_yaw_deg = 180.0 + c.wall_yaw_deg + 5.0;
+  scenario.mission.trajectory.speed_mps = c.speed_mps;
+  faults::FaultSpec slip = Fault("slip", 0.0, -1.0);
+  slip.severity = c.severity;
+  scenario.faults.push_back(slip);
+  const RunResult result = Fly(scenario);
+  ExpectCompleted(result);
+  const PathLengths follow = Measure(result, InFollow);
+  // the second ball's counts over FOLLOW against the true travel: x13 keeps rolling
+  const double x13_counts_per_m = 300 / (kPi * 0.013);  // sensors.trackball defaults
+  double x13_m = 0.0;
+  const metrics::LogRow* prev = nullptr;
+  for (const metrics::LogRow& row : result.log) {
+    if (!InFollow(row)) {
+      prev = nullptr;
+      continue;
+    }
+    if (prev != nullptr) {
+      x13_m += std::hypot(static_cast<double>(row.tb2_counts_x - prev->tb2_counts_x),
+                          static_cast<double>(row.tb2_counts_z - prev->tb2_counts_z)) /
+               x13_counts_per_m;
+    }
+    prev = &row;
+  }
+  const double x13_lost = 1.0 - x13_m / follow.true_m;
+  std::printf(
+      "slip in flight: wall %+.0f deg %.2f m/s severity %.2f: lost %.4f of %.3f m, "
+      "x13 lost %.4f\n",
+      c.wall_yaw_deg, c.speed_mps, c.severity, follow.lost_share(), follow.true_m, x13_lost);
+  EXPECT_NEAR(follow.lost_share(), c.severity, 0.05)
+      << "share of the odometry distance lost over FOLLOW, true " << follow.true_m << " m";
+  EXPECT_LT(std::abs(x13_lost), 0.03) << "x13 share of the travel lost while only x19 slips";
+}
+
+INSTANTIATE_TEST_SUITE_P(Envelope, SlipInFlight,
+                         ::testing::Values(FlightCase{30.0, 0.1, 0.3}, FlightCase{-40.0, 0.3, 0.5},
+                                           FlightCase{40.0, 0.05, 0.7}),
+                         [](const ::testing::TestParamInfo<FlightCase>& info) {
+                           const FlightCase& c = info.param;
+                           return std::string(c.wall_yaw_deg < 0 ? "m" : "p") +
+                                  std::to_string(std::lround(std::abs(c.wall_yaw_deg))) + "deg_" +
+                                  std::to_string(std::lround(1000 * c.speed_mps)) + "mmps_pct" +
+                                  std::to_string(std::lround(100 * c.severity));
+                         });
+
+TEST(FaultFlight, SlipSeverityZeroIsNoFaultAndSlipIsDeterministicPerSeed) {
+  Scenario zero = Base();
+  faults::FaultSpec none = Fault("slip", kWindowStartS, kWindowEndS);
+  none.severity = 0.0;
+  zero.faults.push_back(none);
+  const RunResult nominal = Fly(Base());
+  const RunResult with_zero = Fly(zero);
+  ExpectCompleted(with_zero);
+  const double nominal_m = Measure(nominal, InFollow).odom_m;
+  const double zero_m = Measure(with_zero, InFollow).odom_m;
+  EXPECT_NEAR(zero_m / nominal_m, 1.0, 0.005) << "severity 0: odometry distance as without fault";
+  ASSERT_EQ(nominal.log.size(), with_zero.log.size());
+  for (size_t i = 0; i < nominal.log.size(); ++i) {
+    ASSERT_EQ(nominal.log[i].p_SO_est, with_zero.log[i].p_SO_est)
+        << "severity 0 never touches the model: estimate identical at row " << i;
+  }
+  // the same slip flown twice with the same seed: identical, also the second ball's counts
+  Scenario slip = Base();
+  faults::FaultSpec half = Fault("slip", kWindowStartS, kWindowEndS);
+  half.severity = 0.5;
+  half.ball = "both";
+  slip.faults.push_back(half);
+  const RunResult a = Fly(slip);
+  const RunResult b = Fly(slip);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (size_t i = 0; i < a.log.size(); ++i) {
+    ASSERT_EQ(a.log[i].tb_counts_x, b.log[i].tb_counts_x) << "x19 counts, row " << i;
+    ASSERT_EQ(a.log[i].tb2_counts_x, b.log[i].tb2_counts_x) << "x13 counts, row " << i;
+    ASSERT_EQ(a.log[i].p_WO, b.log[i].p_WO) << "true TCP, row " << i;
+  }
+}
+
+TEST(FaultFlight, SlipOfTheSecondBallLeavesTheOdometryAlone) {
+  Scenario scenario = Base();
+  faults::FaultSpec slip = Fault("slip", kWindowStartS, kWindowEndS);
+  slip.severity = 0.8;
+  slip.ball = "x13";
+  scenario.faults.push_back(slip);
+  const RunResult nominal = Fly(Base());
+  const RunResult result = Fly(scenario);
+  ExpectCompleted(result);
+  const PathLengths window = Measure(result, InWindow);
+  const PathLengths nominal_window = Measure(nominal, InWindow);
+  EXPECT_LT(std::abs(window.lost_share() - nominal_window.lost_share()), 0.01)
+      << "odometry (x19) share lost in the window while only x13 slips";
+  // the x13 counts fall short by the severity over the window
+  const auto x13_m = [](const RunResult& r) {
+    double m = 0.0;
+    const metrics::LogRow* prev = nullptr;
+    for (const metrics::LogRow& row : r.log) {
+      if (!InWindow(row)) continue;
+      if (prev != nullptr) {
+        m += std::hypot(static_cast<double>(row.tb2_counts_x - prev->tb2_counts_x),
+                        static_cast<double>(row.tb2_counts_z - prev->tb2_counts_z));
+      }
+      prev = &row;
+    }
+    return m;
+  };
+  const double x13_lost = 1.0 - x13_m(result) / x13_m(nominal);
+  std::printf("x13 slip 0.8: x13 lost %.4f, odometry lost %.4f (nominal %.4f)\n", x13_lost,
+              window.lost_share(), nominal_window.lost_share());
+  EXPECT_NEAR(x13_lost, 0.8, 0.05) << "x13 share of its counts lost against the nominal flight";
+}
 
 TEST(FaultFlight, SlipEmergesByItselfOnALowFrictionWall) {
   // mu N r below the ball bearing's friction torque: the ball slides without any fault
