@@ -195,12 +195,9 @@ int Replay(const ReplayOptions& options) {
     WriteFileAtomic((folder / "scenario.yaml").string(), ScenarioToYaml(scenario));
     WriteFileAtomic((folder / "events.csv").string(),
                     events_text.empty() ? SynthesizedEvents(phase, transitions) : events_text);
-    for (metrics::TumTrack track :
-         {metrics::TumTrack::kTcpTrue, metrics::TumTrack::kTcpEstimate,
-          metrics::TumTrack::kBodyTrue, metrics::TumTrack::kBodyEstimate}) {
-      WriteFileAtomic(
-          (folder / metrics::TumFileName(track)).string(),
-          metrics::TumText(replayed, phase.t_contact_us, scenario.estimator.geometry, track));
+    for (const metrics::TumTrack track : metrics::kTumTracks) {
+      WriteFileAtomic((folder / metrics::TumFileName(track)).string(),
+                      metrics::TumText(replayed, phase, scenario.estimator.geometry, track));
     }
     nlohmann::ordered_json j;
     const double duration_s =

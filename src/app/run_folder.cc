@@ -82,17 +82,21 @@ std::string EventsCsv(const sim::RunResult& result) {
   return out.str();
 }
 
-}  // namespace
-
-metrics::RunMetrics ScoreRun(const sim::RunResult& result, const Scenario& scenario) {
-  // the phase comes from the events exactly as `tacsim replay` reads them back from events.csv
+// the phase comes from the events exactly as `tacsim replay` reads them back from events.csv
+metrics::PhaseTimes PhaseOf(const sim::RunResult& result) {
   std::vector<metrics::EventRecord> events;
   events.reserve(result.events.size());
   for (const sim::RunEvent& event : result.events) {
     events.push_back({event.t_us, event.type, event.detail});
   }
-  return metrics::ComputeRunMetrics(result.log, metrics::PhaseTimesFromEvents(events),
-                                    scenario.estimator.geometry, metrics::MetricsConfig{});
+  return metrics::PhaseTimesFromEvents(events);
+}
+
+}  // namespace
+
+metrics::RunMetrics ScoreRun(const sim::RunResult& result, const Scenario& scenario) {
+  return metrics::ComputeRunMetrics(result.log, PhaseOf(result), scenario.estimator.geometry,
+                                    metrics::MetricsConfig{});
 }
 
 void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std::string& model_xml,
@@ -116,12 +120,10 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   }
   WriteFileAtomic((folder / "events.csv").string(), EventsCsv(result));
 
-  for (const metrics::TumTrack track :
-       {metrics::TumTrack::kTcpTrue, metrics::TumTrack::kTcpEstimate, metrics::TumTrack::kBodyTrue,
-        metrics::TumTrack::kBodyEstimate}) {
-    WriteFileAtomic(
-        (folder / metrics::TumFileName(track)).string(),
-        metrics::TumText(result.log, result.t_contact_us, scenario.estimator.geometry, track));
+  const metrics::PhaseTimes phase = PhaseOf(result);
+  for (const metrics::TumTrack track : metrics::kTumTracks) {
+    WriteFileAtomic((folder / metrics::TumFileName(track)).string(),
+                    metrics::TumText(result.log, phase, scenario.estimator.geometry, track));
   }
 
   nlohmann::ordered_json j;

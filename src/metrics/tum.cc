@@ -17,20 +17,29 @@ const char* TumFileName(TumTrack track) {
       return "body_true.tum";
     case TumTrack::kBodyEstimate:
       return "body_est.tum";
+    case TumTrack::kTcpTrueToEnd:
+      return "tcp_true_to_end.tum";
+    case TumTrack::kTcpEstimateToEnd:
+      return "tcp_est_to_end.tum";
   }
   return "";
 }
 
-std::string TumText(const std::vector<LogRow>& rows, int64_t t_contact_us,
+std::string TumText(const std::vector<LogRow>& rows, const PhaseTimes& phase,
                     const EeGeometry& geometry, TumTrack track) {
-  const std::vector<WallFrameTruth> truth = WallFrameTruthFrom(rows, t_contact_us, geometry);
-  const size_t first = FirstRowAt(rows, t_contact_us);
+  const std::vector<WallFrameTruth> truth = WallFrameTruthFrom(rows, phase.t_contact_us, geometry);
+  const size_t first = FirstRowAt(rows, phase.t_contact_us);
   const bool body = track == TumTrack::kBodyTrue || track == TumTrack::kBodyEstimate;
-  const bool estimate = track == TumTrack::kTcpEstimate || track == TumTrack::kBodyEstimate;
+  const bool estimate = track == TumTrack::kTcpEstimate || track == TumTrack::kBodyEstimate ||
+                        track == TumTrack::kTcpEstimateToEnd;
+  const bool to_end = track == TumTrack::kTcpTrueToEnd || track == TumTrack::kTcpEstimateToEnd;
+  // the scored phase ends with the path: evo-style tools compare exactly what metrics.json scores
+  const int64_t t_end_us = to_end ? -1 : phase.t_end_us;
   std::ostringstream out;
   out.precision(9);
   for (size_t i = 0; i < truth.size(); ++i) {
     const LogRow& row = rows[first + i];
+    if (t_end_us >= 0 && row.t_us >= t_end_us) break;
     Eigen::Vector3d p;
     double yaw;
     if (estimate) {

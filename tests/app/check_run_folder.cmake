@@ -6,7 +6,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tacsim run exited ${rc}: ${out}${err}")
 endif()
 foreach(f scenario.yaml model.xml log.csv events.csv metrics.json tcp_true.tum tcp_est.tum
-          body_true.tum body_est.tum)
+          body_true.tum body_est.tum tcp_true_to_end.tum tcp_est_to_end.tum)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "run folder lacks ${f}")
   endif()
