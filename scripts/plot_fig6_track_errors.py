@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""Paper Fig. 6: on-track and off-track error vs segment length, box plots, raw (grey) and
-calibrated (blue), in metres (signed) with the +-5 % l (on-track) and +-2.5 % l (off-track) lines.
+"""Paper Fig. 6: on-track and off-track error vs segment length, box plots, raw (grey),
+calibrated over all segments (blue) and calibrated over the functional-window segments (green,
+the fit on those segments), in metres (signed) with the +-5 % l (on-track) and +-2.5 % l
+(off-track) lines.
 
 usage: plot_fig6_track_errors.py fig6_segments.csv out.png
 """
@@ -23,6 +25,7 @@ def main():
     on = floats(data["on_track_m"])
     off = floats(data["off_track_m"])
     defined = np.array([v == "1" for v in data["angle_defined"]])
+    functional = np.array([v == "1" for v in data.get("functional", ["1"] * len(length))])
     lengths = sorted(set(length))
     positions = np.arange(len(lengths))
     fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
@@ -30,10 +33,16 @@ def main():
         (axes[0], on, 0.05, "on-track error L_true - L_odom"),
         (axes[1], off, 0.025, "off-track error tan(angle) |chord|"),
     ):
-        for offset, name, colour in ((-0.18, "raw", "0.6"), (0.18, "calibrated", "tab:blue")):
+        for offset, name, colour, label in (
+            (-0.26, "raw", "0.6", "raw"),
+            (0.0, "calibrated", "tab:blue", "calibrated"),
+            (0.26, "calibrated_functional", "tab:green", "calibrated, functional windows"),
+        ):
             groups = []
             for l in lengths:
                 sel = (variant == name) & (length == l)
+                if name == "calibrated_functional":
+                    sel &= functional
                 if values is off:
                     sel &= defined
                 groups.append(values[sel])
@@ -42,7 +51,7 @@ def main():
             box = ax.boxplot(
                 [g if len(g) else [np.nan] for g in groups],
                 positions=positions + offset,
-                widths=0.3,
+                widths=0.22,
                 whis=1.5,
                 patch_artist=True,
                 flierprops={"marker": ".", "markersize": 3, "markeredgecolor": colour},
@@ -50,7 +59,7 @@ def main():
             for patch in box["boxes"]:
                 patch.set_facecolor(colour)
                 patch.set_alpha(0.6)
-            ax.plot([], [], color=colour, linewidth=6, alpha=0.6, label=name)
+            ax.plot([], [], color=colour, linewidth=6, alpha=0.6, label=label)
         for i, l in enumerate(lengths):
             for sign in (1, -1):
                 ax.plot([i - 0.45, i + 0.45], [sign * band * l] * 2, "r--", linewidth=0.8)

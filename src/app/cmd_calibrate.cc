@@ -17,6 +17,7 @@ struct CalibrateOptions {
   std::vector<std::string> dirs;
   bool json = false;
   int median_window = 0;
+  bool functional = false;
   std::vector<std::string> overrides;
 };
 
@@ -60,6 +61,7 @@ int Calibrate(const CalibrateOptions& options) {
   }
   metrics::CalibrationOptions calibration;
   calibration.median_window = options.median_window;
+  calibration.functional_only = options.functional;
   metrics::CalibrationResult fit;
   try {
     fit = metrics::Calibrate(runs, calibration);
@@ -81,8 +83,8 @@ int Calibrate(const CalibrateOptions& options) {
     return 0;
   }
   std::cout << std::setprecision(6) << "tacsim calibrate: " << runs.size() << " runs, "
-            << fit.segments << " segments (all lengths pooled), median window " << fit.median_window
-            << "\n"
+            << fit.segments << (options.functional ? " functional" : "")
+            << " segments (all lengths pooled), median window " << fit.median_window << "\n"
             << "  k_scale        = " << fit.k_scale << "   (median on-track error "
             << fit.on_track_median_before_pct << " % -> " << fit.on_track_median_after_pct
             << " %)\n"
@@ -105,6 +107,8 @@ void RegisterCalibrateCommand(CLI::App* app) {
                 "print only {\"k_scale\": ..., \"phi_offset_deg\": ...} (absolute values)");
   cmd->add_option("--median-window", options->median_window,
                   "median window of the fit (default: each run's own estimator.median_window)");
+  cmd->add_flag("--functional", options->functional,
+                "fit on the segments where the odometry was functional only (coverage windows)");
   cmd->add_option(
       "--set", options->overrides,
       "override key.path=value in every run's scenario (e.g. estimator.median_window=3)");

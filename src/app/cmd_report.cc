@@ -207,34 +207,42 @@ int Report(const ReportOptions& options) {
 
   // calibrated variant: one global fit on the batch, with the paper's 3-sample median
   bool calibrated = false;
-  metrics::CalibrationResult fit;
+  metrics::CalibrationResult fit, fit_functional;
   if (!options.no_calibration && !scored.empty()) {
     std::vector<metrics::CalibrationRun> calibration_runs;
     for (const ScoredRun& s : scored) {
       calibration_runs.push_back({s.loaded.dir, s.loaded.rows, s.loaded.scenario.estimator,
-                                  s.loaded.transitions, s.loaded.phase});
+                                  s.loaded.transitions, s.loaded.phase, {}});
     }
     metrics::CalibrationOptions calibration;
     calibration.median_window = options.median_window;
     try {
       fit = metrics::Calibrate(calibration_runs, calibration);
+      // the functional-window variant: fitted on the segments where the odometry worked
+      calibration.functional_only = true;
+      fit_functional = metrics::Calibrate(calibration_runs, calibration);
       calibrated = true;
-      for (const ScoredRun& s : scored) {
+      const auto replay = [&](const ScoredRun& s, const metrics::CalibrationResult& f) {
         estimator::EstimatorParams params = s.loaded.scenario.estimator;
-        params.k_scale = fit.k_scale;
-        params.phi_offset_deg = fit.phi_offset_deg;
+        params.k_scale = f.k_scale;
+        params.phi_offset_deg = f.phi_offset_deg;
         params.median_window = options.median_window;
         const std::vector<metrics::LogRow> rows =
             metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
-        runs[s.report_index].segments_calibrated = metrics::AllSegmentErrors(
+        return metrics::AllSegmentErrors(
             metrics::ExtractPhase(rows, s.loaded.phase, params.geometry), lengths);
+      };
+      for (const ScoredRun& s : scored) {
+        runs[s.report_index].segments_calibrated = replay(s, fit);
+        runs[s.report_index].segments_calibrated_functional = replay(s, fit_functional);
       }
     } catch (const std::exception& e) {
       std::cerr << "tacsim report: warning: no calibrated variant: " << e.what() << "\n";
     }
   }
 
-  const metrics::Report report = metrics::BuildReport(runs, lengths, calibrated ? &fit : nullptr);
+  const metrics::Report report = metrics::BuildReport(runs, lengths, calibrated ? &fit : nullptr,
+                                                      calibrated ? &fit_functional : nullptr);
   try {
     std::error_code error;
     fs::create_directories(out, error);

@@ -18,7 +18,8 @@ double Median(std::vector<double> values) { return values.empty() ? 0.0 : Percen
 
 PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, double k_scale,
                                   double phi_offset_deg, int median_window,
-                                  const std::vector<double>& segment_lengths_m) {
+                                  const std::vector<double>& segment_lengths_m,
+                                  bool functional_only) {
   std::vector<double> on, off;
   for (const CalibrationRun& run : runs) {
     estimator::EstimatorParams params = run.params;
@@ -27,7 +28,10 @@ PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, doubl
     if (median_window > 0) params.median_window = median_window;
     const std::vector<LogRow> rows = ReplayEstimator(run.rows, params, run.transitions);
     const PhaseSamples samples = ExtractPhase(rows, run.phase, params.geometry);
-    for (const SegmentError& e : AllSegmentErrors(samples, segment_lengths_m)) {
+    std::vector<SegmentError> segments = AllSegmentErrors(samples, segment_lengths_m);
+    if (functional_only) MarkFunctional(run.functional_increments, &segments);
+    for (const SegmentError& e : segments) {
+      if (functional_only && !e.functional) continue;
       on.push_back(e.on_track_pct());
       if (e.angle_defined) off.push_back(e.off_track_pct());
     }
@@ -90,16 +94,27 @@ double FindZeroOrMinimum(const std::function<double(double)>& f, double lo, doub
   return 0.5 * (a + b);
 }
 
-CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs,
+CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
                             const CalibrationOptions& options) {
-  if (runs.empty()) throw std::runtime_error("calibration needs at least one run");
+  if (runs_in.empty()) throw std::runtime_error("calibration needs at least one run");
+  std::vector<CalibrationRun> runs = runs_in;
+  if (options.functional_only) {
+    // where the odometry worked is a property of the flight: the mask of the run as flown
+    for (CalibrationRun& run : runs) {
+      if (!run.functional_increments.empty()) continue;
+      const std::vector<LogRow> rows = ReplayEstimator(run.rows, run.params, run.transitions);
+      run.functional_increments = FunctionalIncrements(
+          CoverageSamples(ExtractPhase(rows, run.phase, run.params.geometry)), CoverageParams{});
+    }
+  }
   CalibrationResult result;
   result.median_window =
       options.median_window > 0 ? options.median_window : runs.front().params.median_window;
   const double k_start = runs.front().params.k_scale;
   const double phi_start = runs.front().params.phi_offset_deg;
-  const PooledMedians before = EvaluateCalibration(runs, k_start, phi_start, options.median_window,
-                                                   options.segment_lengths_m);
+  const PooledMedians before =
+      EvaluateCalibration(runs, k_start, phi_start, options.median_window,
+                          options.segment_lengths_m, options.functional_only);
   result.evaluations = 1;
   if (before.segments == 0) {
     throw std::runtime_error(
@@ -114,7 +129,8 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs,
   // two 1-D problems are independent: k first (at the starting offset), then the offset
   const auto on_track = [&](double k) {
     ++result.evaluations;
-    return EvaluateCalibration(runs, k, phi_start, options.median_window, options.segment_lengths_m)
+    return EvaluateCalibration(runs, k, phi_start, options.median_window, options.segment_lengths_m,
+                               options.functional_only)
         .on_track_pct;
   };
   // search log(k) so that the relative tolerance holds over the whole range
@@ -126,7 +142,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs,
   const auto off_track = [&](double phi_deg) {
     ++result.evaluations;
     return EvaluateCalibration(runs, result.k_scale, phi_deg, options.median_window,
-                               options.segment_lengths_m)
+                               options.segment_lengths_m, options.functional_only)
         .off_track_pct;
   };
   result.phi_offset_deg =
@@ -141,8 +157,9 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs,
   result.phi_offset_at_bound =
       at_bound(result.phi_offset_deg, options.phi_offset_min_deg, options.phi_offset_max_deg);
 
-  const PooledMedians after = EvaluateCalibration(runs, result.k_scale, result.phi_offset_deg,
-                                                  options.median_window, options.segment_lengths_m);
+  const PooledMedians after =
+      EvaluateCalibration(runs, result.k_scale, result.phi_offset_deg, options.median_window,
+                          options.segment_lengths_m, options.functional_only);
   ++result.evaluations;
   result.on_track_median_after_pct = after.on_track_pct;
   result.off_track_median_after_pct = after.off_track_pct;

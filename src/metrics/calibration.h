@@ -22,6 +22,10 @@ struct CalibrationRun {
   estimator::EstimatorParams params;
   std::vector<ContactTransition> transitions;
   PhaseTimes phase;
+  /// functional increments of the phase samples (FunctionalIncrements) when fitting on functional
+  /// windows; Calibrate fills it from the run as flown when empty, so the mask is the flight's,
+  /// not the candidate k's (a too-small k would otherwise rule windows out by itself)
+  std::vector<bool> functional_increments;
 };
 
 struct CalibrationOptions {
@@ -31,6 +35,8 @@ struct CalibrationOptions {
   double phi_offset_min_deg = -30.0, phi_offset_max_deg = 30.0;
   double k_scale_tolerance = 1e-7;  ///< relative
   double phi_offset_tolerance_deg = 1e-5;
+  /// fit on the segments where the odometry was functional only (coverage windows)
+  bool functional_only = false;
 };
 
 struct CalibrationResult {
@@ -48,7 +54,8 @@ struct CalibrationResult {
 };
 
 /// Pooled medians of the on-track and off-track errors [% of segment length] of `runs`
-/// re-estimated with k_scale, phi_offset_deg and the median window (0 = each run's own).
+/// re-estimated with k_scale, phi_offset_deg and the median window (0 = each run's own), over
+/// all segments or the functional ones.
 struct PooledMedians {
   double on_track_pct = 0.0;
   double off_track_pct = 0.0;
@@ -56,7 +63,8 @@ struct PooledMedians {
 };
 PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, double k_scale,
                                   double phi_offset_deg, int median_window,
-                                  const std::vector<double>& segment_lengths_m);
+                                  const std::vector<double>& segment_lengths_m,
+                                  bool functional_only = false);
 
 /// Fits k_scale (root of the pooled median on-track error, which only depends on k and falls
 /// with it) and then phi_offset_deg (root of the pooled median off-track error, which rises with

@@ -32,4 +32,9 @@ struct CoverageSample {
 /// path is empty.
 double CoveragePct(const std::vector<CoverageSample>& samples, const CoverageParams& params);
 
+/// Per sample i: the increment (i-1 -> i) lies in a covered window (the windows of
+/// CoveragePct); [0] is false. The functional-window scoring pools only segments inside these.
+std::vector<bool> FunctionalIncrements(const std::vector<CoverageSample>& samples,
+                                       const CoverageParams& params);
+
 }  // namespace tacsim::metrics

@@ -25,7 +25,7 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
   g.paper_set = paper_set;
   g.runs = static_cast<int>(runs.size());
   std::vector<double> yaw, coverage;
-  std::vector<SegmentError> raw, cal;
+  std::vector<SegmentError> raw, cal, cal_functional;
   for (const ReportRun* run : runs) {
     if (!run->scored) {
       g.failed.push_back(run->dir + ": " + run->failure);
@@ -35,12 +35,18 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     coverage.push_back(run->coverage_pct);
     raw.insert(raw.end(), run->segments_raw.begin(), run->segments_raw.end());
     cal.insert(cal.end(), run->segments_calibrated.begin(), run->segments_calibrated.end());
+    cal_functional.insert(cal_functional.end(), run->segments_calibrated_functional.begin(),
+                          run->segments_calibrated_functional.end());
   }
   g.n = static_cast<int>(yaw.size());
   g.yaw_error_deg = ComputeStats(yaw);
   g.coverage_mean_pct = ComputeStats(coverage).mean;
   g.raw = SummarizeTrackErrors(raw, lengths_m);
-  if (calibrated) g.calibrated = SummarizeTrackErrors(cal, lengths_m);
+  g.raw_functional = SummarizeTrackErrors(FunctionalOnly(raw), lengths_m);
+  if (calibrated) {
+    g.calibrated = SummarizeTrackErrors(cal, lengths_m);
+    g.calibrated_functional = SummarizeTrackErrors(FunctionalOnly(cal_functional), lengths_m);
+  }
   g.paper = paper_set.empty() ? nullptr : FindPaperSet(paper_set);
   return g;
 }
@@ -79,10 +85,17 @@ Json GroupJson(const GroupSummary& g) {
   }
   j["on_track_pct"] = {
       {"raw", TrackJson(g.raw, true)},
-      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, true)}};
+      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, true)},
+      {"raw_functional", TrackJson(g.raw_functional, true)},
+      {"calibrated_functional",
+       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, true)}};
   j["off_track_pct"] = {
       {"raw", TrackJson(g.raw, false)},
-      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)}};
+      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)},
+      {"raw_functional", TrackJson(g.raw_functional, false)},
+      {"calibrated_functional", g.calibrated_functional.empty()
+                                    ? Json(nullptr)
+                                    : TrackJson(g.calibrated_functional, false)}};
   return j;
 }
 
@@ -115,11 +128,14 @@ void TrackMarkdown(const GroupSummary& g, std::ostringstream* out) {
   o << "| l [m] | variant | n | on p10 | p25 | p50 | p75 | p90 | out | off p10 | p25 | p50 | p75 "
        "| p90 | out |\n";
   o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const char* names[] = {"raw", "calibrated", "raw functional", "calibrated functional"};
+  const std::vector<TrackErrorSummary>* lists[] = {&g.raw, &g.calibrated, &g.raw_functional,
+                                                   &g.calibrated_functional};
   for (size_t i = 0; i < g.raw.size(); ++i) {
-    for (int variant = 0; variant < (cal ? 2 : 1); ++variant) {
-      const TrackErrorSummary& s = variant == 0 ? g.raw[i] : g.calibrated[i];
-      o << "| " << LengthKey(s.length_m) << " | " << (variant == 0 ? "raw" : "calibrated") << " | "
-        << s.segments;
+    for (int variant = 0; variant < 4; ++variant) {
+      if (!cal && (variant == 1 || variant == 3)) continue;
+      const TrackErrorSummary& s = (*lists[variant])[i];
+      o << "| " << LengthKey(s.length_m) << " | " << names[variant] << " | " << s.segments;
       for (const BoxStats* b : {&s.on_track_pct, &s.off_track_pct}) {
         if (b->count == 0) {
           o << " | - | - | - | - | - | -";
@@ -155,11 +171,13 @@ const PaperSetRow* FindPaperSet(const std::string& set) {
 }
 
 Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>& lengths_m,
-                   const CalibrationResult* calibration) {
+                   const CalibrationResult* calibration,
+                   const CalibrationResult* calibration_functional) {
   Report report;
   report.segment_lengths_m = lengths_m;
   report.calibrated = calibration != nullptr;
   if (calibration != nullptr) report.calibration = *calibration;
+  if (calibration_functional != nullptr) report.calibration_functional = *calibration_functional;
   std::vector<std::string> names;
   for (const ReportRun& run : runs) {
     bool known = false;
@@ -214,6 +232,15 @@ std::string ReportMarkdown(const Report& report) {
            "error), so these runs are far from calibrated operation";
     }
   }
+  o << ". The functional variants pool only the segments that lie wholly in covered coverage "
+       "windows (the odometry was functional: spring compressed, estimate valid, at least "
+       "min_ratio of the true motion seen; docs/metrics.md)";
+  if (report.calibrated) {
+    o << "; calibrated functional = re-estimated with the fit on those segments: k_scale "
+      << Fixed(report.calibration_functional.k_scale, 5) << ", phi_offset_deg "
+      << Fixed(report.calibration_functional.phi_offset_deg, 4) << " ("
+      << report.calibration_functional.segments << " segments)";
+  }
   o << ". Paper: calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % "
        "off-track.\n";
   for (const GroupSummary& g : report.scenarios) TrackMarkdown(g, &o);
@@ -263,13 +290,15 @@ std::string TrackErrorsCsv(const Report& report) {
   for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
   groups.push_back(&report.total);
   for (const GroupSummary* g : groups) {
-    for (int variant = 0; variant < 2; ++variant) {
-      const std::vector<TrackErrorSummary>& list = variant == 0 ? g->raw : g->calibrated;
-      for (const TrackErrorSummary& s : list) {
+    const char* names[] = {"raw", "calibrated", "raw_functional", "calibrated_functional"};
+    const std::vector<TrackErrorSummary>* lists[] = {&g->raw, &g->calibrated, &g->raw_functional,
+                                                     &g->calibrated_functional};
+    for (int variant = 0; variant < 4; ++variant) {
+      for (const TrackErrorSummary& s : *lists[variant]) {
         for (int metric = 0; metric < 2; ++metric) {
           const BoxStats& b = metric == 0 ? s.on_track_pct : s.off_track_pct;
           const bool present = b.count > 0;
-          o << g->name << ',' << (variant == 0 ? "raw" : "calibrated") << ','
+          o << g->name << ',' << names[variant] << ','
             << (metric == 0 ? "on_track_pct" : "off_track_pct") << ',' << LengthKey(s.length_m)
             << ',' << b.count << ',' << CsvNumber(b.p10, present) << ','
             << CsvNumber(b.p25, present) << ',' << CsvNumber(b.p50, present) << ','
@@ -292,8 +321,13 @@ Json ReportJson(const Report& report) {
                         {"phi_offset_deg", report.calibration.phi_offset_deg},
                         {"median_window", report.calibration.median_window},
                         {"segments", report.calibration.segments}};
+    j["calibration_functional"] = {{"k_scale", report.calibration_functional.k_scale},
+                                   {"phi_offset_deg", report.calibration_functional.phi_offset_deg},
+                                   {"median_window", report.calibration_functional.median_window},
+                                   {"segments", report.calibration_functional.segments}};
   } else {
     j["calibration"] = nullptr;
+    j["calibration_functional"] = nullptr;
   }
   Json scenarios = Json::array();
   for (const GroupSummary& g : report.scenarios) scenarios.push_back(GroupJson(g));

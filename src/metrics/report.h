@@ -41,6 +41,9 @@ struct ReportRun {
   double coverage_pct = 0.0;
   std::vector<SegmentError> segments_raw;         ///< as flown
   std::vector<SegmentError> segments_calibrated;  ///< re-estimated with the calibration
+  /// re-estimated with the calibration fitted on functional windows (the functional variant
+  /// pools only its segments marked functional)
+  std::vector<SegmentError> segments_calibrated_functional;
 };
 
 /// Table II row of a scenario (or of the whole batch).
@@ -54,6 +57,9 @@ struct GroupSummary {
   double coverage_mean_pct = 0.0;
   std::vector<TrackErrorSummary> raw;         ///< pooled per segment length, as flown
   std::vector<TrackErrorSummary> calibrated;  ///< empty without a calibration
+  /// the same over the segments where the odometry was functional (coverage windows) only
+  std::vector<TrackErrorSummary> raw_functional;
+  std::vector<TrackErrorSummary> calibrated_functional;  ///< with the functional-window fit
   const PaperSetRow* paper = nullptr;
 };
 
@@ -62,18 +68,21 @@ struct Report {
   std::vector<GroupSummary> scenarios;  ///< in order of first appearance
   GroupSummary total;
   bool calibrated = false;
-  CalibrationResult calibration;
+  CalibrationResult calibration;             ///< fitted on all segments
+  CalibrationResult calibration_functional;  ///< fitted on the functional segments
 };
 
 /// Groups `runs` by scenario name. The total row's paper values are the paper's total when the
-/// batch holds all five paper sets.
+/// batch holds all five paper sets. `calibration_functional` may be null when `calibration` is.
 Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>& lengths_m,
-                   const CalibrationResult* calibration);
+                   const CalibrationResult* calibration,
+                   const CalibrationResult* calibration_functional = nullptr);
 
 std::string ReportMarkdown(const Report& report);
 /// Table II layout, one line per scenario and the total.
 std::string ReportCsv(const Report& report);
-/// Long format: scenario,variant,metric,length_m,n,p10,p25,p50,p75,p90,outliers.
+/// Long format: scenario,variant,metric,length_m,n,p10,p25,p50,p75,p90,outliers; variants raw,
+/// calibrated, raw_functional, calibrated_functional.
 std::string TrackErrorsCsv(const Report& report);
 nlohmann::ordered_json ReportJson(const Report& report);
 

@@ -47,17 +47,18 @@ const char* DefaultPlotScriptsDir() {
 std::string Fig6SegmentsCsv(const std::vector<ReportRun>& runs) {
   std::ostringstream o;
   o << "variant,scenario,run,length_m,on_track_m,off_track_m,on_track_pct,off_track_pct,"
-       "angle_defined\n";
+       "angle_defined,functional\n";
+  const char* names[] = {"raw", "calibrated", "calibrated_functional"};
   for (const ReportRun& run : runs) {
     if (!run.scored) continue;
-    for (int variant = 0; variant < 2; ++variant) {
-      const std::vector<SegmentError>& list =
-          variant == 0 ? run.segments_raw : run.segments_calibrated;
-      for (const SegmentError& e : list) {
-        o << (variant == 0 ? "raw" : "calibrated") << ',' << run.name << ',' << run.dir << ','
-          << Num(e.nominal_length_m) << ',' << Num(e.on_track_m) << ',' << Num(e.off_track_m) << ','
-          << Num(e.on_track_pct()) << ',' << Num(e.off_track_pct()) << ','
-          << (e.angle_defined ? 1 : 0) << '\n';
+    const std::vector<SegmentError>* lists[] = {&run.segments_raw, &run.segments_calibrated,
+                                                &run.segments_calibrated_functional};
+    for (int variant = 0; variant < 3; ++variant) {
+      for (const SegmentError& e : *lists[variant]) {
+        o << names[variant] << ',' << run.name << ',' << run.dir << ',' << Num(e.nominal_length_m)
+          << ',' << Num(e.on_track_m) << ',' << Num(e.off_track_m) << ',' << Num(e.on_track_pct())
+          << ',' << Num(e.off_track_pct()) << ',' << (e.angle_defined ? 1 : 0) << ','
+          << (e.functional ? 1 : 0) << '\n';
       }
     }
   }

@@ -7,14 +7,34 @@
 namespace tacsim::metrics {
 
 std::vector<SegmentError> AllSegmentErrors(const PhaseSamples& samples,
-                                           const std::vector<double>& lengths_m) {
+                                           const std::vector<double>& lengths_m,
+                                           const CoverageParams& coverage) {
   std::vector<SegmentError> all;
   for (double length_m : lengths_m) {
     const std::vector<SegmentError> segments =
         SegmentErrors(samples.p_true_xz, samples.p_est_xz, length_m);
     all.insert(all.end(), segments.begin(), segments.end());
   }
+  MarkFunctional(FunctionalIncrements(CoverageSamples(samples), coverage), &all);
   return all;
+}
+
+void MarkFunctional(const std::vector<bool>& functional_increments,
+                    std::vector<SegmentError>* segments) {
+  for (SegmentError& e : *segments) {
+    e.functional = true;
+    for (size_t k = e.begin + 1; k <= e.end && e.functional; ++k) {
+      e.functional = k < functional_increments.size() && functional_increments[k];
+    }
+  }
+}
+
+std::vector<SegmentError> FunctionalOnly(const std::vector<SegmentError>& segments) {
+  std::vector<SegmentError> out;
+  for (const SegmentError& e : segments) {
+    if (e.functional) out.push_back(e);
+  }
+  return out;
 }
 
 std::vector<TrackErrorSummary> SummarizeTrackErrors(const std::vector<SegmentError>& segments,
@@ -104,7 +124,7 @@ RunMetrics ComputeRunMetrics(const std::vector<LogRow>& rows, const PhaseTimes& 
     m.coverage_sensitivity.push_back({ratio, CoveragePct(coverage, params)});
   }
 
-  m.segments = AllSegmentErrors(samples, config.segment_lengths_m);
+  m.segments = AllSegmentErrors(samples, config.segment_lengths_m, config.coverage);
   m.track_errors = SummarizeTrackErrors(m.segments, config.segment_lengths_m);
   return m;
 }

@@ -56,9 +56,18 @@ struct RunMetrics {
   std::vector<SegmentError> segments;           ///< every segment of every length
 };
 
-/// The segments of every length, in the order of `lengths_m`.
+/// The segments of every length, in the order of `lengths_m`, each marked functional when all
+/// its increments lie in covered windows of `coverage`.
 std::vector<SegmentError> AllSegmentErrors(const PhaseSamples& samples,
-                                           const std::vector<double>& lengths_m);
+                                           const std::vector<double>& lengths_m,
+                                           const CoverageParams& coverage = {});
+
+/// Marks each segment functional when all its increments begin+1..end are.
+void MarkFunctional(const std::vector<bool>& functional_increments,
+                    std::vector<SegmentError>* segments);
+
+/// The segments marked functional.
+std::vector<SegmentError> FunctionalOnly(const std::vector<SegmentError>& segments);
 
 /// Per-length statistics of `segments` (which may pool several runs).
 std::vector<TrackErrorSummary> SummarizeTrackErrors(const std::vector<SegmentError>& segments,

@@ -25,6 +25,9 @@ struct SegmentError {
   bool angle_defined = false;  ///< both chords non-empty
   double on_track_m = 0.0;     ///< eq 19: L_true - L_odom (> 0: odometry too short, e.g. slip)
   double off_track_m = 0.0;    ///< eq 20: tan(angle) * |chord_true|
+  /// every increment lies in a covered coverage window (the odometry was functional throughout;
+  /// metrics/coverage.h): the functional-window variant of the scores pools only these
+  bool functional = true;
 
   /// Errors in percent of the segment's ground-truth length L_true (which is l up to the
   /// overshoot of its last sample).

@@ -110,6 +110,35 @@ TEST(CalibrationTest, RecoversAShortBallAndANegativeOffsetWithTheMedianFilter) {
   EXPECT_EQ(fit.median_window, 3);
 }
 
+TEST(CalibrationTest, FunctionalWindowFitIgnoresTheSlidingStretches) {
+  // the ball slides (sees nothing) over 0.15 m of every 0.5 m of the path: the fit over all
+  // segments absorbs the loss into k, the fit on the functional windows recovers the ball's scale
+  const std::vector<Eigen::Vector2d> path = WavyPath();
+  std::vector<Eigen::Vector2d> seen = {path[0]};
+  double s_m = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d step = path[i] - path[i - 1];
+    s_m += step.norm();
+    const bool sliding = std::fmod(s_m, 0.5) > 0.35;
+    seen.push_back(seen.back() + (sliding ? Eigen::Vector2d::Zero() : step));
+  }
+  test::SyntheticOptions o;
+  std::vector<LogRow> rows = test::MakeLog(path, path, o);
+  test::WriteCounts(seen, 1.04 * kK0, 0.0, o.pre_contact_rows, &rows);
+  CalibrationRun run;
+  run.rows = rows;
+  run.transitions = TransitionsFromLog(rows);
+  run.phase = PhaseTimesFromLog(rows);
+  const CalibrationResult all = Calibrate({run});
+  CalibrationOptions options;
+  options.functional_only = true;
+  const CalibrationResult functional = Calibrate({run}, options);
+  EXPECT_GT(all.k_scale, 1.04 * 1.1) << "k_scale fitted over all segments takes up the slip";
+  EXPECT_NEAR(functional.k_scale, 1.04, 0.005 * 1.04) << "k_scale fitted on functional windows";
+  EXPECT_LT(functional.segments, all.segments) << "the sliding stretches are left out";
+  EXPECT_GT(functional.segments, 50);
+}
+
 TEST(CalibrationTest, FitIsAbsoluteWhateverTheRunsFlewWith) {
   // the starting k_scale / offset of the runs do not change the fitted absolute values
   std::vector<CalibrationRun> runs = {MakeRun(WavyPath(), 1.02, 0.5)};

@@ -74,5 +74,28 @@ TEST(CoverageTest, RunMetricsReportCoverageAndItsSensitivity) {
   EXPECT_NEAR(m.coverage_sensitivity[1].coverage_pct, 80.0, 2.5) << "coverage at ratio 0.75";
 }
 
+TEST(CoverageTest, FunctionalIncrementsMarkTheCoveredWindowsAndTheirShareIsTheCoverage) {
+  const std::vector<CoverageSample> samples = LineWithGap(0.0);
+  const std::vector<bool> functional = FunctionalIncrements(samples, CoverageParams{});
+  ASSERT_EQ(functional.size(), samples.size());
+  EXPECT_FALSE(functional[0]) << "no increment before the first sample";
+  double covered = 0.0, total = 0.0;
+  for (size_t i = 1; i < samples.size(); ++i) {
+    const double step = (samples[i].p_true - samples[i - 1].p_true).norm();
+    total += step;
+    covered += functional[i] ? step : 0.0;
+    // well inside the dead stretch and well outside it
+    const double x = samples[i].p_true.x();
+    if (x > 0.45 && x < 0.55) {
+      EXPECT_FALSE(functional[i]) << "x " << x << " in the dead stretch";
+    }
+    if (x < 0.35) {
+      EXPECT_TRUE(functional[i]) << "x " << x << " before the dead stretch";
+    }
+  }
+  EXPECT_NEAR(100.0 * covered / total, CoveragePct(samples, CoverageParams{}), 1e-9)
+      << "functional share of the path = coverage_pct";
+}
+
 }  // namespace
 }  // namespace tacsim::metrics
