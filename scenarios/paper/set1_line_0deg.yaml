@@ -34,8 +34,8 @@ faults:
   # around the fast axle rotation at contact (P:246)
   - {type: encoder_read_failure, probability: 0.01}
   - {type: encoder_read_failure, start_s: 15.0, end_s: 19.0, probability: 0.1}
-  # slip at the beginning and the end of the path (P:246), mild (severity 0.05: the
-  # path's start overshoots 0.1 m/s, and 0.15 there already loses ~45 %): coverage stays ~100 %;
-  # the windows count from the path start (the 1 m line takes 10 s)
-  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.5, severity: 0.05}
-  - {type: slip, anchor: path_start, start_s: 8.5, end_s: 10.5, severity: 0.05}
+  # slip at the beginning and the end of the path (P:246), mild (severity 0.05 = 5 % of the
+  # rolling lost there: positive on-track outliers, coverage stays ~100 %); the windows count from
+  # the path start (the 1 m line takes 10 s)
+  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.0, severity: 0.05}
+  - {type: slip, anchor: path_start, start_s: 9.0, end_s: 10.5, severity: 0.05}

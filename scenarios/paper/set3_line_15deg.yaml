@@ -28,7 +28,8 @@ sensors:
 faults:
   - {type: encoder_read_failure, probability: 0.01}
   # large initial angle: many phases of weak contact and slip (P:246, Table II coverage 60 %):
-  # 4 s of the 10 s path with the sensing ball sliding (severity 0.8), counted from the path start
-  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.5, severity: 0.8}
-  - {type: slip, anchor: path_start, start_s: 3.5, end_s: 5.0, severity: 0.8}
-  - {type: slip, anchor: path_start, start_s: 8.5, end_s: 9.5, severity: 0.8}
+  # 3.6 s of the 10 s path with the sensing ball sliding (severity 0.8: not functional), counted
+  # from the path start
+  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.4, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 3.5, end_s: 4.9, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 8.5, end_s: 9.3, severity: 0.8}

@@ -27,7 +27,7 @@ sensors:
 faults:
   - {type: encoder_read_failure, probability: 0.01}
   - {type: encoder_read_failure, start_s: 15.0, end_s: 19.0, probability: 0.05}
-  # weak contact at the start of the path (Table II coverage 83 %): 1.2 s of strong slip, then a
+  # weak contact at the start of the path (Table II coverage 83 %): 0.9 s of strong slip, then a
   # mild one at the end, counted from the path start
-  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 1.2, severity: 0.8}
-  - {type: slip, anchor: path_start, start_s: 8.5, end_s: 10.0, severity: 0.05}
+  - {type: slip, anchor: path_start, start_s: 0.0, end_s: 0.9, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 9.0, end_s: 10.0, severity: 0.05}

@@ -33,6 +33,6 @@ faults:
   - {type: encoder_read_failure, probability: 0.01}
   - {type: encoder_read_failure, start_s: 15.0, end_s: 19.0, probability: 0.1}
   # slip at the turning points of the sine (Table II coverage 93 %): x = 0.25 m and 0.75 m are
-  # reached 2.5 s and 7.5 s after the path start
-  - {type: slip, anchor: path_start, start_s: 2.25, end_s: 2.75, severity: 0.8}
-  - {type: slip, anchor: path_start, start_s: 7.25, end_s: 7.75, severity: 0.8}
+  # reached 2.5 s and 7.5 s after the path start (0.4 s of severity 0.8 around each)
+  - {type: slip, anchor: path_start, start_s: 2.3, end_s: 2.7, severity: 0.8}
+  - {type: slip, anchor: path_start, start_s: 7.3, end_s: 7.7, severity: 0.8}
