@@ -9,7 +9,7 @@ duration_s: 60
 mission:
   trajectory: {type: line, speed_mps: 0.1, length_m: 0.6}
 faults:
-  # 4 s of the 6 s path, from 1 s after it starts; severity = share of motion lost
+  # 4 s of the 6 s path, from 1 s after it starts; severity = share of the rolling lost
   - {type: slip, anchor: path_start, start_s: 1.0, end_s: 5.0, severity: 0.5, ball: x19}
 # regression bands (`tacsim check`, ctest -L regression): the odometry must come out short; the
 # nominal run reads on-track ~0 % at 0.5 m, coverage 100 %, 0.6 m of odometry
