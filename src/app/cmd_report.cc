@@ -211,8 +211,12 @@ int Report(const ReportOptions& options) {
   if (!options.no_calibration && !scored.empty()) {
     std::vector<metrics::CalibrationRun> calibration_runs;
     for (const ScoredRun& s : scored) {
-      calibration_runs.push_back({s.loaded.dir, s.loaded.rows, s.loaded.scenario.estimator,
-                                  s.loaded.transitions, s.loaded.phase, {}});
+      calibration_runs.push_back({s.loaded.dir,
+                                  s.loaded.rows,
+                                  s.loaded.scenario.estimator,
+                                  s.loaded.transitions,
+                                  s.loaded.phase,
+                                  {}});
     }
     metrics::CalibrationOptions calibration;
     calibration.median_window = options.median_window;

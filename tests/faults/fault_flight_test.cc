@@ -74,6 +74,27 @@ PathLengths Measure(const RunResult& result, Select select) {
   return out;
 }
 
+// the second (X13) ball's in-plane travel from its counts over the selected rows [m]
+template <typename Select>
+double X13TravelM(const RunResult& result, Select select) {
+  const double counts_per_m = 300 / (kPi * 0.013);  // sensors.trackball defaults
+  double travel_m = 0.0;
+  const metrics::LogRow* prev = nullptr;
+  for (const metrics::LogRow& row : result.log) {
+    if (!select(row)) {
+      prev = nullptr;
+      continue;
+    }
+    if (prev != nullptr) {
+      travel_m += std::hypot(static_cast<double>(row.tb2_counts_x - prev->tb2_counts_x),
+                             static_cast<double>(row.tb2_counts_z - prev->tb2_counts_z)) /
+                  counts_per_m;
+    }
+    prev = &row;
+  }
+  return travel_m;
+}
+
 bool InFollow(const metrics::LogRow& row) {
   return row.mission_state == static_cast<int>(MissionState::kFollow) && row.ball_contact[0];
 }
@@ -190,21 +211,7 @@ TEST_P(SlipInFlight, WholeFlightSlipLosesItsSeverityOfTheOdometryDistance) {
   ExpectCompleted(result);
   const PathLengths follow = Measure(result, InFollow);
   // the second ball's counts over FOLLOW against the true travel: x13 keeps rolling
-  const double x13_counts_per_m = 300 / (kPi * 0.013);  // sensors.trackball defaults
-  double x13_m = 0.0;
-  const metrics::LogRow* prev = nullptr;
-  for (const metrics::LogRow& row : result.log) {
-    if (!InFollow(row)) {
-      prev = nullptr;
-      continue;
-    }
-    if (prev != nullptr) {
-      x13_m += std::hypot(static_cast<double>(row.tb2_counts_x - prev->tb2_counts_x),
-                          static_cast<double>(row.tb2_counts_z - prev->tb2_counts_z)) /
-               x13_counts_per_m;
-    }
-    prev = &row;
-  }
+  const double x13_m = X13TravelM(result, InFollow);
   const double x13_lost = 1.0 - x13_m / follow.true_m;
   std::printf(
       "slip in flight: wall %+.0f deg %.2f m/s severity %.2f: lost %.4f of %.3f m, "
@@ -272,20 +279,7 @@ TEST(FaultFlight, SlipOfTheSecondBallLeavesTheOdometryAlone) {
   EXPECT_LT(std::abs(window.lost_share() - nominal_window.lost_share()), 0.01)
       << "odometry (x19) share lost in the window while only x13 slips";
   // the x13 counts fall short by the severity over the window
-  const auto x13_m = [](const RunResult& r) {
-    double m = 0.0;
-    const metrics::LogRow* prev = nullptr;
-    for (const metrics::LogRow& row : r.log) {
-      if (!InWindow(row)) continue;
-      if (prev != nullptr) {
-        m += std::hypot(static_cast<double>(row.tb2_counts_x - prev->tb2_counts_x),
-                        static_cast<double>(row.tb2_counts_z - prev->tb2_counts_z));
-      }
-      prev = &row;
-    }
-    return m;
-  };
-  const double x13_lost = 1.0 - x13_m(result) / x13_m(nominal);
+  const double x13_lost = 1.0 - X13TravelM(result, InWindow) / X13TravelM(nominal, InWindow);
   std::printf("x13 slip 0.8: x13 lost %.4f, odometry lost %.4f (nominal %.4f)\n", x13_lost,
               window.lost_share(), nominal_window.lost_share());
   EXPECT_NEAR(x13_lost, 0.8, 0.05) << "x13 share of its counts lost against the nominal flight";

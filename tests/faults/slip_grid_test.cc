@@ -145,15 +145,19 @@ TEST(SlipBalls, EachBallSlipsAloneOrTogether) {
 // bearing, mu N r below the bearing friction torque (1e-4 N m; at r = 9.5 mm mu N ~ 0.011 N).
 // Measured (DISABLED_OnsetSweep): > 50 % lost below mu N ~ 0.012 N, < 1 % above ~ 0.02 N at
 // 0.1 m/s (~ 0.03 N at 0.5 m/s).
-double NaturalLost(double wall_friction, double press_m, double speed_mps) {
+testing::SlipRigResult NaturalSlide(double wall_friction, double press_m, double speed_mps) {
   testing::SlipRigCase c;
   c.wall_friction = wall_friction;
   c.press_m = press_m;
   c.speed_mps = speed_mps;
   c.windows.push_back({kFirstWindowS, kFirstWindowS + 2 * kWindowS});
   const testing::SlipRigResult r = testing::RunSlipRig(c, kFirstWindowS + 2 * kWindowS);
-  EXPECT_TRUE(r.ok);
-  return r.windows[0].lost[0];
+  EXPECT_TRUE(r.ok) << "rig flight, mu " << wall_friction << " press " << press_m;
+  return r;
+}
+
+double NaturalLost(double wall_friction, double press_m, double speed_mps) {
+  return NaturalSlide(wall_friction, press_m, speed_mps).windows[0].lost[0];
 }
 
 TEST(NaturalSlip, StartsWhereFrictionTimesNormalForceFallsBelowTheBearingTorque) {
@@ -170,12 +174,7 @@ TEST(NaturalSlip, DISABLED_OnsetSweep) {
   for (double press_m : {0.0015, 0.003, 0.006, 0.012}) {
     for (double mu : {0.005, 0.008, 0.01, 0.012, 0.015, 0.02, 0.03, 0.05}) {
       for (double speed : {0.03, 0.1, 0.5}) {
-        testing::SlipRigCase c;
-        c.wall_friction = mu;
-        c.press_m = press_m;
-        c.speed_mps = speed;
-        c.windows.push_back({kFirstWindowS, kFirstWindowS + 2 * kWindowS});
-        const testing::SlipRigResult r = testing::RunSlipRig(c, kFirstWindowS + 2 * kWindowS);
+        const testing::SlipRigResult r = NaturalSlide(mu, press_m, speed);
         std::printf(
             "natural slip: press %.1f mm N %.3f N mu %.3f mu*N %.4f N speed %.2f m/s: "
             "x19 lost %.4f x13 lost %.4f\n",
