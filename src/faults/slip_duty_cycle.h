@@ -8,7 +8,7 @@
 // Why this is physical: a trackball slips when the wall cannot drive it against its housing's
 // drag, e.g. over dusty, wet or polished patches; there the ball loses traction and the housing
 // stops it at once (I / c ~ 0.2 ms for the 19 mm ball). Rolling is lost for the time spent on such
-// patches and regained within a millisecond afterwards (mu N r against I), so the share of
+// patches and regained within ~1.5 ms afterwards at 0.5 m/s (mu N r against I), so the share of
 // rolling lost equals the share of time without traction whatever the speed, wall angle,
 // direction or normal force (measured within 1 point: tests/faults/slip_grid_test.cc). A softer
 // brake would let the ball coast for I / c and lose less; a stiffer one dumps the ball's spin
