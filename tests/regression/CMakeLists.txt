@@ -30,6 +30,14 @@ foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset
   list(APPEND _broken regression.catches_broken_estimator_${_break})
 endforeach()
 
+# the paper campaign with its slip schedule: the functional-window fit finds the trackball scale
+# and sets 2-5 keep the paper's coverage (docs/batch.md "What was tuned to what")
+add_test(NAME regression.paper_campaign_functional_calibration_and_coverage
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios/paper"
+          -DOUT=${_out}/paper_campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_campaign.cmake)
+set_tests_properties(regression.paper_campaign_functional_calibration_and_coverage
+  PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
+
 set_tests_properties(regression.paper_sets_nominal_meet_bands
   regression.fault_scenarios_degrade_as_documented ${_broken}
   PROPERTIES LABELS regression TIMEOUT 600)
