@@ -164,6 +164,15 @@ GTEST_TEST(ScenarioValidateTest, FaultTypeListsValidValues) {
   }
 }
 
+GTEST_TEST(ScenarioValidateTest, SlipBallListsValidValues) {
+  EXPECT_EQ(LoadError(Named("faults:\n  - {type: slip, ball: x31}\n")),
+            "bad.yaml:3:24: faults[0].ball: unknown fault ball 'x31'; valid values: x19, x13, "
+            "both (did you mean 'x13'?)");
+  for (const std::string ball : {"x19", "x13", "both"}) {
+    EXPECT_EQ(WithSet({"faults=[{type: slip, ball: " + ball + "}]"}), "") << ball;
+  }
+}
+
 GTEST_TEST(ScenarioValidateTest, ProbabilityAndSeverityInUnitInterval) {
   const ScenarioError e = test::LoadFailure(
       Named("faults:\n  - {type: tick_loss, probability: 1.5}\n  - {type: slip, severity: "
