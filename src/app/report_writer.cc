@@ -99,27 +99,39 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
 // replayed into every scored run's segments_calibrated; false (and a warning) when it fails
 bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& scored,
                std::vector<metrics::ReportRun>* runs, metrics::CalibrationResult* fit,
-               std::ostream& warnings, const std::string& who) {
+               metrics::CalibrationResult* fit_functional, std::ostream& warnings,
+               const std::string& who) {
   if (!request.calibration || scored.empty()) return false;
   std::vector<metrics::CalibrationRun> calibration_runs;
   for (const ScoredRun& s : scored) {
-    calibration_runs.push_back({s.loaded.dir, s.loaded.rows, s.loaded.scenario.estimator,
-                                s.loaded.transitions, s.loaded.phase});
+    calibration_runs.push_back({s.loaded.dir,
+                                s.loaded.rows,
+                                s.loaded.scenario.estimator,
+                                s.loaded.transitions,
+                                s.loaded.phase,
+                                {}});
   }
   metrics::CalibrationOptions calibration;
   calibration.median_window = request.median_window;
   const std::vector<double> lengths = metrics::MetricsConfig{}.segment_lengths_m;
   try {
     *fit = metrics::Calibrate(calibration_runs, calibration);
-    for (const ScoredRun& s : scored) {
+    // the functional-window variant: fitted on the segments where the odometry worked
+    calibration.functional_only = true;
+    *fit_functional = metrics::Calibrate(calibration_runs, calibration);
+    const auto replay = [&](const ScoredRun& s, const metrics::CalibrationResult& f) {
       estimator::EstimatorParams params = s.loaded.scenario.estimator;
-      params.k_scale = fit->k_scale;
-      params.phi_offset_deg = fit->phi_offset_deg;
+      params.k_scale = f.k_scale;
+      params.phi_offset_deg = f.phi_offset_deg;
       params.median_window = request.median_window;
       const std::vector<metrics::LogRow> rows =
           metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
-      (*runs)[s.report_index].segments_calibrated = metrics::AllSegmentErrors(
+      return metrics::AllSegmentErrors(
           metrics::ExtractPhase(rows, s.loaded.phase, params.geometry), lengths);
+    };
+    for (const ScoredRun& s : scored) {
+      (*runs)[s.report_index].segments_calibrated = replay(s, *fit);
+      (*runs)[s.report_index].segments_calibrated_functional = replay(s, *fit_functional);
     }
     return true;
   } catch (const std::exception& e) {
@@ -228,9 +240,13 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
     throw InputError(e.what());  // anything unreadable in a run folder is bad input
   }
   ReportResult result;
-  result.calibrated = Calibrate(request, scored, &runs, &result.fit, warnings, who);
-  const metrics::Report report = metrics::BuildReport(
-      runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &result.fit : nullptr);
+  metrics::CalibrationResult fit_functional;
+  result.calibrated =
+      Calibrate(request, scored, &runs, &result.fit, &fit_functional, warnings, who);
+  const metrics::Report report =
+      metrics::BuildReport(runs, metrics::MetricsConfig{}.segment_lengths_m,
+                           result.calibrated ? &result.fit : nullptr,
+                           result.calibrated ? &fit_functional : nullptr);
   try {
     std::error_code error;
     fs::create_directories(out, error);
