@@ -12,6 +12,9 @@ wall: {yaw_deg: 0, position_m: [0.0, 2.0], friction: 0.8}
 # contact over 1 m (README, "The paper campaign")
 randomize: {wall_yaw_deg: 2.0, initial_yaw_deg: 4.0, friction: 0.1, hinge_rest_deg: 1.0}
 mission:
+  # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
+  # hand-placed take-offs of the paper's flights
+  approach_heading: takeoff
   alignment: true
   distance_control: true
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}

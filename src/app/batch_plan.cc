@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "scenario/envelope.h"
 #include "scenario/scenario_io.h"
 
 namespace tacsim::app {
@@ -57,6 +58,12 @@ BatchPlan MakeBatchPlan(const BatchRequest& request) {
     } catch (const ScenarioError& e) {
       errors.push_back(e);
       continue;
+    }
+    for (const std::string& warning : EnvelopeWarnings(scenario)) {
+      plan.warnings.push_back(file + ": " + warning);
+    }
+    if (const std::string warning = DurationWarning(scenario); !warning.empty()) {
+      plan.warnings.push_back(file + ": " + warning);
     }
     const int trials = request.trials.value_or(scenario.trials);
     if (trials < 1) throw std::invalid_argument(file + ": trials must be at least 1");

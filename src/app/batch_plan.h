@@ -37,6 +37,8 @@ struct Shard {
 struct BatchPlan {
   std::vector<std::string> scenario_files;  ///< absolute, in plan order
   std::vector<PlannedRun> runs;
+  /// "FILE: KEY ... outside the operating envelope" and short-duration lines, once per file
+  std::vector<std::string> warnings;
 };
 
 /// Expands `request` (every scenario is read and validated with the overrides first).

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/commands.h"
 #include "app/report_writer.h"
 #include "app/run_folder.h"
 
@@ -15,26 +16,42 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 Json BatchJson(const std::vector<RunOutcome>& outcomes) {
-  int complete = 0, ok = 0;
+  int complete = 0, ok = 0, completed = 0;
   Json failed = Json::array();
+  Json incomplete = Json::array();
   for (const RunOutcome& o : outcomes) {
     complete += o.complete ? 1 : 0;
     ok += o.ok ? 1 : 0;
+    completed += o.MissionCompleted() ? 1 : 0;
     if (!o.ok) failed.push_back({{"dir", o.dir}, {"status", o.status}, {"reason", o.reason}});
+    if (o.ok && !o.MissionCompleted()) {
+      incomplete.push_back({{"dir", o.dir}, {"mission_outcome", o.mission_outcome}});
+    }
   }
-  return {{"runs", outcomes.size()}, {"complete", complete}, {"ok", ok}, {"failed", failed}};
+  return {{"runs", outcomes.size()},
+          {"complete", complete},
+          {"ok", ok},
+          {"missions_completed", completed},
+          {"failed", failed},
+          {"missions_not_completed", incomplete}};
 }
 
 std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
-  int ok = 0;
-  for (const RunOutcome& o : outcomes) ok += o.ok ? 1 : 0;
+  int ok = 0, completed = 0;
+  for (const RunOutcome& o : outcomes) {
+    ok += o.ok ? 1 : 0;
+    completed += o.MissionCompleted() ? 1 : 0;
+  }
   std::string md = "\n## Batch\n\n" + std::to_string(outcomes.size()) + " runs, " +
                    std::to_string(ok) + " ok, " + std::to_string(outcomes.size() - ok) +
-                   " failed.\n";
-  if (ok == static_cast<int>(outcomes.size())) return md;
-  md += "\n| run | status | reason |\n|---|---|---|\n";
+                   " failed; " + std::to_string(completed) + " missions completed.\n";
+  if (completed == static_cast<int>(outcomes.size())) return md;
+  md += "\n| run | status | mission outcome | reason |\n|---|---|---|---|\n";
   for (const RunOutcome& o : outcomes) {
-    if (!o.ok) md += "| " + o.dir + " | " + o.status + " | " + o.reason + " |\n";
+    if (!o.MissionCompleted()) {
+      md += "| " + o.dir + " | " + o.status + " | " +
+            (o.mission_outcome.empty() ? "-" : o.mission_outcome) + " | " + o.reason + " |\n";
+    }
   }
   return md;
 }
@@ -93,7 +110,12 @@ int PrintSummaryPaths(const std::string& who, const std::string& batch_dir,
   if (figures_asked && summary.figures_dir.empty()) {
     std::cerr << who << ": no figures drawn (see " << (dir / "report.log").string() << ")\n";
   }
-  return CountFailed(outcomes) > 0 ? 1 : 0;
+  if (CountFailed(outcomes) > 0) return 1;
+  // every simulation ran, but a mission that did not do its job is no success either
+  for (const RunOutcome& o : outcomes) {
+    if (!o.MissionCompleted()) return kExitMissionIncomplete;
+  }
+  return 0;
 }
 
 std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {
@@ -101,8 +123,9 @@ std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {
   for (const RunOutcome& o : outcomes) width = std::max(width, o.dir.size());
   std::string table;
   char line[512];
-  std::snprintf(line, sizeof(line), "%-*s  %-10s %8s %12s %10s  %s\n", static_cast<int>(width),
-                "run", "status", "wall s", "yaw mean deg", "coverage %", "note");
+  std::snprintf(line, sizeof(line), "%-*s  %-10s %-18s %8s %12s %10s  %s\n",
+                static_cast<int>(width), "run", "status", "mission", "wall s", "yaw mean deg",
+                "coverage %", "note");
   table += line;
   for (const RunOutcome& o : outcomes) {
     char yaw[32] = "-", coverage[32] = "-";
@@ -110,8 +133,10 @@ std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {
     if (o.coverage_pct) std::snprintf(coverage, sizeof(coverage), "%.1f", *o.coverage_pct);
     const std::string status = o.ok ? "ok" : "FAILED";
     const std::string note = !o.ok ? o.reason : (o.skipped ? "complete before (skipped)" : "");
-    std::snprintf(line, sizeof(line), "%-*s  %-10s %8.1f %12s %10s  %s\n", static_cast<int>(width),
-                  o.dir.c_str(), status.c_str(), o.wall_time_s, yaw, coverage, note.c_str());
+    const std::string mission = o.mission_outcome.empty() ? "-" : o.mission_outcome;
+    std::snprintf(line, sizeof(line), "%-*s  %-10s %-18s %8.1f %12s %10s  %s\n",
+                  static_cast<int>(width), o.dir.c_str(), status.c_str(), mission.c_str(),
+                  o.wall_time_s, yaw, coverage, note.c_str());
     table += line;
   }
   return table;

@@ -73,6 +73,9 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     manifest.plan = MakeBatchPlan(options.request);
     manifest.overrides = options.request.overrides;
     runs = ShardRuns(manifest.plan, manifest.shard);
+    for (const std::string& warning : manifest.plan.warnings) {
+      std::cerr << "tacsim batch: warning: " << warning << "\n";
+    }
     for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
     out = options.out_dir.empty() ? DefaultOutDir(options, manifest.shard) : options.out_dir;
     PrepareBatchFolder(out, manifest);
@@ -172,9 +175,12 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   }
 
   const int failed = CountFailed(outcomes);
+  int incomplete = 0;
+  for (const RunOutcome& o : outcomes) incomplete += o.ok && !o.MissionCompleted() ? 1 : 0;
   if (!options.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
-            << failed << " failed (" << todo.size() << " run now, " << skipped << " skipped)\n";
+            << failed << " failed, " << incomplete << " missions not completed (" << todo.size()
+            << " run now, " << skipped << " skipped)\n";
   if (options.timing) {
     std::printf(
         "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "

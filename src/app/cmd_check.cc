@@ -45,18 +45,30 @@ RunVerdict CheckRun(const std::string& dir, const CheckOptions& options) {
     lines.push_back("  FAIL status = " + status +
                     (failure.is_string() ? " (" + failure.get<std::string>() + ")" : ""));
   }
+  std::vector<metrics::BandCheck> checks;
+  // a mission that did not complete fails unless the scenario expects that very outcome
+  if (scenario.expect.count(metrics::kMissionOutcomeMetric) == 0) {
+    if (std::optional<metrics::BandCheck> outcome = metrics::CheckMissionOutcome(metrics)) {
+      checks.push_back(*outcome);
+    }
+  }
   for (const auto& [metric, band] : scenario.expect) {
     const metrics::ExpectBounds bounds{band.min, band.max, band.band, band.min_length_m};
-    for (const metrics::BandCheck& check : metrics::CheckExpectBand(metric, bounds, metrics)) {
-      ++verdict.bands;
-      if (!check.pass) ++verdict.failed;
-      if (check.pass && !options.verbose) continue;
-      std::string line = std::string(check.pass ? "  ok   " : "  FAIL ") + check.metric + " = " +
-                         Value(check.value);
-      if (!check.bound.empty()) line += ", want " + check.bound;
-      if (!check.note.empty()) line += " (" + check.note + ")";
-      lines.push_back(line);
+    for (const metrics::BandCheck& check :
+         metrics::CheckExpectBand(metric, bounds, metrics, band.equals)) {
+      checks.push_back(check);
     }
+  }
+  for (const metrics::BandCheck& check : checks) {
+    ++verdict.bands;
+    if (!check.pass) ++verdict.failed;
+    if (check.pass && !options.verbose) continue;
+    const bool outcome = check.metric == metrics::kMissionOutcomeMetric;
+    std::string line = std::string(check.pass ? "  ok   " : "  FAIL ") + check.metric + " = " +
+                       (outcome && !check.note.empty() ? check.note : Value(check.value));
+    if (!check.bound.empty()) line += ", want " + check.bound;
+    if (!outcome && !check.note.empty()) line += " (" + check.note + ")";
+    lines.push_back(line);
   }
   std::cout << dir << ": " << verdict.bands << " bands, " << verdict.failed << " failed";
   if (scenario.expect.empty()) std::cout << " (the scenario has no expect: bands)";

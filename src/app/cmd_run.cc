@@ -7,6 +7,7 @@
 #include "app/run_folder.h"
 #include "app/run_video.h"
 #include "app/test_switches.h"
+#include "scenario/envelope.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
 
@@ -33,6 +34,12 @@ int RunScenario(const RunOptions& options) {
     return FailWith("tacsim run", e);
   }
   if (options.seed_given) scenario.seed = options.seed;
+  for (const std::string& warning : EnvelopeWarnings(scenario)) {
+    std::cerr << "tacsim run: warning: " << options.scenario_path << ": " << warning << "\n";
+  }
+  if (const std::string warning = DurationWarning(scenario); !warning.empty()) {
+    std::cerr << "tacsim run: warning: " << options.scenario_path << ": " << warning << "\n";
+  }
   const std::string out_dir =
       options.out_dir.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(scenario.seed)
                               : options.out_dir;
@@ -74,15 +81,16 @@ int RunScenario(const RunOptions& options) {
     const metrics::RunMetrics metrics = ScoreRun(result, scenario);
     WriteRunFolder(out_dir, scenario, simulation->plant().xml(), result, metrics, wall_time_s);
     std::cout << "tacsim run: " << scenario.name << " seed " << scenario.seed << ": "
-              << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", " << result.sim_time_s
-              << " s simulated in " << wall_time_s << " s; coverage " << metrics.coverage_pct
-              << " %, yaw error mean " << metrics.yaw_error_deg.mean
-              << " deg\n  results: " << out_dir << "\n";
+              << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", mission "
+              << result.mission_outcome << ", " << result.sim_time_s << " s simulated in "
+              << wall_time_s << " s; coverage " << metrics.coverage_pct << " %, yaw error mean "
+              << metrics.yaw_error_deg.mean << " deg\n  results: " << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "tacsim run: cannot write results: " << e.what() << "\n";
     return 1;
   }
-  return result.ok ? 0 : 1;
+  if (!result.ok) return 1;
+  return result.mission_outcome == "completed" ? 0 : kExitMissionIncomplete;
 }
 
 }  // namespace

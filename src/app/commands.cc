@@ -17,6 +17,7 @@ void RegisterCommands(CLI::App* app) {
   RegisterBatchCommand(app);
   RegisterMergeCommand(app);
   RegisterCheckCommand(app);
+  RegisterEnvelopeCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

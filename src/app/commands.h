@@ -6,7 +6,12 @@
 namespace tacsim::app {
 
 void RegisterCommands(CLI::App* app);
-/// Exit status of the subcommand that ran (0 ok, 1 failed check/run, 2 bad input).
+/// `tacsim run` / `tacsim batch`: the simulation ran (status ok) but a mission did not complete
+/// (metrics.json mission_outcome says why).
+constexpr int kExitMissionIncomplete = 4;
+
+/// Exit status of the subcommand that ran (0 ok, 1 failed check/run, 2 bad input, 3 no
+/// rendering, 4 mission not completed).
 int ExitCode();
 void SetExitCode(int code);
 
@@ -21,5 +26,6 @@ void RegisterViewCommand(CLI::App* app);
 void RegisterBatchCommand(CLI::App* app);
 void RegisterMergeCommand(CLI::App* app);
 void RegisterCheckCommand(CLI::App* app);
+void RegisterEnvelopeCommand(CLI::App* app);
 
 }  // namespace tacsim::app

@@ -54,11 +54,12 @@ void Progress::Finished(const RunOutcome& outcome) {
   if (quiet_) return;
   char time[32];
   std::snprintf(time, sizeof(time), "%.1f s", outcome.wall_time_s);
-  const std::string what =
-      outcome.dir + " " + (outcome.ok ? "ok" : "FAILED (" + outcome.reason + ")") + " " + time;
+  std::string verdict = outcome.ok ? "ok" : "FAILED (" + outcome.reason + ")";
+  if (outcome.ok && !outcome.MissionCompleted()) verdict += ", MISSION " + outcome.mission_outcome;
+  const std::string what = outcome.dir + " " + verdict + " " + time;
   if (tty_) {
     // failures stay on screen, successes are overdrawn
-    if (!outcome.ok)
+    if (!outcome.MissionCompleted())
       *out_ << "\r\033[K"
             << "tacsim batch: " << what << "\n";
     *out_ << "\r\033[K" << Counts() << ", " << Eta() << "  done " << outcome.dir << std::flush;

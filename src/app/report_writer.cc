@@ -61,6 +61,10 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
     run.name = j["name"].get<std::string>();
     run.seed = j.value("seed", int64_t{0});
     const std::string status = j.value("status", std::string("?"));
+    run.mission_outcome = j.value("mission_outcome", std::string());
+    if (j.contains("coverage_pct") && j["coverage_pct"].is_number()) {
+      run.coverage_pct_recorded = j["coverage_pct"].get<double>();
+    }
     const bool contact = j.contains("t_contact_s") && j["t_contact_s"].is_number();
     bool has_scenario = false;
     const Scenario scenario = LoadRunScenario(dir, {}, run.name, &has_scenario);
@@ -126,8 +130,8 @@ bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& score
       params.median_window = request.median_window;
       const std::vector<metrics::LogRow> rows =
           metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
-      return metrics::AllSegmentErrors(
-          metrics::ExtractPhase(rows, s.loaded.phase, params.geometry), lengths);
+      return metrics::AllSegmentErrors(metrics::ExtractPhase(rows, s.loaded.phase, params.geometry),
+                                       lengths);
     };
     for (const ScoredRun& s : scored) {
       (*runs)[s.report_index].segments_calibrated = replay(s, *fit);
@@ -243,10 +247,9 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
   metrics::CalibrationResult fit_functional;
   result.calibrated =
       Calibrate(request, scored, &runs, &result.fit, &fit_functional, warnings, who);
-  const metrics::Report report =
-      metrics::BuildReport(runs, metrics::MetricsConfig{}.segment_lengths_m,
-                           result.calibrated ? &result.fit : nullptr,
-                           result.calibrated ? &fit_functional : nullptr);
+  const metrics::Report report = metrics::BuildReport(
+      runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &result.fit : nullptr,
+      result.calibrated ? &fit_functional : nullptr);
   try {
     std::error_code error;
     fs::create_directories(out, error);

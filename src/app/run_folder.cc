@@ -134,6 +134,7 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
                            : nlohmann::ordered_json{{"reason", result.failure},
                                                     {"t_s", result.failure_time_s}};
   j["partial"] = !result.ok;
+  j["mission_outcome"] = result.mission_outcome;
   j["mission_complete"] = result.mission_complete;
   j["sim_time_s"] = result.sim_time_s;
   j["wall_time_s"] = wall_time_s;

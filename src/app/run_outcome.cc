@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/commands.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
 
@@ -40,6 +41,7 @@ RunOutcome ReadCompleteRun(const std::string& run_dir) {
   outcome.complete = true;
   outcome.status = j.value("status", std::string("?"));
   outcome.ok = outcome.status == "ok";
+  outcome.mission_outcome = j.value("mission_outcome", std::string());
   if (!outcome.ok) {
     outcome.reason = "status " + outcome.status;
     if (j.contains("failure") && j["failure"].is_object()) {
@@ -82,8 +84,11 @@ RunOutcome FinishRun(const PlannedRun& run, const std::string& run_dir, const st
     RunOutcome outcome = ReadCompleteRun(run_dir);
     outcome.wall_time_s = child.wall_time_s;
     outcome.cpu_time_s = child.cpu_time_s;
-    // a complete folder from a process that still failed is no success
-    if (outcome.ok && (child.signal != 0 || child.exit_code != 0)) {
+    // a complete folder from a process that still failed is no success; exit status 4 is the
+    // run's own verdict on its mission, which metrics.json already holds
+    const bool mission_verdict = child.signal == 0 && child.exit_code == kExitMissionIncomplete &&
+                                 !outcome.MissionCompleted();
+    if (outcome.ok && !mission_verdict && (child.signal != 0 || child.exit_code != 0)) {
       outcome.ok = false;
       outcome.reason = child.signal != 0 ? "killed by signal " + std::to_string(child.signal)
                                          : "exit status " + std::to_string(child.exit_code);

@@ -18,10 +18,17 @@ struct RunOutcome {
   bool skipped = false;   ///< complete before this invocation
   std::string status;     ///< metrics.json status, or "crashed" / "no_metrics"
   std::string reason;     ///< why it is not ok
+  /// metrics.json mission_outcome ("completed", "recovery_failed", ...); "" when not recorded
+  std::string mission_outcome;
   double wall_time_s = 0.0;
   double cpu_time_s = 0.0;
   std::optional<double> yaw_error_mean_deg;
   std::optional<double> coverage_pct;
+
+  /// The simulation ran and its mission completed (or the folder predates mission_outcome).
+  bool MissionCompleted() const {
+    return ok && (mission_outcome.empty() || mission_outcome == "completed");
+  }
 };
 
 /// True when `run_dir` holds metrics.json (a complete run).

@@ -9,6 +9,13 @@
 namespace tacsim::control {
 namespace {
 
+// |theta| above approach_turn_deg this long starts the approach turn [s]
+constexpr double kApproachTurnTriggerS = 0.25;
+// the re-approach closes in once the body moved less than this per planner tick ... [m/s]
+constexpr double kSettledSpeedMps = 0.05;
+// ... for this long [s]
+constexpr double kSettledHoldS = 0.5;
+
 int64_t ToMicros(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }
 double ToSeconds(int64_t t_us) { return 1e-6 * static_cast<double>(t_us); }
 
@@ -61,6 +68,7 @@ void Mission::Reset(const MissionSetup& setup, const MissionInputs& initial) {
       BodyFromTcp(geometry_, setup.p_WO_approach_target, Rz(approach_yaw_rad_), 0.0, 0.0);
 
   state_ = MissionState::kIdle;
+  abort_reason_ = MissionOutcome::kInProgress;
   resume_state_ = MissionState::kAlign;
   state_entry_us_ = initial.t_us;
   gamma_des_rad_ = approach_yaw_rad_;
@@ -84,6 +92,19 @@ void Mission::Reset(const MissionSetup& setup, const MissionInputs& initial) {
   reapproach_offset_m_ = 0.0;
   reapproach_start_m_ = 0.0;
   move_start_W_ = p_WB_start_;
+  turn_phase_ = TurnPhase::kNone;
+  turn_phase_start_us_ = 0;
+  p_WE_pivot_.setZero();
+  p_WB_line_.setZero();
+  turn_direction_ = 0.0;
+  turn_start_gamma_rad_ = 0.0;
+  lateral_push_sum_m_ = 0.0;
+  lateral_push_samples_ = 0;
+  release_ticks_ = 0;
+  trigger_ticks_ = 0;
+  reapproach_settled_ = false;
+  settle_ticks_ = 0;
+  p_WB_previous_ = p_WB_start_;
   depart_direction_W_ = Rz(approach_yaw_rad_) * Eigen::Vector3d::UnitY();
 
   detector_.Reset(initial.trackball);
@@ -144,6 +165,11 @@ MissionOutput Mission::Step(const MissionInputs& in) {
   return output_;
 }
 
+MissionOutcome Mission::outcome() const {
+  if (abort_reason_ != MissionOutcome::kInProgress) return abort_reason_;
+  return done() ? MissionOutcome::kCompleted : MissionOutcome::kInProgress;
+}
+
 bool Mission::ContactStartedThisTick() const {
   return output_.events.Contains(MissionEventType::kContactDetected);
 }
@@ -186,27 +212,123 @@ void Mission::TickTakeoff(const MissionInputs& in) {
 }
 
 void Mission::TickApproach(const MissionInputs& in) {
+  if (turn_phase_ != TurnPhase::kNone) {
+    TickApproachTurn(in);
+    return;
+  }
   const double elapsed_s = ToSeconds(in.t_us - state_entry_us_);
   const Eigen::Vector3d delta = p_WB_approach_target_ - p_WB_hover_;
   const double distance_m = delta.norm();
   const Eigen::Vector3d direction =
       distance_m > 1e-9 ? Eigen::Vector3d(delta / distance_m) : Eigen::Vector3d::Zero();
-  const double ramp_s = distance_m / params_.approach_speed_mps;
-  const double s_m = std::min(distance_m, params_.approach_speed_mps * elapsed_s);
+  // a fast part, then the last approach_final_m slowly
+  const double final_m = std::min(params_.approach_final_m, distance_m);
+  const double fast_s = (distance_m - final_m) / params_.approach_speed_mps;
+  const double ramp_s = fast_s + final_m / params_.approach_final_speed_mps;
+  const bool in_fast = elapsed_s < fast_s;
+  const double speed_mps = in_fast ? params_.approach_speed_mps : params_.approach_final_speed_mps;
+  const double s_m =
+      in_fast ? params_.approach_speed_mps * elapsed_s
+              : std::min(distance_m, distance_m - final_m +
+                                         params_.approach_final_speed_mps * (elapsed_s - fast_s));
   gamma_des_rad_ = approach_yaw_rad_;
-  SetFreeSetpoint(p_WB_hover_ + s_m * direction,
-                  elapsed_s < ramp_s ? Eigen::Vector3d(params_.approach_speed_mps * direction)
-                                     : Eigen::Vector3d::Zero());
+  SetFreeSetpoint(p_WB_hover_ + s_m * direction, elapsed_s < ramp_s
+                                                     ? Eigen::Vector3d(speed_mps * direction)
+                                                     : Eigen::Vector3d::Zero());
 
   if (detector_.Update(in.t_us, in.joint, in.trackball) == ContactEvent::kStableContact) {
     EnterContact(in);
     return;
   }
-  if (elapsed_s > ramp_s + params_.approach_timeout_s) {
-    Emit(MissionEventType::kApproachTimeout, in.t_us);
-    // back along the line of sight: +y_B at the approach yaw
-    EnterDepart(in.t_us, Rz(approach_yaw_rad_) * Eigen::Vector3d::UnitY());
+  // the plate turned far and stays there (not the swing of a first touch): a wall at a large
+  // angle, where pressing on would bring a rotor to it
+  const bool turned = params_.approach_turn_deg > 0.0 && std::isfinite(in.joint.theta_rad) &&
+                      std::abs(in.joint.theta_rad) > params_.approach_turn_deg * kDegToRad;
+  trigger_ticks_ = turned ? trigger_ticks_ + 1 : 0;
+  if (trigger_ticks_ * period_s_ >= kApproachTurnTriggerS) {
+    StartApproachTurn(in);
+    return;
   }
+  if (elapsed_s > ramp_s + params_.approach_timeout_s) {
+    // back along the line of sight: +y_B at the approach yaw
+    Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
+          Rz(approach_yaw_rad_) * Eigen::Vector3d::UnitY());
+  }
+}
+
+void Mission::StartApproachTurn(const MissionInputs& in) {
+  Emit(MissionEventType::kApproachTurn, in.t_us);
+  trigger_ticks_ = 0;
+  turn_phase_ = TurnPhase::kProbe;
+  turn_phase_start_us_ = in.t_us;
+  lateral_push_sum_m_ = 0.0;
+  lateral_push_samples_ = 0;
+  p_WB_line_ = p_WB_des_;
+  // stop where the vehicle is: the setpoint ran ahead of it into the wall
+  SetFreeSetpoint(in.body.p_W, Eigen::Vector3d::Zero());
+}
+
+void Mission::TickApproachTurn(const MissionInputs& in) {
+  const Eigen::Matrix3d R_WB = BodyRotation(in.body);
+  if (turn_phase_ == TurnPhase::kProbe) {
+    // the wall pushes the body along its outward normal: the sideways part (x_B) shows which
+    // way the wall is turned, whatever the passive plate did when it met the wall at a large
+    // angle (above ~26 deg the first ball's force swings it the wrong way, to its stop)
+    // (measured from the approach line: the first push happened before the stop)
+    lateral_push_sum_m_ += (Rz(approach_yaw_rad_).transpose() * (in.body.p_W - p_WB_line_)).x();
+    ++lateral_push_samples_;
+    SetFreeSetpoint(p_WB_des_, Eigen::Vector3d::Zero());
+    if (in.t_us - turn_phase_start_us_ < ToMicros(params_.approach_turn_probe_s)) return;
+    const double push_m = lateral_push_sum_m_ / std::max(1, lateral_push_samples_);
+    // a push along +x_B comes from a wall whose normal leans to +x_B: turn clockwise to face it
+    turn_direction_ = std::abs(push_m) > params_.approach_turn_push_m
+                          ? (push_m > 0.0 ? -1.0 : 1.0)
+                          : (in.joint.theta_rad > 0.0 ? 1.0 : -1.0);
+    turn_phase_ = TurnPhase::kTurn;
+    turn_phase_start_us_ = in.t_us;
+    turn_start_gamma_rad_ = gamma_des_rad_;
+    release_ticks_ = 0;
+    p_WE_pivot_ = in.body.p_W + R_WB * PivotInBody(geometry_, in.joint.d_m);
+    return;
+  }
+  // pivot the body about E, which keeps the plate where it touches the wall
+  const double step_rad = turn_direction_ * params_.approach_turn_rate_dps * kDegToRad * period_s_;
+  gamma_des_rad_ += step_rad;
+  const Eigen::Vector3d p_WB_des = p_WE_pivot_ - Rz(gamma_des_rad_) * PivotInBody(geometry_, 0.0);
+  SetFreeSetpoint(p_WB_des, Eigen::Vector3d::Zero());
+  yaw_rate_ff_radps_ = step_rad / period_s_;
+  v_WB_ff_mps_ = yaw_rate_ff_radps_ * Eigen::Vector3d::UnitZ().cross(p_WB_des - p_WE_pivot_);
+  // release once the plate lies flat on a wall nearly ahead for a while (a plate swinging
+  // through zero from its wrong-way stop passes faster)
+  const bool small = std::abs(in.joint.theta_rad) < params_.approach_turn_release_deg * kDegToRad;
+  release_ticks_ = small ? release_ticks_ + 1 : 0;
+  if (release_ticks_ * period_s_ >= 0.5) {
+    RestartApproach(in);
+    return;
+  }
+  if (std::abs(gamma_des_rad_ - turn_start_gamma_rad_) >
+      params_.approach_turn_max_deg * kDegToRad) {
+    Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
+          Rz(gamma_des_rad_) * Eigen::Vector3d::UnitY());
+  }
+}
+
+void Mission::RestartApproach(const MissionInputs& in) {
+  turn_phase_ = TurnPhase::kNone;
+  yaw_rate_ff_radps_ = 0.0;
+  v_WB_ff_mps_.setZero();
+  approach_yaw_rad_ = gamma_des_rad_;
+  // the new line of sight from the plate that touches the wall: approach_depth_m behind it
+  const Eigen::Matrix3d R_W_des = Rz(gamma_des_rad_);
+  const Eigen::Vector3d p_WO_touch =
+      p_WE_pivot_ + R_W_des * (TcpInBody(geometry_, 0.0, 0.0) - PivotInBody(geometry_, 0.0));
+  const Eigen::Vector3d u_W = R_W_des * -Eigen::Vector3d::UnitY();
+  p_WB_hover_ = p_WB_des_;
+  p_WB_approach_target_ =
+      BodyFromTcp(geometry_, p_WO_touch + params_.approach_depth_m * u_W, R_W_des, 0.0, 0.0);
+  state_entry_us_ = in.t_us;
+  // the driver's setZero again: the turn rolled the ball
+  detector_.Reset(in.trackball);
 }
 
 void Mission::TickDepart(const MissionInputs& in) {
@@ -238,6 +360,13 @@ void Mission::EnterDepart(int64_t t_us, const Eigen::Vector3d& direction_W) {
   depart_direction_W_ = Horizontal(direction_W, Rz(gamma_des_rad_) * Eigen::Vector3d::UnitY());
   v_WB_ff_mps_.setZero();
   yaw_rate_ff_radps_ = 0.0;
+}
+
+void Mission::Abort(MissionEventType event, MissionOutcome outcome, int64_t t_us,
+                    const Eigen::Vector3d& direction_W) {
+  Emit(event, t_us);
+  if (abort_reason_ == MissionOutcome::kInProgress) abort_reason_ = outcome;
+  EnterDepart(t_us, direction_W);
 }
 
 void Mission::EnterLand(int64_t t_us) {
@@ -299,9 +428,9 @@ void Mission::TickAlign(const MissionInputs& in) {
   if (gate_open_ && in.t_us - delay_start_us_ >= ToMicros(params_.trajectory_delay_s)) {
     EnterFollow(in.t_us);
   } else if (!gate_open_ && in.t_us - align_start_us_ > ToMicros(params_.align_timeout_s)) {
-    Emit(MissionEventType::kAlignTimeout, in.t_us);
     SetContactSetpoint(trajectory_.Sample(0.0), normal_bias_m_ + PidOffset(), 0.0);
-    EnterDepart(in.t_us, wall_.R_WS * Eigen::Vector3d::UnitY());
+    Abort(MissionEventType::kAlignTimeout, MissionOutcome::kAlignTimeout, in.t_us,
+          wall_.R_WS * Eigen::Vector3d::UnitY());
     return;
   }
   trajectory_time_us_ = TrajectoryTimeUs(in.t_us);
@@ -348,11 +477,26 @@ void Mission::EnterLostContact(const MissionInputs& in, MissionState from) {
   resume_state_ = from;
   // freeze the path at the last commanded point
   trajectory_paused_us_ = trajectory_time_us_;
-  reapproach_start_m_ = reapproach_offset_m_ = normal_offset_m_;
   pid_.Reset();
   pid_.ObserveJoint(in.joint);
   TrajectorySample held = trajectory_.Sample(ToSeconds(trajectory_time_us_));
   held.v_SO_mps.setZero();
+  // the wall was at the setpoint's offset; the re-approach starts where the TCP is now (a push
+  // may have moved it far off), at least reapproach_backoff_m in front of that, so the position
+  // loop never flies the vehicle back into the wall at full speed
+  reapproach_start_m_ = normal_offset_m_;
+  reapproach_settled_ = false;
+  settle_ticks_ = 0;
+  p_WB_previous_ = in.body.p_W;
+  const Eigen::Matrix3d R_WB = BodyRotation(in.body);
+  const Eigen::Vector3d p_WO_now =
+      in.body.p_W + R_WB * TcpInBody(geometry_, in.joint.d_m, in.joint.theta_rad);
+  const Eigen::Vector3d p_WO_held = wall_.p_WO_c + wall_.R_WS * held.p_SO_m;
+  const double tcp_offset_m = (wall_.R_WS.transpose() * (p_WO_now - p_WO_held)).y();
+  reapproach_offset_m_ =
+      std::isfinite(tcp_offset_m)
+          ? std::max(tcp_offset_m, reapproach_start_m_ + params_.reapproach_backoff_m)
+          : reapproach_start_m_ + params_.reapproach_backoff_m;
   SetContactSetpoint(held, reapproach_offset_m_, 0.0);
 }
 
@@ -373,14 +517,27 @@ void Mission::TickLostContact(const MissionInputs& in) {
     SetContactSetpoint(held, normal_bias_m_, 0.0);
     return;
   }
-  reapproach_offset_m_ -= params_.reapproach_speed_mps * period_s_;
+  // a push stores its force in the position loop's integrator; when it ends the vehicle shoots
+  // back past its setpoint: close in only once it has settled where it is held
+  if (!reapproach_settled_) {
+    const double speed_mps = (in.body.p_W - p_WB_previous_).norm() / period_s_;
+    settle_ticks_ = speed_mps < kSettledSpeedMps ? settle_ticks_ + 1 : 0;
+    p_WB_previous_ = in.body.p_W;
+    reapproach_settled_ = settle_ticks_ * period_s_ >= kSettledHoldS;
+    SetContactSetpoint(held, reapproach_offset_m_, 0.0);
+    return;
+  }
+  // fast while farther than the back-off from the last contact, then at the re-approach speed
+  const bool far = reapproach_offset_m_ > reapproach_start_m_ + params_.reapproach_backoff_m;
+  const double speed_mps = far ? params_.reapproach_fast_mps : params_.reapproach_speed_mps;
+  reapproach_offset_m_ -= speed_mps * period_s_;
   if (reapproach_start_m_ - reapproach_offset_m_ > params_.reapproach_max_m) {
-    Emit(MissionEventType::kRecoveryFailed, in.t_us);
-    EnterDepart(in.t_us, wall_.R_WS * Eigen::Vector3d::UnitY());
+    Abort(MissionEventType::kRecoveryFailed, MissionOutcome::kRecoveryFailed, in.t_us,
+          wall_.R_WS * Eigen::Vector3d::UnitY());
     return;
   }
   SetContactSetpoint(held, reapproach_offset_m_, 0.0);
-  v_WB_ff_mps_ = -params_.reapproach_speed_mps * (wall_.R_WS * Eigen::Vector3d::UnitY());
+  v_WB_ff_mps_ = -speed_mps * (wall_.R_WS * Eigen::Vector3d::UnitY());
 }
 
 int64_t Mission::TrajectoryTimeUs(int64_t t_us) const {

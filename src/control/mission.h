@@ -57,6 +57,9 @@ class Mission {
   const MissionOutput& last_output() const { return output_; }
   MissionState state() const { return state_; }
   bool done() const { return state_ == MissionState::kDone; }
+  /// kCompleted once landed after the whole path; an abort's reason from the moment it happens
+  /// (the vehicle still departs and lands); kInProgress otherwise.
+  MissionOutcome outcome() const;
   /// True when the last Step detected the first stable contact (t_c = last_output().t_us): the
   /// moment to start the odometry (system-spec 10 item 5).
   bool ContactStartedThisTick() const;
@@ -70,6 +73,11 @@ class Mission {
 
   void TickTakeoff(const MissionInputs& in);
   void TickApproach(const MissionInputs& in);
+  /// The approach turn (approach_turn_deg): probe the wall's sideways push, then pivot about E.
+  void StartApproachTurn(const MissionInputs& in);
+  void TickApproachTurn(const MissionInputs& in);
+  /// Continues the approach from the current setpoint along the line of sight at gamma_des.
+  void RestartApproach(const MissionInputs& in);
   void TickAlign(const MissionInputs& in);
   void TickFollow(const MissionInputs& in);
   void TickLostContact(const MissionInputs& in);
@@ -80,6 +88,9 @@ class Mission {
   void EnterFollow(int64_t t_us);
   void EnterLostContact(const MissionInputs& in, MissionState from);
   void EnterDepart(int64_t t_us, const Eigen::Vector3d& direction_W);
+  /// Emits the abort's event, latches its outcome and departs along direction_W.
+  void Abort(MissionEventType event, MissionOutcome outcome, int64_t t_us,
+             const Eigen::Vector3d& direction_W);
   void EnterLand(int64_t t_us);
   void OpenGate(int64_t t_us);
 
@@ -115,12 +126,31 @@ class Mission {
   Eigen::Vector3d p_WB_approach_target_ = Eigen::Vector3d::Zero();
   double approach_yaw_rad_ = 0.0;
 
+  // the approach turn
+  enum class TurnPhase { kNone, kProbe, kTurn };
+  TurnPhase turn_phase_ = TurnPhase::kNone;
+  int64_t turn_phase_start_us_ = 0;
+  Eigen::Vector3d p_WE_pivot_ = Eigen::Vector3d::Zero();  ///< E held during the turn
+  Eigen::Vector3d p_WB_line_ = Eigen::Vector3d::Zero();   ///< a point of the approach line
+  double turn_direction_ = 0.0;                           ///< +1 CCW, -1 CW
+  double turn_start_gamma_rad_ = 0.0;
+  double lateral_push_sum_m_ = 0.0;  ///< sum of the sideways deflection over the probe
+  int lateral_push_samples_ = 0;
+  int release_ticks_ = 0;
+  int trigger_ticks_ = 0;  ///< consecutive ticks with |theta| above approach_turn_deg
+
+  // re-approach: hold until the vehicle has settled (a push's integrator kick is over)
+  bool reapproach_settled_ = false;
+  int settle_ticks_ = 0;
+  Eigen::Vector3d p_WB_previous_ = Eigen::Vector3d::Zero();
+
   // filtered body tilt for the contact IK
   Eigen::Vector3d tilt_rv_ = Eigen::Vector3d::Zero();
   bool tilt_initialized_ = false;
 
   // state machine
   MissionState state_ = MissionState::kIdle;
+  MissionOutcome abort_reason_ = MissionOutcome::kInProgress;  ///< latched by the first abort
   MissionState resume_state_ = MissionState::kAlign;
   int64_t state_entry_us_ = 0;
 

@@ -79,6 +79,16 @@ std::string CheckMissionParams(const MissionParams& p) {
   c.NonNegative("takeoff_hover_s", p.takeoff_hover_s);
   c.Positive("approach_speed_mps", p.approach_speed_mps);
   c.NonNegative("approach_depth_m", p.approach_depth_m);
+  c.Custom("approach_heading", p.approach_heading == "nominal" || p.approach_heading == "takeoff",
+           "must be nominal or takeoff, got '" + p.approach_heading + "'");
+  c.NonNegative("approach_final_m", p.approach_final_m);
+  c.Positive("approach_final_speed_mps", p.approach_final_speed_mps);
+  c.NonNegative("approach_turn_deg", p.approach_turn_deg);
+  c.Positive("approach_turn_rate_dps", p.approach_turn_rate_dps);
+  c.NonNegative("approach_turn_release_deg", p.approach_turn_release_deg);
+  c.NonNegative("approach_turn_probe_s", p.approach_turn_probe_s);
+  c.NonNegative("approach_turn_push_m", p.approach_turn_push_m);
+  c.Positive("approach_turn_max_deg", p.approach_turn_max_deg);
   c.NonNegative("approach_timeout_s", p.approach_timeout_s);
   c.NonNegative("contact_d_threshold_m", p.contact_d_threshold_m);
   c.NonNegative("contact_tb_threshold_m", p.contact_tb_threshold_m);
@@ -106,6 +116,8 @@ std::string CheckMissionParams(const MissionParams& p) {
   c.NonNegative("contact_regain_hold_s", p.contact_regain_hold_s);
   c.Positive("reapproach_speed_mps", p.reapproach_speed_mps);
   c.NonNegative("reapproach_max_m", p.reapproach_max_m);
+  c.NonNegative("reapproach_backoff_m", p.reapproach_backoff_m);
+  c.Positive("reapproach_fast_mps", p.reapproach_fast_mps);
   return c.error();
 }
 

@@ -39,6 +39,23 @@ struct MissionParams {
   double takeoff_speed_mps = 0.5;    ///< climb rate of the take-off setpoint ramp [m/s]
   double takeoff_hover_s = 3.0;      ///< hover before the approach
   double approach_speed_mps = 0.25;
+  /// the last approach_final_m of the approach ramp at approach_final_speed_mps (0 = all of it
+  /// at approach_speed_mps, the paper's approach): less overshoot when the wall comes early
+  double approach_final_m = 0.0;
+  double approach_final_speed_mps = 0.05;
+  /// heading of the approach: "nominal" = vehicle.start_yaw_deg as commanded (the take-off
+  /// heading jitter is flown out during the climb), "takeoff" = wherever the vehicle stood
+  std::string approach_heading = "nominal";
+  /// |theta| above this during the approach: the EE met a wall at a large angle; stop, find the
+  /// turn direction and turn toward the wall before pressing (0 = off, the paper's approach)
+  double approach_turn_deg = 20.0;
+  double approach_turn_rate_dps = 6.0;     ///< yaw rate of that turn [deg/s]
+  double approach_turn_release_deg = 8.0;  ///< |theta| below this ends the turn [deg]
+  double approach_turn_probe_s = 0.5;      ///< hold before the turn, to read the wall's push [s]
+  /// lateral push-off of the body (along x_B) that decides the turn direction; below it the
+  /// sign of theta decides [m]
+  double approach_turn_push_m = 0.003;
+  double approach_turn_max_deg = 60.0;   ///< turn this far without release: approach_timeout
   double approach_depth_m = 0.02;        ///< approach target behind the wall surface [m]
   double approach_timeout_s = 20.0;      ///< no stable contact this long after the ramp: abort [s]
   double contact_d_threshold_m = 0.001;  ///< epsilon_JS
@@ -74,6 +91,10 @@ struct MissionParams {
   double contact_regain_hold_s = 0.25;  ///< |d| > epsilon_JS this long = contact regained [s]
   double reapproach_speed_mps = 0.02;   ///< re-approach speed along -y_S after a loss [m/s]
   double reapproach_max_m = 0.15;       ///< re-approach travel before giving up [m]
+  /// after a loss the re-approach starts where the TCP is (at most reapproach_backoff_m in front
+  /// of the last contact), not at the wall, so the vehicle never flies back into the wall
+  double reapproach_backoff_m = 0.02;
+  double reapproach_fast_mps = 0.1;  ///< re-approach speed while farther than the back-off [m/s]
 
   template <typename A>
   void Serialize(A* a) {
@@ -87,6 +108,26 @@ struct MissionParams {
     a->Visit("takeoff_hover_s", &takeoff_hover_s, "hover time before the approach [s]");
     a->Visit("approach_speed_mps", &approach_speed_mps, "approach speed [m/s]");
     a->Visit("approach_depth_m", &approach_depth_m, "approach target behind the wall [m]");
+    a->Visit("approach_final_m", &approach_final_m,
+             "last part of the approach ramp flown at approach_final_speed_mps (0 = none) [m]");
+    a->Visit("approach_final_speed_mps", &approach_final_speed_mps,
+             "speed of the last approach_final_m of the approach [m/s]");
+    a->Visit("approach_heading", &approach_heading,
+             "nominal = the approach flies vehicle.start_yaw_deg (take-off heading jitter flown "
+             "out in the climb) | takeoff = the heading the vehicle stood at");
+    a->Visit("approach_turn_deg", &approach_turn_deg,
+             "|theta| above this in the approach (a wall at a large angle): stop and turn toward "
+             "the wall before pressing; 0 = off (paper) [deg]");
+    a->Visit("approach_turn_rate_dps", &approach_turn_rate_dps,
+             "yaw rate of the approach turn [deg/s]");
+    a->Visit("approach_turn_release_deg", &approach_turn_release_deg,
+             "|theta| below this ends the approach turn [deg]");
+    a->Visit("approach_turn_probe_s", &approach_turn_probe_s,
+             "hold before the approach turn, reading the wall's sideways push [s]");
+    a->Visit("approach_turn_push_m", &approach_turn_push_m,
+             "sideways push-off of the body that sets the turn direction (else sign of theta) [m]");
+    a->Visit("approach_turn_max_deg", &approach_turn_max_deg,
+             "approach turn without release beyond this: give up (approach_timeout) [deg]");
     a->Visit("approach_timeout_s", &approach_timeout_s,
              "abort (back off, land) when no stable contact this long after the approach ramp "
              "ends [s]");
@@ -131,7 +172,13 @@ struct MissionParams {
     a->Visit("reapproach_speed_mps", &reapproach_speed_mps,
              "re-approach speed along -y_S after a contact loss [m/s]");
     a->Visit("reapproach_max_m", &reapproach_max_m,
-             "re-approach travel along -y_S before giving up (back off, land) [m]");
+             "re-approach travel along -y_S past the last contact before giving up (back off, "
+             "land) [m]");
+    a->Visit("reapproach_backoff_m", &reapproach_backoff_m,
+             "the re-approach starts at the TCP's distance from the wall, at least this far in "
+             "front of the last contact [m]");
+    a->Visit("reapproach_fast_mps", &reapproach_fast_mps,
+             "re-approach speed while farther from the wall than reapproach_backoff_m [m/s]");
   }
 };
 

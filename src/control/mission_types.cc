@@ -50,6 +50,24 @@ const char* ToString(MissionEventType type) {
       return "align_timeout";
     case MissionEventType::kRecoveryFailed:
       return "recovery_failed";
+    case MissionEventType::kApproachTurn:
+      return "approach_turn";
+  }
+  return "?";
+}
+
+const char* ToString(MissionOutcome outcome) {
+  switch (outcome) {
+    case MissionOutcome::kInProgress:
+      return "in_progress";
+    case MissionOutcome::kCompleted:
+      return "completed";
+    case MissionOutcome::kApproachTimeout:
+      return "approach_timeout";
+    case MissionOutcome::kAlignTimeout:
+      return "align_timeout";
+    case MissionOutcome::kRecoveryFailed:
+      return "recovery_failed";
   }
   return "?";
 }

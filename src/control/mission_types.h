@@ -38,9 +38,23 @@ enum class MissionEventType {
   kApproachTimeout,     ///< no stable contact within approach_timeout_s after the ramp ended
   kAlignTimeout,        ///< |theta| above the gate for align_timeout_s
   kRecoveryFailed,      ///< re-approach of reapproach_max_m without regaining contact
+  kApproachTurn,        ///< |theta| above approach_turn_deg in the approach: probe and turn
 };
 
 const char* ToString(MissionEventType type);
+
+/// Why the mission ended (or that it has not yet). An abort is latched by the mission when it
+/// happens; kCompleted needs the path flown to its end and the vehicle landed (kDone).
+enum class MissionOutcome {
+  kInProgress,       ///< not done yet (the run reports kDurationElapsed if it stops here)
+  kCompleted,        ///< path finished, departed and landed
+  kApproachTimeout,  ///< no stable contact within approach_timeout_s
+  kAlignTimeout,     ///< |theta| stayed above the gate for align_timeout_s
+  kRecoveryFailed,   ///< a contact loss whose re-approach gave up (reapproach_max_m)
+};
+
+/// snake_case name as metrics.json writes it: "in_progress", "completed", "approach_timeout", ...
+const char* ToString(MissionOutcome outcome);
 
 struct MissionEvent {
   int64_t t_us = 0;

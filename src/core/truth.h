@@ -52,6 +52,9 @@ struct Truth {
   Eigen::Quaterniond q_W_wall = Eigen::Quaterniond::Identity();
   // actuators
   double rotor_thrust_n[4] = {0, 0, 0, 0};
+  /// A rotor disk, the frame or a leg (the vehicle body's collision geoms) touches the wall: a
+  /// real vehicle would have broken a propeller, so the run fails as a crash.
+  bool vehicle_touches_wall = false;
 };
 
 }  // namespace tacsim

@@ -174,7 +174,29 @@ void CheckDistribution(const DistributionName& d, const ExpectBounds& b, const n
 }  // namespace
 
 bool IsKnownExpectMetric(const std::string& metric) {
-  return FindScalar(metric) != nullptr || ParseDistribution(metric).has_value();
+  return metric == kMissionOutcomeMetric || FindScalar(metric) != nullptr ||
+         ParseDistribution(metric).has_value();
+}
+
+const std::vector<std::string>& MissionOutcomeNames() {
+  static const std::vector<std::string> kNames = {"completed",        "approach_timeout",
+                                                  "align_timeout",    "recovery_failed",
+                                                  "duration_elapsed", "sim_failed"};
+  return kNames;
+}
+
+std::optional<BandCheck> CheckMissionOutcome(const nlohmann::json& m, const std::string& expected) {
+  if (!m.contains(kMissionOutcomeMetric) || !m[kMissionOutcomeMetric].is_string()) {
+    return std::nullopt;
+  }
+  const std::string outcome = m[kMissionOutcomeMetric].get<std::string>();
+  BandCheck check;
+  check.metric = kMissionOutcomeMetric;
+  check.value = kNaN;
+  check.bound = "== " + expected;
+  check.pass = outcome == expected;
+  check.note = outcome;
+  return check;
 }
 
 const std::vector<std::string>& ExpectMetricNames() {
@@ -182,14 +204,24 @@ const std::vector<std::string>& ExpectMetricNames() {
     std::vector<std::string> names;
     for (const ScalarMetric& s : kScalars) names.push_back(s.name);
     for (const char* d : kDistributions) names.push_back(d);
+    names.push_back(kMissionOutcomeMetric);
     return names;
   }();
   return kNames;
 }
 
 std::vector<BandCheck> CheckExpectBand(const std::string& metric, const ExpectBounds& bounds,
-                                       const nlohmann::json& m) {
+                                       const nlohmann::json& m,
+                                       const std::string& expected_outcome) {
   std::vector<BandCheck> out;
+  if (metric == kMissionOutcomeMetric) {
+    if (std::optional<BandCheck> check = CheckMissionOutcome(m, expected_outcome)) {
+      out.push_back(*check);
+    } else {
+      out.push_back(Failed(metric, "not measured"));
+    }
+    return out;
+  }
   if (const ScalarMetric* s = FindScalar(metric)) {
     double value = kNaN;
     if (m.contains(s->key)) {

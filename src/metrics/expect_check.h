@@ -14,6 +14,8 @@
 //                  NAME@0.1.p90   one percentile at one length
 //                  lower = min or -band, upper = max or band; min_length_m skips the
 //                  shorter segment lengths.
+//   outcome        mission_outcome: NAME (short for {equals: NAME}): the run's mission outcome
+//                  must be NAME. Without it every run must be "completed" (CheckMissionOutcome).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,6 +23,11 @@
 #include <vector>
 
 namespace tacsim::metrics {
+
+inline constexpr const char* kMissionOutcomeMetric = "mission_outcome";
+
+/// The outcomes metrics.json can hold (sim::RunResult::mission_outcome).
+const std::vector<std::string>& MissionOutcomeNames();
 
 struct ExpectBounds {
   std::optional<double> min;
@@ -45,7 +52,14 @@ const std::vector<std::string>& ExpectMetricNames();
 
 /// Every bound of `metric` evaluated on `metrics_json` (the layout of metrics_json.h). An
 /// unknown metric gives one failed check saying so.
+/// `expected_outcome` is the outcome a mission_outcome band names (ignored by the others).
 std::vector<BandCheck> CheckExpectBand(const std::string& metric, const ExpectBounds& bounds,
-                                       const nlohmann::json& metrics_json);
+                                       const nlohmann::json& metrics_json,
+                                       const std::string& expected_outcome = "");
+
+/// The implicit outcome check of a run without a mission_outcome band: the mission must have
+/// completed. nullopt for a metrics.json that predates mission_outcome.
+std::optional<BandCheck> CheckMissionOutcome(const nlohmann::json& metrics_json,
+                                             const std::string& expected = "completed");
 
 }  // namespace tacsim::metrics

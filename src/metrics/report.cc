@@ -1,5 +1,6 @@
 #include "metrics/report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -27,6 +28,15 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
   std::vector<double> yaw, coverage;
   std::vector<SegmentError> raw, cal, cal_functional;
   for (const ReportRun* run : runs) {
+    const std::string outcome = run->mission_outcome.empty() ? "unknown" : run->mission_outcome;
+    auto counted = std::find_if(g.outcomes.begin(), g.outcomes.end(),
+                                [&](const auto& entry) { return entry.first == outcome; });
+    if (counted == g.outcomes.end()) {
+      g.outcomes.emplace_back(outcome, 1);
+    } else {
+      ++counted->second;
+    }
+    g.completed += outcome == "completed" ? 1 : 0;
     if (!run->scored) {
       g.failed.push_back(run->dir + ": " + run->failure);
       continue;
@@ -70,6 +80,10 @@ Json GroupJson(const GroupSummary& g) {
   j["runs"] = g.runs;
   j["n"] = g.n;
   j["failed"] = g.failed;
+  j["completed"] = g.completed;
+  Json outcomes = Json::object();
+  for (const auto& [outcome, count] : g.outcomes) outcomes[outcome] = count;
+  j["mission_outcomes"] = outcomes;
   j["yaw_error_deg"] = g.n > 0 ? StatsJson(g.yaw_error_deg) : Json(nullptr);
   j["coverage_pct_mean"] = g.n > 0 ? Json(g.coverage_mean_pct) : Json(nullptr);
   if (g.paper != nullptr) {
@@ -100,6 +114,39 @@ Json GroupJson(const GroupSummary& g) {
 }
 
 std::string CsvNumber(double value, bool present) { return present ? Fixed(value, 4) : ""; }
+
+// "completed 3, recovery_failed 1"
+std::string OutcomeCounts(const GroupSummary& g, const char* separator) {
+  std::string text;
+  for (const auto& [outcome, count] : g.outcomes) {
+    if (!text.empty()) text += separator;
+    text += outcome + " " + std::to_string(count);
+  }
+  return text;
+}
+
+void OutcomeMarkdown(const Report& report, std::ostringstream* out) {
+  std::ostringstream& o = *out;
+  o << "\n## Mission outcomes\n\n";
+  o << "A run's mission is `completed` when the whole path was flown and the vehicle landed; any "
+       "other outcome (approach_timeout, align_timeout, recovery_failed, duration_elapsed, "
+       "sim_failed) is a mission that did not do its job, whatever its coverage.\n\n";
+  o << "| scenario | runs | completed | outcomes |\n|---|---|---|---|\n";
+  for (const GroupSummary& g : report.scenarios) {
+    o << "| " << g.name << " | " << g.runs << " | " << g.completed << " | "
+      << OutcomeCounts(g, ", ") << " |\n";
+  }
+  o << "| total | " << report.total.runs << " | " << report.total.completed << " | "
+    << OutcomeCounts(report.total, ", ") << " |\n";
+  o << "\n### Runs\n\n| run | scenario | seed | status | mission outcome | coverage [%] |\n"
+       "|---|---|---|---|---|---|\n";
+  for (const ReportRun& run : report.runs) {
+    o << "| " << run.dir << " | " << run.name << " | " << run.seed << " | "
+      << (run.failure.rfind("status ", 0) == 0 ? run.failure : "ok") << " | "
+      << (run.mission_outcome.empty() ? "unknown" : run.mission_outcome) << " | "
+      << (run.coverage_pct_recorded >= 0 ? Fixed(run.coverage_pct_recorded, 1) : "-") << " |\n";
+  }
+}
 
 void TableIIMarkdownRow(const GroupSummary& g, std::ostringstream* out) {
   std::ostringstream& o = *out;
@@ -175,6 +222,12 @@ Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>
                    const CalibrationResult* calibration_functional) {
   Report report;
   report.segment_lengths_m = lengths_m;
+  for (const ReportRun& run : runs) {
+    ReportRun listed = run;
+    listed.segments_raw.clear();
+    listed.segments_calibrated.clear();
+    report.runs.push_back(std::move(listed));
+  }
   report.calibrated = calibration != nullptr;
   if (calibration != nullptr) report.calibration = *calibration;
   if (calibration_functional != nullptr) report.calibration_functional = *calibration_functional;
@@ -216,6 +269,7 @@ std::string ReportMarkdown(const Report& report) {
   o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const GroupSummary& g : report.scenarios) TableIIMarkdownRow(g, &o);
   TableIIMarkdownRow(report.total, &o);
+  OutcomeMarkdown(report, &o);
 
   o << "\n## On-track and off-track errors (paper Fig. 6)\n\n";
   o << "Consecutive segments of constant true path length l over the contact phase, pooled over "
@@ -262,7 +316,7 @@ std::string ReportCsv(const Report& report) {
   o << "scenario,paper_set,runs,n,not_scored,yaw_error_mean_deg,yaw_error_min_deg,"
        "yaw_error_max_deg,yaw_error_std_deg,coverage_mean_pct,paper_n,paper_yaw_error_mean_deg,"
        "paper_yaw_error_min_deg,paper_yaw_error_max_deg,paper_yaw_error_std_deg,"
-       "paper_coverage_mean_pct\n";
+       "paper_coverage_mean_pct,completed,mission_outcomes\n";
   std::vector<const GroupSummary*> groups;
   for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
   groups.push_back(&report.total);
@@ -278,7 +332,8 @@ std::string ReportCsv(const Report& report) {
       << CsvNumber(paper ? g->paper->yaw_min_deg : 0, paper) << ','
       << CsvNumber(paper ? g->paper->yaw_max_deg : 0, paper) << ','
       << CsvNumber(paper ? g->paper->yaw_std_deg : 0, paper) << ','
-      << CsvNumber(paper ? g->paper->coverage_pct : 0, paper) << '\n';
+      << CsvNumber(paper ? g->paper->coverage_pct : 0, paper) << ',' << g->completed << ','
+      << OutcomeCounts(*g, "; ") << '\n';
   }
   return o.str();
 }
@@ -333,6 +388,20 @@ Json ReportJson(const Report& report) {
   for (const GroupSummary& g : report.scenarios) scenarios.push_back(GroupJson(g));
   j["scenarios"] = scenarios;
   j["total"] = GroupJson(report.total);
+  Json runs = Json::array();
+  for (const ReportRun& run : report.runs) {
+    runs.push_back(
+        {{"dir", run.dir},
+         {"scenario", run.name},
+         {"seed", run.seed},
+         {"scored", run.scored},
+         {"failure", run.failure.empty() ? Json(nullptr) : Json(run.failure)},
+         {"mission_outcome",
+          run.mission_outcome.empty() ? Json(nullptr) : Json(run.mission_outcome)},
+         {"coverage_pct",
+          run.coverage_pct_recorded >= 0 ? Json(run.coverage_pct_recorded) : Json(nullptr)}});
+  }
+  j["runs"] = runs;
   return j;
 }
 

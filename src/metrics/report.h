@@ -35,9 +35,12 @@ struct ReportRun {
   std::string name;       ///< scenario name (the grouping key)
   std::string paper_set;  ///< "" unless the scenario reproduces a Table II set
   int64_t seed = 0;
-  bool scored = false;              ///< status ok and contact made
-  std::string failure;              ///< why it is not scored
-  double yaw_error_mean_deg = 0.0;  ///< per-run mean over the contact phase (metrics.json)
+  bool scored = false;  ///< status ok and contact made
+  std::string failure;  ///< why it is not scored
+  /// metrics.json mission_outcome ("completed", "approach_timeout", ...); "" = not recorded
+  std::string mission_outcome;
+  double coverage_pct_recorded = -1.0;  ///< metrics.json coverage_pct, -1 when absent
+  double yaw_error_mean_deg = 0.0;      ///< per-run mean over the contact phase (metrics.json)
   double coverage_pct = 0.0;
   std::vector<SegmentError> segments_raw;         ///< as flown
   std::vector<SegmentError> segments_calibrated;  ///< re-estimated with the calibration
@@ -53,7 +56,10 @@ struct GroupSummary {
   int runs = 0;                     ///< run folders
   int n = 0;                        ///< scored runs (N)
   std::vector<std::string> failed;  ///< "dir: reason" of the runs not scored
-  Stats yaw_error_deg;              ///< across the scored runs' per-run means
+  int completed = 0;                ///< runs with mission_outcome "completed"
+  /// run count per mission outcome, in order of first appearance ("unknown" when not recorded)
+  std::vector<std::pair<std::string, int>> outcomes;
+  Stats yaw_error_deg;  ///< across the scored runs' per-run means
   double coverage_mean_pct = 0.0;
   std::vector<TrackErrorSummary> raw;         ///< pooled per segment length, as flown
   std::vector<TrackErrorSummary> calibrated;  ///< empty without a calibration
@@ -65,6 +71,7 @@ struct GroupSummary {
 
 struct Report {
   std::vector<double> segment_lengths_m;
+  std::vector<ReportRun> runs;  ///< every run folder, for the per-run table (segments dropped)
   std::vector<GroupSummary> scenarios;  ///< in order of first appearance
   GroupSummary total;
   bool calibrated = false;

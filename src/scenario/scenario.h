@@ -43,6 +43,7 @@ struct ExpectBand {
   std::optional<double> max;
   std::optional<double> band;
   std::optional<double> min_length_m;
+  std::string equals;  ///< mission_outcome only
 
   template <typename A>
   void Serialize(A* a) {
@@ -51,6 +52,9 @@ struct ExpectBand {
     a->Visit("band", &band, "symmetric bound: p10 and p90 inside +-band");
     a->Visit("min_length_m", &min_length_m,
              "on/off-track only: check the segment lengths >= this [m] (default: every length)");
+    a->Visit("equals", &equals,
+             "mission_outcome only: the expected outcome (`mission_outcome: NAME` is short for "
+             "this)");
   }
 };
 

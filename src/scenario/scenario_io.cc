@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "metrics/expect_check.h"
 #include "scenario/hardware_mirror.h"
 #include "scenario/scenario_overrides.h"
 #include "scenario/yaml_read_archive.h"
@@ -42,6 +43,18 @@ bool IsSameOrInside(const std::string& path, const std::string& ancestor) {
          path[ancestor.size()] == '[';
 }
 
+// `expect: {mission_outcome: NAME}` is short for `mission_outcome: {equals: NAME}`; the scalar
+// node moves into the map and keeps its position for error messages
+void ExpandOutcomeShorthand(YAML::Node* root) {
+  if (!root->IsMap() || !(*root)["expect"] || !(*root)["expect"].IsMap()) return;
+  YAML::Node expect = (*root)["expect"];
+  YAML::Node outcome = expect[metrics::kMissionOutcomeMetric];
+  if (!outcome || !outcome.IsScalar()) return;
+  YAML::Node band(YAML::NodeType::Map);
+  band["equals"] = outcome;
+  expect[metrics::kMissionOutcomeMetric] = band;
+}
+
 }  // namespace
 
 Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for_errors,
@@ -49,10 +62,12 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for
                             std::vector<Diagnostic>* warnings) {
   const std::string& file = name_for_errors;
   YAML::Node root = Parse(yaml, file);
+  ExpandOutcomeShorthand(&root);
   std::vector<Diagnostic> errors;
 
   KeyLocations override_origins("--set");
   ApplyOverrides(overrides, &root, &override_origins, &errors);
+  ExpandOutcomeShorthand(&root);  // --set expect.mission_outcome=NAME too
 
   KeyLocations found(file);
   YamlReadContext context(file, &override_origins, &found, &errors);

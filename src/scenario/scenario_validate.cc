@@ -300,6 +300,23 @@ void CheckExpect(const Scenario& s, Checker* c) {
       c->Error(prefix, std::move(message));
       continue;
     }
+    if (metric == metrics::kMissionOutcomeMetric) {
+      const std::vector<std::string>& names = metrics::MissionOutcomeNames();
+      if (std::find(names.begin(), names.end(), band.equals) == names.end()) {
+        std::string message =
+            "unknown mission outcome '" + band.equals + "'; valid: " + JoinWords(names);
+        const std::string suggestion = ClosestMatch(band.equals, names);
+        if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+        c->Error(prefix + ".equals", std::move(message));
+      }
+      if (band.min || band.max || band.band || band.min_length_m) {
+        c->Error(prefix, "takes an outcome name, not min/max/band");
+      }
+      continue;
+    }
+    if (!band.equals.empty()) {
+      c->Error(prefix + ".equals", "only mission_outcome takes equals");
+    }
     if (band.min_length_m && !(*band.min_length_m > 0.0)) {
       c->Error(prefix + ".min_length_m", "must be > 0, got " + Num(*band.min_length_m));
     }

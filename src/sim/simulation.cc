@@ -133,6 +133,10 @@ bool Simulation::CheckEnvelope() {
     Fail("attitude lost (tilt above 75 deg)");
     return false;
   }
+  if (truth.vehicle_touches_wall) {
+    Fail("crashed into the wall (a rotor disk or the frame touched it)");
+    return false;
+  }
   // an airborne vehicle that comes down on the floor fast has crashed
   if (started_ && mission_.state() != control::MissionState::kTakeoff &&
       mission_.state() != control::MissionState::kLand &&
@@ -269,8 +273,7 @@ bool Simulation::Step() {
     inputs.trackball = s.trackball[0];
     if (!started_) {
       const control::MissionSetup setup = control::MakeApproachSetup(
-          scenario_.mission, scenario_.estimator.geometry, truth.p_WB,
-          scenario_.vehicle.start_yaw_deg * kDegToRad,
+          scenario_.mission, scenario_.estimator.geometry, truth.p_WB, ApproachHeading_rad(),
           Eigen::Vector2d(scenario_.wall.position_m[0], scenario_.wall.position_m[1]),
           (scenario_.wall.yaw_deg - randomization_.wall_yaw_deg) * kDegToRad);
       mission_.Reset(setup, inputs);
@@ -336,8 +339,24 @@ RunResult Simulation::Finish() {
   RecordFaultEvents(plant_.clock().ToMicros(tick_));
   FlushEvents();
   result_.sim_time_s = plant_.clock().ToSeconds(tick_);
+  result_.mission_outcome = MissionOutcomeName();
   result_.log = log_.rows();
   return result_;
+}
+
+double Simulation::ApproachHeading_rad() const {
+  // "nominal": the commanded heading; the take-off jitter is where the vehicle happened to stand
+  const double jitter_deg =
+      scenario_.mission.approach_heading == "takeoff" ? 0.0 : randomization_.initial_yaw_deg;
+  return (scenario_.vehicle.start_yaw_deg - jitter_deg) * kDegToRad;
+}
+
+std::string Simulation::MissionOutcomeName() const {
+  if (!result_.ok) return "sim_failed";
+  const control::MissionOutcome outcome = mission_.outcome();
+  // an abort is the reason even when the run ends before the vehicle has landed
+  if (outcome == control::MissionOutcome::kInProgress) return "duration_elapsed";
+  return control::ToString(outcome);
 }
 
 RunResult Simulation::Run() {

@@ -53,6 +53,9 @@ struct RunResult {
   double failure_time_s = 0.0;
   double sim_time_s = 0.0;
   bool mission_complete = false;
+  /// Why the mission ended: control::ToString(MissionOutcome) of the mission, "duration_elapsed"
+  /// when duration_s stopped the run before the mission was done, "sim_failed" when !ok.
+  std::string mission_outcome = "duration_elapsed";
   int64_t t_contact_us = -1;
   int64_t t_aligned_us = -1;
   Randomization randomization;
@@ -107,6 +110,10 @@ class Simulation {
   };
 
   void Fail(const std::string& reason);
+  /// metrics.json's mission_outcome for the run as it stands (RunResult::mission_outcome).
+  std::string MissionOutcomeName() const;
+  /// The approach's body yaw: mission.approach_heading (nominal or the take-off heading).
+  double ApproachHeading_rad() const;
   void RecordMissionEvents();
   void RecordFaultEvents(int64_t t_us);
   /// Turns the pending events into result_.events (allocates: outside the tick loop only).

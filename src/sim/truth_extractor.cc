@@ -94,6 +94,15 @@ void ExtractTruth(const MujocoWorld& world, Truth* truth) {
   for (int i = 0; i < 2; ++i) f_W += truth->ball[i].normal_force_n * R_W_wall.col(1);
   truth->f_contact_W = f_W;
 
+  truth->vehicle_touches_wall = false;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& contact = d->contact[i];
+    const int other = contact.geom1 == ids.wall_geom   ? contact.geom2
+                      : contact.geom2 == ids.wall_geom ? contact.geom1
+                                                       : -1;
+    if (other >= 0 && m->geom_bodyid[other] == ids.body) truth->vehicle_touches_wall = true;
+  }
+
   truth->p_W_wall = Vec3Map(d->xpos + 3 * ids.wall);
   truth->q_W_wall = Eigen::Quaterniond(R_W_wall);
   for (int i = 0; i < 4; ++i) truth->rotor_thrust_n[i] = d->ctrl[ids.rotor_actuator[i]];

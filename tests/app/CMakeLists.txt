@@ -55,6 +55,13 @@ add_test(NAME app.check_lists_failed_bands
           -DOUT=${_out}/check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_check_command.cmake)
 set_tests_properties(app.check_lists_failed_bands PROPERTIES LABELS integration TIMEOUT 300)
 
+# a mission that did not complete: run exits 4 and names it, check fails it unless expected
+add_test(NAME app.incomplete_mission_is_no_success
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
+          -DOUT=${_out}/outcome -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mission_outcome.cmake)
+set_tests_properties(app.incomplete_mission_is_no_success PROPERTIES LABELS integration
+  TIMEOUT 300)
+
 # estimator.counts_per_rev / ball_diameter_m follow sensors.trackball unless set; a mismatch warns
 add_test(NAME app.estimator_follows_trackball_constants
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml

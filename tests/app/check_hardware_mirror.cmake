@@ -4,11 +4,16 @@
 # names both keys. -DTACSIM=... -DSCENARIO=... -DOUT=...
 file(REMOVE_RECURSE ${OUT})
 set(short --set duration_s=1 --force)
+# a 1 s run ends before its mission (exit 4, and one duration warning, which is not this test's)
+macro(drop_duration_warning)
+  string(REGEX REPLACE "[^\n]*is shorter than the mission's estimated[^\n]*\n?" "" err "${err}")
+endmacro()
 
 execute_process(COMMAND ${TACSIM} run ${SCENARIO} ${short} --out ${OUT}/follows
                         --set sensors.trackball.counts_per_rev=850
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
+drop_duration_warning()
+if(NOT rc EQUAL 4)
   message(FATAL_ERROR "run with sensors.trackball.counts_per_rev=850 exited ${rc}:\n${out}${err}")
 endif()
 if(err MATCHES "warning")
@@ -25,7 +30,8 @@ execute_process(COMMAND ${TACSIM} run ${SCENARIO} ${short} --out ${OUT}/mismatch
                         --set sensors.trackball.counts_per_rev=850
                         --set estimator.counts_per_rev=425
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
+drop_duration_warning()
+if(NOT rc EQUAL 4)
   message(FATAL_ERROR "run with an explicit mismatch exited ${rc}:\n${out}${err}")
 endif()
 string(REGEX MATCHALL "[^\n]*warning[^\n]*" warnings "${err}")

@@ -32,6 +32,7 @@ struct Tick {
 struct Flight {
   std::vector<Tick> ticks;
   std::vector<MissionEvent> events;
+  MissionOutcome outcome = MissionOutcome::kInProgress;
 
   std::vector<MissionState> StateChanges() const {
     std::vector<MissionState> states;
@@ -88,6 +89,7 @@ Flight Fly(const MissionParams& params, FakeWorld* world, double max_s = 300.0) 
     flight.ticks.push_back(tick);
     world->Apply(tick.out);
   }
+  flight.outcome = mission.outcome();
   return flight;
 }
 
@@ -115,6 +117,7 @@ TEST(MissionTest, NominalFlightPassesEveryStateInOrderAndReachesDone) {
   EXPECT_EQ(flight.Count(MissionEventType::kTrajectoryStarted), 1) << "trajectory starts";
   EXPECT_EQ(flight.Count(MissionEventType::kTrajectoryFinished), 1) << "trajectory ends";
   EXPECT_EQ(flight.Count(MissionEventType::kContactLost), 0) << "unexpected contact loss";
+  EXPECT_EQ(flight.outcome, MissionOutcome::kCompleted) << "mission outcome";
 
   // t_c: the first tick past 3 s of |d| > 1 mm, flagged to the estimator on that tick only
   const MissionEvent* contact = flight.First(MissionEventType::kContactDetected);
@@ -248,9 +251,19 @@ TEST(MissionTest, ContactLossGoesToLostContactAndResumesWhereItStopped) {
     EXPECT_EQ(out.trajectory_time_s, before.trajectory_time_s) << "trajectory clock paused";
     EXPECT_EQ(out.p_SO_des, before.p_SO_des) << "path point held";
     EXPECT_FALSE(out.odometry_valid || out.in_contact) << "odometry valid without contact";
-    if (i > lost) {
-      EXPECT_NEAR(out.normal_offset_m - flight.ticks[i - 1].out.normal_offset_m, -0.001, 1e-12)
-          << "re-approach along -y_S at 0.02 m/s";
+    // it starts at least reapproach_backoff_m in front of the last contact, holds until the
+    // vehicle settled, then closes in at 0.1 m/s, the last back-off at 0.02 m/s
+    EXPECT_GE(out.normal_offset_m, before.normal_offset_m - params.reapproach_max_m)
+        << "re-approach beyond its limit";
+    if (i == lost) {
+      EXPECT_GE(out.normal_offset_m, before.normal_offset_m + params.reapproach_backoff_m - 1e-12)
+          << "re-approach start";
+    } else {
+      const double step_m = out.normal_offset_m - flight.ticks[i - 1].out.normal_offset_m;
+      const bool hold = std::abs(step_m) < 1e-12;
+      const bool fast = std::abs(step_m + 0.005) < 1e-12;
+      const bool slow = std::abs(step_m + 0.001) < 1e-12;
+      EXPECT_TRUE(hold || fast || slow) << "re-approach step " << step_m << " m";
     }
   }
   // it resumes at the point where it stopped, then the clock runs again
@@ -319,6 +332,7 @@ TEST(MissionTest, NoContactWithinTheTimeoutBacksOffAndLands) {
                                               MissionState::kDone};
   EXPECT_EQ(flight.StateChanges(), expected) << "state sequence: " << Names(flight.StateChanges());
   EXPECT_EQ(flight.Count(MissionEventType::kApproachTimeout), 1);
+  EXPECT_EQ(flight.outcome, MissionOutcome::kApproachTimeout) << "mission outcome";
   // backing off means -y_W here (+y_B at yaw 180 deg)
   const MissionEvent* depart = nullptr;
   for (const MissionEvent& e : flight.events) {
@@ -341,6 +355,29 @@ TEST(MissionTest, AlignmentThatNeverReachesTheGateTimesOut) {
   EXPECT_EQ(flight.Count(MissionEventType::kAlignTimeout), 1) << "align timeout events";
   EXPECT_EQ(flight.Count(MissionEventType::kTrajectoryStarted), 0) << "path started unaligned";
   EXPECT_EQ(flight.ticks.back().out.state, MissionState::kDone);
+  EXPECT_EQ(flight.outcome, MissionOutcome::kAlignTimeout)
+      << "a landed mission that never flew its path is no success";
+}
+
+// A wall 30 deg off the line of sight: the plate lies at 30 deg, so the approach stops and turns
+// toward the wall (the fake plate has no wrong-way swing and no push, so theta's sign decides),
+// then presses on; the paper's contact and alignment take over from a small angle.
+TEST(MissionTest, ApproachTurnsTowardAWallAtALargeAngle) {
+  FakeWorld world = MakeWorld(30.0);
+  const Flight flight = Fly(BaseParams(), &world);
+  EXPECT_EQ(flight.Count(MissionEventType::kApproachTurn), 1) << "approach turns";
+  EXPECT_EQ(flight.outcome, MissionOutcome::kCompleted) << "mission outcome";
+  const MissionEvent* contact = flight.First(MissionEventType::kContactDetected);
+  ASSERT_NE(contact, nullptr) << "no stable contact after the turn";
+  const double theta_deg = flight.ticks[flight.IndexAt(contact->t_us)].theta_rad / kDegToRad;
+  EXPECT_LT(std::abs(theta_deg), BaseParams().approach_turn_release_deg + 1.0)
+      << "theta at contact after the approach turn [deg]";
+  // off (the paper's approach): no turn, the contact comes at the full angle
+  MissionParams paper = BaseParams();
+  paper.approach_turn_deg = 0.0;
+  FakeWorld paper_world = MakeWorld(30.0);
+  const Flight paper_flight = Fly(paper, &paper_world);
+  EXPECT_EQ(paper_flight.Count(MissionEventType::kApproachTurn), 0) << "turns with the turn off";
 }
 
 TEST(MissionTest, ApproachTargetLiesBehindTheExpectedWallStraightAhead) {

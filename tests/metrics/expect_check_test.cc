@@ -29,6 +29,24 @@ int Failed(const std::vector<BandCheck>& checks) {
   return n;
 }
 
+TEST(ExpectCheck, MissionOutcomeMustBeCompletedUnlessTheBandNamesIt) {
+  nlohmann::json m = Metrics();
+  EXPECT_FALSE(CheckMissionOutcome(m).has_value()) << "a metrics.json without mission_outcome";
+  m["mission_outcome"] = "recovery_failed";
+  const std::optional<BandCheck> implicit = CheckMissionOutcome(m);
+  ASSERT_TRUE(implicit.has_value());
+  EXPECT_FALSE(implicit->pass) << "recovery_failed passed the implicit completed check";
+  EXPECT_EQ(implicit->note, "recovery_failed");
+  EXPECT_EQ(implicit->bound, "== completed");
+  const auto named = CheckExpectBand("mission_outcome", {}, m, "recovery_failed");
+  ASSERT_EQ(named.size(), 1u);
+  EXPECT_TRUE(named[0].pass) << "the outcome the band names";
+  EXPECT_EQ(Failed(CheckExpectBand("mission_outcome", {}, m, "completed")), 1);
+  EXPECT_TRUE(IsKnownExpectMetric("mission_outcome"));
+  m["mission_outcome"] = "completed";
+  EXPECT_TRUE(CheckMissionOutcome(m)->pass);
+}
+
 TEST(ExpectCheck, ScalarMinMaxAndSymmetricBand) {
   const nlohmann::json m = Metrics();
   EXPECT_EQ(Failed(CheckExpectBand("coverage_pct", {90.0, {}, {}, {}}, m)), 0) << "93.5 >= 90";

@@ -58,6 +58,10 @@ set(scenario "${moved}/share/tacsim/scenarios/examples/quick_line.yaml")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=TACSIM_MODEL_DIR --unset=TACSIM_SCRIPTS_DIR
                         "${moved}/bin/tacsim" run "${scenario}" --set duration_s=2 --out "${WORK}/run"
                 WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# a 2 s run ends before its mission: exit 4 (mission_outcome duration_elapsed) is its success
+if(rc EQUAL 4)
+  set(rc 0)
+endif()
 expect_ok("the moved tacsim run" "${rc}" "${out}${err}")
 file(READ "${WORK}/run/model.xml" model)
 string(FIND "${model}" "${marker}" at)
@@ -78,6 +82,9 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env "TACSIM_MODEL_DIR=${moved}/share/tacsim/models"
                         "${WORK}/lone/tacsim" run "${scenario}" --set duration_s=1 --out "${WORK}/lone_run"
                 WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 4)
+  set(rc 0)  # a 1 s run: the mission cannot complete
+endif()
 expect_ok("a lone binary with TACSIM_MODEL_DIR" "${rc}" "${out}${err}")
 
 # 4. the report finds the plot scripts of the moved prefix

@@ -9,5 +9,6 @@ tacsim_add_test(NAME scenario_unit_tests
     malformed_corpus_test.cc
     fuzz_findings_test.cc
     hardware_mirror_test.cc
+    envelope_test.cc
   LIBS tacsim_scenario
   LABELS unit)
