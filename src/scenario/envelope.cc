@@ -76,6 +76,14 @@ std::vector<std::string> EnvelopeWarnings(const Scenario& s) {
              &out);
   CheckRange("end_effector.spring_stiffness_npm", s.end_effector.spring_stiffness_npm, e.spring_npm,
              "", &out);
+  const double force_n = s.end_effector.spring_stiffness_npm * std::abs(s.mission.d_setpoint_m);
+  if (force_n > e.max_setpoint_force_n + 1e-9) {
+    out.push_back(
+        "mission.d_setpoint_m = " + Num(s.mission.d_setpoint_m) + " presses " + Num(force_n) +
+        " N with end_effector.spring_stiffness_npm = " + Num(s.end_effector.spring_stiffness_npm) +
+        ", outside the operating envelope (at most " + Num(e.max_setpoint_force_n) +
+        " N: more leaves the vehicle no yaw authority while it pushes)");
+  }
   CheckTrajectory(s.mission.trajectory, e, &out);
   return out;
 }

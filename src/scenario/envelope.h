@@ -27,6 +27,9 @@ struct OperatingEnvelope {
   Range speed_mps{0.03, 0.5};               ///< mission.trajectory.speed_mps
   Range friction{0.2, 1.5};                 ///< wall.friction (below: the slip regime)
   Range spring_npm{200.0, 1200.0};          ///< end_effector.spring_stiffness_npm
+  /// the pressing force k |mission.d_setpoint_m| [N]: more leaves the mixer no yaw headroom
+  /// (the vehicle tilts ~13 deg to push 4.5 N and its yaw runs away on the wall)
+  double max_setpoint_force_n = 3.0;
   Range line_length_m{0.2, 1.5};
   Range sine_length_m{0.5, 1.5};
   Range sine_amplitude_m{0.05, 0.25};

@@ -71,6 +71,9 @@ Scenario DrawEnvelopeScenario(uint64_t seed, int index, EnvelopeFault fault) {
   s.randomize.initial_yaw_deg = e.initial_yaw_jitter_deg.max;
   s.wall.friction = std::round(Draw(&rng, e.friction) * 100.0) / 100.0;
   s.end_effector.spring_stiffness_npm = std::round(DrawLog(&rng, e.spring_npm));
+  // a stiff spring presses at a smaller compression: the force stays inside the envelope
+  const double d_limit_m = e.max_setpoint_force_n / s.end_effector.spring_stiffness_npm;
+  s.mission.d_setpoint_m = -std::floor(std::min(0.003, d_limit_m) * 1e5) / 1e5;
   DrawTrajectory(&rng, e, &s.mission.trajectory);
   const double fault_u = rng.Uniform();
   const double duration_s = EstimateMissionDuration_s(s);
@@ -112,7 +115,11 @@ std::string EnvelopeScenarioYaml(const Scenario& s) {
   y += "randomize: {initial_yaw_deg: " + FormatDouble(s.randomize.initial_yaw_deg) + "}\n";
   y += "end_effector: {spring_stiffness_npm: " + FormatDouble(s.end_effector.spring_stiffness_npm) +
        "}\n";
-  y += "mission:\n  trajectory: {type: " + t.type + ", speed_mps: " + FormatDouble(t.speed_mps);
+  y += "mission:\n";
+  if (s.mission.d_setpoint_m != control::MissionParams{}.d_setpoint_m) {
+    y += "  d_setpoint_m: " + FormatDouble(s.mission.d_setpoint_m) + "\n";
+  }
+  y += "  trajectory: {type: " + t.type + ", speed_mps: " + FormatDouble(t.speed_mps);
   if (t.type == "line") {
     y += ", length_m: " + FormatDouble(t.length_m) +
          ", direction_deg: " + FormatDouble(t.direction_deg);

@@ -65,6 +65,13 @@ TEST(EnvelopeTest, OutsideTheEnvelopeWarnsOncePerKeyWithTheLimit) {
   s.wall.friction = 0.8;
   s.vehicle.start_yaw_deg = 180.0 + 30.0;
   EXPECT_TRUE(EnvelopeWarnings(s).empty()) << "wall 40 deg, heading 210 deg: 10 deg relative";
+  // a stiff spring at the default -3 mm presses 4.5 N: the force leaves the envelope too
+  s.end_effector.spring_stiffness_npm = 1500.0;
+  const std::vector<std::string> stiff = EnvelopeWarnings(s);
+  ASSERT_EQ(stiff.size(), 2u);
+  EXPECT_EQ(stiff[0].rfind("end_effector.spring_stiffness_npm = 1500 is outside", 0), 0u)
+      << stiff[0];
+  EXPECT_EQ(stiff[1].rfind("mission.d_setpoint_m = -0.003 presses 4.5 N", 0), 0u) << stiff[1];
 }
 
 TEST(EnvelopeTest, DurationTooShortForTheMissionIsFlagged) {
