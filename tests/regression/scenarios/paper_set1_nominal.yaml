@@ -21,6 +21,9 @@ mission:
   # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
   # hand-placed take-offs of the paper's flights
   approach_heading: takeoff
+  # and presses on at whatever angle the plate met the wall (the paper's approach; the approach
+  # turn would also catch set 3's first-touch swing past 20 deg)
+  approach_turn_deg: 0
   alignment: false
   distance_control: false
   # without distance control only the setpoint depth behind the wall holds the contact (the

@@ -21,6 +21,9 @@ mission:
   # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
   # hand-placed take-offs of the paper's flights
   approach_heading: takeoff
+  # and presses on at whatever angle the plate met the wall (the paper's approach; the approach
+  # turn would also catch set 3's first-touch swing past 20 deg)
+  approach_turn_deg: 0
   alignment: true
   distance_control: true
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
