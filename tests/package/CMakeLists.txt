@@ -1,5 +1,11 @@
 # The installable package (README "Install"): install into a temporary prefix, move it, fly a
 # short scenario with the moved binary, and build an out-of-tree consumer of find_package(tacsim).
+# Not in a sanitizer build: its installed libraries need the sanitizer runtimes the plain consumer
+# does not link (the package is tested by the regular build, scripts/test).
+if(TACSIM_SANITIZE)
+  message(STATUS "tests/package: skipped in the sanitizer build (TACSIM_SANITIZE)")
+  return()
+endif()
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${PROJECT_BINARY_DIR}
