@@ -42,6 +42,33 @@ TEST(CoverageTest, LostCompressionIsNotFunctionalEvenWhenTheOdometryMoves) {
       << "coverage_pct with 0.2 m uncompressed";
 }
 
+TEST(CoverageTest, CompressionThresholdIsOneMillimetre) {
+  // the odometry follows the truth everywhere; only the compression in the 0.2 m stretch varies.
+  // More than 1 mm compressed is functional (1.5 and 2.0 mm); 0.8 mm is not.
+  EXPECT_EQ(CoverageParams{}.min_compression_m, 0.001) << "default coverage compression threshold";
+  EXPECT_NEAR(CoveragePct(LineWithGap(1.0, -0.0015), CoverageParams{}), 100.0, 1e-9)
+      << "coverage_pct with 0.2 m compressed by 1.5 mm (> 1 mm: covered)";
+  EXPECT_NEAR(CoveragePct(LineWithGap(1.0, -0.0020), CoverageParams{}), 100.0, 1e-9)
+      << "coverage_pct with 0.2 m compressed by 2.0 mm (> 1 mm: covered)";
+  EXPECT_NEAR(CoveragePct(LineWithGap(1.0, -0.0008), CoverageParams{}), 80.0, 2.5)
+      << "coverage_pct with 0.2 m compressed by 0.8 mm (< 1 mm: not covered)";
+}
+
+TEST(CoverageTest, RunMetricsCoverageUsesTheOneMillimetreThreshold) {
+  // the same through ComputeRunMetrics' default configuration: a whole run compressed by 1.5 mm
+  // is covered, one at 0.8 mm is not
+  const std::vector<Eigen::Vector2d> truth = test::Line(1.0);
+  for (const double d_m : {-0.0015, -0.0008}) {
+    test::SyntheticOptions o;
+    o.d_m = d_m;
+    const std::vector<LogRow> rows = test::MakeLog(truth, truth, o);
+    const RunMetrics m =
+        ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{}, MetricsConfig{});
+    EXPECT_NEAR(m.coverage_pct, d_m < -0.001 ? 100.0 : 0.0, 1e-6)
+        << "coverage_pct of a run compressed by " << -1000.0 * d_m << " mm";
+  }
+}
+
 TEST(CoverageTest, RatioSensitivityBracketsAPartlySlippingStretch) {
   // the odometry sees 60 % of the gap's length: functional at ratio 0.25 and 0.5, not at 0.75
   const std::vector<CoverageSample> samples = LineWithGap(0.6);
