@@ -13,3 +13,7 @@ faults:
 expect:
   on_track_pct: {band: 3, min_length_m: 0.1}
   coverage_pct: {min: 95}
+  # the fault's own effect: the in-contact log rows (one per received sample) are ~10 % fewer.
+  # Measured (seed 1): 130 with the fault, 141 without it; max 136 fails the fault-free flight
+  # (binomial spread of the drops at n = 141, p = 0.1: +-3.6 rows), min 120 an over-drop
+  yaw_error_deg_n: {min: 120, max: 136}

@@ -22,6 +22,7 @@ constexpr ScalarMetric kScalars[] = {
     {"yaw_error_deg_min", "yaw_error_deg", "min"},
     {"yaw_error_deg_max", "yaw_error_deg", "max"},
     {"yaw_error_deg_std", "yaw_error_deg", "std"},
+    {"yaw_error_deg_n", "yaw_error_deg", "n"},  // in-contact rows: samples received
     {"tcp_error_final_m", "tcp_error_final_m", nullptr},
     {"path_length_true_m", "path_length_true_m", nullptr},
     {"path_length_odom_m", "path_length_odom_m", nullptr},

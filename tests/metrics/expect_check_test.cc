@@ -58,6 +58,11 @@ TEST(ExpectCheck, ScalarMinMaxAndSymmetricBand) {
   EXPECT_EQ(Failed(CheckExpectBand("yaw_error_deg_mean", {{}, {}, 2.0, {}}, m)), 0);
   EXPECT_EQ(Failed(CheckExpectBand("yaw_error_deg_min", {-4.0, -2.0, {}, {}}, m)), 0)
       << "-4 <= -3 <= -2";
+  // yaw_error_deg_n: the in-contact rows (sample_drop's band)
+  EXPECT_EQ(Failed(CheckExpectBand("yaw_error_deg_n", {90.0, 99.0, {}, {}}, m)), 1)
+      << "yaw_error_deg_n 100 > 99";
+  EXPECT_EQ(Failed(CheckExpectBand("yaw_error_deg_n", {90.0, 100.0, {}, {}}, m)), 0)
+      << "yaw_error_deg_n 90 <= 100 <= 100";
 }
 
 TEST(ExpectCheck, DistributionBandChecksP10AndP90AtEveryMeasuredLength) {
