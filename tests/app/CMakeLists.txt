@@ -11,7 +11,7 @@ add_test(NAME app.run_writes_run_folder
 add_test(NAME app.run_is_deterministic
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
-# bad input: exit status 2 and a message naming the problem
+# bad input: exit status 2 and the exact file:line:col: key: message line of bad_<case>.expect
 foreach(_case wall_intersects_start bad_rate missing_model unknown_key)
   add_test(NAME app.bad_input_${_case}
     COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/bad_${_case}.yaml
