@@ -88,6 +88,25 @@ std::vector<std::string> EnvelopeWarnings(const Scenario& s) {
   return out;
 }
 
+double EstimateAlignment_s(const Scenario& s) {
+  const control::MissionParams& m = s.mission;
+  if (!m.alignment || !(m.align_rate_dps > 0.0)) return 0.0;
+  // a nominal approach heading flies the take-off jitter out before the wall
+  const double heading_jitter_deg =
+      m.approach_heading == "takeoff" ? std::abs(s.randomize.initial_yaw_deg) : 0.0;
+  const double misalignment_deg = std::abs(WallYawRelativeToTakeoff_deg(s)) +
+                                  std::abs(s.randomize.wall_yaw_deg) + heading_jitter_deg;
+  return std::max(0.0, misalignment_deg - m.align_gate_deg) / m.align_rate_dps;
+}
+
+double EstimatePath_s(const Scenario& s) {
+  try {
+    return control::WallTrajectory(s.mission.trajectory).duration_s();
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
 double EstimateMissionDuration_s(const Scenario& s) {
   const control::MissionParams& m = s.mission;
   const double takeoff_s = m.takeoff_altitude_m / m.takeoff_speed_mps + m.takeoff_hover_s;
@@ -97,20 +116,8 @@ double EstimateMissionDuration_s(const Scenario& s) {
   const double yaw = s.wall.yaw_deg * 3.14159265358979323846 / 180.0;
   const double clearance_m = std::abs(-std::sin(yaw) * start_x + std::cos(yaw) * start_y);
   const double approach_s = clearance_m / m.approach_speed_mps + m.contact_hold_s;
-  double align_s = 0.0;
-  if (m.alignment) {
-    const double misalignment_deg = std::abs(WallYawRelativeToTakeoff_deg(s)) +
-                                    std::abs(s.randomize.wall_yaw_deg) +
-                                    std::abs(s.randomize.initial_yaw_deg);
-    align_s = std::max(0.0, misalignment_deg - m.align_gate_deg) / m.align_rate_dps;
-  }
-  double path_s = 0.0;
-  try {
-    path_s = control::WallTrajectory(m.trajectory).duration_s();
-  } catch (const std::exception&) {
-    path_s = 0.0;  // an invalid path is reported by the validation
-  }
-  const double follow_s = m.trajectory_delay_s + path_s + m.trajectory_end_hold_s;
+  const double align_s = EstimateAlignment_s(s);
+  const double follow_s = m.trajectory_delay_s + EstimatePath_s(s) + m.trajectory_end_hold_s;
   const double depart_s = m.depart_distance_m / m.depart_speed_mps + m.depart_hold_s;
   const double land_s = (m.takeoff_altitude_m + 0.5) / m.land_speed_mps + m.land_settle_s;
   return takeoff_s + approach_s + align_s + follow_s + depart_s + land_s;

@@ -49,6 +49,14 @@ double WallYawRelativeToTakeoff_deg(const Scenario& scenario);
 /// [MIN, MAX] ...". Empty inside it.
 std::vector<std::string> EnvelopeWarnings(const Scenario& scenario);
 
+/// The alignment time [s] of the 2-point law at its rate for the largest expected misalignment
+/// (wall yaw relative to the take-off heading, the wall jitter, and the take-off heading jitter
+/// when mission.approach_heading is takeoff), down to the gate; 0 without alignment.
+double EstimateAlignment_s(const Scenario& scenario);
+
+/// The path's duration [s]; 0 for an invalid path (the validation reports it).
+double EstimatePath_s(const Scenario& scenario);
+
 /// The time [s] a nominal mission of `scenario` needs from take-off to touch-down: take-off and
 /// hover, the approach ramp, the contact hold, the alignment at the yaw law's rate for the
 /// largest expected misalignment (wall yaw relative to the take-off heading plus both jitters),

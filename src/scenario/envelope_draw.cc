@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "control/trajectory.h"
 #include "core/rng.h"
 #include "scenario/envelope.h"
 #include "scenario/yaml_format.h"
@@ -84,17 +83,7 @@ Scenario DrawEnvelopeScenario(uint64_t seed, int index, EnvelopeFault fault) {
     faults::FaultSpec push;
     push.type = "contact_loss";
     push.anchor = "contact";
-    const double align_s =
-        s.mission.align_timeout_s > 0
-            ? std::max(0.0, (std::abs(s.wall.yaw_deg) + s.randomize.initial_yaw_deg - 5.0) /
-                                s.mission.align_rate_dps)
-            : 0.0;
-    double path_s = 0.0;
-    try {
-      path_s = control::WallTrajectory(s.mission.trajectory).duration_s();
-    } catch (const std::exception&) {
-    }
-    const double span_s = 0.5 + 0.5 * align_s + path_s;
+    const double span_s = 0.5 + 0.5 * EstimateAlignment_s(s) + EstimatePath_s(s);
     push.start_s = std::round((0.5 + fault_u * span_s) * 10.0) / 10.0;
     push.end_s = push.start_s + 1.0;
     push.push_force_n = 6.0;
