@@ -487,12 +487,12 @@ void Mission::EnterLostContact(const MissionInputs& in, MissionState from) {
   reapproach_start_m_ = normal_offset_m_;
   reapproach_settled_ = false;
   settle_ticks_ = 0;
+  // theta = 0 when the body yaw equals the wall frame's (R_WO = R_WB Rz(theta))
+  reapproach_yaw_target_rad_ = params_.reapproach_face_wall && params_.alignment
+                                   ? gamma_des_rad_ + WrapAngle(wall_.yaw_WS_rad - gamma_des_rad_)
+                                   : gamma_des_rad_;
   p_WB_previous_ = in.body.p_W;
-  const Eigen::Matrix3d R_WB = BodyRotation(in.body);
-  const Eigen::Vector3d p_WO_now =
-      in.body.p_W + R_WB * TcpInBody(geometry_, in.joint.d_m, in.joint.theta_rad);
-  const Eigen::Vector3d p_WO_held = wall_.p_WO_c + wall_.R_WS * held.p_SO_m;
-  const double tcp_offset_m = (wall_.R_WS.transpose() * (p_WO_now - p_WO_held)).y();
+  const double tcp_offset_m = TcpOffsetFromHeld(in, held);
   reapproach_offset_m_ =
       std::isfinite(tcp_offset_m)
           ? std::max(tcp_offset_m, reapproach_start_m_ + params_.reapproach_backoff_m)
@@ -500,13 +500,24 @@ void Mission::EnterLostContact(const MissionInputs& in, MissionState from) {
   SetContactSetpoint(held, reapproach_offset_m_, 0.0);
 }
 
+double Mission::TcpOffsetFromHeld(const MissionInputs& in, const TrajectorySample& held) const {
+  const Eigen::Matrix3d R_WB = BodyRotation(in.body);
+  const Eigen::Vector3d p_WO_now =
+      in.body.p_W + R_WB * TcpInBody(geometry_, in.joint.d_m, in.joint.theta_rad);
+  const Eigen::Vector3d p_WO_held = wall_.p_WO_c + wall_.R_WS * held.p_SO_m;
+  return (wall_.R_WS.transpose() * (p_WO_now - p_WO_held)).y();
+}
+
 void Mission::TickLostContact(const MissionInputs& in) {
   TrajectorySample held = trajectory_.Sample(ToSeconds(trajectory_time_us_));
   held.v_SO_mps.setZero();
   if (detector_.Update(in.t_us, in.joint, in.trackball) == ContactEvent::kContactRegained) {
     Emit(MissionEventType::kContactRegained, in.t_us);
-    // the depth that found the wall again is kept: the wall is nearer than estimated
-    normal_bias_m_ = reapproach_offset_m_;
+    // the wall is where the TCP touches it now (the setpoint ran ahead of the body while the
+    // spring took up the contact): that depth is kept for the rest of the path
+    const double touch_offset_m = TcpOffsetFromHeld(in, held);
+    normal_bias_m_ = std::isfinite(touch_offset_m) ? touch_offset_m : reapproach_offset_m_;
+    aligner_.Reset(gamma_des_rad_);  // the yaw law goes on from the heading that faced the wall
     Transition(resume_state_, in.t_us);
     if (resume_state_ == MissionState::kFollow) {
       follow_run_start_us_ = in.t_us;
@@ -520,11 +531,17 @@ void Mission::TickLostContact(const MissionInputs& in) {
   // a push stores its force in the position loop's integrator; when it ends the vehicle shoots
   // back past its setpoint: close in only once it has settled where it is held
   if (!reapproach_settled_) {
+    // turn toward the wall while holding, pivoting about the TCP (no contact: nothing to push)
+    const double max_step_rad = params_.approach_turn_rate_dps * kDegToRad * period_s_;
+    const double step_rad =
+        std::clamp(reapproach_yaw_target_rad_ - gamma_des_rad_, -max_step_rad, max_step_rad);
+    gamma_des_rad_ += step_rad;
     const double speed_mps = (in.body.p_W - p_WB_previous_).norm() / period_s_;
-    settle_ticks_ = speed_mps < kSettledSpeedMps ? settle_ticks_ + 1 : 0;
+    const bool facing = std::abs(reapproach_yaw_target_rad_ - gamma_des_rad_) < 1e-9;
+    settle_ticks_ = speed_mps < kSettledSpeedMps && facing ? settle_ticks_ + 1 : 0;
     p_WB_previous_ = in.body.p_W;
     reapproach_settled_ = settle_ticks_ * period_s_ >= kSettledHoldS;
-    SetContactSetpoint(held, reapproach_offset_m_, 0.0);
+    SetContactSetpoint(held, reapproach_offset_m_, step_rad);
     return;
   }
   // fast while farther than the back-off from the last contact, then at the re-approach speed

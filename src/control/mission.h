@@ -81,6 +81,8 @@ class Mission {
   void TickAlign(const MissionInputs& in);
   void TickFollow(const MissionInputs& in);
   void TickLostContact(const MissionInputs& in);
+  /// the TCP's measured offset along +y_S from the held path point (forward kinematics)
+  double TcpOffsetFromHeld(const MissionInputs& in, const TrajectorySample& held) const;
   void TickDepart(const MissionInputs& in);
   void TickLand(const MissionInputs& in);
 
@@ -142,6 +144,7 @@ class Mission {
   // re-approach: hold until the vehicle has settled (a push's integrator kick is over)
   bool reapproach_settled_ = false;
   int settle_ticks_ = 0;
+  double reapproach_yaw_target_rad_ = 0.0;  ///< yaw facing the latched wall frame, unwrapped
   Eigen::Vector3d p_WB_previous_ = Eigen::Vector3d::Zero();
 
   // filtered body tilt for the contact IK

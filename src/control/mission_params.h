@@ -95,6 +95,9 @@ struct MissionParams {
   /// of the last contact), not at the wall, so the vehicle never flies back into the wall
   double reapproach_backoff_m = 0.02;
   double reapproach_fast_mps = 0.1;  ///< re-approach speed while farther than the back-off [m/s]
+  /// before closing in again, turn (pivoting about the TCP) to face the wall frame estimated at
+  /// the first contact: a re-contact at an angle pushes the body's yaw away from the wall
+  bool reapproach_face_wall = true;
 
   template <typename A>
   void Serialize(A* a) {
@@ -179,6 +182,9 @@ struct MissionParams {
              "front of the last contact [m]");
     a->Visit("reapproach_fast_mps", &reapproach_fast_mps,
              "re-approach speed while farther from the wall than reapproach_backoff_m [m/s]");
+    a->Visit("reapproach_face_wall", &reapproach_face_wall,
+             "after a contact loss, turn to face the wall frame latched at the first contact "
+             "(at the approach turn rate, pivoting about the TCP) before closing in again");
   }
 };
 

@@ -5,7 +5,8 @@
 //   (lag = 1: follows instantly); the yaw follows yaw_des instantly; no tilt.
 // - wall: vertical plane through `wall_point` at `wall_yaw_rad` (scenario convention: 0 faces -y_W,
 //   CCW positive), R_WS_true = Rz(pi + yaw); an optional profile moves the surface toward the UAV
-//   as a function of the along-wall coordinate a = x_S_true of the TCP relative to wall_point.
+//   as a function of the along-wall coordinate a = x_S_true of the TCP relative to wall_point,
+//   an optional recess moves it away as a function of time.
 // - joints: while the TCP (with the hinge flat on the wall, theta = yaw(S) - yaw(B)) would be
 //   behind the surface, the slide compresses so that the tip lies on the surface:
 //   d = -penetration / cos(theta), clamped to the stroke; otherwise d = 0 and theta = 0.
@@ -39,6 +40,9 @@ class FakeWorld {
   int64_t period_us = 50000;  ///< one tick
   /// Surface displacement toward the UAV [m] as a function of the along-wall coordinate [m].
   std::function<double(double)> profile = [](double) { return 0.0; };
+  /// Surface displacement away from the UAV [m] as a function of the tick time [us] (a wall
+  /// that steps back for a while: a contact loss in any phase).
+  std::function<double(int64_t)> recess = [](int64_t) { return 0.0; };
 
   const Eigen::Matrix3d& R_WS_true() const { return R_WS_true_; }
   const Eigen::Vector3d& p_WB() const { return p_WB_; }
@@ -57,6 +61,7 @@ class FakeWorld {
 
   /// Samples at tick time t_us from the current state (call once per tick, before Step).
   MissionInputs Sense(int64_t t_us) {
+    t_us_ = t_us;
     UpdateJoints();
     MissionInputs in;
     in.t_us = t_us;
@@ -98,7 +103,7 @@ class FakeWorld {
     const Eigen::Vector3d p_free =
         ForwardKinematics(geometry_, p_WB_, Rz(yaw_rad_), 0.0, ThetaFlat()).p_WO;
     const double along_m = R_WS_true_.col(0).dot(p_free - q_W_);
-    return profile(along_m) - R_WS_true_.col(1).dot(p_free - q_W_);
+    return profile(along_m) - recess(t_us_) - R_WS_true_.col(1).dot(p_free - q_W_);
   }
 
   void UpdateJoints() {
@@ -128,6 +133,7 @@ class FakeWorld {
   }
 
   EeGeometry geometry_;
+  int64_t t_us_ = 0;
   Eigen::Matrix3d R_WS_true_;
   Eigen::Vector3d q_W_;
   Eigen::Vector3d p_WB_;

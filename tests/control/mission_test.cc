@@ -273,9 +273,9 @@ TEST(MissionTest, ContactLossGoesToLostContactAndResumesWhereItStopped) {
   EXPECT_NEAR(flight.ticks[regained + 1].out.trajectory_time_s, before.trajectory_time_s + 0.05,
               1e-9)
       << "clock after the resume";
-  // the depth that found the wall (about 3 cm in) is kept as a bias
-  EXPECT_LT(resumed.normal_offset_m, -0.025) << "re-approach bias";
-  EXPECT_GT(resumed.normal_offset_m, -0.04) << "re-approach bias";
+  // the depth where the TCP touches the wall again (3 cm in) is kept as a bias; the setpoint
+  // that ran ahead while the contact was confirmed is not
+  EXPECT_NEAR(resumed.normal_offset_m, -0.03, 0.002) << "re-approach bias";
   for (int i = regained; i < static_cast<int>(flight.ticks.size()); ++i) {
     if (flight.ticks[i].out.state != MissionState::kFollow) break;
     EXPECT_LT(flight.ticks[i].d_m, -0.001) << "contact after the regain";
@@ -286,6 +286,61 @@ TEST(MissionTest, ContactLossGoesToLostContactAndResumesWhereItStopped) {
     if (tick.out.in_contact) max_x = std::max(max_x, tick.out.p_SO_des.x());
   }
   EXPECT_NEAR(max_x, 0.5, 1e-9) << "path end";
+}
+
+// The wall steps back 5 cm for 1.5 s while the yaw law is still turning toward the wall:
+// the re-approach first turns to face the wall frame latched at the first contact (at the
+// approach turn rate, pivoting about the TCP), so the plate comes back flat; without the turn it
+// comes back at the angle it left.
+Flight FlyAlignmentLoss(bool face_wall) {
+  MissionParams params = BaseParams();
+  params.reapproach_face_wall = face_wall;
+  params.align_gate_deg = 1.0;  // the loss comes before the gate opens
+  FakeWorld world = MakeWorld(12.0);
+  int64_t first_contact_us = -1;  // outlives the flight: Fly runs below
+  world.recess = [&world, &first_contact_us](int64_t t_us) {
+    if (first_contact_us < 0 && world.touching()) first_contact_us = t_us;
+    const int64_t since_us = first_contact_us < 0 ? -1 : t_us - first_contact_us;
+    // the first stable contact comes 3 s after the first touch
+    return since_us > 3500000 && since_us < 5000000 ? 0.05 : 0.0;
+  };
+  return Fly(params, &world);
+}
+
+TEST(MissionTest, ReapproachTurnsToFaceTheLatchedWallBeforeClosingIn) {
+  const MissionParams params = BaseParams();
+  for (const bool face_wall : {true, false}) {
+    SCOPED_TRACE(face_wall ? "reapproach_face_wall: true" : "reapproach_face_wall: false");
+    const Flight flight = FlyAlignmentLoss(face_wall);
+    EXPECT_EQ(flight.outcome, MissionOutcome::kCompleted) << "mission outcome";
+    const MissionEvent* lost = flight.First(MissionEventType::kContactLost);
+    const MissionEvent* regained = flight.First(MissionEventType::kContactRegained);
+    ASSERT_NE(lost, nullptr) << "no contact loss";
+    ASSERT_NE(regained, nullptr) << "no regain";
+    ASSERT_EQ(lost->from, MissionState::kAlign) << "the loss must come during the alignment";
+    const int i_lost = flight.IndexAt(lost->t_us);
+    const int i_regained = flight.IndexAt(regained->t_us);
+    int i_last_touch = i_lost;
+    while (i_last_touch > 0 && flight.ticks[i_last_touch].d_m == 0.0) --i_last_touch;
+    const double theta_at_loss_deg = flight.ticks[i_last_touch].theta_rad / kDegToRad;
+    ASSERT_GT(std::abs(theta_at_loss_deg), 4.0) << "theta when contact was lost [deg]";
+    const double max_step_rad = params.approach_turn_rate_dps * kDegToRad * 0.05;
+    for (int i = i_lost + 1; i <= i_regained; ++i) {
+      const double step_rad =
+          WrapAngle(flight.ticks[i].out.yaw_des_rad - flight.ticks[i - 1].out.yaw_des_rad);
+      EXPECT_LE(std::abs(step_rad), max_step_rad + 1e-12) << "yaw step in the re-approach";
+    }
+    const double theta_at_regain_deg = flight.ticks[i_regained].theta_rad / kDegToRad;
+    if (face_wall) {
+      EXPECT_LT(std::abs(theta_at_regain_deg), 0.1) << "theta at the regain [deg]";
+      // the wall frame latched at the first contact faces the true wall (12 deg: yaw -168 deg)
+      EXPECT_NEAR(WrapAngle(flight.ticks[i_regained].out.yaw_des_rad - (kPi + 12.0 * kDegToRad)),
+                  0.0, 1e-6)
+          << "yaw setpoint at the regain";
+    } else {
+      EXPECT_NEAR(theta_at_regain_deg, theta_at_loss_deg, 0.1) << "theta at the regain [deg]";
+    }
+  }
 }
 
 // Vehicle with a 1 s position lag (5 % of the error per 50 ms tick): with the physical sign the
