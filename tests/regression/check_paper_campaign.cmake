@@ -2,7 +2,10 @@
 # --functional` must find the campaign's trackball scale (trackball scale_factor 1/1.04, so
 # k_scale 1.04 +- K_TOLERANCE), and the mean coverage of sets 2-5 must stay within
 # COVERAGE_POINTS of the paper's Table II (set 1 is off by one lost-contact flight, seed 105, that
-# has nothing to do with slip: docs/batch.md).
+# has nothing to do with slip: docs/batch.md). The campaign must also reproduce the "Measured
+# Table II" that docs/batch.md states (N, yaw error mean/min/max/std, coverage per set and in
+# total; DOC_TABLE) and README its coverage sentence (README), so a documented number cannot drift
+# from the code.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${TACSIM} batch ${SCENARIOS} -j 2 --quiet --out ${OUT}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -45,3 +48,12 @@ if(NOT checked EQUAL 4)
   message(FATAL_ERROR "found ${checked} of the paper sets 2-5 in the batch")
 endif()
 message(STATUS "k_scale (functional windows) ${k}")
+
+# the documented "Measured Table II" (docs/batch.md) against this batch's summary.json
+execute_process(COMMAND python3 ${CMAKE_CURRENT_LIST_DIR}/check_documented_table.py ${DOC_TABLE}
+                        ${OUT}/summary.json ${README}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${out}${err}")
+endif()
+message(STATUS "${out}")
