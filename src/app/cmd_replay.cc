@@ -216,6 +216,12 @@ int Replay(const ReplayOptions& options) {
                    {"phi_offset_deg", scenario.estimator.phi_offset_deg},
                    {"median_window", scenario.estimator.median_window}};
     metrics::AppendRunMetricsJson(m, config, &j);
+    if (layout == "tacsim_log") {  // only tacsim's own logs hold the simulation's truth
+      metrics::MetricsConfig physical = config;
+      physical.truth = metrics::TruthSource::kPhysical;
+      metrics::AppendPhysicalTruthJson(
+          metrics::ComputeRunMetrics(replayed, phase, scenario.estimator.geometry, physical), &j);
+    }
     WriteFileAtomic((folder / "metrics.json").string(), j.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::cerr << "tacsim replay: cannot write results: " << e.what() << "\n";

@@ -140,6 +140,10 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   j["wall_time_s"] = wall_time_s;
   j["realtime_factor"] = wall_time_s > 0 ? result.sim_time_s / wall_time_s : 0.0;
   metrics::AppendRunMetricsJson(m, metrics::MetricsConfig{}, &j);
+  metrics::MetricsConfig physical;
+  physical.truth = metrics::TruthSource::kPhysical;
+  metrics::AppendPhysicalTruthJson(
+      metrics::ComputeRunMetrics(result.log, phase, scenario.estimator.geometry, physical), &j);
   j["randomization"] = {{"wall_yaw_deg", result.randomization.wall_yaw_deg},
                         {"initial_yaw_deg", result.randomization.initial_yaw_deg},
                         {"friction", result.randomization.friction},

@@ -28,18 +28,45 @@ TrueWallFrame WallFrameAt(const LogRow& contact, double theta_rad, const EeGeome
   return frame;
 }
 
+TrueWallFrame PhysicalWallFrameAt(const LogRow& contact) {
+  TrueWallFrame frame;
+  frame.R_WS = Rz(contact.yaw_W_wall_rad);
+  frame.p_WS = contact.p_WO;
+  return frame;
+}
+
+std::vector<WallFrameTruth> PhysicalTruthFrom(const std::vector<LogRow>& rows, size_t first) {
+  const TrueWallFrame frame = PhysicalWallFrameAt(rows[first]);
+  std::vector<WallFrameTruth> truth;
+  truth.reserve(rows.size() - first);
+  for (size_t i = first; i < rows.size(); ++i) {
+    const LogRow& row = rows[i];
+    WallFrameTruth t;
+    t.t_us = row.t_us;
+    t.p_SO = frame.R_WS.transpose() * (row.p_WO - frame.p_WS);
+    t.p_SB = frame.R_WS.transpose() * (row.p_WB - frame.p_WS);
+    t.gamma_SB_rad = WrapAngle(YawOf(row.q_WB.toRotationMatrix()) - row.yaw_W_wall_rad);
+    truth.push_back(t);
+  }
+  return truth;
+}
+
 }  // namespace
 
-TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry) {
+TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry,
+                              TruthSource source) {
+  if (source == TruthSource::kPhysical) return PhysicalWallFrameAt(contact);
   return WallFrameAt(contact, contact.joint_theta_rad, geometry);
 }
 
 std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
-                                               int64_t t_contact_us, const EeGeometry& geometry) {
+                                               int64_t t_contact_us, const EeGeometry& geometry,
+                                               TruthSource source) {
   std::vector<WallFrameTruth> truth;
   if (t_contact_us < 0) return truth;
   const size_t first = FirstRowAt(rows, t_contact_us);
   if (first >= rows.size()) return truth;
+  if (source == TruthSource::kPhysical) return PhysicalTruthFrom(rows, first);
   const TrueWallFrame frame = WallFrameAt(rows[first], TruthThetaRad(rows, first), geometry);
   const double yaw_WS = YawOf(frame.R_WS);
   truth.reserve(rows.size() - first);

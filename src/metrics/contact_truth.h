@@ -11,6 +11,11 @@
 
 namespace tacsim::metrics {
 
+/// Which truth the metrics score against. kMocap is the paper's (eq 17: the motion-capture poses
+/// and the measured joints); kPhysical exists only in simulation: the true wall pose and the
+/// simulated sensing-ball tip, where the ball touches the wall (no mocap noise, no encoder error).
+enum class TruthSource { kMocap, kPhysical };
+
 struct WallFrameTruth {
   int64_t t_us = 0;
   Eigen::Vector3d p_SO = Eigen::Vector3d::Zero();  ///< TCP in S (eq 17)
@@ -25,13 +30,17 @@ struct TrueWallFrame {
   Eigen::Vector3d p_WS = Eigen::Vector3d::Zero();
 };
 
-/// TrueWallFrame from the row `contact` (the first row at or after t_c).
-TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry);
+/// TrueWallFrame from the row `contact` (the first row at or after t_c). kPhysical: orientation
+/// Rz(true wall yaw), origin the simulated ball tip at t_c.
+TrueWallFrame TrueWallFrameAt(const LogRow& contact, const EeGeometry& geometry,
+                              TruthSource source = TruthSource::kMocap);
 
 /// Truth in S for every row from the row at t_contact_us on (empty when there is no contact).
 /// S: origin p_WO,true(t_c), orientation the mocap wall's. The measured theta enters the forward
 /// kinematics as the median of the row and its neighbours (rejects rotary read failures).
+/// kPhysical: the simulated tip, body pose and wall yaw of every row in that frame.
 std::vector<WallFrameTruth> WallFrameTruthFrom(const std::vector<LogRow>& rows,
-                                               int64_t t_contact_us, const EeGeometry& geometry);
+                                               int64_t t_contact_us, const EeGeometry& geometry,
+                                               TruthSource source = TruthSource::kMocap);
 
 }  // namespace tacsim::metrics

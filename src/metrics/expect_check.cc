@@ -172,9 +172,32 @@ void CheckDistribution(const DistributionName& d, const ExpectBounds& b, const n
   }
 }
 
+// "physical_truth.NAME": NAME scored against the simulation's contact-point truth
+constexpr const char kPhysicalPrefix[] = "physical_truth.";
+constexpr const char* kPhysicalScalarKeys[] = {"coverage_pct", "yaw_error_deg", "tcp_error_final_m",
+                                               "path_length_true_m", "body_error_m"};
+
+// NAME without the prefix when `metric` carries it, else nullopt
+std::optional<std::string> PhysicalBase(const std::string& metric) {
+  const std::string prefix = kPhysicalPrefix;
+  if (metric.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  return metric.substr(prefix.size());
+}
+
+bool IsPhysicalScalar(const ScalarMetric& s) {
+  for (const char* key : kPhysicalScalarKeys) {
+    if (std::string(s.key) == key) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool IsKnownExpectMetric(const std::string& metric) {
+  if (const std::optional<std::string> base = PhysicalBase(metric)) {
+    const ScalarMetric* s = FindScalar(*base);
+    return (s != nullptr && IsPhysicalScalar(*s)) || ParseDistribution(*base).has_value();
+  }
   return metric == kMissionOutcomeMetric || FindScalar(metric) != nullptr ||
          ParseDistribution(metric).has_value();
 }
@@ -206,6 +229,10 @@ const std::vector<std::string>& ExpectMetricNames() {
     for (const ScalarMetric& s : kScalars) names.push_back(s.name);
     for (const char* d : kDistributions) names.push_back(d);
     names.push_back(kMissionOutcomeMetric);
+    for (const ScalarMetric& s : kScalars) {
+      if (IsPhysicalScalar(s)) names.push_back(std::string(kPhysicalPrefix) + s.name);
+    }
+    for (const char* d : kDistributions) names.push_back(std::string(kPhysicalPrefix) + d);
     return names;
   }();
   return kNames;
@@ -215,6 +242,17 @@ std::vector<BandCheck> CheckExpectBand(const std::string& metric, const ExpectBo
                                        const nlohmann::json& m,
                                        const std::string& expected_outcome) {
   std::vector<BandCheck> out;
+  if (const std::optional<std::string> base = PhysicalBase(metric)) {
+    if (!IsKnownExpectMetric(metric)) {
+      out.push_back(Failed(metric, "unknown metric"));
+    } else if (!m.contains("physical_truth") || !m["physical_truth"].is_object()) {
+      out.push_back(Failed(metric, "no physical_truth in metrics.json (not a simulated run)"));
+    } else {
+      out = CheckExpectBand(*base, bounds, m["physical_truth"], expected_outcome);
+      for (BandCheck& check : out) check.metric = kPhysicalPrefix + check.metric;
+    }
+    return out;
+  }
   if (metric == kMissionOutcomeMetric) {
     if (std::optional<BandCheck> check = CheckMissionOutcome(m, expected_outcome)) {
       out.push_back(*check);

@@ -40,6 +40,30 @@ Json BoxStatsJson(const BoxStats& s) {
   return j;
 }
 
+Json YawErrorJson(const Stats& s) {
+  return {{"mean", s.mean}, {"min", s.min}, {"max", s.max}, {"std", s.std}, {"n", s.count}};
+}
+
+Json BodyErrorJson(const RunMetrics& m) {
+  return {{"x_mean", m.body_error_x_mean_m},
+          {"y_mean", m.body_error_y_mean_m},
+          {"z_mean", m.body_error_z_mean_m},
+          {"rms", m.body_error_rms_m}};
+}
+
+// on_track_pct, off_track_pct and the segment counts, keyed by length
+void AppendTrackErrors(const RunMetrics& m, Json* on, Json* off, Json* counts) {
+  *on = Json::object();
+  *off = Json::object();
+  *counts = Json::object();
+  for (const TrackErrorSummary& s : m.track_errors) {
+    const std::string key = LengthKey(s.length_m);
+    (*on)[key] = BoxStatsJson(s.on_track_pct);
+    (*off)[key] = BoxStatsJson(s.off_track_pct);
+    (*counts)[key] = s.segments;
+  }
+}
+
 void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json* json) {
   Json& j = *json;
   j["t_contact_s"] = NullIfNegative(m.t_contact_s);
@@ -47,25 +71,13 @@ void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json
   j["path_length_true_m"] = m.path_length_true_m;
   j["path_length_odom_m"] = m.path_length_odom_m;
   j["coverage_pct"] = m.coverage_pct;
-  j["yaw_error_deg"] = {{"mean", m.yaw_error_deg.mean},
-                        {"min", m.yaw_error_deg.min},
-                        {"max", m.yaw_error_deg.max},
-                        {"std", m.yaw_error_deg.std},
-                        {"n", m.yaw_error_deg.count}};
-  Json on = Json::object(), off = Json::object(), counts = Json::object();
-  for (const TrackErrorSummary& s : m.track_errors) {
-    const std::string key = LengthKey(s.length_m);
-    on[key] = BoxStatsJson(s.on_track_pct);
-    off[key] = BoxStatsJson(s.off_track_pct);
-    counts[key] = s.segments;
-  }
+  j["yaw_error_deg"] = YawErrorJson(m.yaw_error_deg);
+  Json on, off, counts;
+  AppendTrackErrors(m, &on, &off, &counts);
   j["on_track_pct"] = on;
   j["off_track_pct"] = off;
   j["tcp_error_final_m"] = m.tcp_error_final_m;
-  j["body_error_m"] = {{"x_mean", m.body_error_x_mean_m},
-                       {"y_mean", m.body_error_y_mean_m},
-                       {"z_mean", m.body_error_z_mean_m},
-                       {"rms", m.body_error_rms_m}};
+  j["body_error_m"] = BodyErrorJson(m);
   j["segments"] = counts;
   Json sensitivity = Json::object();
   for (const CoverageSensitivity& s : m.coverage_sensitivity) {
@@ -88,6 +100,23 @@ void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json
        {{"window_m", config.coverage.window_m},
         {"min_compression_m", config.coverage.min_compression_m},
         {"min_ratio", config.coverage.min_ratio}}}};
+}
+
+void AppendPhysicalTruthJson(const RunMetrics& m, Json* json) {
+  Json on, off, counts;
+  AppendTrackErrors(m, &on, &off, &counts);
+  (*json)["physical_truth"] = {
+      {"truth",
+       "simulation only: the true wall pose and the simulated sensing-ball tip (where it "
+       "touches the wall), S at the tip at t_c; no motion-capture noise"},
+      {"path_length_true_m", m.path_length_true_m},
+      {"coverage_pct", m.coverage_pct},
+      {"yaw_error_deg", YawErrorJson(m.yaw_error_deg)},
+      {"on_track_pct", on},
+      {"off_track_pct", off},
+      {"tcp_error_final_m", m.tcp_error_final_m},
+      {"body_error_m", BodyErrorJson(m)},
+      {"segments", counts}};
 }
 
 }  // namespace tacsim::metrics

@@ -22,4 +22,9 @@ nlohmann::ordered_json BoxStatsJson(const BoxStats& stats);
 void AppendRunMetricsJson(const RunMetrics& metrics, const MetricsConfig& config,
                           nlohmann::ordered_json* json);
 
+/// Appends "physical_truth": the same scores against the simulation's physical contact-point
+/// truth (TruthSource::kPhysical: path_length_true_m, coverage_pct, yaw_error_deg, on_track_pct,
+/// off_track_pct, tcp_error_final_m, body_error_m, segments), for a log that holds the truth.
+void AppendPhysicalTruthJson(const RunMetrics& physical, nlohmann::ordered_json* json);
+
 }  // namespace tacsim::metrics

@@ -26,7 +26,8 @@ struct PhaseSamples {
 
 /// Rows from the first at or after t_contact_us up to (excluding) the first at or after
 /// t_end_us (t_end_us < 0: to the end of the log). Empty when there is no contact.
+/// `source` picks the truth (contact_truth.h).
 PhaseSamples ExtractPhase(const std::vector<LogRow>& rows, const PhaseTimes& phase,
-                          const EeGeometry& geometry);
+                          const EeGeometry& geometry, TruthSource source = TruthSource::kMocap);
 
 }  // namespace tacsim::metrics

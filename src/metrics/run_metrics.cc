@@ -74,7 +74,7 @@ RunMetrics ComputeRunMetrics(const std::vector<LogRow>& rows, const PhaseTimes& 
   m.t_contact_s = phase.t_contact_us >= 0 ? 1e-6 * phase.t_contact_us : -1.0;
   m.t_aligned_s = phase.t_aligned_us >= 0 ? 1e-6 * phase.t_aligned_us : -1.0;
   m.coverage_params = config.coverage;
-  const PhaseSamples samples = ExtractPhase(rows, phase, geometry);
+  const PhaseSamples samples = ExtractPhase(rows, phase, geometry, config.truth);
   if (samples.empty()) {
     m.track_errors = SummarizeTrackErrors({}, config.segment_lengths_m);
     for (double ratio : config.coverage_sensitivity_ratios)

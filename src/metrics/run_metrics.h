@@ -23,6 +23,7 @@ struct MetricsConfig {
   CoverageParams coverage;
   /// coverage is also reported with min_ratio replaced by each of these
   std::vector<double> coverage_sensitivity_ratios{0.25, 0.75};
+  TruthSource truth = TruthSource::kMocap;  ///< what the errors are scored against
 };
 
 /// On/off-track statistics of the segments of one length.

@@ -47,6 +47,34 @@ TEST(ExpectCheck, MissionOutcomeMustBeCompletedUnlessTheBandNamesIt) {
   EXPECT_TRUE(CheckMissionOutcome(m)->pass);
 }
 
+TEST(ExpectCheck, PhysicalTruthPrefixChecksTheSecondTruth) {
+  nlohmann::json m = Metrics();
+  // the noisy mocap truth says 93.5 %; the simulation's contact-point truth says 99 %
+  m["physical_truth"] = Metrics();
+  m["physical_truth"]["coverage_pct"] = 99.0;
+  m["physical_truth"]["on_track_pct"]["0.1"]["p90"] = 1.0;
+  EXPECT_TRUE(IsKnownExpectMetric("physical_truth.coverage_pct"));
+  EXPECT_TRUE(IsKnownExpectMetric("physical_truth.on_track_pct@0.1.p90"));
+  EXPECT_FALSE(IsKnownExpectMetric("physical_truth.t_contact_s"))
+      << "t_contact_s has no second truth";
+  EXPECT_FALSE(IsKnownExpectMetric("physical_truth.mission_outcome"));
+  const auto coverage = CheckExpectBand("physical_truth.coverage_pct", {95.0, {}, {}, {}}, m);
+  ASSERT_EQ(coverage.size(), 1u);
+  EXPECT_TRUE(coverage[0].pass) << "99 >= 95 on the physical truth";
+  EXPECT_EQ(coverage[0].metric, "physical_truth.coverage_pct") << "the label names the truth";
+  EXPECT_EQ(Failed(CheckExpectBand("coverage_pct", {95.0, {}, {}, {}}, m)), 1)
+      << "the paper truth's 93.5 stays what it is";
+  const auto p90 = CheckExpectBand("physical_truth.on_track_pct@0.1.p90", {{}, 2.0, {}, {}}, m);
+  ASSERT_EQ(p90.size(), 1u);
+  EXPECT_TRUE(p90[0].pass) << "1.0 <= 2";
+  EXPECT_EQ(p90[0].metric, "physical_truth.on_track_pct@0.1.p90");
+  m.erase("physical_truth");
+  const auto missing = CheckExpectBand("physical_truth.coverage_pct", {95.0, {}, {}, {}}, m);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_FALSE(missing[0].pass) << "no physical_truth must not pass";
+  EXPECT_NE(missing[0].note.find("no physical_truth"), std::string::npos) << missing[0].note;
+}
+
 TEST(ExpectCheck, ScalarMinMaxAndSymmetricBand) {
   const nlohmann::json m = Metrics();
   EXPECT_EQ(Failed(CheckExpectBand("coverage_pct", {90.0, {}, {}, {}}, m)), 0) << "93.5 >= 90";

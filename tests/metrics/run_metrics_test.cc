@@ -103,6 +103,42 @@ TEST(RunMetricsTest, ScoresOnlyThePhaseFromContactToTheEndOfThePath) {
   EXPECT_NEAR(m.t_contact_s, 2.0, 1e-12);
 }
 
+// Motion-capture noise on the body and a 0.5 deg error of the mocap wall: the paper's truth
+// (eq 17) scores a perfect estimate with errors and a longer true path; the physical truth (the
+// simulated tip and wall) scores it exact.
+TEST(RunMetricsTest, PhysicalTruthScoresAPerfectEstimateExactlyUnderMocapNoise) {
+  const std::vector<Eigen::Vector2d> truth = test::Line(1.2, 0.11);
+  test::SyntheticOptions o;
+  o.wall_yaw_deg = 20.0;
+  std::vector<LogRow> rows = test::MakeLog(truth, truth, o);
+  uint32_t state = 12345;
+  const auto noise_m = [&state] {  // +-1 mm, deterministic
+    state = state * 1664525u + 1013904223u;
+    return 0.002 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5);
+  };
+  for (LogRow& row : rows) {
+    row.mocap_p_WB += Eigen::Vector3d(noise_m(), noise_m(), noise_m());
+    row.mocap_q_W_wall = row.mocap_q_W_wall * Eigen::Quaterniond(Rz(0.5 * kDeg));
+  }
+  MetricsConfig physical;
+  physical.truth = TruthSource::kPhysical;
+  const RunMetrics m = ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{}, physical);
+  EXPECT_NEAR(m.path_length_true_m, 218 * 0.0055, 1e-9) << "physical path_length_true_m";
+  EXPECT_NEAR(m.coverage_pct, 100.0, 1e-9) << "physical coverage_pct";
+  EXPECT_NEAR(m.yaw_error_deg.mean, 0.0, 1e-9) << "physical yaw_error_deg.mean";
+  EXPECT_NEAR(m.tcp_error_final_m, 0.0, 1e-9) << "physical tcp_error_final_m";
+  EXPECT_NEAR(m.body_error_rms_m, 0.0, 1e-9) << "physical body_error_m.rms";
+  EXPECT_NEAR(m.track_errors[1].on_track_pct.p90, 0.0, 1e-9) << "physical on_track_pct p90";
+  EXPECT_NEAR(m.track_errors[1].off_track_pct.p90, 0.0, 1e-9) << "physical off_track_pct p90";
+
+  const RunMetrics mocap = ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{});
+  EXPECT_GT(mocap.path_length_true_m, m.path_length_true_m + 0.005)
+      << "mocap noise lengthens the paper truth's path (path_length_true_m)";
+  EXPECT_NEAR(mocap.yaw_error_deg.mean, 0.5, 1e-6) << "mocap wall 0.5 deg off (yaw_error_deg)";
+  EXPECT_GT(std::abs(mocap.track_errors[1].on_track_pct.p50), 0.5)
+      << "the noisy truth scores a perfect estimate with an error (on_track_pct p50)";
+}
+
 TEST(RunMetricsTest, NoContactGivesEmptyMetrics) {
   const std::vector<Eigen::Vector2d> truth = test::Line(0.3);
   std::vector<LogRow> rows = test::MakeLog(truth, truth);
@@ -120,6 +156,23 @@ TEST(MetricsJsonTest, LengthKeysAreShortestDecimalsWithOneFractionDigit) {
   EXPECT_EQ(LengthKey(0.25), "0.25");
   EXPECT_EQ(LengthKey(0.75), "0.75");
   EXPECT_EQ(LengthKey(1.0), "1.0");
+}
+
+TEST(MetricsJsonTest, PhysicalTruthHoldsTheScoresOfTheSecondTruth) {
+  const std::vector<Eigen::Vector2d> truth = test::Line(0.5);
+  const std::vector<LogRow> rows = test::MakeLog(truth, truth);
+  MetricsConfig physical;
+  physical.truth = TruthSource::kPhysical;
+  nlohmann::ordered_json j;
+  AppendPhysicalTruthJson(ComputeRunMetrics(rows, PhaseTimesFromLog(rows), EeGeometry{}, physical),
+                          &j);
+  ASSERT_TRUE(j.contains("physical_truth"));
+  for (const char* key :
+       {"truth", "path_length_true_m", "coverage_pct", "yaw_error_deg", "on_track_pct",
+        "off_track_pct", "tcp_error_final_m", "body_error_m", "segments"}) {
+    EXPECT_TRUE(j["physical_truth"].contains(key)) << "physical_truth." << key;
+  }
+  EXPECT_NEAR(j["physical_truth"]["coverage_pct"].get<double>(), 100.0, 1e-9);
 }
 
 TEST(MetricsJsonTest, MetricsJsonHoldsTheDesignKeys) {

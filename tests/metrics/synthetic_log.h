@@ -83,6 +83,7 @@ inline std::vector<LogRow> MakeLog(const std::vector<Eigen::Vector2d>& p_true,
     row.mocap_p_WB = row.p_WB = p_WO - R_WB * tcp_B;
     row.mocap_q_W_wall = Eigen::Quaterniond(R_WS);
     row.mocap_p_W_wall = row.p_W_wall = o.p_WS;
+    row.yaw_W_wall_rad = kPi + o.wall_yaw_deg * kDegToRad;  // R_WS = Rz(yaw), as the sim logs it
     row.joint_d_m = row.d_m = contact ? o.d_m : 0.0;
     row.joint_theta_rad = row.theta_rad = o.theta_rad;
     row.phi_imu_rad = o.phi_imu_rad;

@@ -46,3 +46,11 @@ expect:
   # every in-contact sample: the estimate -theta follows the true yaw within ~1.2 deg (measured)
   yaw_error_deg_min: {min: -4}
   yaw_error_deg_max: {max: 4}
+  # the same scores against the simulation's contact-point truth (metrics.json physical_truth:
+  # the simulated ball tip and wall, no mocap noise); measured on the regression seeds: coverage
+  # 100 %, |yaw error mean| <= 0.97 deg, yaw error std <= 0.06 deg
+  physical_truth.coverage_pct: {min: 95}
+  physical_truth.on_track_pct: {band: 5, min_length_m: 0.1}
+  physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
+  physical_truth.yaw_error_deg_mean: {band: 2}
+  physical_truth.yaw_error_deg_std: {max: 0.2}
