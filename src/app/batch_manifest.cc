@@ -20,13 +20,21 @@ Json ManifestToJson(const BatchManifest& manifest) {
   j["scenario_files"] = manifest.plan.scenario_files;
   j["overrides"] = manifest.overrides;
   j["shard"] = {{"k", manifest.shard.k}, {"n", manifest.shard.n}};
+  if (manifest.sweep) {
+    const SweepManifest& sweep = *manifest.sweep;
+    j["sweep"] = {{"file", sweep.file},     {"name", sweep.name}, {"design", sweep.design},
+                  {"metric", sweep.metric}, {"axes", sweep.axes}, {"points", sweep.points}};
+  }
   Json plan = Json::array();
   for (const PlannedRun& run : manifest.plan.runs) {
-    plan.push_back({{"index", run.index},
-                    {"dir", run.dir},
-                    {"name", run.name},
-                    {"seed", run.seed},
-                    {"scenario_file", run.scenario_file}});
+    Json r = {{"index", run.index},
+              {"dir", run.dir},
+              {"name", run.name},
+              {"seed", run.seed},
+              {"scenario_file", run.scenario_file}};
+    if (run.point >= 0) r["point"] = run.point;
+    if (!run.overrides.empty()) r["overrides"] = run.overrides;
+    plan.push_back(std::move(r));
   }
   j["plan"] = plan;
   j["runs"] = manifest.run_dirs;
@@ -57,7 +65,20 @@ BatchManifest LoadManifest(const std::string& dir) {
       run.name = r.at("name").get<std::string>();
       run.seed = r.at("seed").get<int64_t>();
       run.scenario_file = r.at("scenario_file").get<std::string>();
+      run.point = r.value("point", -1);
+      if (r.contains("overrides")) run.overrides = r["overrides"].get<std::vector<std::string>>();
       manifest.plan.runs.push_back(std::move(run));
+    }
+    if (j.contains("sweep")) {
+      const nlohmann::json& w = j["sweep"];
+      SweepManifest sweep;
+      sweep.file = w.at("file").get<std::string>();
+      sweep.name = w.at("name").get<std::string>();
+      sweep.design = w.at("design").get<std::string>();
+      sweep.metric = w.at("metric").get<std::string>();
+      sweep.axes = w.at("axes").get<std::vector<std::string>>();
+      sweep.points = w.at("points").get<std::vector<std::vector<std::string>>>();
+      manifest.sweep = std::move(sweep);
     }
     manifest.run_dirs = j.at("runs").get<std::vector<std::string>>();
     if (j.contains("merged_from")) {
@@ -74,13 +95,19 @@ BatchManifest LoadManifest(const std::string& dir) {
 bool SameBatch(const BatchManifest& a, const BatchManifest& b) {
   if (a.plan.scenario_files != b.plan.scenario_files || a.overrides != b.overrides ||
       a.shard.k != b.shard.k || a.shard.n != b.shard.n || a.run_dirs != b.run_dirs ||
-      a.plan.runs.size() != b.plan.runs.size()) {
+      a.plan.runs.size() != b.plan.runs.size() || a.sweep.has_value() != b.sweep.has_value()) {
+    return false;
+  }
+  if (a.sweep && (a.sweep->axes != b.sweep->axes || a.sweep->points != b.sweep->points)) {
     return false;
   }
   for (size_t i = 0; i < a.plan.runs.size(); ++i) {
     const PlannedRun& x = a.plan.runs[i];
     const PlannedRun& y = b.plan.runs[i];
-    if (x.dir != y.dir || x.seed != y.seed || x.scenario_file != y.scenario_file) return false;
+    if (x.dir != y.dir || x.seed != y.seed || x.scenario_file != y.scenario_file ||
+        x.point != y.point || x.overrides != y.overrides) {
+      return false;
+    }
   }
   return true;
 }

@@ -4,12 +4,24 @@
 // resumes into a folder, `tacsim merge` checks shards against each other with it.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/batch_plan.h"
 
 namespace tacsim::app {
+
+/// The sweep a batch folder holds (`tacsim sweep`): enough to rebuild sweep.csv and the figures
+/// from the folder alone (`tacsim report`, `tacsim merge`).
+struct SweepManifest {
+  std::string file;  ///< the sweep file, absolute
+  std::string name;
+  std::string design;                            ///< grid | random | latin_hypercube
+  std::string metric;                            ///< the figures' default metric
+  std::vector<std::string> axes;                 ///< axis key paths
+  std::vector<std::vector<std::string>> points;  ///< each point's axis values (YAML text)
+};
 
 struct BatchManifest {
   BatchPlan plan;                        ///< the full batch, all shards
@@ -18,6 +30,7 @@ struct BatchManifest {
   std::vector<std::string> run_dirs;     ///< this folder's runs, in plan order
   std::vector<std::string> merged_from;  ///< shard folders, for a merged batch
   nlohmann::ordered_json timing;         ///< wall/CPU time of the last invocation (informative)
+  std::optional<SweepManifest> sweep;    ///< set for a sweep folder
 };
 
 nlohmann::ordered_json ManifestToJson(const BatchManifest& manifest);

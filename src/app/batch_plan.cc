@@ -9,11 +9,9 @@
 #include "scenario/scenario_io.h"
 
 namespace tacsim::app {
-namespace {
 namespace fs = std::filesystem;
 
-// the scenario files of one input: the file itself, or a folder's *.yaml sorted by name
-std::vector<std::string> ExpandInput(const std::string& input) {
+std::vector<std::string> ScenarioFilesOf(const std::string& input) {
   std::error_code error;
   if (fs::is_regular_file(input, error)) return {fs::absolute(input).lexically_normal().string()};
   if (!fs::is_directory(input, error)) {
@@ -31,8 +29,6 @@ std::vector<std::string> ExpandInput(const std::string& input) {
   return files;
 }
 
-}  // namespace
-
 BatchPlan MakeBatchPlan(const BatchRequest& request) {
   if (request.inputs.empty()) throw std::invalid_argument("no scenario file or folder given");
   if (request.trials && *request.trials < 1) {
@@ -40,7 +36,7 @@ BatchPlan MakeBatchPlan(const BatchRequest& request) {
   }
   BatchPlan plan;
   for (const std::string& input : request.inputs) {
-    for (const std::string& file : ExpandInput(input)) {
+    for (const std::string& file : ScenarioFilesOf(input)) {
       // the same file twice (e.g. a folder and one of its files) is flown once
       if (std::find(plan.scenario_files.begin(), plan.scenario_files.end(), file) ==
           plan.scenario_files.end()) {

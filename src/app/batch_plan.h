@@ -17,6 +17,8 @@ struct PlannedRun {
   std::string name;           ///< scenario name
   int64_t seed = 0;
   std::string dir;  ///< run folder name inside the batch folder: `<name>-seed<N>`
+  int point = -1;   ///< sweep point (app/sweep_plan.h); -1 in a plain batch
+  std::vector<std::string> overrides;  ///< this run's own `--set` (a sweep point's axes)
 };
 
 /// What the user asked for.
@@ -46,6 +48,10 @@ struct BatchPlan {
 ///         a missing input, a folder without *.yaml, a bad --trials or two runs with the same
 ///         folder name.
 BatchPlan MakeBatchPlan(const BatchRequest& request);
+
+/// The scenario files of one input: the file itself, or a folder's *.yaml sorted by name
+/// (absolute paths). @throws std::invalid_argument for a missing input or an empty folder.
+std::vector<std::string> ScenarioFilesOf(const std::string& input);
 
 /// Parses "K/N" (1 <= K <= N). @throws std::invalid_argument.
 Shard ParseShard(const std::string& text);

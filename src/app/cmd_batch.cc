@@ -8,13 +8,12 @@
 #include <iostream>
 #include <thread>
 
+#include "app/batch_execute.h"
 #include "app/batch_manifest.h"
 #include "app/batch_plan.h"
-#include "app/batch_runner.h"
 #include "app/batch_summary.h"
 #include "app/commands.h"
 #include "app/exit_status.h"
-#include "app/progress.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
 #include "app/run_outcome.h"
@@ -43,22 +42,6 @@ std::string DefaultOutDir(const BatchOptions& options, const Shard& shard) {
   return (fs::path("runs") / stem).string();
 }
 
-// writes batch.json, or checks that the folder holds this very batch (resume)
-void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest) {
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error) throw OutputError(out + ": cannot create batch folder: " + error.message());
-  if (fs::exists(fs::path(out) / "batch.json", error)) {
-    if (!SameBatch(LoadManifest(out), manifest)) {
-      throw InputError(out +
-                       ": holds a different batch (other scenarios, seeds, --set or shard);"
-                       " use another --out");
-    }
-    return;
-  }
-  WriteFileAtomic((fs::path(out) / "batch.json").string(), ManifestToJson(manifest).dump(2) + "\n");
-}
-
 int Batch(BatchOptions options, CLI::App* cmd) {
   if (cmd->count("--trials") > 0) options.request.trials = options.trials;
   if (cmd->count("--seed-base") > 0) options.request.seed_base = options.seed_base;
@@ -82,91 +65,37 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   } catch (const std::exception& e) {
     return FailWith("tacsim batch", e);
   }
-  const std::string exe = SelfExecutable();
-
-  // complete runs are kept (resume); the others are (re)run from scratch
-  std::vector<RunOutcome> outcomes(runs.size());
-  std::vector<ChildCommand> commands;
-  std::vector<size_t> todo;
-  try {
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const fs::path run_dir = fs::path(out) / runs[i].dir;
-      if (RunComplete(run_dir.string())) {
-        outcomes[i] = ReadCompleteRun(run_dir.string());
-        outcomes[i].skipped = true;
-        continue;
-      }
-      std::error_code error;
-      fs::remove(run_dir / "run_failure.json", error);
-      fs::create_directories(run_dir, error);
-      if (error) throw OutputError(run_dir.string() + ": cannot create: " + error.message());
-      ChildCommand command;
-      command.argv = {exe,
-                      "run",
-                      runs[i].scenario_file,
-                      "--seed",
-                      std::to_string(runs[i].seed),
-                      "--out",
-                      run_dir.string(),
-                      "--force"};
-      for (const std::string& set : options.request.overrides) {
-        command.argv.push_back("--set");
-        command.argv.push_back(set);
-      }
-      command.log_path = (run_dir / "run.log").string();
-      commands.push_back(std::move(command));
-      todo.push_back(i);
-    }
-  } catch (const std::exception& e) {
-    return FailWith("tacsim batch", e);
+  std::string shard_note;
+  if (manifest.shard.n > 1) {
+    shard_note = " (shard " + std::to_string(manifest.shard.k) + "/" +
+                 std::to_string(manifest.shard.n) + " of " +
+                 std::to_string(manifest.plan.runs.size()) + ")";
   }
-  const size_t skipped = runs.size() - todo.size();
-  if (!options.quiet) {
-    std::cerr << "tacsim batch: " << runs.size() << " runs";
-    if (manifest.shard.n > 1) {
-      std::cerr << " (shard " << manifest.shard.k << "/" << manifest.shard.n << " of "
-                << manifest.plan.runs.size() << ")";
-    }
-    std::cerr << " in " << out << ": " << skipped << " complete before (skipped), " << todo.size()
-              << " to run with -j " << jobs << "\n";
-  }
-
   const auto start = std::chrono::steady_clock::now();
-  Progress progress(static_cast<int>(todo.size()), jobs, options.quiet, &std::cerr);
-  double cpu_s = 0.0;
-  bool finished = false;
+  ExecuteResult executed;
   try {
-    finished = RunPool(
-        commands, jobs, [&](size_t k) { progress.Started(runs[todo[k]].dir); },
-        [&](size_t k, const ChildResult& child) {
-          const size_t i = todo[k];
-          outcomes[i] = FinishRun(runs[i], (fs::path(out) / runs[i].dir).string(),
-                                  commands[k].log_path, child);
-          cpu_s += child.cpu_time_s;
-          progress.Finished(outcomes[i]);
-        });
+    executed = ExecuteRuns(runs, options.request.overrides, out,
+                           ExecuteOptions{jobs, options.quiet, "tacsim batch"}, shard_note);
+  } catch (const OutputError& e) {
+    return FailWith("tacsim batch", e);
   } catch (const std::exception& e) {
-    progress.Close();
     std::cerr << "tacsim batch: " << e.what() << "\n";
     return 1;
   }
-  progress.Close();
-  const double runs_wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!finished) {
+  if (!executed.finished) {
     std::cerr << "tacsim batch: interrupted; run the same command again to resume (complete runs "
                  "are kept)\n";
     return 130;
   }
+  const std::vector<RunOutcome>& outcomes = executed.outcomes;
+  const size_t skipped = executed.skipped;
+  const double runs_wall_s = executed.runs_wall_s;
+  const double cpu_s = executed.runs_cpu_s;
 
   const BatchSummary summary = WriteBatchSummary(out, outcomes, options.plots);
   const double total_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  manifest.timing = {{"jobs", jobs},
-                     {"runs_started", todo.size()},
-                     {"runs_wall_s", runs_wall_s},
-                     {"runs_cpu_s", cpu_s},
-                     {"total_wall_s", total_wall_s}};
+  manifest.timing = TimingJson(executed, jobs, total_wall_s);
   try {
     WriteFileAtomic((fs::path(out) / "batch.json").string(),
                     ManifestToJson(manifest).dump(2) + "\n");
@@ -179,13 +108,13 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   for (const RunOutcome& o : outcomes) incomplete += o.ok && !o.MissionCompleted() ? 1 : 0;
   if (!options.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
-            << failed << " failed, " << incomplete << " missions not completed (" << todo.size()
-            << " run now, " << skipped << " skipped)\n";
+            << failed << " failed, " << incomplete << " missions not completed ("
+            << executed.started << " run now, " << skipped << " skipped)\n";
   if (options.timing) {
     std::printf(
         "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "
         "summary %.1f s; total %.1f s\n",
-        todo.size(), jobs, runs_wall_s, cpu_s, total_wall_s - runs_wall_s, total_wall_s);
+        executed.started, jobs, runs_wall_s, cpu_s, total_wall_s - runs_wall_s, total_wall_s);
     std::fflush(stdout);
   }
   return PrintSummaryPaths("tacsim batch", out, summary, options.plots, outcomes);

@@ -8,6 +8,7 @@
 #include "app/batch_summary.h"
 #include "app/commands.h"
 #include "app/run_inputs.h"
+#include "app/sweep_results.h"
 
 namespace tacsim::app {
 namespace {
@@ -21,6 +22,27 @@ struct MergeOptions {
   bool plots = false;  ///< the report's figures too (PNG)
 };
 
+// the shards of a sweep: sweep.csv / sweep.md (and with --plots its figure) of the whole sweep
+int MergeSweep(const MergeOptions& options, const MergeResult& merged) {
+  SweepWritten written;
+  try {
+    written = WriteSweepResults(options.out_dir, merged.manifest, merged.outcomes, "",
+                                options.plots, std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim merge: no sweep results: " << e.what() << "\n";
+    return 1;
+  }
+  const int failed = CountFailed(merged.outcomes);
+  if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);
+  std::cout << "tacsim merge: " << options.shard_dirs.size() << " shards of sweep "
+            << merged.manifest.sweep->name << ", " << written.tables.points << " points, "
+            << merged.outcomes.size() << " runs, " << merged.outcomes.size() - failed << " ok, "
+            << failed
+            << " failed\n  results: " << (fs::path(options.out_dir) / "sweep.csv").string() << "\n";
+  if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";
+  return failed > 0 ? 1 : 0;
+}
+
 int Merge(const MergeOptions& options) {
   MergeResult merged;
   try {
@@ -29,6 +51,7 @@ int Merge(const MergeOptions& options) {
     std::cerr << "tacsim merge: " << e.what() << "\n";
     return 2;
   }
+  if (merged.manifest.sweep) return MergeSweep(options, merged);
   const BatchSummary summary = WriteBatchSummary(options.out_dir, merged.outcomes, options.plots);
   const int failed = CountFailed(merged.outcomes);
   if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);

@@ -1,15 +1,47 @@
-// tacsim report RUN_DIR|BATCH_DIR [--out DIR] [--no-plots] [--no-calibration] [--plot-run NAME]
-//   [--python PATH] [--scripts DIR]
+// tacsim report RUN_DIR|BATCH_DIR|SWEEP_DIR [--out DIR] [--metric M] [--no-plots]
+//   [--no-calibration] [--plot-run NAME] [--python PATH] [--scripts DIR]
 // Tables in the paper's Table II layout (summary.md, summary.csv, summary.json) and the plots of
-// paper Figs. 6-10 (PNG, drawn by scripts/plot_*.py); the work is app/report_writer.h.
+// paper Figs. 6-10 (PNG, drawn by scripts/plot_*.py); the work is app/report_writer.h. A sweep
+// folder gets its sweep.csv, sweep.md and map instead (app/sweep_results.h).
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/exit_status.h"
 #include "app/report_writer.h"
+#include "app/sweep_results.h"
 
 namespace tacsim::app {
 namespace {
+namespace fs = std::filesystem;
+
+// a sweep folder (batch.json with a sweep): sweep.csv, sweep.md and the figure, rebuilt
+int ReportSweep(const ReportRequest& request, const std::string& metric) {
+  try {
+    const BatchManifest manifest = LoadManifest(request.dir);
+    const std::string out = request.out_dir.empty() ? request.dir : request.out_dir;
+    const SweepWritten written =
+        WriteSweepResults(out, manifest, CollectSweepOutcomes(request.dir, manifest), metric,
+                          request.plots, std::cerr);
+    std::cout << "tacsim report: sweep " << manifest.sweep->name << ", " << written.tables.points
+              << " points\n  results: " << (fs::path(out) / "sweep.csv").string() << "\n";
+    if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";
+    if (request.plots && written.figure.empty()) return 1;
+    return 0;
+  } catch (const std::exception& e) {
+    return FailWith("tacsim report", e);
+  }
+}
+
+bool IsSweepFolder(const std::string& dir) {
+  std::error_code error;
+  if (!fs::exists(fs::path(dir) / "batch.json", error)) return false;
+  try {
+    return LoadManifest(dir).sweep.has_value();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 int Report(const ReportRequest& request) {
   ReportResult result;
@@ -38,6 +70,7 @@ void RegisterReportCommand(CLI::App* app) {
   auto request = std::make_shared<ReportRequest>();
   auto no_plots = std::make_shared<bool>(false);
   auto no_calibration = std::make_shared<bool>(false);
+  auto metric = std::make_shared<std::string>();
   CLI::App* cmd = app->add_subcommand(
       "report", "tables (paper Table II layout) and plots (paper Figs. 6-10) of a batch or run");
   cmd->add_option("dir", request->dir, "batch folder (of run folders) or one run folder")
@@ -54,9 +87,12 @@ void RegisterReportCommand(CLI::App* app) {
   cmd->add_option("--scripts", request->scripts_dir,
                   "folder of plot_*.py (default $TACSIM_SCRIPTS_DIR, else share/tacsim/scripts "
                   "next to the binary)");
-  cmd->callback([request, no_plots, no_calibration]() {
+  cmd->add_option("--metric", *metric,
+                  "sweep folder: metric of the figure (default: the sweep's, else coverage_pct)");
+  cmd->callback([request, no_plots, no_calibration, metric]() {
     ReportRequest r = *request;
     r.plots = !*no_plots;
+    if (IsSweepFolder(r.dir)) return SetExitCode(ReportSweep(r, *metric));
     r.calibration = !*no_calibration;
     SetExitCode(Report(r));
   });

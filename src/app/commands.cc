@@ -18,6 +18,7 @@ void RegisterCommands(CLI::App* app) {
   RegisterMergeCommand(app);
   RegisterCheckCommand(app);
   RegisterEnvelopeCommand(app);
+  RegisterSweepCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

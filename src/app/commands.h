@@ -27,5 +27,6 @@ void RegisterBatchCommand(CLI::App* app);
 void RegisterMergeCommand(CLI::App* app);
 void RegisterCheckCommand(CLI::App* app);
 void RegisterEnvelopeCommand(CLI::App* app);
+void RegisterSweepCommand(CLI::App* app);
 
 }  // namespace tacsim::app

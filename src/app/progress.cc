@@ -18,8 +18,9 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
-Progress::Progress(int total, int jobs, bool quiet, std::ostream* out)
-    : total_(total),
+Progress::Progress(int total, int jobs, bool quiet, std::ostream* out, std::string who)
+    : who_(std::move(who)),
+      total_(total),
       jobs_(jobs),
       quiet_(quiet),
       tty_(isatty(STDERR_FILENO) != 0),
@@ -59,12 +60,10 @@ void Progress::Finished(const RunOutcome& outcome) {
   const std::string what = outcome.dir + " " + verdict + " " + time;
   if (tty_) {
     // failures stay on screen, successes are overdrawn
-    if (!outcome.MissionCompleted())
-      *out_ << "\r\033[K"
-            << "tacsim batch: " << what << "\n";
+    if (!outcome.MissionCompleted()) *out_ << "\r\033[K" << who_ << ": " << what << "\n";
     *out_ << "\r\033[K" << Counts() << ", " << Eta() << "  done " << outcome.dir << std::flush;
   } else {
-    *out_ << "tacsim batch: " << Counts() << ", " << Eta() << ": " << what << "\n" << std::flush;
+    *out_ << who_ << ": " << Counts() << ", " << Eta() << ": " << what << "\n" << std::flush;
   }
 }
 

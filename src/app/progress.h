@@ -12,8 +12,8 @@ namespace tacsim::app {
 
 class Progress {
  public:
-  /// `total` runs to do with `jobs` workers; `quiet` prints nothing.
-  Progress(int total, int jobs, bool quiet, std::ostream* out);
+  /// `total` runs to do with `jobs` workers; `quiet` prints nothing; `who` prefixes each line.
+  Progress(int total, int jobs, bool quiet, std::ostream* out, std::string who = "tacsim batch");
 
   void Started(const std::string& dir);
   void Finished(const RunOutcome& outcome);
@@ -24,6 +24,7 @@ class Progress {
   std::string Counts() const;
   std::string Eta() const;
 
+  std::string who_;
   int total_ = 0;
   int jobs_ = 1;
   bool quiet_ = false;

@@ -10,5 +10,6 @@ tacsim_add_test(NAME scenario_unit_tests
     fuzz_findings_test.cc
     hardware_mirror_test.cc
     envelope_test.cc
+    sweep_test.cc
   LIBS tacsim_scenario
   LABELS unit)

@@ -1,0 +1,43 @@
+#pragma once
+// The part `tacsim batch` and `tacsim sweep` share: the batch folder and its manifest (resume
+// checks), one `tacsim run` child process per run with -j workers, the progress line and the
+// outcome of every run (complete runs of an earlier invocation are kept and skipped).
+
+#include <string>
+#include <vector>
+
+#include "app/batch_manifest.h"
+#include "app/run_outcome.h"
+
+namespace tacsim::app {
+
+/// Creates `out` and writes batch.json, or checks that it holds this very batch (resume).
+/// @throws OutputError when it cannot be created, InputError when it holds another batch.
+void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest);
+
+struct ExecuteOptions {
+  int jobs = 1;
+  bool quiet = false;
+  std::string who = "tacsim batch";  ///< prefix of the messages
+};
+
+struct ExecuteResult {
+  std::vector<RunOutcome> outcomes;  ///< per run, in the order given
+  bool finished = false;             ///< false when interrupted (SIGINT / SIGTERM)
+  size_t started = 0;                ///< runs run now
+  size_t skipped = 0;                ///< complete before (resume)
+  double runs_wall_s = 0.0;
+  double runs_cpu_s = 0.0;
+};
+
+/// Runs `runs` (this folder's, in plan order) into `out`: `tacsim run FILE --seed N --out
+/// out/DIR --force` with `overrides` and then each run's own overrides as `--set`.
+/// @throws OutputError when a run folder cannot be created.
+ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
+                          const std::vector<std::string>& overrides, const std::string& out,
+                          const ExecuteOptions& options, const std::string& shard_note);
+
+/// The batch.json timing object of an invocation.
+nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);
+
+}  // namespace tacsim::app

@@ -1,0 +1,153 @@
+// tacsim sweep SWEEP.yaml [--out DIR] [-j N] [--shard K/N] [--metric M] [--no-plots] [--quiet]
+//   [--timing]
+// Expands a sweep file (axes x design x trials, docs/sweep.md) into a batch plan, checks every
+// point before anything runs, runs it through the batch runner (one process per run, -j, resume,
+// shards) and writes sweep.csv, sweep.md and the figure of one metric.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/batch_execute.h"
+#include "app/batch_summary.h"
+#include "app/commands.h"
+#include "app/exit_status.h"
+#include "app/run_folder.h"
+#include "app/sweep_plan.h"
+#include "app/sweep_results.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct SweepOptions {
+  std::string file;
+  std::string out_dir;
+  int jobs = 0;
+  std::string shard = "1/1";
+  std::string metric;
+  bool no_plots = false;
+  bool quiet = false;
+  bool timing = false;
+};
+
+int Sweep(const SweepOptions& options) {
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  BatchManifest manifest;
+  std::string out;
+  std::vector<PlannedRun> runs;
+  try {
+    manifest.shard = ParseShard(options.shard);
+    const SweepSpec spec = LoadSweepFile(options.file);
+    SweepPlan sweep = MakeSweepPlan(spec);
+    manifest.plan = std::move(sweep.plan);
+    manifest.sweep = std::move(sweep.manifest);
+    manifest.overrides = spec.overrides;
+    // an unknown --metric is bad input before anything runs
+    if (!options.metric.empty()) CheckSweepMetric(options.metric);
+    runs = ShardRuns(manifest.plan, manifest.shard);
+    const size_t shown = std::min<size_t>(manifest.plan.warnings.size(), 5);
+    for (size_t i = 0; i < shown && !options.quiet; ++i) {
+      std::cerr << "tacsim sweep: warning: " << manifest.plan.warnings[i] << "\n";
+    }
+    if (manifest.plan.warnings.size() > shown && !options.quiet) {
+      std::cerr << "tacsim sweep: warning: ... and " << manifest.plan.warnings.size() - shown
+                << " more points outside the operating envelope\n";
+    }
+    for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
+    if (options.out_dir.empty()) {
+      std::string stem = "sweep-" + spec.name;
+      if (manifest.shard.n > 1) {
+        stem +=
+            "-shard" + std::to_string(manifest.shard.k) + "of" + std::to_string(manifest.shard.n);
+      }
+      out = (fs::path("runs") / stem).string();
+    } else {
+      out = options.out_dir;
+    }
+    PrepareBatchFolder(out, manifest);
+  } catch (const std::exception& e) {
+    return FailWith("tacsim sweep", e);
+  }
+  std::string note = " (" + std::to_string(manifest.sweep->points.size()) + " points";
+  if (manifest.shard.n > 1) {
+    note += ", shard " + std::to_string(manifest.shard.k) + "/" + std::to_string(manifest.shard.n) +
+            " of " + std::to_string(manifest.plan.runs.size()) + " runs";
+  }
+  note += ")";
+
+  const auto start = std::chrono::steady_clock::now();
+  ExecuteResult executed;
+  try {
+    executed = ExecuteRuns(runs, manifest.overrides, out,
+                           ExecuteOptions{jobs, options.quiet, "tacsim sweep"}, note);
+  } catch (const OutputError& e) {
+    return FailWith("tacsim sweep", e);
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim sweep: " << e.what() << "\n";
+    return 1;
+  }
+  if (!executed.finished) {
+    std::cerr << "tacsim sweep: interrupted; run the same command again to resume (complete runs "
+                 "are kept)\n";
+    return 130;
+  }
+  SweepWritten written;
+  try {
+    written = WriteSweepResults(out, manifest, executed.outcomes, options.metric, !options.no_plots,
+                                std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim sweep: no results: " << e.what() << "\n";
+    return 1;
+  }
+  const double total_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest.timing = TimingJson(executed, jobs, total_wall_s);
+  try {
+    WriteFileAtomic((fs::path(out) / "batch.json").string(),
+                    ManifestToJson(manifest).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "tacsim sweep: " << e.what() << "\n";
+  }
+  const int failed = CountFailed(executed.outcomes);
+  if (!options.quiet) std::cout << OutcomeTable(executed.outcomes);
+  std::cout << "tacsim sweep: " << written.tables.points << " points, " << runs.size() << " runs, "
+            << runs.size() - failed << " ok, " << failed << " failed, "
+            << written.tables.incomplete_points << " points not fully completed ("
+            << executed.started << " run now, " << executed.skipped << " skipped)\n";
+  if (options.timing) {
+    std::printf(
+        "tacsim sweep: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; results and "
+        "figure %.1f s; total %.1f s\n",
+        executed.started, jobs, executed.runs_wall_s, executed.runs_cpu_s,
+        total_wall_s - executed.runs_wall_s, total_wall_s);
+    std::fflush(stdout);
+  }
+  std::cout << "  results: " << (fs::path(out) / "sweep.csv").string() << "\n";
+  if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";
+  // a failed run is a failure; missions that did not complete are what a sweep maps (exit 0)
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void RegisterSweepCommand(CLI::App* app) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "sweep", "run a parameter sweep (axes x design x trials) into sweep.csv, sweep.md and a map");
+  cmd->add_option("sweep", options->file, "sweep file (docs/sweep.md)")->required();
+  cmd->add_option("--out", options->out_dir,
+                  "sweep folder (default runs/sweep-<name>[-shardKofN])");
+  cmd->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");
+  cmd->add_option("--shard", options->shard, "run only shard K of N (K/N, 1-based)");
+  cmd->add_option("--metric", options->metric,
+                  "metric of the figure (default: the sweep's metric:, else coverage_pct)");
+  cmd->add_flag("--no-plots", options->no_plots, "sweep.csv and sweep.md only");
+  cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
+  cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
+  cmd->callback([options]() { SetExitCode(Sweep(*options)); });
+}
+
+}  // namespace tacsim::app
