@@ -65,7 +65,12 @@ class Points:
                 continue
             counts = Counter({o: int(data[o][i]) for o in OUTCOMES if o in data and data[o][i]})
             worst = counts.most_common(1)[0][0] if counts and max(counts.values()) > 0 else "?"
-            self.note.append(f"{SHORT.get(worst, worst)}\n{completed[i]}/{runs[i]} done")
+            label = SHORT.get(worst, worst)
+            failure = data.get("failure", [""] * self.n)[i]
+            if worst == "failed" and failure:
+                # the simulator's reason, e.g. "crashed into the wall" -> "crashed"
+                label = failure.split(" into ")[0][:18]
+            self.note.append(f"{label}\n{completed[i]}/{runs[i]} done")
 
 
 def heat_map(ax, points, rows, x_key, y_key, vmin, vmax, metric):

@@ -26,7 +26,6 @@ int ReportSweep(const ReportRequest& request, const std::string& metric) {
     std::cout << "tacsim report: sweep " << manifest.sweep->name << ", " << written.tables.points
               << " points\n  results: " << (fs::path(out) / "sweep.csv").string() << "\n";
     if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";
-    if (request.plots && written.figure.empty()) return 1;
     return 0;
   } catch (const std::exception& e) {
     return FailWith("tacsim report", e);

@@ -76,12 +76,34 @@ struct PointStats {
   std::map<std::string, int> outcomes;  ///< mission_outcome of ok runs
   std::vector<std::vector<double>> values =
       std::vector<std::vector<double>>(MetricColumns().size());
-  std::vector<std::string> failures;  ///< "dir: reason"
+  std::vector<std::string> failures;         ///< "dir: reason"
+  std::map<std::string, int> failure_kinds;  ///< short reason of the failed runs
   int Completed() const {
     const auto it = outcomes.find("completed");
     return it == outcomes.end() ? 0 : it->second;
   }
 };
+
+// "status failed: crashed into the wall (a rotor disk ...)" -> "crashed into the wall"
+std::string FailureKind(const std::string& reason) {
+  std::string kind = reason;
+  if (kind.rfind("status ", 0) == 0 && kind.find(": ") != std::string::npos) {
+    kind = kind.substr(kind.find(": ") + 2);
+  }
+  const size_t paren = kind.find(" (");
+  if (paren != std::string::npos) kind = kind.substr(0, paren);
+  return kind.empty() ? reason : kind;
+}
+
+// the most frequent failure kind of a point ("" when none failed); ties: the first by name
+std::string MainFailure(const std::map<std::string, int>& kinds) {
+  std::string main;
+  int count = 0;
+  for (const auto& [kind, n] : kinds) {
+    if (n > count) main = kind, count = n;
+  }
+  return main;
+}
 
 void MeanStd(const std::vector<double>& v, std::string* mean, std::string* std_dev) {
   mean->clear();
@@ -157,6 +179,7 @@ SweepTables BuildSweepTables(const std::string& dir, const BatchManifest& manife
     if (!o.ok) {
       ++s.failed;
       s.failures.push_back(o.dir + ": " + o.reason);
+      ++s.failure_kinds[FailureKind(o.reason)];
       continue;
     }
     ++s.ok;
@@ -177,7 +200,7 @@ SweepTables BuildSweepTables(const std::string& dir, const BatchManifest& manife
   for (const std::string& axis : sweep.axes) csv += "," + Field(axis);
   csv += ",runs,ok,failed,missing";
   for (const std::string& name : outcome_names) csv += "," + name;
-  csv += ",completed_pct";
+  csv += ",failure,completed_pct";
   for (const MetricColumn& c : columns) csv += "," + c.name + "_mean," + c.name + "_std";
   csv += "\n";
 
@@ -226,8 +249,10 @@ SweepTables BuildSweepTables(const std::string& dir, const BatchManifest& manife
         not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(count) + " " + name;
       }
     }
+    csv += "," + Field(MainFailure(s.failure_kinds));
     if (s.failed > 0) {
-      not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.failed) + " failed";
+      not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.failed) +
+                       " failed (" + MainFailure(s.failure_kinds) + ")";
     }
     if (s.missing > 0) {
       not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.missing) + " missing";
