@@ -38,8 +38,10 @@ SweepPlan MakeSweepPlan(const SweepSpec& spec) {
         scenario = LoadSweepPoint(spec, file, point);
       } catch (const ScenarioError& e) {
         for (const Diagnostic& d : e.diagnostics()) {
-          // one bad axis value spoils many points: report it once
-          if (seen_errors.insert(d.ToString()).second) errors.push_back(d);
+          // one bad axis value or base key spoils many points: report it once, at its first point
+          const std::string same = d.where.ToString() + "|" + d.key_path + "|" +
+                                   d.message.substr(0, d.message.find(" (sweep point "));
+          if (seen_errors.insert(same).second) errors.push_back(d);
         }
         continue;
       }

@@ -63,9 +63,11 @@ std::vector<std::string> AxisValues(const SweepAxis& axis) {
     const double u = axis.steps == 1 ? 0.0 : static_cast<double>(i) / (axis.steps - 1);
     // the ends exactly as given, the steps between in their shortest exact form
     const double value = i == 0 ? axis.from : i == axis.steps - 1 ? axis.to : RangeValue(axis, u);
-    // 10 significant digits: 0.15, not the 0.15000000000000002 of the arithmetic
+    // 10 significant digits: 0.15, not the 0.15000000000000002 of the arithmetic; 4 between
+    // the ends of a log range (0.3634, not 0.3634241186: the run gets the text as written)
     char text[32];
-    std::snprintf(text, sizeof(text), "%.10g", value);
+    const bool log_step = axis.log && i > 0 && i < axis.steps - 1;
+    std::snprintf(text, sizeof(text), log_step ? "%.4g" : "%.10g", value);
     values.push_back(text);
   }
   return values;

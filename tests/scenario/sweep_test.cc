@@ -82,6 +82,12 @@ TEST_F(SweepFileTest, ReadsListAndRangeAxesInFileOrder) {
   EXPECT_EQ(AxisValues(spec.axes[1]), (std::vector<std::string>{"0.05", "0.1", "0.15", "0.2"}));
   // geometric steps: 0.1, 1, 10
   EXPECT_EQ(AxisValues(spec.axes[2]), (std::vector<std::string>{"0.1", "1", "10"}));
+  // between the ends of a log range, 4 significant digits: 0.2 * 6^(1/3) = 0.36342...
+  SweepAxis log_axis = spec.axes[2];
+  log_axis.from = 0.2;
+  log_axis.to = 1.2;
+  log_axis.steps = 4;
+  EXPECT_EQ(AxisValues(log_axis), (std::vector<std::string>{"0.2", "0.3634", "0.6604", "1.2"}));
   EXPECT_EQ(spec.axes[0].where.ToString(), "sweep.yaml:6:3");
   EXPECT_EQ(spec.axes[0].value_locations[2].ToString(), "sweep.yaml:6:25");
 }
