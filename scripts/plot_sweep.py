@@ -130,13 +130,14 @@ def line_plot(points, key, metric, title, out):
     save(fig, out)
 
 
-def scatter(points, keys, metric, title, out):
+def scatter(points, keys, metric, title, out, vmin, vmax):
     x = np.array([number(v) for v in points.axes[keys[0]]])
     y = (np.array([number(v) for v in points.axes[keys[1]]]) if len(keys) > 1
          else np.zeros(points.n))
     fig, ax = plt.subplots(figsize=(6.5, 5))
     good = np.array([not b for b in points.incomplete])
-    sc = ax.scatter(x[good], y[good], c=points.mean[good], cmap="viridis", s=50)
+    sc = ax.scatter(x[good], y[good], c=points.mean[good], cmap="viridis", s=50, vmin=vmin,
+                    vmax=vmax)
     if (~good).any():
         ax.scatter(x[~good], y[~good], marker="x", color="tab:red", s=60,
                    label="mission not completed / failed")
@@ -164,7 +165,7 @@ def main():
         line_plot(points, args.axes[0], args.metric, title, args.out)
         return 0
     if args.design != "grid":
-        scatter(points, args.axes, args.metric, title, args.out)
+        scatter(points, args.axes, args.metric, title, args.out, vmin, vmax)
         return 0
     x_key, y_key = args.axes[1], args.axes[0]
     facet_keys = args.axes[2:]
