@@ -91,6 +91,10 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
                                         s.loaded.scenario.estimator.geometry);
       run.segments_raw =
           metrics::AllSegmentErrors(s.samples, metrics::MetricsConfig{}.segment_lengths_m);
+      run.segments_raw_physical = metrics::AllSegmentErrors(
+          metrics::ExtractPhase(s.loaded.rows, s.loaded.phase, s.loaded.scenario.estimator.geometry,
+                                metrics::TruthSource::kPhysical),
+          metrics::MetricsConfig{}.segment_lengths_m);
       scored->push_back(std::move(s));
       groups->push_back(scenario.mission.trajectory.type);
     }

@@ -26,7 +26,7 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
   g.paper_set = paper_set;
   g.runs = static_cast<int>(runs.size());
   std::vector<double> yaw, coverage;
-  std::vector<SegmentError> raw, cal, cal_functional;
+  std::vector<SegmentError> raw, cal, cal_functional, raw_physical;
   for (const ReportRun* run : runs) {
     const std::string outcome = run->mission_outcome.empty() ? "unknown" : run->mission_outcome;
     auto counted = std::find_if(g.outcomes.begin(), g.outcomes.end(),
@@ -47,12 +47,15 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     cal.insert(cal.end(), run->segments_calibrated.begin(), run->segments_calibrated.end());
     cal_functional.insert(cal_functional.end(), run->segments_calibrated_functional.begin(),
                           run->segments_calibrated_functional.end());
+    raw_physical.insert(raw_physical.end(), run->segments_raw_physical.begin(),
+                        run->segments_raw_physical.end());
   }
   g.n = static_cast<int>(yaw.size());
   g.yaw_error_deg = ComputeStats(yaw);
   g.coverage_mean_pct = ComputeStats(coverage).mean;
   g.raw = SummarizeTrackErrors(raw, lengths_m);
   g.raw_functional = SummarizeTrackErrors(FunctionalOnly(raw), lengths_m);
+  g.raw_physical = SummarizeTrackErrors(raw_physical, lengths_m);
   if (calibrated) {
     g.calibrated = SummarizeTrackErrors(cal, lengths_m);
     g.calibrated_functional = SummarizeTrackErrors(FunctionalOnly(cal_functional), lengths_m);
@@ -102,14 +105,15 @@ Json GroupJson(const GroupSummary& g) {
       {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, true)},
       {"raw_functional", TrackJson(g.raw_functional, true)},
       {"calibrated_functional",
-       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, true)}};
+       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, true)},
+      {"raw_physical_truth", TrackJson(g.raw_physical, true)}};
   j["off_track_pct"] = {
       {"raw", TrackJson(g.raw, false)},
       {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)},
       {"raw_functional", TrackJson(g.raw_functional, false)},
-      {"calibrated_functional", g.calibrated_functional.empty()
-                                    ? Json(nullptr)
-                                    : TrackJson(g.calibrated_functional, false)}};
+      {"calibrated_functional",
+       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, false)},
+      {"raw_physical_truth", TrackJson(g.raw_physical, false)}};
   return j;
 }
 
@@ -175,11 +179,12 @@ void TrackMarkdown(const GroupSummary& g, std::ostringstream* out) {
   o << "| l [m] | variant | n | on p10 | p25 | p50 | p75 | p90 | out | off p10 | p25 | p50 | p75 "
        "| p90 | out |\n";
   o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const char* names[] = {"raw", "calibrated", "raw functional", "calibrated functional"};
+  const char* names[] = {"raw", "calibrated", "raw functional", "calibrated functional",
+                         "raw, physical truth"};
   const std::vector<TrackErrorSummary>* lists[] = {&g.raw, &g.calibrated, &g.raw_functional,
-                                                   &g.calibrated_functional};
+                                                   &g.calibrated_functional, &g.raw_physical};
   for (size_t i = 0; i < g.raw.size(); ++i) {
-    for (int variant = 0; variant < 4; ++variant) {
+    for (int variant = 0; variant < 5; ++variant) {
       if (!cal && (variant == 1 || variant == 3)) continue;
       const TrackErrorSummary& s = (*lists[variant])[i];
       o << "| " << LengthKey(s.length_m) << " | " << names[variant] << " | " << s.segments;
@@ -295,8 +300,9 @@ std::string ReportMarkdown(const Report& report) {
       << Fixed(report.calibration_functional.phi_offset_deg, 4) << " ("
       << report.calibration_functional.segments << " segments)";
   }
-  o << ". Paper: calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % "
-       "off-track.\n";
+  o << ". Raw, physical truth = as flown, scored against the simulation's contact-point truth "
+       "(the simulated ball tip and wall, no motion-capture noise; docs/metrics.md). Paper: "
+       "calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % off-track.\n";
   for (const GroupSummary& g : report.scenarios) TrackMarkdown(g, &o);
   if (report.scenarios.size() > 1) TrackMarkdown(report.total, &o);
 
@@ -345,10 +351,11 @@ std::string TrackErrorsCsv(const Report& report) {
   for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
   groups.push_back(&report.total);
   for (const GroupSummary* g : groups) {
-    const char* names[] = {"raw", "calibrated", "raw_functional", "calibrated_functional"};
+    const char* names[] = {"raw", "calibrated", "raw_functional", "calibrated_functional",
+                           "raw_physical_truth"};
     const std::vector<TrackErrorSummary>* lists[] = {&g->raw, &g->calibrated, &g->raw_functional,
-                                                     &g->calibrated_functional};
-    for (int variant = 0; variant < 4; ++variant) {
+                                                     &g->calibrated_functional, &g->raw_physical};
+    for (int variant = 0; variant < 5; ++variant) {
       for (const TrackErrorSummary& s : *lists[variant]) {
         for (int metric = 0; metric < 2; ++metric) {
           const BoxStats& b = metric == 0 ? s.on_track_pct : s.off_track_pct;

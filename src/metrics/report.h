@@ -47,6 +47,8 @@ struct ReportRun {
   /// re-estimated with the calibration fitted on functional windows (the functional variant
   /// pools only its segments marked functional)
   std::vector<SegmentError> segments_calibrated_functional;
+  /// as flown, scored against the simulation's contact-point truth (TruthSource::kPhysical)
+  std::vector<SegmentError> segments_raw_physical;
 };
 
 /// Table II row of a scenario (or of the whole batch).
@@ -66,6 +68,7 @@ struct GroupSummary {
   /// the same over the segments where the odometry was functional (coverage windows) only
   std::vector<TrackErrorSummary> raw_functional;
   std::vector<TrackErrorSummary> calibrated_functional;  ///< with the functional-window fit
+  std::vector<TrackErrorSummary> raw_physical;  ///< as flown, against the contact-point truth
   const PaperSetRow* paper = nullptr;
 };
 

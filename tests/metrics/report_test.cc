@@ -69,6 +69,28 @@ TEST(ReportTest, TwoRunsGiveTheRightNAndMeans) {
       << csv;
 }
 
+TEST(ReportTest, PhysicalTruthVariantPoolsItsOwnSegments) {
+  std::vector<ReportRun> runs = {MakeRun("set2_line_0deg", "set2", 2.0, 90.0),
+                                 MakeRun("set2_line_0deg", "set2", 4.0, 100.0)};
+  // against the contact-point truth the same estimates are 1 point better
+  for (ReportRun& run : runs) {
+    run.segments_raw_physical = run.segments_raw;
+    run.segments_raw_physical[0].on_track_m -= 1e-3;
+  }
+  const Report report = BuildReport(runs, {0.1}, nullptr);
+  const GroupSummary& g = report.scenarios[0];
+  ASSERT_EQ(g.raw_physical.size(), 1u);
+  EXPECT_EQ(g.raw_physical[0].segments, 2) << "physical-truth segments pooled over the runs";
+  EXPECT_NEAR(g.raw_physical[0].on_track_pct.p50, 2.0, 1e-9) << "physical on-track median";
+  EXPECT_NEAR(g.raw[0].on_track_pct.p50, 3.0, 1e-9) << "the mocap-truth variant is unchanged";
+  const nlohmann::ordered_json j = ReportJson(report);
+  EXPECT_EQ(j["scenarios"][0]["on_track_pct"]["raw_physical_truth"]["0.1"]["n"].get<int>(), 2);
+  EXPECT_NE(ReportMarkdown(report).find("| 0.1 | raw, physical truth | 2 |"), std::string::npos);
+  EXPECT_NE(TrackErrorsCsv(report).find("set2_line_0deg,raw_physical_truth,on_track_pct,0.1,2,1.2000"),
+            std::string::npos)
+      << TrackErrorsCsv(report);
+}
+
 TEST(ReportTest, TotalRowPoolsEveryScenarioAndGetsThePaperTotalWithAllFiveSets) {
   std::vector<ReportRun> runs;
   for (int set = 1; set <= 5; ++set) {
