@@ -2,6 +2,8 @@
 // attitude), on a realistic contact: the ball rolling along the wall at 0.1 m/s with a slight
 // vertical wobble (about 36 counts per sample along x_O), d near -3 mm, theta and phi_IMU
 // drifting by a degree. Args: median window (1 = off, 3 = the paper's median).
+// BM_DualBallSample: the same with estimator.fusion = dual_ball, the X13 rolling beside it and the
+// X19 slipping for the first half of every 0.2 s (the slip detector runs on every sample).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -78,6 +80,50 @@ void BM_OdometrySample(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_OdometrySample)->ArgName("median_window")->Arg(1)->Arg(3);
+
+void BM_DualBallSample(benchmark::State& state) {
+  EstimatorParams params;
+  params.median_window = static_cast<int>(state.range(0));
+  params.fusion = "dual_ball";
+  TactileOdometry odometry(params);
+  const std::vector<SampleInputs> trace = MakeTrace();
+  // the X13's counts for the same travel: k0 / k1 = (0.019 / 425) / (0.013 / 300)
+  const double x13_per_x19 = (0.019 / 425.0) / (0.013 / 300.0);
+  TrackballSample x19, x13;
+  JointSample joints;
+  AttitudeSample attitude;
+  EstimatorOutput out;
+  odometry.OnTrackballs(x19, x13, &out);  // the baseline sample at t_c
+  odometry.StartContact(0);
+  int64_t k = 0;
+  double x13_x = 0.0, x13_z = 0.0;
+  for (auto _ : state) {
+    const SampleInputs& s = trace[k % kTraceSamples];
+    ++k;
+    const int64_t t_us = k * kSamplePeriodUs;
+    joints.t_us = t_us;
+    joints.d_m = s.d_m;
+    joints.theta_rad = s.theta_rad;
+    attitude.t_us = t_us;
+    attitude.phi_rad = s.phi_rad;
+    attitude.theta_rad = s.theta_imu_rad;
+    odometry.OnJoints(joints);
+    odometry.OnEeAttitude(attitude);
+    x19.t_us = x13.t_us = t_us;
+    if (k % 4 >= 2) {  // traction on the X19 for half of every 4 samples
+      x19.counts_x += s.m_x;
+      x19.counts_z += s.m_z;
+    }
+    x13_x += x13_per_x19 * static_cast<double>(s.m_x);
+    x13_z += x13_per_x19 * static_cast<double>(s.m_z);
+    x13.counts_x = std::llround(x13_x);
+    x13.counts_z = std::llround(x13_z);
+    odometry.OnTrackballs(x19, x13, &out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DualBallSample)->ArgName("median_window")->Arg(1)->Arg(3);
 
 }  // namespace
 }  // namespace tacsim::estimator

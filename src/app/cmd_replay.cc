@@ -98,7 +98,7 @@ int Replay(const ReplayOptions& options) {
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
-    if (header == metrics::LogColumns()) {
+    if (metrics::IsLogHeader(header)) {
       layout = "tacsim_log";
       try {
         rows = metrics::ReadLogCsv(options.log_path);
@@ -174,8 +174,12 @@ int Replay(const ReplayOptions& options) {
                             ? metrics::CountEstimateDifferences(rows, replayed, &first_difference)
                             : -1;
   const metrics::MetricsConfig config;
-  const metrics::RunMetrics m =
+  metrics::RunMetrics m =
       metrics::ComputeRunMetrics(replayed, phase, scenario.estimator.geometry, config);
+  if (scenario.estimator.fusion == "dual_ball") {
+    m.has_slip_detection = true;
+    m.slip_detection = metrics::ScoreSlipDetection(replayed, phase);
+  }
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -214,7 +218,8 @@ int Replay(const ReplayOptions& options) {
                                                     : nlohmann::ordered_json(differing)},
                    {"k_scale", scenario.estimator.k_scale},
                    {"phi_offset_deg", scenario.estimator.phi_offset_deg},
-                   {"median_window", scenario.estimator.median_window}};
+                   {"median_window", scenario.estimator.median_window},
+                   {"fusion", scenario.estimator.fusion}};
     metrics::AppendRunMetricsJson(m, config, &j);
     WriteFileAtomic((folder / "metrics.json").string(), j.dump(2) + "\n");
   } catch (const std::exception& e) {

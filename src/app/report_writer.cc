@@ -84,6 +84,16 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
       run.scored = true;
       run.yaw_error_mean_deg = JsonNumber(j, "yaw_error_deg.mean", metrics_path);
       run.coverage_pct = JsonNumber(j, "coverage_pct", metrics_path);
+      if (j.contains("slip_detection") && j["slip_detection"].is_object()) {
+        const nlohmann::json& slip = j["slip_detection"];
+        run.has_slip_detection = true;
+        run.slip_detection.truth_speed_mps = slip.value("truth_speed_mps", 0.0);
+        run.slip_detection.samples = slip.value("samples", 0);
+        run.slip_detection.true_positive = slip.value("true_positive", 0);
+        run.slip_detection.false_positive = slip.value("false_positive", 0);
+        run.slip_detection.false_negative = slip.value("false_negative", 0);
+        run.slip_detection.ball_correct = slip.value("ball_correct", 0);
+      }
       ScoredRun s;
       s.report_index = runs.size();
       s.loaded = LoadRunFolder(dir, false);

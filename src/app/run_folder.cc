@@ -95,8 +95,13 @@ metrics::PhaseTimes PhaseOf(const sim::RunResult& result) {
 }  // namespace
 
 metrics::RunMetrics ScoreRun(const sim::RunResult& result, const Scenario& scenario) {
-  return metrics::ComputeRunMetrics(result.log, PhaseOf(result), scenario.estimator.geometry,
-                                    metrics::MetricsConfig{});
+  metrics::RunMetrics m = metrics::ComputeRunMetrics(
+      result.log, PhaseOf(result), scenario.estimator.geometry, metrics::MetricsConfig{});
+  if (scenario.estimator.fusion == "dual_ball") {
+    m.has_slip_detection = true;
+    m.slip_detection = metrics::ScoreSlipDetection(result.log, PhaseOf(result));
+  }
+  return m;
 }
 
 void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std::string& model_xml,

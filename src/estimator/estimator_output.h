@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "estimator/slip_detector.h"
+
 namespace tacsim::estimator {
 
 /// Contact phase of the estimator, driven by the controller's StartContact / StopContact.
@@ -45,6 +47,12 @@ struct EstimatorOutput {
   int64_t m_z = 0;      ///< same along z_O [counts]
   Eigen::Vector3d dp_SO = Eigen::Vector3d::Zero();  ///< change of p_SO in this call [m]
   double path_length_m = 0.0;  ///< sum of |dp_SO| since t_c: the odometry path length [m]
+
+  // dual-ball fusion (fusion = dual_ball; defaults otherwise)
+  SlipFlag slip = SlipFlag::kNone;  ///< suspected ball of this sample (integrated samples only)
+  int64_t m_raw_x13_x = 0;  ///< X13 count difference to the previous sample, its x axis [counts]
+  int64_t m_raw_x13_z = 0;  ///< same, its z axis [counts]
+  double slip_tolerance_m = 0.0;  ///< the detector's tolerance on this sample [m]
 
   // bookkeeping
   int64_t trackball_samples_integrated = 0;  ///< samples whose increment entered eq 3

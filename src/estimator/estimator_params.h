@@ -26,6 +26,18 @@ struct EstimatorParams {
   /// "body_imu" (flight-controller attitude, system-spec section 10 item 15). Eq 4 always uses the
   /// EE IMU.
   std::string tilt_source = "ee_imu";
+  /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (issue 18: X19 and X13
+  /// compared every trackball sample, the fused increment from the ball that did not slip;
+  /// src/estimator/slip_detector.h).
+  std::string fusion = "none";
+  // second ball (X13), used with fusion = dual_ball; unset: sensors.trackball.second_*
+  double second_ball_diameter_m = 0.013;
+  int second_counts_per_rev = 300;
+  int second_sign_x = 1;            ///< X13 count axis against x_O: +1 or -1 (mounting)
+  int second_sign_z = 1;            ///< X13 count axis against z_O: +1 or -1
+  double slip_margin_counts = 3.0;  ///< detector: absolute tolerance [counts of the coarser ball]
+  double slip_ratio = 0.02;         ///< detector: relative tolerance (share of the longer travel)
+  double slip_noise_m_per_sqrtm = 0.004;  ///< detector: travel-noise tolerance [m/sqrt(m)]
   EeGeometry geometry;
 
   template <typename A>
@@ -44,6 +56,21 @@ struct EstimatorParams {
              "eq 5 rotates the arm by the full R_SB of eq 1 (true, paper) or by Rz(-theta) only");
     a->Visit("tilt_source", &tilt_source,
              "attitude source of phi and theta_IMU in eq 1: ee_imu (paper) | body_imu");
+    a->Visit("fusion", &fusion,
+             "odometry source: none (paper, X19 only) | dual_ball (X19 and X13 with slip "
+             "detection)");
+    a->Visit("second_ball_diameter_m", &second_ball_diameter_m,
+             "X13 diameter assumed onboard [m] (unset: sensors.trackball.second_ball_diameter_m)");
+    a->Visit("second_counts_per_rev", &second_counts_per_rev,
+             "X13 counts per revolution onboard (unset: sensors.trackball.second_counts_per_rev)");
+    a->Visit("second_sign_x", &second_sign_x, "X13 count axis sign against x_O: 1 | -1");
+    a->Visit("second_sign_z", &second_sign_z, "X13 count axis sign against z_O: 1 | -1");
+    a->Visit("slip_margin_counts", &slip_margin_counts,
+             "dual_ball slip detector: absolute tolerance [counts of the coarser ball]");
+    a->Visit("slip_ratio", &slip_ratio,
+             "dual_ball slip detector: relative tolerance (share of the longer travel, 0..1)");
+    a->Visit("slip_noise_m_per_sqrtm", &slip_noise_m_per_sqrtm,
+             "dual_ball slip detector: travel-noise tolerance, times sqrt(2 x travel) [m/sqrt(m)]");
   }
 };
 

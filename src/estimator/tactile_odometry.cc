@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/kinematics.h"
 #include "core/rotation.h"
@@ -36,6 +37,31 @@ std::string TactileOdometry::ValidateParams(const EstimatorParams& params) {
   if (params.tilt_source != "ee_imu" && params.tilt_source != "body_imu") {
     return "tilt_source: must be ee_imu or body_imu, got '" + params.tilt_source + "'";
   }
+  if (params.fusion != "none" && params.fusion != "dual_ball") {
+    return "fusion: must be none or dual_ball, got '" + params.fusion + "'";
+  }
+  if (!PositiveFinite(params.second_ball_diameter_m)) {
+    return "second_ball_diameter_m: must be a finite number > 0, got " +
+           std::to_string(params.second_ball_diameter_m);
+  }
+  if (params.second_counts_per_rev <= 0) {
+    return "second_counts_per_rev: must be > 0, got " +
+           std::to_string(params.second_counts_per_rev);
+  }
+  if (std::abs(params.second_sign_x) != 1 || std::abs(params.second_sign_z) != 1) {
+    return "second_sign_x: second_sign_x and second_sign_z must be 1 or -1";
+  }
+  if (!std::isfinite(params.slip_margin_counts) || params.slip_margin_counts < 0.0) {
+    return "slip_margin_counts: must be a finite number >= 0, got " +
+           std::to_string(params.slip_margin_counts);
+  }
+  if (!std::isfinite(params.slip_noise_m_per_sqrtm) || params.slip_noise_m_per_sqrtm < 0.0) {
+    return "slip_noise_m_per_sqrtm: must be a finite number >= 0, got " +
+           std::to_string(params.slip_noise_m_per_sqrtm);
+  }
+  if (!(params.slip_ratio >= 0.0 && params.slip_ratio < 1.0)) {
+    return "slip_ratio: must be in [0, 1), got " + std::to_string(params.slip_ratio);
+  }
   if (!params.geometry.p_BE0_m.allFinite() || !params.geometry.p_EO_m.allFinite()) {
     return "geometry: p_BE0 and p_EO must be finite";
   }
@@ -49,6 +75,17 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
       params_.k_scale * kPi * params_.ball_diameter_m / static_cast<double>(params_.counts_per_rev);
   phi_offset_rad_ = params_.phi_offset_deg * kDegToRad;
   tilt_source_ = params_.tilt_source == "body_imu" ? TiltSource::kBodyImu : TiltSource::kEeImu;
+  fusion_ = params_.fusion == "dual_ball" ? Fusion::kDualBall : Fusion::kNone;
+  slip_params_.k_x19_m_per_count = k_m_per_count_;
+  slip_params_.k_x13_m_per_count = params_.k_scale * kPi * params_.second_ball_diameter_m /
+                                   static_cast<double>(params_.second_counts_per_rev);
+  slip_params_.x13_sign_x = params_.second_sign_x;
+  slip_params_.x13_sign_z = params_.second_sign_z;
+  // the X13 contact mirrors the X19 one (= O) about the pivot axis (src/sim/model_builder.cc)
+  slip_params_.x13_offset_x_m = -2.0 * params_.geometry.p_EO_m.x();
+  slip_params_.margin_counts = params_.slip_margin_counts;
+  slip_params_.ratio = params_.slip_ratio;
+  slip_params_.noise_m_per_sqrtm = params_.slip_noise_m_per_sqrtm;
   Reset();
 }
 
@@ -68,6 +105,13 @@ void TactileOdometry::Reset() noexcept {
   has_prev_counts_ = false;
   prev_counts_x_ = 0;
   prev_counts_z_ = 0;
+  has_prev_x13_counts_ = false;
+  prev_x13_counts_x_ = 0;
+  prev_x13_counts_z_ = 0;
+  x13_pending_ = false;
+  pending_x13_m_x_ = 0;
+  pending_x13_m_z_ = 0;
+  prev_heading_rad_ = 0.0;
   p_SO_.setZero();
   path_length_m_ = 0.0;
   samples_integrated_ = 0;
@@ -118,19 +162,52 @@ void TactileOdometry::StartSegment() {
   // the filters start from a ball at rest under the current heading
   median_x_.Reset(params_.median_window, 0);
   median_z_.Reset(params_.median_window, 0);
+  median_fused_x_.Reset(params_.median_window, 0.0);
+  median_fused_z_.Reset(params_.median_window, 0.0);
   heading_history_rad_.fill(HeadingRad());
   heading_next_ = 0;
   flush_pending_ = false;
 }
 
 void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad) {
-  const int64_t med_x = median_x_.Push(m_x);
-  const int64_t med_z = median_z_.Push(m_z);
-  const int64_t f_x = Gate(med_x, median_x_.Centre());
-  const int64_t f_z = Gate(med_z, median_z_.Centre());
+  if (fusion_ == Fusion::kDualBall) {
+    IntegrateWith(&median_fused_x_, &median_fused_z_, static_cast<double>(m_x),
+                  static_cast<double>(m_z), heading_rad);
+  } else {
+    IntegrateWith(&median_x_, &median_z_, m_x, m_z, heading_rad);
+  }
+}
+
+void TactileOdometry::IntegrateDual(int64_t m_x, int64_t m_z) {
+  const double heading_rad = HeadingRad();
+  if (!x13_pending_) {
+    // no X13 sample came with this one (OnTrackball called directly): the X19 alone
+    Integrate(m_x, m_z, heading_rad);
+    return;
+  }
+  const SlipDecision decision = DetectSlip(slip_params_, m_x, m_z, pending_x13_m_x_,
+                                           pending_x13_m_z_, heading_rad - prev_heading_rad_);
+  call_slip_ = decision.flag;
+  call_slip_tolerance_m_ = decision.tolerance_m;
+  if (decision.flag == SlipFlag::kX19) {
+    // the X13 travel moved to O, in X19 counts so the median and its spike gate work as usual
+    IntegrateWith(&median_fused_x_, &median_fused_z_, decision.fused_O_m.x() / k_m_per_count_,
+                  decision.fused_O_m.y() / k_m_per_count_, heading_rad);
+  } else {
+    Integrate(m_x, m_z, heading_rad);
+  }
+}
+
+template <typename T>
+void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* median_z, T m_x,
+                                    T m_z, double heading_rad) {
+  const T med_x = median_x->Push(m_x);
+  const T med_z = median_z->Push(m_z);
+  const T f_x = Gate(med_x, median_x->Centre());
+  const T f_z = Gate(med_z, median_z->Centre());
   // the median output is the increment of the sample `delay` steps back: use its heading
-  const int window = median_x_.window();
-  const int delay = median_x_.delay_samples();
+  const int window = median_x->window();
+  const int delay = median_x->delay_samples();
   heading_history_rad_[heading_next_] = heading_rad;
   const double paired_heading_rad = heading_history_rad_[(heading_next_ - delay + window) % window];
   heading_next_ = (heading_next_ + 1) % window;
@@ -142,14 +219,20 @@ void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad) {
   p_SO_ += dp_SO;
   path_length_m_ += dp_SO.norm();
   call_dp_SO_ += dp_SO;
-  call_m_x_ += f_x;
-  call_m_z_ += f_z;
+  if constexpr (std::is_integral_v<T>) {
+    call_m_x_ += f_x;
+    call_m_z_ += f_z;
+  } else {
+    call_m_x_ += std::llround(f_x);
+    call_m_z_ += std::llround(f_z);
+  }
   call_heading_rad_ = paired_heading_rad;
 }
 
-int64_t TactileOdometry::Gate(int64_t median, int64_t centre) const {
+template <typename T>
+T TactileOdometry::Gate(T median, T centre) const {
   // keep the measured (centre) increment unless it is a spike
-  const int64_t gate = params_.median_spike_counts;
+  const T gate = static_cast<T>(params_.median_spike_counts);
   if (gate > 0 && centre - median <= gate && median - centre <= gate) return centre;
   return median;
 }
@@ -165,6 +248,8 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   call_m_z_ = 0;
   call_dp_SO_.setZero();
   call_heading_rad_ = HeadingRad();
+  call_slip_ = SlipFlag::kNone;
+  call_slip_tolerance_m_ = 0.0;
 
   // eq 2: increments from the cumulative counts; the first sample ever is only a baseline
   const bool first_sample = !has_prev_counts_;
@@ -180,7 +265,11 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
       phase_ != ContactPhase::kBeforeContact && after_start && before_stop && !first_sample;
   if (phase_ == ContactPhase::kContactLost && flush_pending_ && sample.t_us > stop_us_) Flush();
   if (integrate) {
-    Integrate(m_raw_x, m_raw_z, HeadingRad());
+    if (fusion_ == Fusion::kDualBall) {
+      IntegrateDual(m_raw_x, m_raw_z);
+    } else {
+      Integrate(m_raw_x, m_raw_z, HeadingRad());
+    }
     ++samples_integrated_;
   } else {
     ++samples_dropped_;
@@ -227,6 +316,10 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   o.m_z = call_m_z_;
   o.dp_SO = call_dp_SO_;
   o.path_length_m = path_length_m_;
+  o.slip = call_slip_;
+  o.m_raw_x13_x = x13_pending_ ? pending_x13_m_x_ : 0;
+  o.m_raw_x13_z = x13_pending_ ? pending_x13_m_z_ : 0;
+  o.slip_tolerance_m = call_slip_tolerance_m_;
   o.trackball_samples_integrated = samples_integrated_;
   o.trackball_samples_dropped = samples_dropped_;
   o.joint_samples = joint_samples_;
@@ -235,8 +328,24 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   o.contact_losses = contact_losses_;
   o.joint_age_us = joint_samples_ > 0 ? sample.t_us - joints_.t_us : -1;
   o.attitude_age_us = ee_attitude_samples_ > 0 ? sample.t_us - ee_attitude_.t_us : -1;
+  x13_pending_ = false;
+  prev_heading_rad_ = HeadingRad();
   if (out != nullptr) *out = o;
   return o.valid;
+}
+
+bool TactileOdometry::OnTrackballs(const TrackballSample& x19, const TrackballSample& x13,
+                                   EstimatorOutput* out) noexcept {
+  if (fusion_ == Fusion::kNone) return OnTrackball(x19, out);
+  // the X13 increment, baselined on its own first sample like the X19's
+  const bool first_sample = !has_prev_x13_counts_;
+  pending_x13_m_x_ = first_sample ? 0 : x13.counts_x - prev_x13_counts_x_;
+  pending_x13_m_z_ = first_sample ? 0 : x13.counts_z - prev_x13_counts_z_;
+  prev_x13_counts_x_ = x13.counts_x;
+  prev_x13_counts_z_ = x13.counts_z;
+  has_prev_x13_counts_ = true;
+  x13_pending_ = true;
+  return OnTrackball(x19, out);
 }
 
 }  // namespace tacsim::estimator

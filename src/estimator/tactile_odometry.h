@@ -67,6 +67,11 @@ class TactileOdometry {
   /// Integrates one trackball sample and writes the output to `*out` (when not null) and to
   /// output(). Returns out->valid. Never allocates or throws.
   bool OnTrackball(const TrackballSample& sample, EstimatorOutput* out) noexcept;
+  /// OnTrackball with the second ball's (X13) sample of the same tick. With fusion = dual_ball the
+  /// two increments are compared (slip_detector.h) and the fused one is integrated; with
+  /// fusion = none this is exactly OnTrackball(x19). Never allocates or throws.
+  bool OnTrackballs(const TrackballSample& x19, const TrackballSample& x13,
+                    EstimatorOutput* out) noexcept;
 
   /// The latest output (default-constructed before the first trackball sample).
   const EstimatorOutput& output() const { return output_; }
@@ -79,13 +84,21 @@ class TactileOdometry {
 
  private:
   enum class TiltSource { kEeImu, kBodyImu };
+  enum class Fusion { kNone, kDualBall };
 
   // resets the median filters and the heading history at the start of a contact segment
   void StartSegment();
   // pushes one raw increment through the median and eq 3-4; adds the result to p_SO
   void Integrate(int64_t m_x, int64_t m_z, double heading_rad);
+  // dual_ball: compares the X19 increment with the pending X13 one, integrates the fused one
+  void IntegrateDual(int64_t m_x, int64_t m_z);
+  // the median and eqs 3-4 on increments in X19 counts (int64: paper; double: fused)
+  template <typename T>
+  void IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* median_z, T m_x, T m_z,
+                     double heading_rad);
   // the median, or the window's centre increment when it is within median_spike_counts of it
-  int64_t Gate(int64_t median, int64_t centre) const;
+  template <typename T>
+  T Gate(T median, T centre) const;
   // pushes zero increments so the median's last (w - 1) / 2 inputs reach p_SO
   void Flush();
   double HeadingRad() const;
@@ -94,6 +107,8 @@ class TactileOdometry {
   double k_m_per_count_ = 0.0;
   double phi_offset_rad_ = 0.0;
   TiltSource tilt_source_ = TiltSource::kEeImu;
+  Fusion fusion_ = Fusion::kNone;
+  SlipDetectorParams slip_params_;
 
   // contact state
   ContactPhase phase_ = ContactPhase::kBeforeContact;
@@ -118,6 +133,16 @@ class TactileOdometry {
   MedianFilter<int64_t> median_x_;
   MedianFilter<int64_t> median_z_;
   std::array<double, kMaxMedianWindow> heading_history_rad_{};
+  // second ball (dual_ball): increments in X19 counts pass through their own double medians
+  bool has_prev_x13_counts_ = false;
+  int64_t prev_x13_counts_x_ = 0;
+  int64_t prev_x13_counts_z_ = 0;
+  bool x13_pending_ = false;  ///< OnTrackballs handed an X13 increment for this call
+  int64_t pending_x13_m_x_ = 0;
+  int64_t pending_x13_m_z_ = 0;
+  double prev_heading_rad_ = 0.0;  ///< heading held at the previous trackball sample
+  MedianFilter<double> median_fused_x_;
+  MedianFilter<double> median_fused_z_;
   int heading_next_ = 0;
 
   // estimate and per-call accumulators
@@ -129,6 +154,8 @@ class TactileOdometry {
   int64_t call_m_z_ = 0;
   double call_heading_rad_ = 0.0;
   Eigen::Vector3d call_dp_SO_ = Eigen::Vector3d::Zero();
+  SlipFlag call_slip_ = SlipFlag::kNone;
+  double call_slip_tolerance_m_ = 0.0;
   EstimatorOutput output_;
 };
 

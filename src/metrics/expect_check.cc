@@ -30,6 +30,10 @@ constexpr ScalarMetric kScalars[] = {
     {"t_contact_s", "t_contact_s", nullptr},
     {"t_aligned_s", "t_aligned_s", nullptr},
     {"sim_time_s", "sim_time_s", nullptr},
+    // dual-ball runs only (estimator.fusion: dual_ball); absent elsewhere, so a band fails
+    {"slip_precision", "slip_detection", "precision"},
+    {"slip_recall", "slip_detection", "recall"},
+    {"slip_flagged_per_100", "slip_detection", "flagged_per_100"},
 };
 
 constexpr const char* kDistributions[] = {"on_track_pct", "off_track_pct"};

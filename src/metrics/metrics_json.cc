@@ -40,6 +40,19 @@ Json BoxStatsJson(const BoxStats& s) {
   return j;
 }
 
+Json SlipDetectionJson(const SlipDetectionScore& s) {
+  const auto null_if_undefined = [](double x) { return x < 0.0 ? Json(nullptr) : Json(x); };
+  return Json{{"truth_speed_mps", s.truth_speed_mps},
+              {"samples", s.samples},
+              {"true_positive", s.true_positive},
+              {"false_positive", s.false_positive},
+              {"false_negative", s.false_negative},
+              {"ball_correct", s.ball_correct},
+              {"precision", null_if_undefined(s.precision)},
+              {"recall", null_if_undefined(s.recall)},
+              {"flagged_per_100", s.flagged_per_100}};
+}
+
 void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json* json) {
   Json& j = *json;
   j["t_contact_s"] = NullIfNegative(m.t_contact_s);
@@ -88,6 +101,7 @@ void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json
        {{"window_m", config.coverage.window_m},
         {"min_compression_m", config.coverage.min_compression_m},
         {"min_ratio", config.coverage.min_ratio}}}};
+  if (m.has_slip_detection) j["slip_detection"] = SlipDetectionJson(m.slip_detection);
 }
 
 }  // namespace tacsim::metrics

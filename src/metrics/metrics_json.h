@@ -16,9 +16,12 @@ std::string LengthKey(double length_m);
 /// {"n", "p10", "p25", "p50", "p75", "p90", "outliers"}; percentiles null when n = 0.
 nlohmann::ordered_json BoxStatsJson(const BoxStats& stats);
 
+/// The "slip_detection" object: counts, precision and recall (null when undefined).
+nlohmann::ordered_json SlipDetectionJson(const SlipDetectionScore& score);
+
 /// Appends t_contact_s, t_aligned_s, path lengths, coverage_pct, yaw_error_deg, on_track_pct,
 /// off_track_pct, tcp_error_final_m, body_error_m, then segments (count per length),
-/// coverage_sensitivity_pct and metrics_config.
+/// coverage_sensitivity_pct and metrics_config, then slip_detection when it was scored.
 void AppendRunMetricsJson(const RunMetrics& metrics, const MetricsConfig& config,
                           nlohmann::ordered_json* json);
 

@@ -58,11 +58,16 @@ std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
     trackball.t_us = row.tb_t_us;
     trackball.counts_x = row.tb_counts_x;
     trackball.counts_z = row.tb_counts_z;
-    odometry.OnTrackball(trackball, &estimate);
+    TrackballSample second_ball;
+    second_ball.t_us = row.tb_t_us;
+    second_ball.counts_x = row.tb2_counts_x;
+    second_ball.counts_z = row.tb2_counts_z;
+    odometry.OnTrackballs(trackball, second_ball, &estimate);
     row.est_valid = estimate.valid;
     row.p_SO_est = estimate.p_SO;
     row.p_SB_est = estimate.p_SB;
     row.gamma_SB_est_rad = estimate.yaw_SB_rad;
+    row.est_slip = static_cast<int>(estimate.slip);
   }
   return out;
 }
@@ -74,7 +79,8 @@ int CountEstimateDifferences(const std::vector<LogRow>& a, const std::vector<Log
   for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     const bool same = a[i].est_valid == b[i].est_valid && SameBits(a[i].p_SO_est, b[i].p_SO_est) &&
                       SameBits(a[i].p_SB_est, b[i].p_SB_est) &&
-                      SameBits(a[i].gamma_SB_est_rad, b[i].gamma_SB_est_rad);
+                      SameBits(a[i].gamma_SB_est_rad, b[i].gamma_SB_est_rad) &&
+                      a[i].est_slip == b[i].est_slip;
     if (same) continue;
     ++count;
     if (first && first_difference != nullptr) *first_difference = i;

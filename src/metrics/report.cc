@@ -43,6 +43,16 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     }
     yaw.push_back(run->yaw_error_mean_deg);
     coverage.push_back(run->coverage_pct);
+    if (run->has_slip_detection) {
+      const SlipDetectionScore& s = run->slip_detection;
+      ++g.slip_scored_runs;
+      g.slip_detection.truth_speed_mps = s.truth_speed_mps;
+      g.slip_detection.samples += s.samples;
+      g.slip_detection.true_positive += s.true_positive;
+      g.slip_detection.false_positive += s.false_positive;
+      g.slip_detection.false_negative += s.false_negative;
+      g.slip_detection.ball_correct += s.ball_correct;
+    }
     raw.insert(raw.end(), run->segments_raw.begin(), run->segments_raw.end());
     cal.insert(cal.end(), run->segments_calibrated.begin(), run->segments_calibrated.end());
     cal_functional.insert(cal_functional.end(), run->segments_calibrated_functional.begin(),
@@ -58,6 +68,7 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     g.calibrated_functional = SummarizeTrackErrors(FunctionalOnly(cal_functional), lengths_m);
   }
   g.paper = paper_set.empty() ? nullptr : FindPaperSet(paper_set);
+  FinishSlipScore(&g.slip_detection);
   return g;
 }
 
@@ -110,6 +121,11 @@ Json GroupJson(const GroupSummary& g) {
       {"calibrated_functional", g.calibrated_functional.empty()
                                     ? Json(nullptr)
                                     : TrackJson(g.calibrated_functional, false)}};
+  // only batches with dual-ball runs get the key: the paper batches' summary keeps its keys
+  if (g.slip_scored_runs > 0) {
+    j["slip_detection"] = SlipDetectionJson(g.slip_detection);
+    j["slip_detection"]["runs"] = g.slip_scored_runs;
+  }
   return j;
 }
 
@@ -256,6 +272,37 @@ Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>
   return report;
 }
 
+namespace {
+
+// precision and recall of the dual-ball slip flag, pooled per scenario (dual_ball runs only)
+void SlipMarkdown(const Report& report, std::ostringstream* out) {
+  bool any = false;
+  for (const GroupSummary& g : report.scenarios) any = any || g.slip_scored_runs > 0;
+  if (!any) return;
+  std::ostringstream& o = *out;
+  o << "\n## Slip detection (estimator.fusion: dual_ball)\n\n";
+  o << "The per-sample slip flag against the truth: a sample truly slips when a ball's mean "
+       "contact-point slip speed over the trackball window exceeds "
+    << Fixed(report.total.slip_detection.truth_speed_mps, 3)
+    << " m/s; counts pooled over the scenario's runs (docs/metrics.md).\n\n";
+  o << "| scenario | runs | samples | TP | FP | FN | precision | recall | flagged per 100 | right "
+       "ball |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto row = [&](const GroupSummary& g) {
+    const SlipDetectionScore& s = g.slip_detection;
+    const auto share = [](double x) { return x < 0.0 ? std::string("-") : Fixed(x, 3); };
+    o << "| " << g.name << " | " << g.slip_scored_runs << " | " << s.samples << " | "
+      << s.true_positive << " | " << s.false_positive << " | " << s.false_negative << " | "
+      << share(s.precision) << " | " << share(s.recall) << " | " << Fixed(s.flagged_per_100, 2)
+      << " | " << s.ball_correct << " |\n";
+  };
+  for (const GroupSummary& g : report.scenarios) {
+    if (g.slip_scored_runs > 0) row(g);
+  }
+  if (report.scenarios.size() > 1 && report.total.slip_scored_runs > 0) row(report.total);
+}
+
+}  // namespace
+
 std::string ReportMarkdown(const Report& report) {
   std::ostringstream o;
   o << "# tacsim report\n\n";
@@ -299,6 +346,8 @@ std::string ReportMarkdown(const Report& report) {
        "off-track.\n";
   for (const GroupSummary& g : report.scenarios) TrackMarkdown(g, &o);
   if (report.scenarios.size() > 1) TrackMarkdown(report.total, &o);
+
+  SlipMarkdown(report, &o);
 
   bool any_failed = false;
   for (const GroupSummary& g : report.scenarios) any_failed = any_failed || !g.failed.empty();

@@ -47,6 +47,9 @@ struct ReportRun {
   /// re-estimated with the calibration fitted on functional windows (the functional variant
   /// pools only its segments marked functional)
   std::vector<SegmentError> segments_calibrated_functional;
+  /// metrics.json slip_detection (runs with estimator.fusion = dual_ball only)
+  bool has_slip_detection = false;
+  SlipDetectionScore slip_detection;
 };
 
 /// Table II row of a scenario (or of the whole batch).
@@ -67,6 +70,8 @@ struct GroupSummary {
   std::vector<TrackErrorSummary> raw_functional;
   std::vector<TrackErrorSummary> calibrated_functional;  ///< with the functional-window fit
   const PaperSetRow* paper = nullptr;
+  int slip_scored_runs = 0;           ///< scored runs with a slip_detection
+  SlipDetectionScore slip_detection;  ///< their counts pooled (precision/recall of the pool)
 };
 
 struct Report {

@@ -54,6 +54,9 @@ void VisitColumns(Row& r, F&& f) {
   f("in_contact", r.in_contact), f("aligned", r.aligned),
       f("trajectory_active", r.trajectory_active);
   f("fault_flags", r.fault_flags);
+  // appended later (kLogColumnsAddedForSlip): keep them last
+  f("true_slip_x19_m", r.true_slip_m[0]), f("true_slip_x13_m", r.true_slip_m[1]);
+  f("est_slip", r.est_slip);
 }
 
 struct NameCollector {
@@ -174,6 +177,13 @@ const std::vector<std::string>& LogColumns() {
   return names;
 }
 
+bool IsLogHeader(const std::vector<std::string>& header) {
+  const auto& names = LogColumns();
+  if (header == names) return true;
+  return header.size() + kLogColumnsAddedForSlip == names.size() &&
+         std::equal(header.begin(), header.end(), names.begin());
+}
+
 void WriteLogCsv(const std::vector<LogRow>& rows, const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "w");
   if (file == nullptr) {
@@ -215,15 +225,20 @@ std::vector<LogRow> ParseLogCsv(std::istream& in, const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
   const std::vector<std::string> header = SplitCsv(line);
-  if (header != LogColumns()) {
+  if (!IsLogHeader(header)) {
     throw std::runtime_error(path + ":1: not a tacsim log.csv header (columns differ)");
   }
+  // an older log without the slip columns: they read as zero (no truth, no flag)
+  const size_t missing_columns = LogColumns().size() - header.size();
   std::vector<LogRow> rows;
   int line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
-    const std::vector<std::string> fields = SplitCsv(line);
+    std::vector<std::string> fields = SplitCsv(line);
+    if (missing_columns > 0 && fields.size() == header.size()) {
+      fields.insert(fields.end(), missing_columns, "0");
+    }
     Reader reader;
     reader.fields = &fields;
     LogRow row;

@@ -49,7 +49,15 @@ struct LogRow {
   double pid_offset_m = 0.0;
   bool in_contact = false, aligned = false, trajectory_active = false;
   uint32_t fault_flags = 0;  ///< bit i: fault i of the scenario active
+  // dual-ball slip (issue 18): appended columns, so older logs (without them) still read
+  /// truth: contact-point slip distance of each ball ([0] X19, [1] X13) summed over the physics
+  /// ticks since the previous row [m]
+  double true_slip_m[2] = {0, 0};
+  int est_slip = 0;  ///< estimator's slip flag: 0 none, 1 X19 suspected, 2 X13 suspected
 };
+
+/// Columns appended after the first published layout; a log.csv without them reads with zeros.
+constexpr size_t kLogColumnsAddedForSlip = 3;
 
 /// Largest magnitude of an integer column (times in microseconds, counts) the log readers accept:
 /// 2^53, the last integer a parsed double holds exactly; the difference of two such values
@@ -58,6 +66,9 @@ constexpr double kMaxLogInteger = 9007199254740992.0;
 
 /// Names of the log.csv columns, in order.
 const std::vector<std::string>& LogColumns();
+/// True for the header of a log.csv this version writes, or of one written before the slip
+/// columns were appended.
+bool IsLogHeader(const std::vector<std::string>& header);
 
 class RunLog {
  public:

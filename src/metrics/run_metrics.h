@@ -11,6 +11,7 @@
 #include "metrics/coverage.h"
 #include "metrics/phase_samples.h"
 #include "metrics/run_log.h"
+#include "metrics/slip_scoring.h"
 #include "metrics/statistics.h"
 #include "metrics/track_errors.h"
 
@@ -54,6 +55,10 @@ struct RunMetrics {
   int contact_rows = 0;
   std::vector<TrackErrorSummary> track_errors;  ///< one per configured segment length
   std::vector<SegmentError> segments;           ///< every segment of every length
+  /// dual-ball slip flag against the truth; only scored (and in metrics.json) when the estimator
+  /// ran with fusion = dual_ball, so the paper runs' metrics.json keep their keys
+  bool has_slip_detection = false;
+  SlipDetectionScore slip_detection;
 };
 
 /// The segments of every length, in the order of `lengths_m`, each marked functional when all

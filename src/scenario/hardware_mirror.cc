@@ -42,6 +42,11 @@ std::vector<Diagnostic> MirrorHardwareConstants(Scenario* scenario, const KeyLoc
          sensor.counts_per_rev, found, &warnings);
   Mirror("estimator.ball_diameter_m", &onboard.ball_diameter_m, "sensors.trackball.ball_diameter_m",
          sensor.ball_diameter_m, found, &warnings);
+  Mirror("estimator.second_counts_per_rev", &onboard.second_counts_per_rev,
+         "sensors.trackball.second_counts_per_rev", sensor.second_counts_per_rev, found, &warnings);
+  Mirror("estimator.second_ball_diameter_m", &onboard.second_ball_diameter_m,
+         "sensors.trackball.second_ball_diameter_m", sensor.second_ball_diameter_m, found,
+         &warnings);
   return warnings;
 }
 

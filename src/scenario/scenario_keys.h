@@ -36,6 +36,12 @@ inline const std::vector<std::string>& FaultBalls() {
   return kBalls;
 }
 
+/// Valid `estimator.fusion` values.
+inline const std::vector<std::string>& FusionModes() {
+  static const std::vector<std::string> kModes = {"none", "dual_ball"};
+  return kModes;
+}
+
 /// Valid `paper_set` values ("" = not a paper set).
 inline const std::vector<std::string>& PaperSets() {
   static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};

@@ -224,6 +224,19 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   }
   c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
   c->Positive("estimator.counts_per_rev", e.counts_per_rev);
+  c->OneOf("estimator.fusion", e.fusion, "fusion mode", FusionModes());
+  c->Positive("estimator.second_ball_diameter_m", e.second_ball_diameter_m);
+  c->Positive("estimator.second_counts_per_rev", e.second_counts_per_rev);
+  for (const auto& [key, sign] :
+       {std::pair<const char*, int>{"estimator.second_sign_x", e.second_sign_x},
+        {"estimator.second_sign_z", e.second_sign_z}}) {
+    if (sign != 1 && sign != -1) c->Error(key, "must be 1 or -1, got " + std::to_string(sign));
+  }
+  c->NonNegative("estimator.slip_margin_counts", e.slip_margin_counts);
+  c->NonNegative("estimator.slip_noise_m_per_sqrtm", e.slip_noise_m_per_sqrtm);
+  if (!(e.slip_ratio >= 0.0 && e.slip_ratio < 1.0)) {
+    c->Error("estimator.slip_ratio", "must be in [0, 1), got " + Num(e.slip_ratio));
+  }
 }
 
 void CheckMission(const Scenario& s, Checker* c) {

@@ -93,6 +93,7 @@ Simulation::Simulation(const Scenario& scenario, EstimatorSabotage sabotage)
       MakeRate(scenario_.flight_control.attitude_rate_hz, rate, "flight_control.attitude_rate_hz");
   position_dt_s_ = static_cast<double>(position_rate_.period_ticks) / rate;
   attitude_dt_s_ = static_cast<double>(attitude_rate_.period_ticks) / rate;
+  physics_dt_s_ = 1.0 / rate;
   end_tick_ = static_cast<Tick>(std::llround(scenario_.duration_s * rate));
 
   const double trackball_rate = scenario_.sensors.trackball.rate_hz;
@@ -202,6 +203,11 @@ void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
     row.ball_contact[i] = truth.ball[i].in_contact;
   }
   row.slip_speed_mps = truth.ball[0].v_slip_W.norm();
+  for (int i = 0; i < 2; ++i) {
+    row.true_slip_m[i] = slip_since_row_m_[i];
+    slip_since_row_m_[i] = 0.0;
+  }
+  row.est_slip = static_cast<int>(estimate.slip);
   row.tb_t_us = s.trackball[0].t_us;
   row.tb_counts_x = s.trackball[0].counts_x;
   row.tb_counts_z = s.trackball[0].counts_z;
@@ -251,6 +257,8 @@ bool Simulation::Step() {
   }
   const Truth& truth = plant_.truth();
   if (!CheckEnvelope()) return false;
+  // slip truth of this tick, summed until the next log row (the trackball sample's window)
+  for (int i = 0; i < 2; ++i) slip_since_row_m_[i] += truth.ball[i].v_slip_W.norm() * physics_dt_s_;
 
   if (!started_) {
     // power-up: encoders zeroed at take-off, trackball driver reset (system-spec 2.1, 2.2)
@@ -305,7 +313,7 @@ bool Simulation::Step() {
 
   if (sensors_.trackball_new(0)) {
     estimator::EstimatorOutput estimate;
-    odometry_.OnTrackball(s.trackball[0], &estimate);
+    odometry_.OnTrackballs(s.trackball[0], s.trackball[1], &estimate);
     if (logging_) AppendLogRow(estimate);
   }
 

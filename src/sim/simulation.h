@@ -136,6 +136,9 @@ class Simulation {
   Eigen::Vector3d n_W_away_ = Eigen::Vector3d::UnitY();  ///< true wall normal, away from the wall
   Rate planner_rate_, position_rate_, attitude_rate_;
   double position_dt_s_ = 0.01, attitude_dt_s_ = 0.002;
+  double physics_dt_s_ = 0.001;
+  /// truth: each ball's contact-point slip distance since the last log row [m]
+  double slip_since_row_m_[2] = {0.0, 0.0};
   Tick end_tick_ = 0;
   Tick tick_ = 0;
   bool started_ = false;

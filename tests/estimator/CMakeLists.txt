@@ -8,5 +8,7 @@ tacsim_add_test(NAME estimator_unit_tests
     contact_test.cc
     params_test.cc
     no_alloc_test.cc
+    slip_detector_test.cc
+    dual_ball_test.cc
   LIBS tacsim_estimator
   LABELS unit)

@@ -84,5 +84,43 @@ TEST(OdometryNoAllocTest, HotPathDoesNotAllocate) {
 #endif
 }
 
+TEST(OdometryNoAllocTest, DualBallHotPathDoesNotAllocate) {
+#ifndef TACSIM_COUNT_MALLOC
+  GTEST_SKIP() << "malloc counting needs glibc without sanitizers";
+#else
+  EstimatorParams params;
+  params.median_window = 3;
+  params.fusion = "dual_ball";
+  TactileOdometry odometry(params);
+  AttitudeSample attitude;
+  JointSample joints;
+  TrackballSample x19, x13;
+  EstimatorOutput out;
+  int flagged = 0;
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 400; ++i) {
+    const int64_t t_us = 50000 * i;
+    attitude.t_us = t_us;
+    attitude.phi_rad = 0.2 * kDeg * i;
+    joints.t_us = t_us;
+    odometry.OnEeAttitude(attitude);
+    odometry.OnJoints(joints);
+    x19.t_us = x13.t_us = t_us;
+    if (i % 4 >= 2) x19.counts_x += 30;  // the X19 slips half the time
+    x13.counts_x += 31;
+    odometry.OnTrackballs(x19, x13, &out);
+    flagged += out.slip != SlipFlag::kNone ? 1 : 0;
+    if (i == 10) odometry.StartContact(t_us);
+    if (i == 200) odometry.StopContact(t_us);
+    if (i == 250) odometry.StartContact(t_us);
+  }
+  odometry.Reset();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0) << "heap allocations in 400 dual-ball hot-path cycles";
+  EXPECT_GT(flagged, 100) << "flagged samples (the detector did run)";
+#endif
+}
+
 }  // namespace
 }  // namespace tacsim::estimator

@@ -14,6 +14,7 @@ tacsim_add_test(NAME metrics_unit_tests
     flight_csv_test.cc
     report_test.cc
     log_csv_test.cc
+    slip_scoring_test.cc
     tum_test.cc
   LIBS tacsim_metrics
   LABELS unit)

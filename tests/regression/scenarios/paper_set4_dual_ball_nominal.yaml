@@ -1,0 +1,53 @@
+# Regression (nominal, dual-ball estimator, issue 18): paper_set4_nominal.yaml with
+# estimator.fusion: dual_ball. No fault: the slip flag must stay quiet (fewer than 1 flagged sample
+# per 100) and the odometry must meet the same bands as the paper estimator.
+# Regression (nominal): the geometry, mission, randomization and sensor noise of
+# scenarios/paper/set4_line_-10deg.yaml without its faults, 2 trials, with the paper's calibration
+# (k = 1.04 k0 undoes the trackball's 1/1.04 scale factor; 3-sample median). Bands of
+# issue 9: on-track p10/p90 within +-5 %, off-track within +-2.5 %, coverage >= 90 %, at the
+# segment lengths 0.1-1 m (0.05 m segments are 10 log rows: quantisation and the median's lag
+# dominate them). The ground truth is exact here (no motion-capture noise): the bands test the
+# odometry, not the reference. With the campaign's 0.3 mm / 0.05 deg mocap noise the slow
+# alignment phase adds false true-path length and the on-track p90 reads 6-12 % (measured).
+name: regression_set4_dual_ball_nominal
+seed: 401
+trials: 2
+duration_s: 120
+wall: {yaw_deg: -10, position_m: [0.0, 2.0], friction: 0.8}
+# per-trial variation drawn from the seed: wall angle, take-off heading, friction and the angle
+# the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
+# zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
+# the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
+# contact over 1 m (README, "The paper campaign")
+randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0, friction: 0.1, hinge_rest_deg: 1.0}
+mission:
+  # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
+  # hand-placed take-offs of the paper's flights
+  approach_heading: takeoff
+  # and presses on at whatever angle the plate met the wall (the paper's approach; the approach
+  # turn would also catch set 3's first-touch swing past 20 deg)
+  approach_turn_deg: 0
+  alignment: true
+  distance_control: true
+  trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
+# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
+sensors:
+  trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
+  encoders: {rotary_noise_counts: 0.5, pot_noise_lsb: 0.5}
+  # EE IMU of the BNO055/ICM-20948 class: gyro 0.015 deg/s/sqrt(Hz), accel 200 ug/sqrt(Hz)
+  ee_imu: {gyro_noise_density: 2.6e-4, accel_noise_density: 2.0e-3}
+  body_imu: {gyro_noise_density: 5.0e-5, accel_noise_density: 7.0e-4}
+  mocap: {position_noise_m: 0.0, angle_noise_deg: 0.0}
+estimator: {k_scale: 1.04, median_window: 3, fusion: dual_ball}
+faults: []
+expect:
+  coverage_pct: {min: 90}
+  on_track_pct: {band: 5, min_length_m: 0.1}
+  off_track_pct: {band: 2.5, min_length_m: 0.1}
+  yaw_error_deg_mean: {band: 3}
+  # every in-contact sample: the estimate -theta follows the true yaw within ~1.2 deg (measured)
+  yaw_error_deg_min: {min: -4}
+  yaw_error_deg_max: {max: 4}
+  # the dual-ball slip detector on a nominal flight: false alarms < 1 per 100 samples
+  slip_flagged_per_100: {max: 1}
