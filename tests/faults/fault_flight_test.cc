@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/rotation.h"
+#include "metrics/slip_scoring.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
 
@@ -263,6 +264,48 @@ TEST(FaultFlight, SlipSeverityZeroIsNoFaultAndSlipIsDeterministicPerSeed) {
     ASSERT_EQ(a.log[i].tb2_counts_x, b.log[i].tb2_counts_x) << "x13 counts, row " << i;
     ASSERT_EQ(a.log[i].p_WO, b.log[i].p_WO) << "true TCP, row " << i;
   }
+}
+
+// issue 18: with estimator.fusion = dual_ball the X13 stands in for a slipping X19 in closed loop
+TEST(FaultFlight, DualBallRecoversTheSensingBallsSlip) {
+  Scenario paper = Base();
+  faults::FaultSpec slip = Fault("slip", kWindowStartS, kWindowEndS);
+  slip.severity = 0.5;
+  paper.faults.push_back(slip);
+  Scenario dual = paper;
+  dual.estimator.fusion = "dual_ball";
+  const RunResult paper_result = Fly(paper);
+  const RunResult dual_result = Fly(dual);
+  ExpectCompleted(dual_result);
+  const double paper_lost = Measure(paper_result, InWindow).lost_share();
+  const double dual_lost = Measure(dual_result, InWindow).lost_share();
+  std::printf("x19 slip 0.5: odometry lost %.4f (paper) / %.4f (dual_ball) in the window\n",
+              paper_lost, dual_lost);
+  EXPECT_NEAR(paper_lost, 0.5, 0.05) << "paper odometry share lost in the window";
+  EXPECT_LT(std::abs(dual_lost), 0.03) << "dual_ball odometry share lost in the window";
+  metrics::PhaseTimes phase;
+  phase.t_contact_us = dual_result.t_contact_us;
+  const metrics::SlipDetectionScore score = metrics::ScoreSlipDetection(dual_result.log, phase);
+  EXPECT_GE(score.precision, 0.9) << "slip_detection precision against the contact truth";
+  EXPECT_GE(score.recall, 0.9) << "slip_detection recall against the contact truth";
+  EXPECT_EQ(score.ball_correct, score.true_positive) << "true positives naming the X19";
+  EXPECT_GT(score.true_positive, 20) << "flagged slipping samples (4 s at half duty)";
+}
+
+TEST(FaultFlight, DualBallNominalFlightIsThePapersOdometry) {
+  Scenario dual = Base();
+  dual.estimator.fusion = "dual_ball";
+  const RunResult paper_result = Fly(Base());
+  const RunResult dual_result = Fly(dual);
+  ExpectCompleted(dual_result);
+  ASSERT_EQ(paper_result.log.size(), dual_result.log.size()) << "log rows";
+  int flagged = 0, differing = 0;
+  for (size_t i = 0; i < dual_result.log.size(); ++i) {
+    flagged += dual_result.log[i].est_slip != 0 ? 1 : 0;
+    differing += dual_result.log[i].p_SO_est != paper_result.log[i].p_SO_est ? 1 : 0;
+  }
+  EXPECT_EQ(flagged, 0) << "flagged samples on a nominal flight";
+  EXPECT_EQ(differing, 0) << "rows whose p_SO differs from the paper estimator's";
 }
 
 TEST(FaultFlight, SlipOfTheSecondBallLeavesTheOdometryAlone) {
