@@ -26,6 +26,11 @@ struct EstimatorParams {
   /// "body_imu" (flight-controller attitude, system-spec section 10 item 15). Eq 4 always uses the
   /// EE IMU.
   std::string tilt_source = "ee_imu";
+  /// Eqs 3-4 with the plate's tilt (issue 18): false (paper) = the sensor axes lie in the wall
+  /// plane, p_SO += Ry(phi) k m; true = the ball's rolling axis is solved in the wall plane from
+  /// the EE IMU's roll phi and pitch theta (pushing pitches the plate a few degrees, and the
+  /// sensor sees only cos(theta) of the rolling about the wall's vertical).
+  bool tilt_compensation = false;
   /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (issue 18: X19 and X13
   /// compared every trackball sample, the fused increment from the ball that did not slip;
   /// src/estimator/slip_detector.h).
@@ -56,6 +61,9 @@ struct EstimatorParams {
              "eq 5 rotates the arm by the full R_SB of eq 1 (true, paper) or by Rz(-theta) only");
     a->Visit("tilt_source", &tilt_source,
              "attitude source of phi and theta_IMU in eq 1: ee_imu (paper) | body_imu");
+    a->Visit("tilt_compensation", &tilt_compensation,
+             "project the ball travel onto the wall plane with the EE IMU roll and pitch (true) "
+             "or take the sensor axes as the wall's (false, paper)");
     a->Visit("fusion", &fusion,
              "odometry source: none (paper, X19 only) | dual_ball (X19 and X13 with slip "
              "detection)");

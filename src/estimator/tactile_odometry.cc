@@ -165,6 +165,7 @@ void TactileOdometry::StartSegment() {
   median_fused_x_.Reset(params_.median_window, 0.0);
   median_fused_z_.Reset(params_.median_window, 0.0);
   heading_history_rad_.fill(HeadingRad());
+  pitch_history_rad_.fill(ee_attitude_.theta_rad);
   heading_next_ = 0;
   flush_pending_ = false;
 }
@@ -209,13 +210,17 @@ void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* 
   const int window = median_x->window();
   const int delay = median_x->delay_samples();
   heading_history_rad_[heading_next_] = heading_rad;
-  const double paired_heading_rad = heading_history_rad_[(heading_next_ - delay + window) % window];
+  pitch_history_rad_[heading_next_] = ee_attitude_.theta_rad;
+  const int paired = (heading_next_ - delay + window) % window;
+  const double paired_heading_rad = heading_history_rad_[paired];
   heading_next_ = (heading_next_ + 1) % window;
 
   // eqs 2-4
   const Eigen::Vector3d dp_OO(k_m_per_count_ * static_cast<double>(f_x), 0.0,
                               k_m_per_count_ * static_cast<double>(f_z));
-  const Eigen::Vector3d dp_SO = Ry(paired_heading_rad) * dp_OO;
+  const Eigen::Vector3d dp_SO =
+      params_.tilt_compensation ? TravelInS(dp_OO, paired_heading_rad, pitch_history_rad_[paired])
+                                : Eigen::Vector3d(Ry(paired_heading_rad) * dp_OO);
   p_SO_ += dp_SO;
   path_length_m_ += dp_SO.norm();
   call_dp_SO_ += dp_SO;
@@ -227,6 +232,23 @@ void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* 
     call_m_z_ += std::llround(f_z);
   }
   call_heading_rad_ = paired_heading_rad;
+}
+
+Eigen::Vector3d TactileOdometry::TravelInS(const Eigen::Vector3d& dp_OO, double heading_rad,
+                                           double pitch_rad) const {
+  // The ball rolls on the wall: its rotation w = (a, 0, b) in S has no component along the wall
+  // normal that moves the contact (spin is invisible anyway), and it carries the contact by
+  // r (-b, a) along (x_S, z_S). The sensor, fixed in the plate P = Ry(heading) Rx(pitch) in S,
+  // reads r (-w_P.z, w_P.x) with w_P = R_PS w. Two equations, two unknowns; with pitch = 0 this
+  // is exactly Ry(heading) dp_OO (eq 4).
+  const Eigen::Matrix3d R_PS = (Ry(heading_rad) * Rx(pitch_rad)).transpose();
+  // (w_P.x, w_P.z) = [[m00, m01], [m10, m11]] (a, b), all times 1 / r (r cancels)
+  const double m00 = R_PS(0, 0), m01 = R_PS(0, 2), m10 = R_PS(2, 0), m11 = R_PS(2, 2);
+  const double w_x = dp_OO.z(), w_z = -dp_OO.x();
+  const double det = m00 * m11 - m01 * m10;  // = cos(pitch), > 0 for a plate on a wall
+  const double a = (m11 * w_x - m01 * w_z) / det;
+  const double b = (m00 * w_z - m10 * w_x) / det;
+  return Eigen::Vector3d(-b, 0.0, a);
 }
 
 template <typename T>

@@ -23,6 +23,7 @@ namespace tacsim::estimator {
 ///   m'       = causal median of the last median_window increments, per axis (1 = off); with
 ///              median_spike_counts > 0 the centre increment is kept unless it is a spike
 ///   p_SO    += Ry(phi_IMU + phi_offset) * k * (m'_x, 0, m'_z),  k = k_scale pi D / N (eqs 3-4)
+///              (tilt_compensation: the rolling solved in the wall plane, see TravelInS)
 ///   R_SB     = Rz(-theta) Ry(phi_IMU) Rx(theta_IMU),  gamma_SB = -theta             (eq 1)
 ///   p_SB     = p_SO - R * (p_BE0 - e_y d + Rz(theta) p_EO)                       (eqs 5-7)
 /// where R = R_SB (ik_use_tilt, paper) or Rz(-theta). phi_offset enters eq 4 only, since the
@@ -102,6 +103,9 @@ class TactileOdometry {
   // pushes zero increments so the median's last (w - 1) / 2 inputs reach p_SO
   void Flush();
   double HeadingRad() const;
+  // eqs 3-4: the O-frame travel into S (Ry(heading), or the tilt-compensated projection)
+  Eigen::Vector3d TravelInS(const Eigen::Vector3d& dp_OO, double heading_rad,
+                            double pitch_rad) const;
 
   EstimatorParams params_;
   double k_m_per_count_ = 0.0;
@@ -133,6 +137,7 @@ class TactileOdometry {
   MedianFilter<int64_t> median_x_;
   MedianFilter<int64_t> median_z_;
   std::array<double, kMaxMedianWindow> heading_history_rad_{};
+  std::array<double, kMaxMedianWindow> pitch_history_rad_{};  ///< theta_IMU, paired like heading
   // second ball (dual_ball): increments in X19 counts pass through their own double medians
   bool has_prev_x13_counts_ = false;
   int64_t prev_x13_counts_x_ = 0;

@@ -10,5 +10,6 @@ tacsim_add_test(NAME estimator_unit_tests
     no_alloc_test.cc
     slip_detector_test.cc
     dual_ball_test.cc
+    tilt_compensation_test.cc
   LIBS tacsim_estimator
   LABELS unit)

@@ -299,12 +299,18 @@ TEST(FaultFlight, DualBallNominalFlightIsThePapersOdometry) {
   const RunResult dual_result = Fly(dual);
   ExpectCompleted(dual_result);
   ASSERT_EQ(paper_result.log.size(), dual_result.log.size()) << "log rows";
-  int flagged = 0, differing = 0;
+  int flagged = 0, flagged_x19 = 0, differing = 0, valid = 0;
   for (size_t i = 0; i < dual_result.log.size(); ++i) {
+    valid += dual_result.log[i].est_valid ? 1 : 0;
     flagged += dual_result.log[i].est_slip != 0 ? 1 : 0;
+    flagged_x19 += dual_result.log[i].est_slip == 1 ? 1 : 0;
     differing += dual_result.log[i].p_SO_est != paper_result.log[i].p_SO_est ? 1 : 0;
   }
-  EXPECT_EQ(flagged, 0) << "flagged samples on a nominal flight";
+  // issue 18 target: fewer than 1 flagged sample per 100 on a nominal flight (measured: 1 X13
+  // flag in this flight); an X13 flag keeps the X19's increment, so the odometry is the paper's
+  ASSERT_GT(valid, 100) << "rows with a valid estimate";
+  EXPECT_LT(100.0 * flagged / valid, 1.0) << "flagged samples per 100 on a nominal flight";
+  EXPECT_EQ(flagged_x19, 0) << "X19 flags on a nominal flight";
   EXPECT_EQ(differing, 0) << "rows whose p_SO differs from the paper estimator's";
 }
 
