@@ -97,6 +97,32 @@ TEST_F(CliTest, ReplayOfARunsOwnLogReproducesItsEstimateAndMetrics) {
   EXPECT_EQ(s1.str(), s2.str()) << "tcp_est.tum of the replay";
 }
 
+// issue 18: the dual-ball fusion replays from the logged X19 and X13 counts bit for bit
+TEST_F(CliTest, ReplayOfADualBallRunReproducesItsFusionAndSlipScore) {
+  const std::string run = kOut + "/dual_ball";
+  ASSERT_EQ(Tacsim("run " + std::string(TACSIM_SOURCE_DIR) +
+                   "/scenarios/faults/slip_dual_ball.yaml --out " + run + " --force")
+                .status,
+            0)
+      << "tacsim run of slip_dual_ball.yaml";
+  const Result r =
+      Tacsim("replay " + run + "/log.csv --out " + kOut + "/dual_replay --force --check-identical");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json a = ReadJson(run + "/metrics.json");
+  const nlohmann::json b = ReadJson(kOut + "/dual_replay/metrics.json");
+  ASSERT_TRUE(a.contains("slip_detection")) << "slip_detection of a dual_ball run";
+  EXPECT_EQ(a["slip_detection"], b["slip_detection"]) << "slip_detection of the replay";
+  EXPECT_GT(a["slip_detection"]["true_positive"].get<int>(), 20) << "flagged slipping samples";
+  // the same log with the paper estimator: no slip key, the X19's short odometry
+  const Result paper = Tacsim("replay " + run + "/log.csv --out " + kOut +
+                              "/dual_replay_paper --force --set estimator.fusion=none");
+  ASSERT_EQ(paper.status, 0) << paper.out;
+  const nlohmann::json c = ReadJson(kOut + "/dual_replay_paper/metrics.json");
+  EXPECT_FALSE(c.contains("slip_detection")) << "fusion none writes no slip_detection";
+  EXPECT_LT(c["path_length_odom_m"].get<double>(), 0.8 * a["path_length_odom_m"].get<double>())
+      << "paper odometry of the slipping flight against the fused one";
+}
+
 TEST_F(CliTest, ReplayFromTheInContactColumnAloneAlsoReproducesTheEstimate) {
   const Result r = Tacsim("replay " + kOut + "/batch/run1/log.csv --out " + kOut +
                           "/replay_noevents --force --no-events --check-identical");
