@@ -49,6 +49,9 @@ struct ReportRun {
   std::vector<SegmentError> segments_calibrated_functional;
   /// as flown, scored against the simulation's contact-point truth (TruthSource::kPhysical)
   std::vector<SegmentError> segments_raw_physical;
+  /// metrics.json slip_detection (runs with estimator.fusion = dual_ball only)
+  bool has_slip_detection = false;
+  SlipDetectionScore slip_detection;
 };
 
 /// Table II row of a scenario (or of the whole batch).
@@ -70,6 +73,8 @@ struct GroupSummary {
   std::vector<TrackErrorSummary> calibrated_functional;  ///< with the functional-window fit
   std::vector<TrackErrorSummary> raw_physical;  ///< as flown, against the contact-point truth
   const PaperSetRow* paper = nullptr;
+  int slip_scored_runs = 0;           ///< scored runs with a slip_detection
+  SlipDetectionScore slip_detection;  ///< their counts pooled (precision/recall of the pool)
 };
 
 struct Report {
