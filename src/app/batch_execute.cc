@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/batch_runner.h"
+#include "app/exit_status.h"
 #include "app/progress.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
@@ -95,6 +96,29 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   result.runs_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
+                         const std::vector<std::string>& overrides, const std::string& out,
+                         const ExecuteOptions& options, const std::string& shard_note,
+                         ExecuteResult* result, int* exit_code) {
+  try {
+    *result = ExecuteRuns(runs, overrides, out, options, shard_note);
+  } catch (const OutputError& e) {
+    *exit_code = FailWith(options.who, e);
+    return false;
+  } catch (const std::exception& e) {
+    std::cerr << options.who << ": " << e.what() << "\n";
+    *exit_code = 1;
+    return false;
+  }
+  if (!result->finished) {
+    std::cerr << options.who
+              << ": interrupted; run the same command again to resume (complete runs are kept)\n";
+    *exit_code = 130;
+    return false;
+  }
+  return true;
 }
 
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s) {

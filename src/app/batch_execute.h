@@ -37,6 +37,13 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
                           const std::vector<std::string>& overrides, const std::string& out,
                           const ExecuteOptions& options, const std::string& shard_note);
 
+/// ExecuteRuns for a command: a failure or an interruption is reported on stderr (prefixed with
+/// options.who) and gives the command's exit status in *exit_code (1, 130); returns false then.
+bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
+                         const std::vector<std::string>& overrides, const std::string& out,
+                         const ExecuteOptions& options, const std::string& shard_note,
+                         ExecuteResult* result, int* exit_code);
+
 /// The batch.json timing object of an invocation.
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);
 

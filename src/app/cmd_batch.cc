@@ -73,19 +73,11 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   }
   const auto start = std::chrono::steady_clock::now();
   ExecuteResult executed;
-  try {
-    executed = ExecuteRuns(runs, options.request.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim batch"}, shard_note);
-  } catch (const OutputError& e) {
-    return FailWith("tacsim batch", e);
-  } catch (const std::exception& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
-    return 1;
-  }
-  if (!executed.finished) {
-    std::cerr << "tacsim batch: interrupted; run the same command again to resume (complete runs "
-                 "are kept)\n";
-    return 130;
+  int exit_code = 0;
+  if (!ExecuteRunsOrReport(runs, options.request.overrides, out,
+                           ExecuteOptions{jobs, options.quiet, "tacsim batch"}, shard_note,
+                           &executed, &exit_code)) {
+    return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
   const size_t skipped = executed.skipped;

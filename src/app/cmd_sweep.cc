@@ -80,19 +80,11 @@ int Sweep(const SweepOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   ExecuteResult executed;
-  try {
-    executed = ExecuteRuns(runs, manifest.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim sweep"}, note);
-  } catch (const OutputError& e) {
-    return FailWith("tacsim sweep", e);
-  } catch (const std::exception& e) {
-    std::cerr << "tacsim sweep: " << e.what() << "\n";
-    return 1;
-  }
-  if (!executed.finished) {
-    std::cerr << "tacsim sweep: interrupted; run the same command again to resume (complete runs "
-                 "are kept)\n";
-    return 130;
+  int exit_code = 0;
+  if (!ExecuteRunsOrReport(runs, manifest.overrides, out,
+                           ExecuteOptions{jobs, options.quiet, "tacsim sweep"}, note, &executed,
+                           &exit_code)) {
+    return exit_code;
   }
   SweepWritten written;
   try {
