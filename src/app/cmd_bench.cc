@@ -93,35 +93,55 @@ int RunBench(const BenchOptions& options) {
     return 1;
   }
   unlogged->set_logging(false);
+  // the bare loop's commands, recorded untimed from a third copy of the same run (the runs are
+  // deterministic: it flies the very stretch the timed loop flies), so its bookkeeping is never
+  // billed to either loop
   sim::BareStepTimer bare(simulation.plant().world(), options.steps);
-  // the full loop with and without logging, in turns, each going first every other turn
-  LoopTime full, no_log;
+  {
+    sim::Simulation recording(scenario);
+    FlyToFollow(&recording);
+    for (int64_t i = 0; i < options.steps && recording.Step(); ++i) {
+      bare.Record(recording.plant().world());
+    }
+  }
+  // the full loop, the unlogged loop and the bare loop in turns, each going first in one turn of
+  // three, so a disturbance from other processes falls on all of them alike
+  LoopTime full, no_log, bare_time;
+  const auto time_bare = [&](int64_t steps) {
+    const double cpu_start_s = ThreadCpuSeconds();
+    const auto start = std::chrono::steady_clock::now();
+    const int64_t done = bare.ReplayNext(steps);
+    bare_time.wall_s += Seconds(start);
+    bare_time.cpu_s += ThreadCpuSeconds() - cpu_start_s;
+    bare_time.steps += done;
+    return done;
+  };
   for (int64_t turn = 0; full.steps < options.steps; ++turn) {
     const int64_t chunk = std::min(kChunkSteps, options.steps - full.steps);
     int64_t done = 0;
-    if (turn % 2 == 0) {
+    if (turn % 3 == 0) {
       done = TimeSteps(&simulation, chunk, &full);
       TimeSteps(unlogged.get(), done, &no_log);
-    } else {
+      time_bare(done);
+    } else if (turn % 3 == 1) {
       done = TimeSteps(&simulation, TimeSteps(unlogged.get(), chunk, &no_log), &full);
+      time_bare(done);
+    } else {
+      done = TimeSteps(&simulation, TimeSteps(unlogged.get(), time_bare(chunk), &no_log), &full);
     }
-    if (done < chunk) break;  // the run ended
+    if (done < chunk) break;  // the run (or the recording) ended
   }
   const int64_t full_steps = full.steps;
   unlogged.reset();
   const bool in_contact = simulation.plant().truth().ball[0].in_contact;
-  // the recording is outside the timed pass (it would bill the bare loop's bookkeeping to the
-  // full loop): replay the same stretch to record, untimed
-  {
-    sim::Simulation replay(scenario);
-    FlyToFollow(&replay);
-    for (int64_t i = 0; i < full_steps && replay.Step(); ++i) bare.Record(replay.plant().world());
-  }
-  const double bare_s = bare.Replay();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double steps_per_s = full_steps / full.wall_s;
-  const double bare_steps_per_s = full_steps / bare_s;
+  const double bare_steps_per_s = bare_time.steps / bare_time.wall_s;
+  // full/bare speed from CPU time per step: the wall clock also counts the time other processes
+  // hold the core
+  const double ratio = (bare_time.cpu_s / bare_time.steps) / (full.cpu_s / full.steps);
+  const double ratio_wall = steps_per_s / bare_steps_per_s;
   const double unlogged_steps_per_s = no_log.steps / no_log.wall_s;
   // extra CPU time per step of the logged loop over the unlogged one
   const double logging_cost_pct =
@@ -132,7 +152,8 @@ int RunBench(const BenchOptions& options) {
   j["physics_rate_hz"] = scenario.physics.rate_hz;
   j["steps_per_s"] = steps_per_s;
   j["bare_steps_per_s"] = bare_steps_per_s;
-  j["ratio"] = steps_per_s / bare_steps_per_s;
+  j["ratio"] = ratio;
+  j["ratio_wall"] = ratio_wall;
   j["steps_per_s_no_log"] = unlogged_steps_per_s;
   j["logging_cost_pct"] = logging_cost_pct;
   j["realtime_factor"] = steps_per_s * dt_s;
@@ -143,10 +164,10 @@ int RunBench(const BenchOptions& options) {
     std::cout << j.dump() << "\n";
   } else {
     std::cout << "full SIL loop: " << steps_per_s << " steps/s (" << steps_per_s * dt_s
-              << "x real time)\nbare mj_step: " << bare_steps_per_s << " steps/s\nratio "
-              << steps_per_s / bare_steps_per_s << ", peak RSS " << usage.ru_maxrss / 1024.0
-              << " MB\nlogging off: " << unlogged_steps_per_s << " steps/s (logging costs "
-              << logging_cost_pct << " %)\n";
+              << "x real time)\nbare mj_step: " << bare_steps_per_s << " steps/s\nratio " << ratio
+              << " (CPU time per step; wall clock " << ratio_wall << "), peak RSS "
+              << usage.ru_maxrss / 1024.0 << " MB\nlogging off: " << unlogged_steps_per_s
+              << " steps/s (logging costs " << logging_cost_pct << " %)\n";
   }
   return 0;
 }

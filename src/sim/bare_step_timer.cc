@@ -1,6 +1,6 @@
 #include "sim/bare_step_timer.h"
 
-#include <chrono>
+#include <algorithm>
 
 namespace tacsim::sim {
 
@@ -16,14 +16,14 @@ void BareStepTimer::Record(const MujocoWorld& world) {
   ctrl_.insert(ctrl_.end(), world.data()->ctrl, world.data()->ctrl + nu_);
 }
 
-double BareStepTimer::Replay() {
-  const int64_t steps = recorded_steps();
-  const auto start = std::chrono::steady_clock::now();
-  for (int64_t i = 0; i < steps; ++i) {
-    for (int k = 0; k < nu_; ++k) snapshot_->ctrl[k] = ctrl_[i * nu_ + k];
+int64_t BareStepTimer::ReplayNext(int64_t steps) {
+  const int64_t end = std::min(recorded_steps(), next_step_ + steps);
+  const int64_t done = end - next_step_;
+  for (; next_step_ < end; ++next_step_) {
+    for (int k = 0; k < nu_; ++k) snapshot_->ctrl[k] = ctrl_[next_step_ * nu_ + k];
     mj_step(model_, snapshot_);
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return done;
 }
 
 }  // namespace tacsim::sim

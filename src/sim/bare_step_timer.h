@@ -21,8 +21,10 @@ class BareStepTimer {
 
   /// Records the controls `world` holds after one full-loop step.
   void Record(const MujocoWorld& world);
-  /// Replays the recorded controls with bare mj_step; returns the wall-clock seconds.
-  double Replay();
+  /// Replays the next `steps` recorded controls (continuing where the last call stopped) with
+  /// bare mj_step, so the bare loop can be timed in turns with the full one; returns the steps
+  /// replayed (fewer at the end of the recording).
+  int64_t ReplayNext(int64_t steps);
   int64_t recorded_steps() const { return static_cast<int64_t>(ctrl_.size() / nu_); }
 
  private:
@@ -30,6 +32,7 @@ class BareStepTimer {
   mjData* snapshot_;
   int nu_;
   std::vector<mjtNum> ctrl_;
+  int64_t next_step_ = 0;  ///< ReplayNext's position in the recording
 };
 
 }  // namespace tacsim::sim

@@ -3,7 +3,7 @@ execute_process(COMMAND ${TACSIM} bench --json --steps 2000 RESULT_VARIABLE rc
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tacsim bench exited ${rc}: ${err}")
 endif()
-foreach(key steps_per_s bare_steps_per_s ratio realtime_factor peak_rss_mb)
+foreach(key steps_per_s bare_steps_per_s ratio ratio_wall realtime_factor peak_rss_mb)
   string(JSON value ERROR_VARIABLE json_error GET "${out}" ${key})
   if(json_error)
     message(FATAL_ERROR "bench JSON lacks '${key}': ${out}")
