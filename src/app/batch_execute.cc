@@ -1,8 +1,10 @@
 #include "app/batch_execute.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "app/batch_runner.h"
 #include "app/exit_status.h"
@@ -96,6 +98,11 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   result.runs_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+int JobsOrCores(int requested) {
+  return requested > 0 ? requested
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,

@@ -15,6 +15,9 @@ namespace tacsim::app {
 /// @throws OutputError when it cannot be created, InputError when it holds another batch.
 void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest);
 
+/// -j: `requested` when positive, else the number of cores (at least 1).
+int JobsOrCores(int requested);
+
 struct ExecuteOptions {
   int jobs = 1;
   bool quiet = false;

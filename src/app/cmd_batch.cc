@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "app/batch_execute.h"
 #include "app/batch_manifest.h"
@@ -45,9 +44,7 @@ std::string DefaultOutDir(const BatchOptions& options, const Shard& shard) {
 int Batch(BatchOptions options, CLI::App* cmd) {
   if (cmd->count("--trials") > 0) options.request.trials = options.trials;
   if (cmd->count("--seed-base") > 0) options.request.seed_base = options.seed_base;
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = JobsOrCores(options.jobs);
   BatchManifest manifest;
   std::string out;
   std::vector<PlannedRun> runs;

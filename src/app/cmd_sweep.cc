@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "app/batch_execute.h"
 #include "app/batch_summary.h"
@@ -32,9 +31,7 @@ struct SweepOptions {
 };
 
 int Sweep(const SweepOptions& options) {
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = JobsOrCores(options.jobs);
   BatchManifest manifest;
   std::string out;
   std::vector<PlannedRun> runs;

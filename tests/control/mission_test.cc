@@ -329,6 +329,11 @@ TEST(MissionTest, ReapproachTurnsToFaceTheLatchedWallBeforeClosingIn) {
       const double step_rad =
           WrapAngle(flight.ticks[i].out.yaw_des_rad - flight.ticks[i - 1].out.yaw_des_rad);
       EXPECT_LE(std::abs(step_rad), max_step_rad + 1e-12) << "yaw step in the re-approach";
+      // it closes in only once it faces the wall: no offset step while it still turns
+      if (std::abs(step_rad) > 1e-12) {
+        EXPECT_EQ(flight.ticks[i].out.normal_offset_m, flight.ticks[i - 1].out.normal_offset_m)
+            << "re-approach offset moved while turning";
+      }
     }
     const double theta_at_regain_deg = flight.ticks[i_regained].theta_rad / kDegToRad;
     if (face_wall) {
