@@ -1,6 +1,7 @@
 #include "metrics/run_log.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -105,6 +106,37 @@ struct Writer {
   void operator()(const char*, const bool& v) { Put(v ? "1" : "0"); }
 };
 
+// kMaxLogInteger as an integer (the double comparison cannot tell 2^53 + 1 from 2^53)
+constexpr int64_t kMaxLogMicros = int64_t{1} << 53;
+
+// "[+-]DIGITS[.DIGITS]" with at most 10 whole and 6 fraction digits, exactly in microseconds;
+// false for any other form
+bool ParseExactMicros(const std::string& text, int64_t* micros) {
+  size_t i = 0;
+  const bool negative = !text.empty() && text[0] == '-';
+  if (!text.empty() && (text[0] == '-' || text[0] == '+')) ++i;
+  int64_t whole = 0;
+  int whole_digits = 0;
+  for (; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
+    whole = whole * 10 + (text[i] - '0');
+    if (++whole_digits > 10) return false;
+  }
+  if (whole_digits == 0) return false;
+  int64_t fraction = 0;
+  int fraction_digits = 0;
+  if (i < text.size() && text[i] == '.') {
+    for (++i; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
+      fraction = fraction * 10 + (text[i] - '0');
+      if (++fraction_digits > 6) return false;
+    }
+  }
+  if (i != text.size()) return false;
+  for (int k = fraction_digits; k < 6; ++k) fraction *= 10;
+  const int64_t magnitude = whole * 1000000 + fraction;
+  *micros = negative ? -magnitude : magnitude;
+  return true;
+}
+
 struct Reader {
   const std::vector<std::string>* fields = nullptr;
   size_t index = 0;
@@ -147,7 +179,17 @@ struct Reader {
     return static_cast<Int>(cast);
   }
   void operator()(const char* name, double& v) { v = Parse(name); }
+  // times: "[-]S.UUUUUU" as the writer puts it is read digit by digit, since a double holds
+  // microseconds exactly only up to ~2^31 s; any other number form goes through strtod
   void operator()(const char* name, int64_t& v, double scale) {
+    if (scale == 1e-6 && index < fields->size() && ParseExactMicros((*fields)[index], &v)) {
+      ++index;
+      if ((v > kMaxLogMicros || v < -kMaxLogMicros) && error.empty()) {
+        error =
+            std::string("column ") + name + ": integer out of range '" + (*fields)[index - 1] + "'";
+      }
+      return;
+    }
     v = ParseInteger<int64_t>(name, scale, true);
   }
   void operator()(const char* name, int64_t& v) { (*this)(name, v, 1.0); }

@@ -82,6 +82,27 @@ TEST(LogCsvTest, NegativeTimesSurviveAWriteAndRead) {
   EXPECT_EQ(back[0].joint_t_us, -5);
 }
 
+TEST(LogCsvTest, TimesUpTo2To53MicrosecondsSurviveAWriteAndRead) {
+  // fuzz finding: 4503599627.370497 s is not a double, so a time read back through strtod came
+  // back one microsecond off and a second write differed from the first
+  std::vector<LogRow> rows(1);
+  rows[0].t_us = 9007199254740991;  // 2^53 - 1, the largest accepted
+  rows[0].tb_t_us = 4503599627370497;
+  rows[0].joint_t_us = -9007199254740991;
+  rows[0].imu_t_us = 1765612800123457;
+  const std::string path = ::testing::TempDir() + "tacsim_large_times.csv";
+  WriteLogCsv(rows, path);
+  const std::vector<LogRow> back = ReadLogCsv(path);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].t_us, rows[0].t_us) << "t_s";
+  EXPECT_EQ(back[0].tb_t_us, rows[0].tb_t_us) << "tb_t_s";
+  EXPECT_EQ(back[0].joint_t_us, rows[0].joint_t_us) << "joint_t_s";
+  EXPECT_EQ(back[0].imu_t_us, rows[0].imu_t_us) << "imu_t_s";
+  EXPECT_THAT(ParseError(Header() + RowWith("t_s", "9007199254.740993")),
+              HasSubstr("column t_s: integer out of range '9007199254.740993'"));
+  EXPECT_EQ(ParseError(Header() + RowWith("t_s", "1.5e3")), "") << "other number forms still read";
+}
+
 TEST(LogCsvTest, FlightCsvTimesOutOfRangeNameLineAndColumn) {
   std::istringstream in(
       "t_s,tb_mouse_x_counts,tb_mouse_y_counts,joint_d_m,joint_theta_code_rad,imu_qw,imu_qx,"
