@@ -7,6 +7,7 @@
 #include "app/run_folder.h"
 #include "app/run_video.h"
 #include "app/test_switches.h"
+#include "core/test_defect.h"
 #include "scenario/envelope.h"
 #include "scenario/scenario_io.h"
 #include "sim/simulation.h"
@@ -26,14 +27,15 @@ struct RunOptions {
 
 int RunScenario(const RunOptions& options) {
   Scenario scenario;
-  sim::EstimatorSabotage sabotage = sim::EstimatorSabotage::kNone;
   try {
     scenario = LoadScenarioFile(options.scenario_path, options.overrides);
-    sabotage = EstimatorSabotageFromEnvironment();
   } catch (const std::exception& e) {
     return FailWith("tacsim run", e);
   }
-  if (options.seed_given) scenario.seed = options.seed;
+  WarnIfTestDefectActive("tacsim run");
+  if (options.seed_given && !core::TestDefectActive(core::TestDefect::kSeedIgnored)) {
+    scenario.seed = options.seed;
+  }
   for (const std::string& warning : EnvelopeWarnings(scenario)) {
     std::cerr << "tacsim run: warning: " << options.scenario_path << ": " << warning << "\n";
   }
@@ -51,7 +53,7 @@ int RunScenario(const RunOptions& options) {
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
-    simulation = std::make_unique<sim::Simulation>(scenario, sabotage);
+    simulation = std::make_unique<sim::Simulation>(scenario);
   } catch (const std::exception& e) {
     std::cerr << options.scenario_path << ": " << e.what() << "\n";
     return 2;

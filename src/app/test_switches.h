@@ -2,17 +2,14 @@
 // Test-only switches of the `tacsim` binary, set through the environment so no scenario or
 // command-line user can hit them by accident.
 //
-//   TACSIM_TEST_BREAK_ESTIMATOR=theta_sign|k_scale_5pct|phi_offset_2deg
-//       breaks the estimator on purpose (sim::EstimatorSabotage, applied by the
-//       simulation to the estimator's configuration and inputs, never an onboard parameter); ctest
-//       -L regression runs the nominal bands with each and requires `tacsim check` to fail.
-
-#include "sim/estimator_sabotage.h"
+//   TACSIM_TEST_DEFECT=NAME
+//       injects one defect of the mutation check's catalogue (core/test_defect.h, listed by
+//       scripts/mutation-check --list); scripts/mutation-check and ctest -L regression require
+//       the suite to fail with each.
 
 namespace tacsim::app {
 
-/// The sabotage asked for by TACSIM_TEST_BREAK_ESTIMATOR (kNone when unset). Prints a warning
-/// to stderr when set; throws std::invalid_argument on an unknown value.
-sim::EstimatorSabotage EstimatorSabotageFromEnvironment();
+/// Warns on stderr, naming `command`, when a test defect is active; aborts on an unknown one.
+void WarnIfTestDefectActive(const char* command);
 
 }  // namespace tacsim::app

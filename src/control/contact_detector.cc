@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/test_defect.h"
+
 namespace tacsim::control {
 namespace {
 
@@ -53,7 +55,10 @@ ContactEvent ContactDetector::Update(int64_t t_us, const JointSample& joint,
       // first contact uses the paper's condition, a regain only the compliance
       const bool searching = phase_ == ContactPhase::kSearching;
       const bool streak_condition = searching ? condition_ : d_pressed;
-      const int64_t hold_us = searching ? hold_us_ : regain_hold_us_;
+      int64_t hold_us = searching ? hold_us_ : regain_hold_us_;
+      if (searching && core::TestDefectActive(core::TestDefect::kContactDetectionLate)) {
+        hold_us += 500000;
+      }
       if (!streak_condition) {
         condition_since_us_ = -1;
         return ContactEvent::kNone;
@@ -68,6 +73,7 @@ ContactEvent ContactDetector::Update(int64_t t_us, const JointSample& joint,
     case ContactPhase::kInContact: {
       if (d_pressed || rolling) last_evidence_us_ = t_us;
       if (t_us - last_evidence_us_ <= lost_us_) return ContactEvent::kNone;
+      if (core::TestDefectActive(core::TestDefect::kContactLossIgnored)) return ContactEvent::kNone;
       phase_ = ContactPhase::kLost;
       condition_since_us_ = -1;
       return ContactEvent::kContactLost;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/test_defect.h"
+
 namespace tacsim::control {
 
 DistancePidParams DistancePidParams::FromMission(const MissionParams& mission) {
@@ -52,7 +54,8 @@ double DistancePid::Update() {
     integral_ms_ = std::clamp(integral_ms_, -bound, bound);
   }
   const double proportional_integral = params_.kp * error_m_ + params_.ki * integral_ms_;
-  const double sign = params_.compat_sign ? 1.0 : -1.0;
+  double sign = params_.compat_sign ? 1.0 : -1.0;
+  if (core::TestDefectActive(core::TestDefect::kDistancePidSign)) sign = -sign;
   const double u = sign * proportional_integral - params_.kd * mean_velocity_mps();
   offset_m_ = std::clamp(u, -params_.output_limit_m, params_.output_limit_m);
   return offset_m_;

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "core/kinematics.h"
 #include "core/rotation.h"
+#include "core/test_defect.h"
 
 namespace tacsim::estimator {
 namespace {
@@ -98,6 +100,7 @@ void TactileOdometry::Reset() noexcept {
   contact_losses_ = 0;
   joints_ = JointSample{};
   ee_attitude_ = AttitudeSample{};
+  newest_ee_attitude_ = AttitudeSample{};
   body_attitude_ = AttitudeSample{};
   joint_samples_ = 0;
   ee_attitude_samples_ = 0;
@@ -126,7 +129,9 @@ void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
 }
 
 void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
-  ee_attitude_ = sample;
+  const bool stale = core::TestDefectActive(core::TestDefect::kStalePhiSample);
+  ee_attitude_ = stale && ee_attitude_samples_ > 0 ? newest_ee_attitude_ : sample;
+  newest_ee_attitude_ = sample;
   ++ee_attitude_samples_;
 }
 
@@ -160,10 +165,12 @@ double TactileOdometry::HeadingRad() const { return ee_attitude_.phi_rad + phi_o
 
 void TactileOdometry::StartSegment() {
   // the filters start from a ball at rest under the current heading
-  median_x_.Reset(params_.median_window, 0);
-  median_z_.Reset(params_.median_window, 0);
-  median_fused_x_.Reset(params_.median_window, 0.0);
-  median_fused_z_.Reset(params_.median_window, 0.0);
+  const int window =
+      core::TestDefectActive(core::TestDefect::kMedianWindowIgnored) ? 1 : params_.median_window;
+  median_x_.Reset(window, 0);
+  median_z_.Reset(window, 0);
+  median_fused_x_.Reset(window, 0.0);
+  median_fused_z_.Reset(window, 0.0);
   heading_history_rad_.fill(HeadingRad());
   pitch_history_rad_.fill(ee_attitude_.theta_rad);
   heading_next_ = 0;
@@ -275,8 +282,9 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
 
   // eq 2: increments from the cumulative counts; the first sample ever is only a baseline
   const bool first_sample = !has_prev_counts_;
-  const int64_t m_raw_x = first_sample ? 0 : sample.counts_x - prev_counts_x_;
-  const int64_t m_raw_z = first_sample ? 0 : sample.counts_z - prev_counts_z_;
+  int64_t m_raw_x = first_sample ? 0 : sample.counts_x - prev_counts_x_;
+  int64_t m_raw_z = first_sample ? 0 : sample.counts_z - prev_counts_z_;
+  if (core::TestDefectActive(core::TestDefect::kTrackballAxesSwapped)) std::swap(m_raw_x, m_raw_z);
   prev_counts_x_ = sample.counts_x;
   prev_counts_z_ = sample.counts_z;
   has_prev_counts_ = true;
@@ -302,7 +310,9 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   const double theta_rad = joints_.theta_rad;
   const Eigen::Matrix3d R_SB = Rz(-theta_rad) * Ry(tilt.phi_rad) * Rx(tilt.theta_rad);
   // eqs 5-7
-  const Eigen::Matrix3d R_SB_arm = params_.ik_use_tilt ? R_SB : Rz(-theta_rad);
+  const bool use_tilt =
+      params_.ik_use_tilt && !core::TestDefectActive(core::TestDefect::kIkTiltDropped);
+  const Eigen::Matrix3d R_SB_arm = use_tilt ? R_SB : Rz(-theta_rad);
   const Eigen::Vector3d p_SB =
       BodyFromTcp(params_.geometry, p_SO_, R_SB_arm, joints_.d_m, theta_rad);
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/test_defect.h"
+
 namespace tacsim::faults {
 namespace {
 
@@ -107,7 +109,7 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
           if (!Includes(entry.ball, b) || !(entry.slip.severity() > slip_severity[b])) continue;
           slip_severity[b] = entry.slip.severity();
           BallPhysicsOverride& ball = physics_faults_.ball[b];
-          ball.active = lost;
+          ball.active = lost && !core::TestDefectActive(core::TestDefect::kSlipNotInjected);
           ball.friction = 0.0;
           ball.damping_nmspr = kSlipBrakeNmspr;
         }

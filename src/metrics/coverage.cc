@@ -1,5 +1,7 @@
 #include "metrics/coverage.h"
 
+#include "core/test_defect.h"
+
 namespace tacsim::metrics {
 namespace {
 
@@ -11,11 +13,14 @@ void ForEachWindow(const std::vector<CoverageSample>& samples, const CoveragePar
   double window_true = 0.0, window_odom = 0.0;
   bool functional = true;
   size_t window_begin = 1;
+  const double min_compression_m = core::TestDefectActive(core::TestDefect::kCoverageThreshold2p5mm)
+                                       ? 0.0025
+                                       : params.min_compression_m;
   for (size_t i = 1; i < samples.size(); ++i) {
     const CoverageSample& sample = samples[i];
     window_true += (sample.p_true - samples[i - 1].p_true).norm();
     window_odom += (sample.p_est - samples[i - 1].p_est).norm();
-    functional = functional && sample.d_m < -params.min_compression_m && sample.est_valid;
+    functional = functional && sample.d_m < -min_compression_m && sample.est_valid;
     // the partial window at the end counts too
     if (window_true >= params.window_m || i + 1 == samples.size()) {
       visit(window_begin, i, window_true,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/rotation.h"
+#include "core/test_defect.h"
 #include "sensors/sensor_rate.h"
 #include "sensors/so3.h"
 
@@ -94,9 +95,17 @@ bool TrackballSensor::Update(const Truth& truth, Tick tick, const TrackballFault
       travel_x_m += sigma_m * noise_x;
       travel_z_m += sigma_m * noise_z;
     }
-    const double gain = params_.scale_factor * faults.increment_scale * counts_per_m_;
+    const bool tick_loss_ignored =
+        faults.increment_scale == 0.0 &&
+        core::TestDefectActive(core::TestDefect::kTickLossEffectDisabled);
+    const double increment_scale = tick_loss_ignored ? 1.0 : faults.increment_scale;
+    const double gain = params_.scale_factor * increment_scale * counts_per_m_;
     accum_x_ += gain * travel_x_m;
     accum_z_ += gain * travel_z_m;
+    if (core::TestDefectActive(core::TestDefect::kTrackballRemainderDropped)) {
+      accum_x_ = std::trunc(accum_x_);
+      accum_z_ = std::trunc(accum_z_);
+    }
   }
   q_PBall_prev_ = q_PBall;
   has_prev_ = true;
@@ -108,7 +117,9 @@ bool TrackballSensor::Update(const Truth& truth, Tick tick, const TrackballFault
     DeliverPacket();
   }
 
-  if (!publish_rate_.Due(tick) || faults.drop_sample) return false;
+  const bool drop =
+      faults.drop_sample && !core::TestDefectActive(core::TestDefect::kSampleDropEffectDisabled);
+  if (!publish_rate_.Due(tick) || drop) return false;
   sample->t_us = clock_.ToMicros(tick);
   sample->counts_x = driver_x_;
   sample->counts_z = driver_z_;

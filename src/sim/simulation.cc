@@ -74,12 +74,11 @@ static VehiclePlant MakePlant(const Scenario& scenario) {
   }
 }
 
-Simulation::Simulation(const Scenario& scenario, EstimatorSabotage sabotage)
+Simulation::Simulation(const Scenario& scenario)
     : scenario_(ApplyRandomization(scenario, &randomization_)),
-      sabotage_(sabotage),
       plant_(MakePlant(scenario_)),
       sensors_(scenario_.sensors, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
-      odometry_(SabotagedParams(scenario_.estimator, sabotage_)),
+      odometry_(DefectiveEstimatorParams(scenario_.estimator)),
       mission_(scenario_.mission, scenario_.estimator.geometry),
       state_filter_(scenario_.flight_control.velocity_filter_hz),
       flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_.vehicle)),
@@ -269,7 +268,7 @@ bool Simulation::Step() {
   const sensors::SensorReadings& s = sensors_.latest();
   if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
   if (sensors_.updated().mocap_body) state_filter_.OnMocap(s.mocap_body);
-  if (sensors_.joints_new()) odometry_.OnJoints(SabotagedJoints(s.joints, sabotage_));
+  if (sensors_.joints_new()) odometry_.OnJoints(DefectiveJoints(s.joints));
   if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
   if (sensors_.updated().body_attitude) odometry_.OnBodyAttitude(s.body_attitude);
 

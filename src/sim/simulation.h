@@ -26,7 +26,7 @@
 #include "metrics/run_log.h"
 #include "scenario/scenario.h"
 #include "sensors/sensor_suite.h"
-#include "sim/estimator_sabotage.h"
+#include "sim/estimator_defects.h"
 #include "sim/fault_physics.h"
 #include "sim/vehicle_plant.h"
 
@@ -73,9 +73,9 @@ Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn);
 class Simulation {
  public:
   /// Builds the model and all components; throws std::runtime_error / std::invalid_argument on a
-  /// bad model or parameters. `sabotage` breaks the estimator on purpose (regression self-test).
-  explicit Simulation(const Scenario& scenario,
-                      EstimatorSabotage sabotage = EstimatorSabotage::kNone);
+  /// bad model or parameters. A test defect (core/test_defect.h) of the estimator's
+  /// configuration or inputs is applied here (sim/estimator_defects.h).
+  explicit Simulation(const Scenario& scenario);
   ~Simulation();
 
   /// Runs until the mission is done, the duration is reached, or the run diverges.
@@ -124,7 +124,6 @@ class Simulation {
   // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;
   Scenario scenario_;
-  EstimatorSabotage sabotage_ = EstimatorSabotage::kNone;
   VehiclePlant plant_;
   sensors::SensorSuite sensors_;
   estimator::TactileOdometry odometry_;

@@ -16,13 +16,16 @@ foreach(source IN LISTS sources)
     endif()
   endforeach()
 endforeach()
-# test switches belong to the simulator (src/sim/estimator_sabotage.h), never to onboard code
+# onboard code reaches the environment only through the mutation check's defect switch
+# (src/core/test_defect.*: one variable, read once); any other test switch or getenv belongs to
+# src/sim or src/app
 file(GLOB onboard_files ${SRC}/estimator/* ${SRC}/control/* ${SRC}/core/*)
+list(FILTER onboard_files EXCLUDE REGEX "/core/test_defect\\.(h|cc)$")
 foreach(file IN LISTS onboard_files)
-  file(STRINGS "${file}" test_only REGEX "[Ss]abotage|TACSIM_TEST_")
+  file(STRINGS "${file}" test_only REGEX "[Ss]abotage|TACSIM_TEST_|getenv")
   if(test_only)
-    message(FATAL_ERROR "${file} holds a test-only switch (move it to src/sim or src/app): "
-                        "${test_only}")
+    message(FATAL_ERROR "${file} holds a test-only switch (use core/test_defect.h, or move it "
+                        "to src/sim or src/app): ${test_only}")
   endif()
 endforeach()
 string(REPLACE "|" ";" links "${LINKS}")

@@ -2,7 +2,7 @@
 # (the golden check's self-test) the estimator is broken on purpose and the compare must fail.
 file(REMOVE_RECURSE ${OUT})
 if(BREAK)
-  set(ENV{TACSIM_TEST_BREAK_ESTIMATOR} ${BREAK})
+  set(ENV{TACSIM_TEST_DEFECT} ${BREAK})
 endif()
 execute_process(COMMAND ${TACSIM} run ${SCENARIO} --seed ${SEED} --out ${OUT}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

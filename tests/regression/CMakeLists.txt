@@ -23,11 +23,11 @@ set(_subset ${_scenarios}/paper_set2_nominal.yaml,${_scenarios}/paper_set4_nomin
 foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset_2deg;off_track_pct")
   list(GET _case 0 _break)
   list(GET _case 1 _metric)
-  add_test(NAME regression.catches_broken_estimator_${_break}
+  add_test(NAME regression.catches_defect_${_break}
     COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
             -DOUT=${_out}/broken_${_break} -DEXPECT=fail -DBREAK=${_break} -DMUST_FAIL=${_metric}
             -P ${_check})
-  list(APPEND _broken regression.catches_broken_estimator_${_break})
+  list(APPEND _broken regression.catches_defect_${_break})
 endforeach()
 
 # the paper campaign with its slip schedule: the functional-window fit finds the trackball scale

@@ -1,11 +1,11 @@
 # Runs a batch of SCENARIOS (a ';'-list) and `tacsim check` on it.
 #   EXPECT=pass   every run finishes ok and meets its expect: bands (exit 0)
-#   EXPECT=fail   with TACSIM_TEST_BREAK_ESTIMATOR=${BREAK}: every run finishes ok, and `tacsim
+#   EXPECT=fail   with TACSIM_TEST_DEFECT=${BREAK}: every run finishes ok, and `tacsim
 #                 check` exits 1 with a failed band in every run, among them one matching
 #                 MUST_FAIL (a regex on the metric name)
 file(REMOVE_RECURSE ${OUT})
 if(BREAK)
-  set(ENV{TACSIM_TEST_BREAK_ESTIMATOR} ${BREAK})
+  set(ENV{TACSIM_TEST_DEFECT} ${BREAK})
 endif()
 string(REPLACE "," ";" scenarios "${SCENARIOS}")
 execute_process(COMMAND ${TACSIM} batch ${scenarios} -j 2 --out ${OUT}

@@ -12,8 +12,8 @@ tacsim_add_test(NAME loop_alloc_tests
   SOURCES loop_alloc_test.cc
   LIBS tacsim_sim tacsim_scenario
   LABELS integration)
-# the regression self-test's estimator defects, applied by the simulator to the estimator's inputs
+# the mutation check's estimator-configuration defects, applied by the simulator
 tacsim_add_test(NAME sim_unit_tests
-  SOURCES estimator_sabotage_test.cc
+  SOURCES estimator_defects_test.cc
   LIBS tacsim_sim
   LABELS unit)
