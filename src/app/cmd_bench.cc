@@ -97,23 +97,33 @@ int RunBench(const BenchOptions& options) {
   // deterministic: it flies the very stretch the timed loop flies), so its bookkeeping is never
   // billed to either loop
   sim::BareStepTimer bare(simulation.plant().world(), options.steps);
+  // the same replay on the reference variant: only the balls and the legs can collide
+  sim::BareStepTimer reference(simulation.plant().world(), options.steps,
+                               sim::BareStepTimer::Collisions::kReference);
   {
     sim::Simulation recording(scenario);
     FlyToFollow(&recording);
     for (int64_t i = 0; i < options.steps && recording.Step(); ++i) {
       bare.Record(recording.plant().world());
+      reference.Record(recording.plant().world());
     }
   }
   // the full loop, the unlogged loop and the bare loop in turns, each going first in one turn of
   // three, so a disturbance from other processes falls on all of them alike
-  LoopTime full, no_log, bare_time;
-  const auto time_bare = [&](int64_t steps) {
+  LoopTime full, no_log, bare_time, reference_time;
+  const auto time_replay = [](sim::BareStepTimer* timer, int64_t steps, LoopTime* time) {
     const double cpu_start_s = ThreadCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
-    const int64_t done = bare.ReplayNext(steps);
-    bare_time.wall_s += Seconds(start);
-    bare_time.cpu_s += ThreadCpuSeconds() - cpu_start_s;
-    bare_time.steps += done;
+    const int64_t done = timer->ReplayNext(steps);
+    time->wall_s += Seconds(start);
+    time->cpu_s += ThreadCpuSeconds() - cpu_start_s;
+    time->steps += done;
+    return done;
+  };
+  // the reference replay follows every bare one, so both see the same disturbances
+  const auto time_bare = [&](int64_t steps) {
+    const int64_t done = time_replay(&bare, steps, &bare_time);
+    time_replay(&reference, done, &reference_time);
     return done;
   };
   for (int64_t turn = 0; full.steps < options.steps; ++turn) {
@@ -143,6 +153,10 @@ int RunBench(const BenchOptions& options) {
   const double ratio = (bare_time.cpu_s / bare_time.steps) / (full.cpu_s / full.steps);
   const double ratio_wall = steps_per_s / bare_steps_per_s;
   const double unlogged_steps_per_s = no_log.steps / no_log.wall_s;
+  const double reference_bare_steps_per_s = reference_time.steps / reference_time.wall_s;
+  // the flight model's step time over the reference's (CPU time): 1 = no collision work wasted
+  const double model_cost_vs_reference =
+      (bare_time.cpu_s / bare_time.steps) / (reference_time.cpu_s / reference_time.steps);
   // extra CPU time per step of the logged loop over the unlogged one
   const double logging_cost_pct =
       100.0 * ((full.cpu_s / full.steps) / (no_log.cpu_s / no_log.steps) - 1.0);
@@ -154,6 +168,8 @@ int RunBench(const BenchOptions& options) {
   j["bare_steps_per_s"] = bare_steps_per_s;
   j["ratio"] = ratio;
   j["ratio_wall"] = ratio_wall;
+  j["reference_bare_steps_per_s"] = reference_bare_steps_per_s;
+  j["model_cost_vs_reference"] = model_cost_vs_reference;
   j["steps_per_s_no_log"] = unlogged_steps_per_s;
   j["logging_cost_pct"] = logging_cost_pct;
   j["realtime_factor"] = steps_per_s * dt_s;
@@ -165,9 +181,12 @@ int RunBench(const BenchOptions& options) {
   } else {
     std::cout << "full SIL loop: " << steps_per_s << " steps/s (" << steps_per_s * dt_s
               << "x real time)\nbare mj_step: " << bare_steps_per_s << " steps/s\nratio " << ratio
-              << " (CPU time per step; wall clock " << ratio_wall << "), peak RSS "
-              << usage.ru_maxrss / 1024.0 << " MB\nlogging off: " << unlogged_steps_per_s
-              << " steps/s (logging costs " << logging_cost_pct << " %)\n";
+              << " (CPU time per step; wall clock " << ratio_wall
+              << ")\nreference model (only balls and legs collide): " << reference_bare_steps_per_s
+              << " steps/s; the flight model's step costs " << model_cost_vs_reference
+              << "x the reference's\npeak RSS " << usage.ru_maxrss / 1024.0
+              << " MB\nlogging off: " << unlogged_steps_per_s << " steps/s (logging costs "
+              << logging_cost_pct << " %)\n";
   }
   return 0;
 }

@@ -13,8 +13,14 @@ namespace tacsim::sim {
 
 class BareStepTimer {
  public:
+  enum class Collisions {
+    kAsBuilt,    ///< the flight model as compiled
+    kReference,  ///< a copy in which only the balls (with the wall) and the legs (with the
+                 ///< floor) can collide: the physical minimum of the collision work
+  };
   /// Snapshots `world`'s state; reserves room for `steps` recorded commands.
-  BareStepTimer(const MujocoWorld& world, int64_t steps);
+  BareStepTimer(const MujocoWorld& world, int64_t steps,
+                Collisions collisions = Collisions::kAsBuilt);
   ~BareStepTimer();
   BareStepTimer(const BareStepTimer&) = delete;
   BareStepTimer& operator=(const BareStepTimer&) = delete;
@@ -28,6 +34,7 @@ class BareStepTimer {
   int64_t recorded_steps() const { return static_cast<int64_t>(ctrl_.size() / nu_); }
 
  private:
+  mjModel* reference_model_ = nullptr;  ///< owned copy for Collisions::kReference
   const mjModel* model_;
   mjData* snapshot_;
   int nu_;

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "sim/wall_clearance.h"
+
 namespace tacsim::sim {
 namespace {
 
@@ -94,14 +96,7 @@ void ExtractTruth(const MujocoWorld& world, Truth* truth) {
   for (int i = 0; i < 2; ++i) f_W += truth->ball[i].normal_force_n * R_W_wall.col(1);
   truth->f_contact_W = f_W;
 
-  truth->vehicle_touches_wall = false;
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& contact = d->contact[i];
-    const int other = contact.geom1 == ids.wall_geom   ? contact.geom2
-                      : contact.geom2 == ids.wall_geom ? contact.geom1
-                                                       : -1;
-    if (other >= 0 && m->geom_bodyid[other] == ids.body) truth->vehicle_touches_wall = true;
-  }
+  truth->vehicle_touches_wall = VehicleWallPenetration(m, d, ids) > 0.0;
 
   truth->p_W_wall = Vec3Map(d->xpos + 3 * ids.wall);
   truth->q_W_wall = Eigen::Quaterniond(R_W_wall);

@@ -3,7 +3,8 @@ execute_process(COMMAND ${TACSIM} bench --json --steps 2000 RESULT_VARIABLE rc
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tacsim bench exited ${rc}: ${err}")
 endif()
-foreach(key steps_per_s bare_steps_per_s ratio ratio_wall realtime_factor peak_rss_mb)
+foreach(key steps_per_s bare_steps_per_s reference_bare_steps_per_s model_cost_vs_reference ratio
+            ratio_wall realtime_factor peak_rss_mb)
   string(JSON value ERROR_VARIABLE json_error GET "${out}" ${key})
   if(json_error)
     message(FATAL_ERROR "bench JSON lacks '${key}': ${out}")

@@ -1,0 +1,103 @@
+// Integration: the geometric wall-crash check (sim/wall_clearance.h) agrees with MuJoCo's own
+// narrow phase. The flight model lets the vehicle's frame, rotor disks and legs collide with the
+// floor only; here a copy of the model lets them collide with the wall again, and for vehicle
+// poses all around the wall the check must say "touching" exactly when MuJoCo finds a contact.
+#include "sim/wall_clearance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "core/rotation.h"
+#include "flight_rig.h"
+
+namespace tacsim::sim {
+namespace {
+
+// true when MuJoCo, with the vehicle allowed to collide with the wall, finds a vehicle-wall contact
+bool MujocoFindsAVehicleWallContact(const mjModel* m, const mjData* d, const ModelIds& ids) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int other = c.geom1 == ids.wall_geom ? c.geom2 : c.geom2 == ids.wall_geom ? c.geom1 : -1;
+    if (other >= 0 && m->geom_bodyid[other] == ids.body) return true;
+  }
+  return false;
+}
+
+TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
+  VehiclePlant plant(testing::DefaultSpec());
+  const MujocoWorld& world = plant.world();
+  const ModelIds& ids = world.ids();
+  // the same model with the vehicle's collision geoms colliding with the wall's bit too
+  mjModel* m = mj_copyModel(nullptr, world.model());
+  mjData* d = mj_makeData(m);
+  int vehicle_geoms = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == ids.body && m->geom_contype[g] != 0) {
+      m->geom_conaffinity[g] |= m->geom_contype[ids.wall_geom];
+      ++vehicle_geoms;
+    }
+  }
+  ASSERT_EQ(vehicle_geoms, 9) << "frame box, four rotor disks, four legs";
+  // the wall's surface, its outward normal and up direction from the compiled model
+  mj_forward(m, d);
+  const Eigen::Matrix3d R_WWall = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      d->geom_xmat + 9 * ids.wall_geom);
+  const Eigen::Vector3d n_W = R_WWall.col(1);
+  const Eigen::Vector3d p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
+
+  RandomStream rng(7, 0);
+  int touching = 0, clear = 0, compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    // the body centre 0.02-0.40 m in front of the surface, 1 m up, any yaw, tilts to 30 deg
+    const double distance_m = 0.02 + 0.38 * rng.Uniform();
+    const double along_m = -0.5 + rng.Uniform();
+    const Eigen::Vector3d p_WB =
+        p_W_surface + distance_m * n_W + along_m * R_WWall.col(0) + Eigen::Vector3d(0.0, 0.0, 1.0);
+    const Eigen::Quaterniond q_WB(Rz(2.0 * kPi * rng.Uniform()) *
+                                  Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
+                                  Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad));
+    mj_resetData(m, d);
+    for (int k = 0; k < 3; ++k) d->qpos[ids.root_qpos + k] = p_WB[k];
+    d->qpos[ids.root_qpos + 3] = q_WB.w();
+    d->qpos[ids.root_qpos + 4] = q_WB.x();
+    d->qpos[ids.root_qpos + 5] = q_WB.y();
+    d->qpos[ids.root_qpos + 6] = q_WB.z();
+    mj_forward(m, d);
+    const double penetration_m = VehicleWallPenetration(m, d, ids);
+    // MuJoCo's convex solver (MPR) decides a grazing touch within its tolerance either way
+    if (std::abs(penetration_m) < 2e-4) continue;
+    ++compared;
+    const bool mujoco = MujocoFindsAVehicleWallContact(m, d, ids);
+    (penetration_m > 0.0 ? touching : clear)++;
+    EXPECT_EQ(penetration_m > 0.0, mujoco)
+        << "trial " << trial << ": body " << distance_m << " m from the wall, penetration "
+        << penetration_m << " m, MuJoCo contact " << mujoco;
+  }
+  EXPECT_GT(touching, 300) << "poses that touch the wall";
+  EXPECT_GT(clear, 300) << "poses that clear the wall";
+  EXPECT_GT(compared, 2900) << "poses compared";
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+TEST(WallClearance, TheFlightModelLetsOnlyTheBallsTouchTheWall) {
+  VehiclePlant plant(testing::DefaultSpec());
+  const mjModel* m = plant.world().model();
+  const ModelIds& ids = plant.world().ids();
+  const int wall = ids.wall_geom;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const bool collides = (m->geom_contype[g] & m->geom_conaffinity[wall]) != 0 ||
+                          (m->geom_contype[wall] & m->geom_conaffinity[g]) != 0;
+    const bool ball = g == ids.ball_geom[0] || g == ids.ball_geom[1];
+    // the floor and the wall are static (MuJoCo never pairs two of them); the rest is the vehicle
+    const bool on_vehicle = m->geom_bodyid[g] != 0 && m->geom_bodyid[g] != ids.wall;
+    if (on_vehicle) {
+      EXPECT_EQ(collides, ball) << "vehicle geom " << g << " against the wall";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tacsim::sim
