@@ -46,6 +46,14 @@ void PrintBenchmark(const render::VideoOptions& options, const render::VideoReco
       render_s > 0 ? frames / render_s : 0.0,
       render_s + stats.encode_s > 0 ? frames / (render_s + stats.encode_s) : 0.0, stats.setup_s,
       sim_wall_s, total_wall_s);
+  if (!options.compare_frame) return;
+  const double compare_s = stats.compare_scene_s + stats.compare_read_s;
+  std::printf(
+      "  previous defaults (floor grid %.2g m), the same frames in turns: scene %.2f ms, "
+      "readPixels %.2f ms, %.1f fps; the chosen options render %.2fx as fast\n",
+      options.compare_frame->floor_grid_m, 1e3 * stats.compare_scene_s / frames,
+      1e3 * stats.compare_read_s / frames, compare_s > 0 ? frames / compare_s : 0.0,
+      render_s > 0 ? compare_s / render_s : 0.0);
 }
 
 int RenderScenario(const RenderCommandOptions& options) {
@@ -61,6 +69,8 @@ int RenderScenario(const RenderCommandOptions& options) {
   video.mp4_path = options.out;
   video.png_dir = options.png_dir;
   video.allow_no_output = options.benchmark;
+  // the benchmark also times the previous defaults, frame by frame, in the same run
+  if (options.benchmark) video.compare_frame = render::PreviousDefaults(video.frame);
 
   render::RenderError error;
   std::unique_ptr<render::VideoRecorder> recorder =

@@ -52,6 +52,11 @@ void AddFrameArgs(CLI::App* command, FrameArgs* args, const std::vector<std::str
   command->add_option("--quality", args->quality, "fast (no shadows, no MSAA) or high")
       ->check(CLI::IsMember({"fast", "high"}))
       ->capture_default_str();
+  command
+      ->add_option("--floor-grid", args->floor_grid_m,
+                   "grid spacing the floor is drawn with [m] (0.1 = the model's own, slower)")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
 }
 
 #if TACSIM_HAVE_RENDER
@@ -62,6 +67,7 @@ render::FrameOptions ToFrameOptions(const FrameArgs& args) {
   frame.fps = args.fps;
   frame.camera = *render::ParseCameraMode(args.camera);
   frame.quality = *render::ParseQuality(args.quality);
+  frame.floor_grid_m = args.floor_grid_m;
   return frame;
 }
 #endif

@@ -34,13 +34,15 @@ void AddScenarioArgs(CLI::App* command, ScenarioArgs* args);
 /// The Simulation of the scenario; nullptr after printing `command: problem` (exit status 2).
 std::unique_ptr<sim::Simulation> LoadSimulation(const ScenarioArgs& args, const char* command);
 
-/// --camera, --quality, --width, --height, --fps as given (defaults: the initial values).
+/// --camera, --quality, --width, --height, --fps, --floor-grid as given (defaults: the initial
+/// values).
 struct FrameArgs {
   std::string camera = "side";
   std::string quality = "fast";
   int width = 640;
   int height = 480;
   double fps = 30.0;
+  double floor_grid_m = 2.0;  ///< render::FrameOptions::floor_grid_m
 };
 
 /// Adds the frame arguments to `command`; `cameras` are the accepted --camera values, `surface`

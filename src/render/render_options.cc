@@ -18,6 +18,12 @@ const char* ToString(CameraMode mode) {
 
 const char* ToString(Backend backend) { return backend == Backend::kEgl ? "egl" : "osmesa"; }
 
+FrameOptions PreviousDefaults(const FrameOptions& frame) {
+  FrameOptions previous = frame;
+  previous.floor_grid_m = 0.1;
+  return previous;
+}
+
 const char* ToString(Quality quality) { return quality == Quality::kHigh ? "high" : "fast"; }
 
 std::optional<CameraMode> ParseCameraMode(const std::string& text) {

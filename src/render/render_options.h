@@ -40,6 +40,14 @@ struct FrameOptions {
   Quality quality = Quality::kFast;
   bool text_panel = true;  ///< time, mission state, d, theta, odometry error
   bool paths = true;       ///< true and estimated TCP paths, contact-force arrow
+  /// Grid spacing the floor plane is drawn with [m] (MJCF plane size[2], rendering only): the
+  /// model's 0.1 m makes llvmpipe draw 360 000 quads; under directional lights a flat plane
+  /// looks the same at 2 m, at half the frame time (docs/render.md "Speed").
+  double floor_grid_m = 2.0;
 };
+
+/// The frame options `tacsim render --benchmark` times beside the chosen ones: the defaults
+/// before 2026-12-17 (floor grid 0.1 m), so a speed-up is measured in one run.
+FrameOptions PreviousDefaults(const FrameOptions& frame);
 
 }  // namespace tacsim::render

@@ -76,6 +76,10 @@ std::unique_ptr<SceneRenderer> SceneRenderer::Create(const mjModel* m, int frame
   copy->vis.global.offwidth = std::max(options.width, 16);
   copy->vis.global.offheight = std::max(options.height, 16);
   copy->vis.quality.offsamples = options.quality == Quality::kHigh ? 4 : 0;
+  const int floor = mj_name2id(copy, mjOBJ_GEOM, "floor");
+  if (floor >= 0 && copy->geom_type[floor] == mjGEOM_PLANE) {
+    copy->geom_size[3 * floor + 2] = options.floor_grid_m;
+  }
   // the sun grazes the wall; a brighter headlight keeps the wall and the drone readable
   const float headlight_ambient[3] = {0.25f, 0.25f, 0.25f};
   const float headlight_diffuse[3] = {0.55f, 0.55f, 0.55f};

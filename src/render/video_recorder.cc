@@ -84,6 +84,15 @@ std::unique_ptr<VideoRecorder> VideoRecorder::Create(const sim::Simulation& simu
     *error = RenderError::Make(RenderFailure::kUnavailable, message);
     return nullptr;
   }
+  if (options.compare_frame) {
+    recorder->compare_renderer_ =
+        SceneRenderer::Create(m, mjFB_OFFSCREEN, *options.compare_frame, &message);
+    if (!recorder->compare_renderer_) {
+      *error = RenderError::Make(RenderFailure::kUnavailable, message);
+      return nullptr;
+    }
+    recorder->compare_pixels_.assign(static_cast<size_t>(frame.width) * frame.height * 3, 0);
+  }
   if (!options.mp4_path.empty()) {
     recorder->ffmpeg_ =
         FfmpegPipe::Open(options.mp4_path, frame.width, frame.height, frame.fps, &message);
@@ -128,10 +137,20 @@ void VideoRecorder::RenderFrame(const sim::Simulation& simulation) {
   const Truth& truth = simulation.plant().truth();
   const FrameOptions& frame = options_.frame;
   const mjrRect viewport{0, 0, frame.width, frame.height};
-  auto start = Clock::now();
   const CameraPose camera =
       rig_->Update(frame.camera, truth.p_WB, 1e-6 * static_cast<double>(truth.t_us));
-  renderer_->Render(viewport, simulation.plant().world().data(), camera, &overlay_);
+  mjData* d = simulation.plant().world().data();
+  auto start = Clock::now();
+  if (compare_renderer_) {
+    // first, so the frame that is kept is the last one drawn into the buffer
+    compare_renderer_->Render(viewport, d, camera, &overlay_);
+    stats_.compare_scene_s += SecondsSince(start);
+    start = Clock::now();
+    compare_renderer_->ReadPixels(viewport, compare_pixels_.data());
+    stats_.compare_read_s += SecondsSince(start);
+    start = Clock::now();
+  }
+  renderer_->Render(viewport, d, camera, &overlay_);
   stats_.scene_s += SecondsSince(start);
   start = Clock::now();
   renderer_->ReadPixels(viewport, pixels_.data());

@@ -32,6 +32,9 @@ struct VideoOptions {
   std::string png_dir;   ///< empty: no PNG frames (frame_000000.png, ...)
   /// Neither MP4 nor PNG: frames are rendered and read back, then dropped (benchmarks).
   bool allow_no_output = false;
+  /// Benchmarks: every frame is also rendered and read back with these options first (never
+  /// written), timed into RenderStats::compare_*.
+  std::optional<FrameOptions> compare_frame;
   /// The fixed camera of frame.camera == kFree (default: the top framing); kept in front of the
   /// wall like every other camera.
   std::optional<CameraPose> free_camera;
@@ -40,10 +43,12 @@ struct VideoOptions {
 /// Where the time of a recording went (wall clock, for --benchmark; never used in the run).
 struct RenderStats {
   int64_t frames = 0;
-  double scene_s = 0.0;   ///< mjv_updateScene + overlays + mjr_render + text
-  double read_s = 0.0;    ///< mjr_readPixels (includes the llvmpipe flush)
-  double encode_s = 0.0;  ///< pipe to ffmpeg and PNG files
-  double setup_s = 0.0;   ///< context, mjr_makeContext, ffmpeg start
+  double scene_s = 0.0;          ///< mjv_updateScene + overlays + mjr_render + text
+  double read_s = 0.0;           ///< mjr_readPixels (includes the llvmpipe flush)
+  double encode_s = 0.0;         ///< pipe to ffmpeg and PNG files
+  double setup_s = 0.0;          ///< context, mjr_makeContext, ffmpeg start
+  double compare_scene_s = 0.0;  ///< the same for VideoOptions::compare_frame
+  double compare_read_s = 0.0;
 };
 
 /// Simulated time [us] of frame `index` at `fps`: the first tick at or after index / fps.
@@ -79,6 +84,8 @@ class VideoRecorder {
   // declared before the renderer: the renderer's GL objects go first
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<SceneRenderer> renderer_;
+  std::unique_ptr<SceneRenderer> compare_renderer_;
+  std::vector<unsigned char> compare_pixels_;
   std::unique_ptr<FfmpegPipe> ffmpeg_;
   std::unique_ptr<CameraRig> rig_;
   RunOverlay overlay_;

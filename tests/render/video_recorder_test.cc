@@ -52,8 +52,7 @@ class RecordedRun : public ::testing::Test {
   static void SetUpTestSuite() {
     recording_ = new Recording();
     // ctest runs every case as its own process, possibly in parallel: one folder per process
-    const fs::path dir =
-        fs::path(RENDER_TEST_OUT) / ("recorded_run_" + std::to_string(::getpid()));
+    const fs::path dir = fs::path(RENDER_TEST_OUT) / ("recorded_run_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     recording_->mp4 = (dir / "run.mp4").string();
@@ -201,6 +200,45 @@ TEST(VideoRecorderOptions, RejectsAnOddSizeForH264AndAFrameRateAboveThePhysics) 
   EXPECT_EQ(VideoRecorder::Create(simulation, options, &error), nullptr);
   EXPECT_EQ(error.kind, RenderFailure::kBadOptions);
   EXPECT_FALSE(fs::exists(options.mp4_path));
+}
+
+// the last PNG frame of a 1.5 s recording of the side camera with the floor drawn at `grid_m`
+std::vector<unsigned char> LastSideFrame(double grid_m, RenderError* error) {
+  const fs::path dir = fs::path(RENDER_TEST_OUT) /
+                       ("floor_grid_" + std::to_string(::getpid()) + "_" + std::to_string(grid_m));
+  fs::remove_all(dir);
+  sim::Simulation simulation(ShortScenario());
+  VideoOptions options;
+  options.png_dir = dir.string();
+  options.frame.fps = 2.0;
+  options.frame.floor_grid_m = grid_m;
+  std::unique_ptr<VideoRecorder> recorder = VideoRecorder::Create(simulation, options, error);
+  if (!recorder) return {};
+  while (simulation.Step()) recorder->OnTick(simulation);
+  recorder->Close(error);
+  std::vector<unsigned char> rgb;
+  int width = 0, height = 0;
+  std::string message;
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%06d.png",
+                static_cast<int>(recorder->frames_written() - 1));
+  EXPECT_TRUE(ReadPng((dir / name).string(), &rgb, &width, &height, &message)) << message;
+  return rgb;
+}
+
+TEST(FloorGrid, TheFastDefaultLooksLikeTheModelsOwnGrid) {
+  // the default draws the floor plane with 2 m quads instead of the model's 0.1 m (half the frame
+  // time in llvmpipe); under directional lights a flat plane must look the same
+  EXPECT_EQ(FrameOptions{}.floor_grid_m, 2.0) << "default floor grid [m]";
+  EXPECT_EQ(PreviousDefaults(FrameOptions{}).floor_grid_m, 0.1) << "previous floor grid [m]";
+  RenderError error;
+  const std::vector<unsigned char> coarse = LastSideFrame(2.0, &error);
+  if (error.kind == RenderFailure::kUnavailable) GTEST_SKIP() << error.message;
+  const std::vector<unsigned char> fine = LastSideFrame(0.1, &error);
+  ASSERT_EQ(coarse.size(), fine.size());
+  ASSERT_GT(PixelStdDev(coarse), 10.0) << "the frame is not blank";
+  EXPECT_LT(ChangedPixelShare(coarse, fine, 8), 0.005)
+      << "share of pixels that differ by more than 8 levels between floor grids 2 m and 0.1 m";
 }
 
 }  // namespace
