@@ -8,21 +8,24 @@ namespace tacsim::control {
 struct FlightControlParams {
   double position_rate_hz = 100.0;
   double attitude_rate_hz = 500.0;
-  std::array<double, 3> pos_p{1.5, 1.5, 1.2};          ///< [1/s]
-  std::array<double, 3> vel_p{5.0, 5.0, 6.0};          ///< [1/s]
-  std::array<double, 3> vel_i{4.0, 4.0, 2.0};          ///< [1/s^2]
-  std::array<double, 3> vel_d{0.0, 0.0, 0.0};          ///< [-]
-  double vel_i_limit_mps2 = 3.0;                        ///< anti-windup on the I term
+  std::array<double, 3> pos_p{1.5, 1.5, 1.2};  ///< [1/s]
+  std::array<double, 3> vel_p{5.0, 5.0, 6.0};  ///< [1/s]
+  std::array<double, 3> vel_i{4.0, 4.0, 2.0};  ///< [1/s^2]
+  std::array<double, 3> vel_d{0.0, 0.0, 0.0};  ///< [-]
+  double vel_i_limit_mps2 = 3.0;               ///< anti-windup on the I term
   double max_speed_xy_mps = 1.0;
   double max_speed_z_mps = 0.8;
   double max_tilt_deg = 25.0;
-  std::array<double, 3> att_p{6.5, 6.5, 2.8};           ///< [1/s]
-  std::array<double, 3> rate_p{20.0, 20.0, 8.0};        ///< angular accel per rate error [1/s]
-  std::array<double, 3> rate_i{5.0, 5.0, 2.0};          ///< [1/s^2]
-  std::array<double, 3> rate_d{0.2, 0.2, 0.0};          ///< [-]
+  std::array<double, 3> att_p{6.5, 6.5, 2.8};     ///< [1/s]
+  std::array<double, 3> rate_p{20.0, 20.0, 8.0};  ///< angular accel per rate error [1/s]
+  std::array<double, 3> rate_i{5.0, 5.0, 2.0};    ///< [1/s^2]
+  std::array<double, 3> rate_d{0.2, 0.2, 0.0};    ///< [-]
   double max_rate_rp_dps = 220.0;
   double max_rate_yaw_dps = 60.0;
-  double velocity_filter_hz = 30.0;   ///< low-pass of the mocap-differenced velocity
+  double velocity_filter_hz = 30.0;  ///< low-pass of the mocap-differenced velocity
+  /// Motion capture silent this long in flight: the position feedback is lost and the run fails
+  /// ("position feedback lost"), as PX4 leaves position control when its vision source times out.
+  double mocap_timeout_s = 0.5;
 
   template <typename A>
   void Serialize(A* a) {
@@ -43,6 +46,8 @@ struct FlightControlParams {
     a->Visit("max_rate_rp_dps", &max_rate_rp_dps, "roll/pitch rate limit [deg/s]");
     a->Visit("max_rate_yaw_dps", &max_rate_yaw_dps, "yaw rate limit [deg/s]");
     a->Visit("velocity_filter_hz", &velocity_filter_hz, "velocity estimate low-pass [Hz]");
+    a->Visit("mocap_timeout_s", &mocap_timeout_s,
+             "motion capture silent this long in flight ends the run: position feedback lost [s]");
   }
 };
 

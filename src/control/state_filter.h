@@ -16,6 +16,8 @@ class MocapStateFilter {
   void OnMocap(const MocapSample& body);
   void OnGyro(int64_t t_us, const Eigen::Vector3d& w_WB_B);
   const VehicleState& state() const { return state_; }
+  /// Microseconds since the last motion-capture sample at `t_us` (-1 before the first one).
+  int64_t MocapAgeMicros(int64_t t_us) const { return has_previous_ ? t_us - previous_.t_us : -1; }
 
  private:
   double velocity_filter_hz_;

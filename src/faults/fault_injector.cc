@@ -140,6 +140,10 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
         sensor_faults_.ee_imu.phi_bias_rad += spec.phi_bias_deg * kDegToRad;
         sensor_faults_.trackball[0].increment_scale *= 1.0 + spec.k_scale_error;
         break;
+      case FaultType::kMocapDropout:
+        sensor_faults_.mocap_body.drop_sample = true;
+        sensor_faults_.mocap_wall.drop_sample = true;
+        break;
     }
   }
 }
@@ -180,6 +184,8 @@ std::string FaultInjector::Describe(const FaultTransition& transition) const {
     case FaultType::kSensorBias:
       text +=
           " phi_bias_deg=" + Num(spec.phi_bias_deg) + " k_scale_error=" + Num(spec.k_scale_error);
+      break;
+    case FaultType::kMocapDropout:
       break;
   }
   return text;

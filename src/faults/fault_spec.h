@@ -11,7 +11,7 @@ namespace tacsim::faults {
 
 struct FaultSpec {
   std::string type;            ///< slip | tick_loss | sample_drop | encoder_read_failure |
-                               ///< contact_loss | sensor_bias
+                               ///< contact_loss | sensor_bias | mocap_dropout
   std::string anchor = "run";  ///< run | contact | path_start: where start_s and end_s count from
   double start_s = 0.0;
   double end_s = -1.0;         ///< < 0: until the end of the run
@@ -26,7 +26,7 @@ struct FaultSpec {
   void Serialize(A* a) {
     a->Visit("type", &type,
              "slip | tick_loss | sample_drop | encoder_read_failure | "
-             "contact_loss | sensor_bias");
+             "contact_loss | sensor_bias | mocap_dropout");
     a->Visit("anchor", &anchor,
              "what start_s and end_s count from: run (t = 0) | contact (first stable contact) | "
              "path_start (the trajectory starts)");

@@ -11,6 +11,7 @@ FaultType ParseFaultType(const std::string& name) {
   if (name == "encoder_read_failure") return FaultType::kEncoderReadFailure;
   if (name == "contact_loss") return FaultType::kContactLoss;
   if (name == "sensor_bias") return FaultType::kSensorBias;
+  if (name == "mocap_dropout") return FaultType::kMocapDropout;
   throw std::invalid_argument("unknown fault type '" + name + "'");
 }
 
@@ -28,6 +29,8 @@ const char* ToString(FaultType type) {
       return "contact_loss";
     case FaultType::kSensorBias:
       return "sensor_bias";
+    case FaultType::kMocapDropout:
+      return "mocap_dropout";
   }
   return "?";
 }

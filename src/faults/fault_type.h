@@ -12,6 +12,7 @@ enum class FaultType {
   kEncoderReadFailure,  ///< rotary read returns raw 0, per joint message
   kContactLoss,         ///< push-off force away from the wall for the window
   kSensorBias,          ///< constant phi_IMU offset and trackball scale error for the window
+  kMocapDropout,        ///< no motion-capture sample (body or wall) reaches the vehicle
 };
 
 /// What a fault window's start_s and end_s count from (`faults[].anchor`).

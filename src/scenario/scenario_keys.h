@@ -20,7 +20,8 @@ inline const std::vector<std::string>& TrajectoryTypes() {
 /// Valid `faults[].type` values.
 inline const std::vector<std::string>& FaultTypes() {
   static const std::vector<std::string> kTypes = {
-      "slip", "tick_loss", "sample_drop", "encoder_read_failure", "contact_loss", "sensor_bias"};
+      "slip",         "tick_loss",   "sample_drop",  "encoder_read_failure",
+      "contact_loss", "sensor_bias", "mocap_dropout"};
   return kTypes;
 }
 

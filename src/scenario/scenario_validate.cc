@@ -267,6 +267,7 @@ void CheckMission(const Scenario& s, Checker* c) {
   if (!(f.max_tilt_deg > 0.0 && f.max_tilt_deg < 90.0)) {
     c->Error("flight_control.max_tilt_deg", "must be in (0, 90), got " + Num(f.max_tilt_deg));
   }
+  c->Positive("flight_control.mocap_timeout_s", f.mocap_timeout_s);
 }
 
 void CheckFaults(const Scenario& s, Checker* c) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/rng.h"
@@ -119,6 +120,21 @@ void Simulation::Fail(const std::string& reason) {
   FlushEvents();  // the events of the run so far come before the failure
   result_.events.push_back({plant_.clock().ToMicros(tick_), "run_failed", reason});
   finished_ = true;
+}
+
+bool Simulation::MocapFresh(int64_t t_us) {
+  // on the ground before take-off and after landing the position loop is not flying
+  if (!started_ || mission_.done()) return true;
+  const int64_t age_us = state_filter_.MocapAgeMicros(t_us);
+  const double timeout_s = scenario_.flight_control.mocap_timeout_s;
+  if (age_us < 0 || 1e-6 * static_cast<double>(age_us) <= timeout_s) return true;
+  char reason[128];
+  std::snprintf(reason, sizeof(reason),
+                "position feedback lost: no motion capture for %.3g s "
+                "(flight_control.mocap_timeout_s)",
+                timeout_s);
+  Fail(reason);
+  return false;
 }
 
 bool Simulation::CheckEnvelope() {
@@ -268,6 +284,7 @@ bool Simulation::Step() {
   const sensors::SensorReadings& s = sensors_.latest();
   if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
   if (sensors_.updated().mocap_body) state_filter_.OnMocap(s.mocap_body);
+  if (!MocapFresh(t_us)) return false;
   if (sensors_.joints_new()) odometry_.OnJoints(DefectiveJoints(s.joints));
   if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
   if (sensors_.updated().body_attitude) odometry_.OnBodyAttitude(s.body_attitude);

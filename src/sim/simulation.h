@@ -120,6 +120,9 @@ class Simulation {
   void FlushEvents();
   void AppendLogRow(const estimator::EstimatorOutput& estimate);
   bool CheckEnvelope();
+  /// False (and the run failed) when the flight has had no motion capture for longer than
+  /// flight_control.mocap_timeout_s.
+  bool MocapFresh(int64_t t_us);
 
   // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;

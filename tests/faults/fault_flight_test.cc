@@ -445,6 +445,46 @@ TEST(FaultFlight, ContactLossIsRecoveredAndCostsCoverage) {
   std::printf("contact loss: coverage %.3f vs nominal %.3f\n", coverage, nominal_coverage);
 }
 
+// the largest distance of the body from its nominal-run position at the same time, over rows in
+// [from_s, to_s)
+double LargestDeviationM(const RunResult& run, const RunResult& nominal, double from_s,
+                         double to_s) {
+  double largest = 0.0;
+  for (size_t i = 0; i < run.log.size() && i < nominal.log.size(); ++i) {
+    const double t_s = 1e-6 * static_cast<double>(run.log[i].t_us);
+    if (t_s < from_s || t_s >= to_s) continue;
+    largest = std::max(largest, (run.log[i].p_WB - nominal.log[i].p_WB).norm());
+  }
+  return largest;
+}
+
+TEST(FaultFlight, ShortMocapDropoutIsFlownThroughBlindAndALongOneEndsTheRun) {
+  const RunResult nominal = Fly(Base());
+  // 0.3 s without motion capture while following: the position loop holds its last state (the
+  // vehicle flies on the stale position), the mission completes and the body comes back
+  Scenario brief = Base();
+  brief.faults.push_back(Fault("mocap_dropout", kWindowStartS, kWindowStartS + 0.3));
+  const RunResult flown = Fly(brief);
+  ExpectCompleted(flown);
+  const double during_m = LargestDeviationM(flown, nominal, kWindowStartS, kWindowStartS + 1.0);
+  const double after_m = LargestDeviationM(flown, nominal, kWindowStartS + 3.0, kWindowEndS);
+  EXPECT_GT(during_m, 1e-4) << "the dropout changed the flight";
+  EXPECT_LT(during_m, 0.05) << "largest body deviation from the nominal run in the dropout [m]";
+  EXPECT_LT(after_m, 0.01) << "largest body deviation 3 s after the dropout [m]";
+  std::printf("mocap dropout 0.3 s: body deviation %.4f m during, %.4f m 3 s after\n", during_m,
+              after_m);
+
+  // 2 s without it: the run fails once the feedback is older than flight_control.mocap_timeout_s
+  Scenario lost = Base();
+  lost.faults.push_back(Fault("mocap_dropout", kWindowStartS, kWindowStartS + 2.0));
+  const RunResult failed = Fly(lost);
+  EXPECT_FALSE(failed.ok) << "a 2 s dropout must end the run";
+  EXPECT_NE(failed.failure.find("position feedback lost"), std::string::npos) << failed.failure;
+  EXPECT_NEAR(failed.failure_time_s, kWindowStartS + 0.5, 0.02)
+      << "the run ends at the timeout after the last sample";
+  EXPECT_FALSE(failed.mission_complete);
+}
+
 bool SameEvents(const RunResult& a, const RunResult& b) {
   if (a.events.size() != b.events.size()) return false;
   for (size_t i = 0; i < a.events.size(); ++i) {

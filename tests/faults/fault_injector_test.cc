@@ -171,6 +171,19 @@ TEST(FaultInjector, ContactLossAsksForThePushOffForce) {
   EXPECT_EQ(injector.physics_faults().push_off_force_n, 0.0);
 }
 
+TEST(FaultInjector, MocapDropoutSilencesBodyAndWallMarkersForItsWindowOnly) {
+  FaultInjector injector({Spec("mocap_dropout", 1.0, 1.5)}, kRateHz, 1);
+  for (Tick tick = 0; tick < 2000; ++tick) {
+    injector.Update(tick, Due(tick));
+    const bool inside = tick >= 1000 && tick < 1500;
+    const sensors::SensorFaults& faults = injector.sensor_faults();
+    EXPECT_EQ(faults.mocap_body.drop_sample, inside) << "body markers at tick " << tick;
+    EXPECT_EQ(faults.mocap_wall.drop_sample, inside) << "wall markers at tick " << tick;
+    EXPECT_FALSE(faults.trackball[0].drop_sample) << "the trackball is untouched";
+    EXPECT_FALSE(faults.body_imu.drop_sample) << "the IMU is untouched";
+  }
+}
+
 TEST(FaultInjector, SlipLosesTractionForItsShareOfEveryPeriodAndBrakesTheBall) {
   for (double severity : {0.0, 0.25, 0.5, 0.8, 1.0}) {
     FaultSpec slip = Spec("slip", 0.3, 2.3);
