@@ -1,13 +1,13 @@
 // tacsim check RUN_DIR|BATCH_DIR ...
-// Evaluates every run's `expect:` bands (its resolved scenario.yaml) on its metrics.json and
-// lists each failed band with the measured value. Exit 0 all pass, 1 a band failed or a run did
-// not finish ok, 2 bad input (no run folder, unreadable files).
-#include <cmath>
-#include <iomanip>
+// Evaluates every run's `expect:` bands (its resolved scenario.yaml) on its metrics.json and, on
+// a batch folder, every scenario's `expect_batch:` bands on summary.json's statistics pooled over
+// its trials; lists each failed band with the measured value. Exit 0 all pass, 1 a band failed
+// or a run did not finish ok, 2 bad input (no run folder, unreadable files).
 #include <iostream>
-#include <sstream>
 
+#include "app/band_line.h"
 #include "app/commands.h"
+#include "app/pooled_check.h"
 #include "app/run_inputs.h"
 #include "metrics/expect_check.h"
 
@@ -23,19 +23,15 @@ struct CheckOptions {
 struct RunVerdict {
   int bands = 0;
   int failed = 0;
+  CheckedRun run;  ///< for the pooled bands of its batch
 };
 
-std::string Value(double value) {
-  if (std::isnan(value)) return "n/a";
-  std::ostringstream s;
-  s << std::setprecision(6) << value;
-  return s.str();
-}
-
-RunVerdict CheckRun(const std::string& dir, const CheckOptions& options) {
+// `in_batch`: the run is checked as part of a batch folder, which checks its expect_batch:
+RunVerdict CheckRun(const std::string& dir, bool in_batch, const CheckOptions& options) {
   const Scenario scenario = LoadRunScenario(dir, {}, "", nullptr);
   const nlohmann::json metrics = LoadMetricsJson(dir);
   RunVerdict verdict;
+  verdict.run = {scenario.name, scenario.expect_batch};
   std::vector<std::string> lines;
   const std::string status = metrics.value("status", std::string("?"));
   if (status != "ok") {
@@ -63,46 +59,66 @@ RunVerdict CheckRun(const std::string& dir, const CheckOptions& options) {
     ++verdict.bands;
     if (!check.pass) ++verdict.failed;
     if (check.pass && !options.verbose) continue;
-    const bool outcome = check.metric == metrics::kMissionOutcomeMetric;
-    std::string line = std::string(check.pass ? "  ok   " : "  FAIL ") + check.metric + " = " +
-                       (outcome && !check.note.empty() ? check.note : Value(check.value));
-    if (!check.bound.empty()) line += ", want " + check.bound;
-    if (!outcome && !check.note.empty()) line += " (" + check.note + ")";
-    lines.push_back(line);
+    lines.push_back(BandLine(check));
   }
   std::cout << dir << ": " << verdict.bands << " bands, " << verdict.failed << " failed";
   if (scenario.expect.empty()) std::cout << " (the scenario has no expect: bands)";
+  if (!in_batch && !scenario.expect_batch.empty()) {
+    // a pool of one trial is no pool: the pooled bands are a batch's only
+    std::cout << " (its " << scenario.expect_batch.size()
+              << " expect_batch: bands not checked: they need a batch folder)";
+  }
   std::cout << "\n";
   for (const std::string& line : lines) std::cout << line << "\n";
   return verdict;
 }
 
+struct CheckTotals {
+  size_t runs = 0;
+  int bands = 0;
+  int failed_runs = 0;
+  PooledVerdict pooled;
+};
+
+// the runs of one folder argument, then its pooled bands when it is a batch folder
+void CheckFolder(const std::string& dir, const CheckOptions& options, CheckTotals* totals) {
+  const std::vector<std::string> runs = FindRunFolders(dir, "metrics.json");
+  const bool is_batch = runs.size() != 1 || runs.front() != dir;
+  std::vector<CheckedRun> checked;
+  for (const std::string& run : runs) {
+    RunVerdict verdict = CheckRun(run, is_batch, options);
+    ++totals->runs;
+    totals->bands += verdict.bands;
+    if (verdict.failed > 0) ++totals->failed_runs;
+    checked.push_back(std::move(verdict.run));
+  }
+  if (!is_batch) return;
+  const PooledVerdict pooled = CheckPooledBands(dir, checked, options.verbose, std::cout);
+  totals->pooled.scenarios += pooled.scenarios;
+  totals->pooled.bands += pooled.bands;
+  totals->pooled.failed += pooled.failed;
+}
+
 int Check(const CheckOptions& options) {
-  std::vector<std::string> runs;
+  CheckTotals totals;
   try {
     for (const std::string& dir : options.dirs) {
-      for (const std::string& run : FindRunFolders(dir, "metrics.json")) runs.push_back(run);
+      FindRunFolders(dir, "metrics.json");  // every folder named must hold runs, before any check
     }
+    for (const std::string& dir : options.dirs) CheckFolder(dir, options, &totals);
   } catch (const std::exception& e) {
     std::cerr << "tacsim check: " << e.what() << "\n";
     return 2;
   }
-  int failed_runs = 0, without_bands = 0, bands = 0;
-  for (const std::string& run : runs) {
-    try {
-      const RunVerdict verdict = CheckRun(run, options);
-      bands += verdict.bands;
-      if (verdict.failed > 0) ++failed_runs;
-      if (verdict.bands == 0) ++without_bands;
-    } catch (const std::exception& e) {
-      std::cerr << "tacsim check: " << e.what() << "\n";
-      return 2;
-    }
+  std::cout << "tacsim check: " << totals.runs << " runs, " << totals.bands << " bands, "
+            << totals.failed_runs << " runs failed";
+  if (totals.pooled.scenarios > 0) {
+    std::cout << "; " << totals.pooled.scenarios << " scenarios pooled, " << totals.pooled.bands
+              << " pooled bands, " << totals.pooled.failed << " failed";
   }
-  std::cout << "tacsim check: " << runs.size() << " runs, " << bands << " bands, " << failed_runs
-            << " runs failed\n";
-  if (failed_runs > 0) return 1;
-  if (bands == 0 && !options.allow_no_bands) {
+  std::cout << "\n";
+  if (totals.failed_runs > 0 || totals.pooled.failed > 0) return 1;
+  if (totals.bands + totals.pooled.bands == 0 && !options.allow_no_bands) {
     // a check of nothing must not look like a pass
     std::cerr << "tacsim check: no run has expect: bands (use --allow-no-bands to accept)\n";
     return 1;
@@ -115,7 +131,9 @@ int Check(const CheckOptions& options) {
 void RegisterCheckCommand(CLI::App* app) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* cmd = app->add_subcommand(
-      "check", "evaluate the scenarios' expect: bands on run or batch folders (exit 1 on a miss)");
+      "check",
+      "evaluate the scenarios' expect: bands on run or batch folders and their expect_batch: "
+      "bands pooled over a batch's trials (exit 1 on a miss)");
   cmd->add_option("runs", options->dirs, "run folders or batch folders")->required();
   cmd->add_flag("-v,--verbose", options->verbose, "list the bands that pass too");
   cmd->add_flag("--allow-no-bands", options->allow_no_bands,

@@ -18,9 +18,14 @@ sim::EstimatorSabotage EstimatorSabotageFromEnvironment() {
     sabotage = sim::EstimatorSabotage::kKScale5Pct;
   } else if (name == "phi_offset_2deg") {
     sabotage = sim::EstimatorSabotage::kPhiOffset2Deg;
+  } else if (name == "k_scale_2pct") {
+    sabotage = sim::EstimatorSabotage::kKScale2Pct;
+  } else if (name == "phi_offset_1deg") {
+    sabotage = sim::EstimatorSabotage::kPhiOffset1Deg;
   } else {
     throw std::invalid_argument("TACSIM_TEST_BREAK_ESTIMATOR: unknown value '" + name +
-                                "'; valid values: theta_sign, k_scale_5pct, phi_offset_2deg");
+                                "'; valid values: theta_sign, k_scale_5pct, phi_offset_2deg, "
+                                "k_scale_2pct, phi_offset_1deg");
   }
   std::cerr << "tacsim: warning: TACSIM_TEST_BREAK_ESTIMATOR=" << name
             << ": the estimator is broken on purpose (regression self-test)\n";

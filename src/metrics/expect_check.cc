@@ -213,6 +213,13 @@ const std::vector<std::string>& MissionOutcomeNames() {
   return kNames;
 }
 
+std::vector<BandCheck> CheckScalarBounds(const std::string& label, double value,
+                                         const ExpectBounds& bounds) {
+  std::vector<BandCheck> out;
+  CheckValue(label, value, bounds, &out);
+  return out;
+}
+
 std::optional<BandCheck> CheckMissionOutcome(const nlohmann::json& m, const std::string& expected) {
   if (!m.contains(kMissionOutcomeMetric) || !m[kMissionOutcomeMetric].is_string()) {
     return std::nullopt;

@@ -57,6 +57,10 @@ std::vector<BandCheck> CheckExpectBand(const std::string& metric, const ExpectBo
                                        const nlohmann::json& metrics_json,
                                        const std::string& expected_outcome = "");
 
+/// The min/max/band bounds of one number labelled `label` (NaN: failed, "not measured").
+std::vector<BandCheck> CheckScalarBounds(const std::string& label, double value,
+                                         const ExpectBounds& bounds);
+
 /// The implicit outcome check of a run without a mission_outcome band: the mission must have
 /// completed. nullopt for a metrics.json that predates mission_outcome.
 std::optional<BandCheck> CheckMissionOutcome(const nlohmann::json& metrics_json,

@@ -74,6 +74,8 @@ struct Scenario {
   estimator::EstimatorParams estimator;
   std::vector<faults::FaultSpec> faults;
   std::map<std::string, ExpectBand> expect;
+  /// bands on the statistics pooled over all trials of this scenario in a batch (summary.json)
+  std::map<std::string, ExpectBand> expect_batch;
   std::string paper_set;  ///< "set1".."set5" when the scenario reproduces a Table II set
 
   template <typename A>
@@ -93,6 +95,9 @@ struct Scenario {
     a->Visit("estimator", &estimator, "tactile odometry");
     a->Visit("faults", &faults, "fault list (empty = nominal)");
     a->Visit("expect", &expect, "regression bands checked by `tacsim check`");
+    a->Visit("expect_batch", &expect_batch,
+             "regression bands on the statistics pooled over this scenario's trials in a batch, "
+             "checked by `tacsim check BATCH_DIR`");
     a->Visit("paper_set", &paper_set, "Table II set this scenario reproduces (set1..set5)");
   }
 };

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/time.h"
+#include "metrics/batch_expect_check.h"
 #include "metrics/expect_check.h"
 #include "scenario/did_you_mean.h"
 #include "scenario/scenario_geometry.h"
@@ -301,16 +302,39 @@ void CheckFaults(const Scenario& s, Checker* c) {
   }
 }
 
+// min/max/band/min_length_m of one band (both blocks)
+void CheckBandBounds(const std::string& prefix, const ExpectBand& band, Checker* c) {
+  if (!band.equals.empty()) {
+    c->Error(prefix + ".equals", "only mission_outcome takes equals");
+  }
+  if (band.min_length_m && !(*band.min_length_m > 0.0)) {
+    c->Error(prefix + ".min_length_m", "must be > 0, got " + Num(*band.min_length_m));
+  }
+  if (!band.min && !band.max && !band.band) {
+    c->Error(prefix, "empty band: give min, max or band");
+  }
+  if (band.min && band.max && *band.min > *band.max) {
+    c->Error({prefix + ".max", prefix + ".min", prefix},
+             "max " + Num(*band.max) + " is below min " + Num(*band.min));
+  }
+  if (band.band && !(*band.band >= 0.0)) {
+    c->Error(prefix + ".band", "must be >= 0, got " + Num(*band.band));
+  }
+}
+
+std::string UnknownMetricMessage(const std::string& metric, const std::vector<std::string>& names) {
+  std::string message = "unknown metric '" + metric + "'; valid: " + JoinWords(names) +
+                        " (distributions also as NAME@LENGTH, NAME.pXX, NAME@LENGTH.pXX)";
+  const std::string suggestion = ClosestMatch(metric, names);
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  return message;
+}
+
 void CheckExpect(const Scenario& s, Checker* c) {
   for (const auto& [metric, band] : s.expect) {
     const std::string prefix = "expect." + metric;
     if (!metrics::IsKnownExpectMetric(metric)) {
-      std::string message = "unknown metric '" + metric +
-                            "'; valid: " + JoinWords(metrics::ExpectMetricNames()) +
-                            " (distributions also as NAME@LENGTH, NAME.pXX, NAME@LENGTH.pXX)";
-      const std::string suggestion = ClosestMatch(metric, metrics::ExpectMetricNames());
-      if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
-      c->Error(prefix, std::move(message));
+      c->Error(prefix, UnknownMetricMessage(metric, metrics::ExpectMetricNames()));
       continue;
     }
     if (metric == metrics::kMissionOutcomeMetric) {
@@ -327,22 +351,16 @@ void CheckExpect(const Scenario& s, Checker* c) {
       }
       continue;
     }
-    if (!band.equals.empty()) {
-      c->Error(prefix + ".equals", "only mission_outcome takes equals");
+    CheckBandBounds(prefix, band, c);
+  }
+  // pooled bands: the same grammar on the batch's pooled statistics (metrics/batch_expect_check.h)
+  for (const auto& [metric, band] : s.expect_batch) {
+    const std::string prefix = "expect_batch." + metric;
+    if (!metrics::IsKnownBatchExpectMetric(metric)) {
+      c->Error(prefix, UnknownMetricMessage(metric, metrics::BatchExpectMetricNames()));
+      continue;
     }
-    if (band.min_length_m && !(*band.min_length_m > 0.0)) {
-      c->Error(prefix + ".min_length_m", "must be > 0, got " + Num(*band.min_length_m));
-    }
-    if (!band.min && !band.max && !band.band) {
-      c->Error(prefix, "empty band: give min, max or band");
-    }
-    if (band.min && band.max && *band.min > *band.max) {
-      c->Error({prefix + ".max", prefix + ".min", prefix},
-               "max " + Num(*band.max) + " is below min " + Num(*band.min));
-    }
-    if (band.band && !(*band.band >= 0.0)) {
-      c->Error(prefix + ".band", "must be >= 0, got " + Num(*band.band));
-    }
+    CheckBandBounds(prefix, band, c);
   }
 }
 

@@ -13,9 +13,11 @@ namespace tacsim::sim {
 
 enum class EstimatorSabotage {
   kNone,
-  kThetaSign,     ///< eqs 1 and 5 with the wrong sign of theta (the authors' code convention)
-  kKScale5Pct,    ///< trackball constant 5 % too large
-  kPhiOffset2Deg  ///< EE-IMU heading off by 2 deg
+  kThetaSign,      ///< eqs 1 and 5 with the wrong sign of theta (the authors' code convention)
+  kKScale5Pct,     ///< trackball constant 5 % too large
+  kPhiOffset2Deg,  ///< EE-IMU heading off by 2 deg
+  kKScale2Pct,     ///< trackball constant 2 % too large (the size the pooled bands must catch)
+  kPhiOffset1Deg   ///< EE-IMU heading off by 1 deg (likewise)
 };
 
 /// The estimator configuration the broken estimator runs with (`params` itself for kNone).

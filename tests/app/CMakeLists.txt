@@ -12,7 +12,7 @@ add_test(NAME app.run_is_deterministic
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 # bad input: exit status 2 and the exact file:line:col: key: message line of bad_<case>.expect
-foreach(_case wall_intersects_start bad_rate missing_model unknown_key)
+foreach(_case wall_intersects_start bad_rate missing_model unknown_key batch_metric batch_band)
   add_test(NAME app.bad_input_${_case}
     COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/bad_${_case}.yaml
             -DOUT=${_out}/bad_${_case} -DEXPECT_FILE=${_data}/bad_${_case}.expect
@@ -20,7 +20,7 @@ foreach(_case wall_intersects_start bad_rate missing_model unknown_key)
 endforeach()
 set_tests_properties(app.run_writes_run_folder app.run_is_deterministic
   PROPERTIES LABELS integration TIMEOUT 300)
-foreach(_case wall_intersects_start bad_rate missing_model unknown_key)
+foreach(_case wall_intersects_start bad_rate missing_model unknown_key batch_metric batch_band)
   set_tests_properties(app.bad_input_${_case} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
 
@@ -54,6 +54,13 @@ add_test(NAME app.check_lists_failed_bands
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_check_command.cmake)
 set_tests_properties(app.check_lists_failed_bands PROPERTIES LABELS integration TIMEOUT 300)
+
+# `tacsim check` on a batch folder: expect_batch: bands on the statistics pooled over the trials
+add_test(NAME app.check_evaluates_pooled_batch_bands
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
+          -DOUT=${_out}/check_pooled -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pooled_bands.cmake)
+set_tests_properties(app.check_evaluates_pooled_batch_bands PROPERTIES LABELS integration
+  TIMEOUT 300 PROCESSORS 2)
 
 # a mission that did not complete: run exits 4 and names it, check fails it unless expected
 add_test(NAME app.incomplete_mission_is_no_success

@@ -8,6 +8,7 @@ tacsim_add_test(NAME metrics_unit_tests
     track_errors_test.cc
     coverage_test.cc
     expect_check_test.cc
+    batch_expect_check_test.cc
     run_metrics_test.cc
     contact_phase_test.cc
     calibration_test.cc

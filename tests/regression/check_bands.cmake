@@ -3,6 +3,10 @@
 #   EXPECT=fail   with TACSIM_TEST_BREAK_ESTIMATOR=${BREAK}: every run finishes ok, and `tacsim
 #                 check` exits 1 with a failed band in every run, among them one matching
 #                 MUST_FAIL (a regex on the metric name)
+#   EXPECT=fail_pooled  likewise broken with ${BREAK}: every run finishes ok, and `tacsim check`
+#                 exits 1 with, for every scenario of the batch, a failed pooled (expect_batch:)
+#                 band matching MUST_FAIL; the per-run bands may hold (the defect is smaller
+#                 than their spread)
 file(REMOVE_RECURSE ${OUT})
 if(BREAK)
   set(ENV{TACSIM_TEST_BREAK_ESTIMATOR} ${BREAK})
@@ -25,6 +29,36 @@ endif()
 if(NOT rc EQUAL 1)
   message(FATAL_ERROR "estimator broken with ${BREAK}, but tacsim check exited ${rc} "
                       "(want 1): the suite does not catch it\n${out}${err}")
+endif()
+if(EXPECT STREQUAL "fail_pooled")
+  # walk the pooled blocks: "DIR/summary.json [NAME, N trials pooled]: ..." then its FAIL lines
+  string(REPLACE "\n" ";" lines "${out}")
+  set(scenario "")
+  set(blocks 0)
+  set(caught "")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "summary.json \\[([^,]+), [0-9]+ trials pooled\\]")
+      set(scenario ${CMAKE_MATCH_1})
+      math(EXPR blocks "${blocks} + 1")
+    elseif(line MATCHES "^  FAIL pooled ${MUST_FAIL}" AND NOT scenario STREQUAL "")
+      list(APPEND caught ${scenario})
+    elseif(NOT line MATCHES "^  ")
+      set(scenario "")
+    endif()
+  endforeach()
+  list(LENGTH scenarios want)
+  if(NOT blocks EQUAL want)
+    message(FATAL_ERROR "estimator broken with ${BREAK}: ${blocks} pooled blocks for ${want} "
+                        "scenarios (no expect_batch: bands?)\n${out}")
+  endif()
+  list(REMOVE_DUPLICATES caught)
+  list(LENGTH caught got)
+  if(NOT got EQUAL want)
+    message(FATAL_ERROR "estimator broken with ${BREAK}: a failed pooled '${MUST_FAIL}' band in "
+                        "${got} of ${want} scenarios (${caught})\n${out}")
+  endif()
+  message(STATUS "caught ${BREAK} on the pooled ${MUST_FAIL} bands of ${caught}:\n${out}")
+  return()
 endif()
 string(REGEX MATCHALL "[^\n]*: [0-9]+ bands, 0 failed" passed "${out}")
 if(passed)

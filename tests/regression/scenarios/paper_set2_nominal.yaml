@@ -54,3 +54,18 @@ expect:
   physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
+# Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
+# off-track error at 0.1, 0.25 and 0.5 m over the segments of all trials, the mean coverage and
+# the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
+# this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
+# widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+expect_batch:
+  coverage_pct: {min: 98}  # measured 100.0-100.0
+  yaw_error_deg_mean: {band: 2}  # measured -0.73..0.94
+  on_track_pct@0.1.p50: {min: -0.6, max: 1.2}  # measured -0.10..0.74
+  on_track_pct@0.25.p50: {min: -0.5, max: 1.6}  # measured -0.09..1.12
+  on_track_pct@0.5.p50: {min: 0.1, max: 2.5}  # measured 0.50..2.02
+  off_track_pct@0.1.p50: {min: -0.7, max: 1.2}  # measured -0.30..0.73
+  off_track_pct@0.25.p50: {min: -0.8, max: 0.9}  # measured -0.30..0.48
+  off_track_pct@0.5.p50: {min: -1, max: 0.9}  # measured -0.51..0.42

@@ -51,3 +51,18 @@ expect:
   yaw_error_deg_max: {max: 4}
   # the dual-ball slip detector on a nominal flight: false alarms < 1 per 100 samples
   slip_flagged_per_100: {max: 1}
+# Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
+# off-track error at 0.1, 0.25 and 0.5 m over the segments of all trials, the mean coverage and
+# the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
+# this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
+# widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+expect_batch:
+  coverage_pct: {min: 96.8}  # measured 98.9-100.0
+  yaw_error_deg_mean: {band: 2}  # measured -0.73..0.94
+  on_track_pct@0.1.p50: {min: -0.8, max: 1}  # measured -0.36..0.57
+  on_track_pct@0.25.p50: {min: -0.2, max: 1.4}  # measured 0.20..0.90
+  on_track_pct@0.5.p50: {min: 0.1, max: 1.7}  # measured 0.52..1.22
+  off_track_pct@0.1.p50: {min: -0.9, max: 1}  # measured -0.46..0.52
+  off_track_pct@0.25.p50: {min: -0.9, max: 1}  # measured -0.40..0.50
+  off_track_pct@0.5.p50: {min: -0.8, max: 1}  # measured -0.33..0.50

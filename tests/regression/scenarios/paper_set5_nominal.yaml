@@ -81,3 +81,18 @@ expect:
   physical_truth.off_track_pct@0.3: {band: 5}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
+# Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
+# off-track error at 0.1, 0.25 and 0.5 m over the segments of all trials, the mean coverage and
+# the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
+# this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
+# widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+expect_batch:
+  coverage_pct: {min: 93.5}  # measured 95.5-100.0
+  yaw_error_deg_mean: {band: 2}  # measured -0.73..0.95
+  on_track_pct@0.1.p50: {min: -1.2, max: 1}  # measured -0.70..0.53
+  on_track_pct@0.25.p50: {min: 0.3, max: 2}  # measured 0.73..1.57
+  on_track_pct@0.5.p50: {min: 0.2, max: 2.4}  # measured 0.64..1.91
+  off_track_pct@0.1.p50: {min: -0.2, max: 1.5}  # measured 0.24..1.09
+  off_track_pct@0.25.p50: {min: -0.6, max: 1.5}  # measured -0.19..1.03
+  off_track_pct@0.5.p50: {min: -1.6, max: -0.1}  # measured -1.18..-0.54
