@@ -258,6 +258,24 @@ GTEST_TEST(ScenarioValidateTest, ExpectBands) {
               HasSubstr("expect.on_track_pct.band: must be >= 0, got -1"));
 }
 
+GTEST_TEST(ScenarioValidateTest, ExpectBatchBands) {
+  // the pooled bands take the per-run grammar, on pooled statistics only
+  EXPECT_EQ(LoadError(Named("expect_batch:\n  on_track_pct@0.1.p50: {min: 1, max: 0.5}\n")),
+            "bad.yaml:3:39: expect_batch.on_track_pct@0.1.p50.max: max 0.5 is below min 1");
+  EXPECT_EQ(LoadError(Named("expect_batch:\n  coverage_pct: {}\n")),
+            "bad.yaml:3:17: expect_batch.coverage_pct: empty band: give min, max or band");
+  EXPECT_THAT(WithSet({"expect_batch={yaw_error_deg_n: {min: 1}}"}),
+              HasSubstr("expect_batch.yaw_error_deg_n: unknown metric 'yaw_error_deg_n'"));
+  EXPECT_THAT(WithSet({"expect_batch={mission_outcome: {equals: completed}}"}),
+              HasSubstr("expect_batch.mission_outcome: unknown metric 'mission_outcome'"));
+  EXPECT_THAT(WithSet({"expect_batch={on_track_pct@0.1.p50: {band: 1, equals: completed}}"}),
+              HasSubstr("expect_batch.on_track_pct@0.1.p50.equals: only mission_outcome takes "
+                        "equals"));
+  EXPECT_EQ(WithSet({"expect_batch={on_track_pct@0.1.p50: {band: 1}, runs_scored: {min: 2}, "
+                     "physical_truth.off_track_pct: {band: 2, min_length_m: 0.1}}"}),
+            "");
+}
+
 GTEST_TEST(ScenarioValidateTest, NameAndPaperSet) {
   EXPECT_THAT(WithSet({"name=a/b"}), HasSubstr("name: must not contain '/'"));
   EXPECT_EQ(WithSet({"paper_set=set3"}), "");
