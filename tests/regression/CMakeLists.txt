@@ -30,14 +30,15 @@ foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset
   list(APPEND _broken regression.catches_broken_estimator_${_break})
 endforeach()
 # the defect sizes the paper calibrates away (2 % in k, 1 deg of heading) are smaller than the
-# per-run bands' spread: each must fail the pooled expect_batch: bands of sets 2 and 4
+# per-run bands' spread: each must fail the pooled expect_batch: bands of sets 2 and 4 by a clear
+# margin, 0.3 point (the closest of 20 measured batches missed by 0.38, README)
 foreach(_case "k_scale_2pct;on_track_pct@" "phi_offset_1deg;off_track_pct@")
   list(GET _case 0 _break)
   list(GET _case 1 _metric)
   add_test(NAME regression.catches_broken_estimator_${_break}
     COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
             -DOUT=${_out}/broken_${_break} -DEXPECT=fail_pooled -DBREAK=${_break}
-            -DMUST_FAIL=${_metric} -P ${_check})
+            -DMUST_FAIL=${_metric} -DMARGIN=0.3 -P ${_check})
   list(APPEND _broken regression.catches_broken_estimator_${_break})
 endforeach()
 

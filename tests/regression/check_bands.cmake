@@ -5,8 +5,8 @@
 #                 MUST_FAIL (a regex on the metric name)
 #   EXPECT=fail_pooled  likewise broken with ${BREAK}: every run finishes ok, and `tacsim check`
 #                 exits 1 with, for every scenario of the batch, a failed pooled (expect_batch:)
-#                 band matching MUST_FAIL; the per-run bands may hold (the defect is smaller
-#                 than their spread)
+#                 band matching MUST_FAIL, missed by at least MARGIN (in the band's unit); the
+#                 per-run bands may hold (the defect is smaller than their spread)
 file(REMOVE_RECURSE ${OUT})
 if(BREAK)
   set(ENV{TACSIM_TEST_BREAK_ESTIMATOR} ${BREAK})
@@ -40,8 +40,19 @@ if(EXPECT STREQUAL "fail_pooled")
     if(line MATCHES "summary.json \\[([^,]+), [0-9]+ trials pooled\\]")
       set(scenario ${CMAKE_MATCH_1})
       math(EXPR blocks "${blocks} + 1")
-    elseif(line MATCHES "^  FAIL pooled ${MUST_FAIL}" AND NOT scenario STREQUAL "")
-      list(APPEND caught ${scenario})
+    elseif(line MATCHES "^  FAIL pooled ${MUST_FAIL}[^ ]* = ([-0-9.e+]+), want (>=|<=) ([-0-9.e+]+)"
+           AND NOT scenario STREQUAL "")
+      # by how much the pooled value misses its bound
+      if(CMAKE_MATCH_2 STREQUAL ">=")
+        set(miss "${CMAKE_MATCH_3} - ${CMAKE_MATCH_1}")
+      else()
+        set(miss "${CMAKE_MATCH_1} - ${CMAKE_MATCH_3}")
+      endif()
+      execute_process(COMMAND python3 -c "import sys; sys.exit(0 if ${miss} >= ${MARGIN} else 1)"
+                      RESULT_VARIABLE short)
+      if(short EQUAL 0)
+        list(APPEND caught ${scenario})
+      endif()
     elseif(NOT line MATCHES "^  ")
       set(scenario "")
     endif()
@@ -54,8 +65,8 @@ if(EXPECT STREQUAL "fail_pooled")
   list(REMOVE_DUPLICATES caught)
   list(LENGTH caught got)
   if(NOT got EQUAL want)
-    message(FATAL_ERROR "estimator broken with ${BREAK}: a failed pooled '${MUST_FAIL}' band in "
-                        "${got} of ${want} scenarios (${caught})\n${out}")
+    message(FATAL_ERROR "estimator broken with ${BREAK}: a pooled '${MUST_FAIL}' band missed by "
+                        ">= ${MARGIN} in ${got} of ${want} scenarios (${caught})\n${out}")
   endif()
   message(STATUS "caught ${BREAK} on the pooled ${MUST_FAIL} bands of ${caught}:\n${out}")
   return()
