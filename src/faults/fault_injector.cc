@@ -141,8 +141,8 @@ void FaultInjector::Update(Tick tick, const SampleSchedule& due) {
         sensor_faults_.trackball[0].increment_scale *= 1.0 + spec.k_scale_error;
         break;
       case FaultType::kMocapDropout:
-        sensor_faults_.mocap_body.drop_sample = true;
-        sensor_faults_.mocap_wall.drop_sample = true;
+        sensor_faults_.mocap_body.link_down = true;
+        sensor_faults_.mocap_wall.link_down = true;
         break;
     }
   }

@@ -39,6 +39,10 @@ struct ImuFaults {
 struct MocapFaults {
   /// Samples that would become visible at this tick are lost.
   bool drop_sample = false;
+  /// The motion-capture system records the sample (the log's ground truth keeps it), but the
+  /// link to the vehicle is down: nothing reaches the onboard software (mocap_dropout). Read by
+  /// the simulation, not by the sensor model.
+  bool link_down = false;
 };
 
 /// All fault inputs of one tick, for SensorSuite::Update.

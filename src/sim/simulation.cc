@@ -283,7 +283,10 @@ bool Simulation::Step() {
   sensors_.Update(truth, tick_, faults_.sensor_faults());
   const sensors::SensorReadings& s = sensors_.latest();
   if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
-  if (sensors_.updated().mocap_body) state_filter_.OnMocap(s.mocap_body);
+  // what the vehicle receives of the motion capture (all of it unless a mocap_dropout holds it)
+  const bool mocap_link_up = !faults_.sensor_faults().mocap_body.link_down;
+  if (mocap_link_up) onboard_mocap_body_ = s.mocap_body;
+  if (sensors_.updated().mocap_body && mocap_link_up) state_filter_.OnMocap(s.mocap_body);
   if (!MocapFresh(t_us)) return false;
   if (sensors_.joints_new()) odometry_.OnJoints(DefectiveJoints(s.joints));
   if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
@@ -292,7 +295,7 @@ bool Simulation::Step() {
   if (planner_rate_.Due(tick_)) {
     control::MissionInputs inputs;
     inputs.t_us = t_us;
-    inputs.body = s.mocap_body;
+    inputs.body = onboard_mocap_body_;
     inputs.joint = s.joints;
     inputs.trackball = s.trackball[0];
     if (!started_) {

@@ -129,6 +129,7 @@ class Simulation {
   Scenario scenario_;
   VehiclePlant plant_;
   sensors::SensorSuite sensors_;
+  MocapSample onboard_mocap_body_;  ///< the body pose as last received onboard
   estimator::TactileOdometry odometry_;
   control::Mission mission_;
   control::MocapStateFilter state_filter_;

@@ -531,8 +531,9 @@ TEST(FaultFlight, FaultsAreDeterministicPerSeed) {
 }
 
 TEST(FaultFlight, ExampleScenariosLoadAndValidate) {
-  for (const char* name : {"slip", "slip_low_friction", "tick_loss", "sample_drop",
-                           "encoder_read_failure", "contact_loss", "sensor_bias"}) {
+  for (const char* name :
+       {"slip", "slip_low_friction", "tick_loss", "sample_drop", "encoder_read_failure",
+        "contact_loss", "sensor_bias", "mocap_dropout"}) {
     const std::string path = std::string(TACSIM_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml";
     EXPECT_NO_THROW(LoadScenarioFile(path)) << path;
   }

@@ -177,8 +177,9 @@ TEST(FaultInjector, MocapDropoutSilencesBodyAndWallMarkersForItsWindowOnly) {
     injector.Update(tick, Due(tick));
     const bool inside = tick >= 1000 && tick < 1500;
     const sensors::SensorFaults& faults = injector.sensor_faults();
-    EXPECT_EQ(faults.mocap_body.drop_sample, inside) << "body markers at tick " << tick;
-    EXPECT_EQ(faults.mocap_wall.drop_sample, inside) << "wall markers at tick " << tick;
+    EXPECT_EQ(faults.mocap_body.link_down, inside) << "body markers at tick " << tick;
+    EXPECT_EQ(faults.mocap_wall.link_down, inside) << "wall markers at tick " << tick;
+    EXPECT_FALSE(faults.mocap_body.drop_sample) << "the mocap system still records the body";
     EXPECT_FALSE(faults.trackball[0].drop_sample) << "the trackball is untouched";
     EXPECT_FALSE(faults.body_imu.drop_sample) << "the IMU is untouched";
   }

@@ -152,14 +152,15 @@ GTEST_TEST(ScenarioValidateTest, TrajectoryTypeListsValidValues) {
 GTEST_TEST(ScenarioValidateTest, FaultTypeListsValidValues) {
   EXPECT_EQ(LoadError(Named("faults:\n  - {type: slipp}\n")),
             "bad.yaml:3:12: faults[0].type: unknown fault type 'slipp'; valid values: slip, "
-            "tick_loss, sample_drop, encoder_read_failure, contact_loss, sensor_bias (did you "
+            "tick_loss, sample_drop, encoder_read_failure, contact_loss, sensor_bias, "
+            "mocap_dropout (did you "
             "mean 'slip'?)");
   // a fault without a type is shown at the fault
   EXPECT_EQ(LoadError(Named("faults:\n  - {type: slip}\n  - {probability: 0.1}\n")),
             "bad.yaml:4:5: faults[1].type: missing fault type; valid values: slip, tick_loss, "
-            "sample_drop, encoder_read_failure, contact_loss, sensor_bias");
+            "sample_drop, encoder_read_failure, contact_loss, sensor_bias, mocap_dropout");
   for (const std::string type : {"slip", "tick_loss", "sample_drop", "encoder_read_failure",
-                                 "contact_loss", "sensor_bias"}) {
+                                 "contact_loss", "sensor_bias", "mocap_dropout"}) {
     EXPECT_EQ(WithSet({"faults=[{type: " + type + "}]"}), "") << type;
   }
 }
