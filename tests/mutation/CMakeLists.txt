@@ -9,6 +9,7 @@ add_test(NAME mutation.catalogue_names_existing_tests
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-check --build ${CMAKE_BINARY_DIR} --names-only)
 add_test(NAME mutation.fast_subset_is_killed
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/mutation-check --build ${CMAKE_BINARY_DIR} --quick --jobs 1
+          --log ${CMAKE_CURRENT_BINARY_DIR}/fast_subset
           --only median_window_ignored,trackball_axes_swapped,distance_pid_sign,coverage_threshold_2p5mm,sample_drop_effect_disabled)
 set_tests_properties(mutation.catalogue_names_existing_tests mutation.fast_subset_is_killed
   PROPERTIES LABELS integration TIMEOUT 300)
