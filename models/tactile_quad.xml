@@ -33,7 +33,8 @@
       <geom contype="0" conaffinity="0" group="1"/>
     </default>
     <!-- the vehicle collides with the floor only (bit 4); touching the wall is a crash, checked
-         from geometry (src/sim/wall_clearance.h), which saves ~15 % of a step -->
+         from geometry (src/sim/wall_clearance.h): the step costs 1.0x instead of 1.2x the
+         `tacsim bench` reference model -->
     <default class="vehicle_collision">
       <geom contype="4" conaffinity="4" group="3" rgba="0.5 0.5 0.5 0.3"/>
     </default>

@@ -42,7 +42,7 @@ struct FrameOptions {
   bool paths = true;       ///< true and estimated TCP paths, contact-force arrow
   /// Grid spacing the floor plane is drawn with [m] (MJCF plane size[2], rendering only): the
   /// model's 0.1 m makes llvmpipe draw 360 000 quads; under directional lights a flat plane
-  /// looks the same at 2 m, at half the frame time (docs/render.md "Speed").
+  /// looks the same at 2 m, at 0.5-0.57 of the frame time (docs/render.md "Speed").
   double floor_grid_m = 2.0;
 };
 

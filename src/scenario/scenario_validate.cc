@@ -269,6 +269,16 @@ void CheckMission(const Scenario& s, Checker* c) {
     c->Error("flight_control.max_tilt_deg", "must be in (0, 90), got " + Num(f.max_tilt_deg));
   }
   c->Positive("flight_control.mocap_timeout_s", f.mocap_timeout_s);
+  // the age of the newest pose reaches latency + one period in nominal flight: a shorter timeout
+  // would end every flight
+  const double mocap_gap_s = s.sensors.mocap.latency_s + 1.0 / s.sensors.mocap.rate_hz;
+  if (f.mocap_timeout_s > 0.0 && s.sensors.mocap.rate_hz > 0.0 &&
+      f.mocap_timeout_s <= mocap_gap_s) {
+    c->Error({"flight_control.mocap_timeout_s", "sensors.mocap.latency_s", "sensors.mocap.rate_hz"},
+             "flight_control.mocap_timeout_s " + Num(f.mocap_timeout_s) +
+                 " s must exceed the motion capture's latency plus one period (" +
+                 Num(mocap_gap_s) + " s): every flight would lose its feedback");
+  }
 }
 
 void CheckFaults(const Scenario& s, Checker* c) {

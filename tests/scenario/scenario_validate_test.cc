@@ -149,6 +149,20 @@ GTEST_TEST(ScenarioValidateTest, TrajectoryTypeListsValidValues) {
   }
 }
 
+GTEST_TEST(ScenarioValidateTest, MocapTimeoutMustExceedLatencyPlusOnePeriod) {
+  EXPECT_EQ(WithSet({"flight_control.mocap_timeout_s=0.5"}), "") << "the default";
+  EXPECT_EQ(WithSet({"sensors.mocap.rate_hz=4", "flight_control.mocap_timeout_s=0.3"}), "")
+      << "0.25 s between poses, 0.3 s timeout";
+  EXPECT_THAT(WithSet({"sensors.mocap.rate_hz=2", "flight_control.mocap_timeout_s=0.5"}),
+              ::testing::HasSubstr("flight_control.mocap_timeout_s: flight_control.mocap_timeout_s "
+                                   "0.5 s must exceed the motion capture's latency plus one "
+                                   "period (0.5 s)"));
+  EXPECT_THAT(WithSet({"sensors.mocap.latency_s=0.6"}),
+              ::testing::HasSubstr("sensors.mocap.latency_s: flight_control.mocap_timeout_s 0.5 "
+                                   "s must exceed the motion capture's latency plus one period "
+                                   "(0.6083333333333333 s)"));
+}
+
 GTEST_TEST(ScenarioValidateTest, FaultTypeListsValidValues) {
   EXPECT_EQ(LoadError(Named("faults:\n  - {type: slipp}\n")),
             "bad.yaml:3:12: faults[0].type: unknown fault type 'slipp'; valid values: slip, "
