@@ -98,10 +98,17 @@ struct MissionParams {
   /// before closing in again, turn (pivoting about the TCP) to face the wall frame estimated at
   /// the first contact: a re-contact at an angle pushes the body's yaw away from the wall
   bool reapproach_face_wall = true;
+  /// Position feedback of the flight controller (issue 19): "mocap" (paper: motion capture
+  /// throughout) or "tactile" (motion capture until the first stable contact, then the
+  /// tactile-inertial estimator, src/estimator/tactile_inertial_filter.h, to the landing).
+  std::string feedback = "mocap";
 
   template <typename A>
   void Serialize(A* a) {
     a->Visit("alignment", &alignment, "2-point yaw alignment (paper eqs 11-13)");
+    a->Visit("feedback", &feedback,
+             "position feedback: mocap (paper) | tactile (mocap until the first contact, then "
+             "the tactile-inertial estimator)");
     a->Visit("distance_control", &distance_control, "PID on the linear compliance d");
     a->Visit("trajectory", &trajectory, "path in the wall frame S");
     a->Visit("planner_rate_hz", &planner_rate_hz, "planner rate [Hz]");

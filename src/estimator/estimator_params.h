@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/kinematics.h"
+#include "estimator/tactile_inertial_params.h"
 
 namespace tacsim::estimator {
 
@@ -43,6 +44,8 @@ struct EstimatorParams {
   double slip_margin_counts = 3.0;  ///< detector: absolute tolerance [counts of the coarser ball]
   double slip_ratio = 0.02;         ///< detector: relative tolerance (share of the longer travel)
   double slip_noise_m_per_sqrtm = 0.004;  ///< detector: travel-noise tolerance [m/sqrt(m)]
+  /// The tactile-inertial estimator of mission.feedback: tactile (issue 19).
+  TactileInertialParams inertial;
   EeGeometry geometry;
 
   template <typename A>
@@ -79,6 +82,8 @@ struct EstimatorParams {
              "dual_ball slip detector: relative tolerance (share of the longer travel, 0..1)");
     a->Visit("slip_noise_m_per_sqrtm", &slip_noise_m_per_sqrtm,
              "dual_ball slip detector: travel-noise tolerance, times sqrt(2 x travel) [m/sqrt(m)]");
+    a->Visit("inertial", &inertial,
+             "tactile-inertial state estimator of mission.feedback: tactile");
   }
 };
 

@@ -114,6 +114,13 @@ void AppendRunMetricsJson(const RunMetrics& m, const MetricsConfig& config, Json
         {"min_compression_m", config.coverage.min_compression_m},
         {"min_ratio", config.coverage.min_ratio}}}};
   if (m.has_slip_detection) j["slip_detection"] = SlipDetectionJson(m.slip_detection);
+  const FeedbackScore& f = m.feedback;
+  j["feedback"] = {{"source", f.tactile ? "tactile" : "mocap"},
+                   {"tcp_tracking_rms_m", f.tcp_tracking_rms_m},
+                   {"tcp_tracking_max_m", f.tcp_tracking_max_m},
+                   {"tracking_rows", f.tracking_rows},
+                   {"body_error_final_m", f.body_error_final_m},
+                   {"odometry_body_error_final_m", f.odometry_body_error_final_m}};
 }
 
 void AppendPhysicalTruthJson(const RunMetrics& m, Json* json) {

@@ -58,6 +58,10 @@ void VisitColumns(Row& r, F&& f) {
   // appended later (kLogColumnsAddedForSlip): keep them last
   f("true_slip_x19_m", r.true_slip_m[0]), f("true_slip_x13_m", r.true_slip_m[1]);
   f("est_slip", r.est_slip);
+  // appended later (kLogColumnsAddedForFeedback): keep them last
+  f("fb_p_SB_x", r.p_SB_feedback.x()), f("fb_p_SB_y", r.p_SB_feedback.y()),
+      f("fb_p_SB_z", r.p_SB_feedback.z()), f("fb_tactile", r.feedback_tactile);
+  f("des_p_SO_x", r.p_SO_des.x()), f("des_p_SO_z", r.p_SO_des.z());
 }
 
 struct NameCollector {
@@ -222,8 +226,14 @@ const std::vector<std::string>& LogColumns() {
 bool IsLogHeader(const std::vector<std::string>& header) {
   const auto& names = LogColumns();
   if (header == names) return true;
-  return header.size() + kLogColumnsAddedForSlip == names.size() &&
-         std::equal(header.begin(), header.end(), names.begin());
+  for (const size_t missing :
+       {kLogColumnsAddedForFeedback, kLogColumnsAddedForFeedback + kLogColumnsAddedForSlip}) {
+    if (header.size() + missing == names.size() &&
+        std::equal(header.begin(), header.end(), names.begin())) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void WriteLogCsv(const std::vector<LogRow>& rows, const std::string& path) {
@@ -270,7 +280,8 @@ std::vector<LogRow> ParseLogCsv(std::istream& in, const std::string& path) {
   if (!IsLogHeader(header)) {
     throw std::runtime_error(path + ":1: not a tacsim log.csv header (columns differ)");
   }
-  // an older log without the slip columns: they read as zero (no truth, no flag)
+  // an older log without the appended columns: they read as zero (no slip truth or flag, no
+  // feedback record)
   const size_t missing_columns = LogColumns().size() - header.size();
   std::vector<LogRow> rows;
   int line_number = 1;

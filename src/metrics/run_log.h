@@ -54,10 +54,18 @@ struct LogRow {
   /// ticks since the previous row [m]
   double true_slip_m[2] = {0, 0};
   int est_slip = 0;  ///< estimator's slip flag: 0 none, 1 X19 suspected, 2 X13 suspected
+  // contact-based flight control (issue 19): appended columns
+  /// body position the flight controller was fed (mocap filter or tactile-inertial estimate),
+  /// in the wall frame S the mission latched at t_c (zero before t_c) [m]
+  Eigen::Vector3d p_SB_feedback = Eigen::Vector3d::Zero();
+  bool feedback_tactile = false;  ///< the feedback was the tactile-inertial estimate
+  Eigen::Vector3d p_SO_des = Eigen::Vector3d::Zero();  ///< commanded path point in S (y = 0)
 };
 
-/// Columns appended after the first published layout; a log.csv without them reads with zeros.
+/// Columns appended after the first published layout, in the order they were appended; a
+/// log.csv without the newest groups (whole groups, newest first) reads with zeros there.
 constexpr size_t kLogColumnsAddedForSlip = 3;
+constexpr size_t kLogColumnsAddedForFeedback = 6;
 
 /// Largest magnitude of an integer column (times in microseconds, counts) the log readers accept:
 /// 2^53, the last integer a parsed double holds exactly; the difference of two such values
@@ -66,8 +74,8 @@ constexpr double kMaxLogInteger = 9007199254740992.0;
 
 /// Names of the log.csv columns, in order.
 const std::vector<std::string>& LogColumns();
-/// True for the header of a log.csv this version writes, or of one written before the slip
-/// columns were appended.
+/// True for the header of a log.csv this version writes, or of one written before the feedback
+/// columns, or before the slip and the feedback columns were appended.
 bool IsLogHeader(const std::vector<std::string>& header);
 
 class RunLog {

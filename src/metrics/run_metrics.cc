@@ -126,6 +126,7 @@ RunMetrics ComputeRunMetrics(const std::vector<LogRow>& rows, const PhaseTimes& 
 
   m.segments = AllSegmentErrors(samples, config.segment_lengths_m, config.coverage);
   m.track_errors = SummarizeTrackErrors(m.segments, config.segment_lengths_m);
+  m.feedback = ScoreFeedback(samples);
   return m;
 }
 

@@ -9,6 +9,7 @@
 #include "core/kinematics.h"
 #include "metrics/contact_phase.h"
 #include "metrics/coverage.h"
+#include "metrics/feedback_score.h"
 #include "metrics/phase_samples.h"
 #include "metrics/run_log.h"
 #include "metrics/slip_scoring.h"
@@ -60,6 +61,7 @@ struct RunMetrics {
   /// ran with fusion = dual_ball, so the paper runs' metrics.json keep their keys
   bool has_slip_detection = false;
   SlipDetectionScore slip_detection;
+  FeedbackScore feedback;  ///< path tracking and the fed position's error (issue 19)
 };
 
 /// The segments of every length, in the order of `lengths_m`, each marked functional when all

@@ -43,6 +43,12 @@ inline const std::vector<std::string>& FusionModes() {
   return kModes;
 }
 
+/// Valid `mission.feedback` values.
+inline const std::vector<std::string>& FeedbackModes() {
+  static const std::vector<std::string> kModes = {"mocap", "tactile"};
+  return kModes;
+}
+
 /// Valid `paper_set` values ("" = not a paper set).
 inline const std::vector<std::string>& PaperSets() {
   static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};

@@ -226,6 +226,15 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
   c->Positive("estimator.counts_per_rev", e.counts_per_rev);
   c->OneOf("estimator.fusion", e.fusion, "fusion mode", FusionModes());
+  const estimator::TactileInertialParams& in = e.inertial;
+  c->NonNegative("estimator.inertial.accel_noise_mps2_per_sqrthz", in.accel_noise_mps2_per_sqrthz);
+  c->NonNegative("estimator.inertial.accel_bias_walk_mps3_per_sqrthz",
+                 in.accel_bias_walk_mps3_per_sqrthz);
+  c->Positive("estimator.inertial.wall_fix_noise_m", in.wall_fix_noise_m);
+  c->Positive("estimator.inertial.normal_fix_noise_m", in.normal_fix_noise_m);
+  c->Positive("estimator.inertial.yaw_time_constant_s", in.yaw_time_constant_s);
+  c->Positive("estimator.inertial.joint_gate_deg", in.joint_gate_deg);
+  c->Positive("estimator.inertial.hold_s", in.hold_s);
   c->Positive("estimator.second_ball_diameter_m", e.second_ball_diameter_m);
   c->Positive("estimator.second_counts_per_rev", e.second_counts_per_rev);
   for (const auto& [key, sign] :
@@ -242,6 +251,7 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
 
 void CheckMission(const Scenario& s, Checker* c) {
   const control::MissionParams& m = s.mission;
+  c->OneOf("mission.feedback", m.feedback, "feedback mode", FeedbackModes());
   c->Positive("mission.takeoff_altitude_m", m.takeoff_altitude_m);
   c->Positive("mission.approach_speed_mps", m.approach_speed_mps);
   if (s.end_effector.stroke_m > 0.0 &&

@@ -82,6 +82,8 @@ Simulation::Simulation(const Scenario& scenario)
       odometry_(DefectiveEstimatorParams(scenario_.estimator)),
       mission_(scenario_.mission, scenario_.estimator.geometry),
       state_filter_(scenario_.flight_control.velocity_filter_hz),
+      tactile_filter_(scenario_.estimator.inertial, scenario_.estimator.geometry),
+      tactile_feedback_(scenario_.mission.feedback == "tactile"),
       flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_.vehicle)),
       faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       fault_physics_(&plant_.world()) {
@@ -123,8 +125,9 @@ void Simulation::Fail(const std::string& reason) {
 }
 
 bool Simulation::MocapFresh(int64_t t_us) {
-  // on the ground before take-off and after landing the position loop is not flying
-  if (!started_ || mission_.done()) return true;
+  // on the ground before take-off and after landing the position loop is not flying; on the
+  // tactile feedback it does not need motion capture
+  if (!started_ || mission_.done() || tactile_filter_.started()) return true;
   const int64_t age_us = state_filter_.MocapAgeMicros(t_us);
   const double timeout_s = scenario_.flight_control.mocap_timeout_s;
   if (age_us < 0 || 1e-6 * static_cast<double>(age_us) <= timeout_s) return true;
@@ -135,6 +138,50 @@ bool Simulation::MocapFresh(int64_t t_us) {
                 timeout_s);
   Fail(reason);
   return false;
+}
+
+bool Simulation::TactileFresh(int64_t t_us) {
+  if (!tactile_filter_.started()) return true;
+  const control::MissionState state = mission_.state();
+  // at the wall the fixes must keep coming; departing and landing fly on the IMU alone
+  const bool at_wall =
+      state == control::MissionState::kContact || state == control::MissionState::kAlign ||
+      state == control::MissionState::kFollow || state == control::MissionState::kLostContact;
+  const int64_t age_us = tactile_filter_.FixAgeMicros(t_us);
+  const double hold_s = scenario_.estimator.inertial.hold_s;
+  if (!at_wall || age_us < 0 || 1e-6 * static_cast<double>(age_us) <= hold_s) return true;
+  char reason[128];
+  std::snprintf(reason, sizeof(reason),
+                "position feedback lost: no tactile fix for %.3g s (estimator.inertial.hold_s)",
+                hold_s);
+  Fail(reason);
+  return false;
+}
+
+void Simulation::StartTactileFeedback(const sensors::SensorReadings& s) {
+  estimator::WallFrameInW wall;
+  wall.yaw_WS_rad = mission_output_.yaw_WS_rad;
+  wall.p_WO_c = mission_output_.p_WO_c;
+  const control::VehicleState& mocap = state_filter_.state();
+  estimator::InitialBodyState body;
+  body.t_us = s.body_attitude.t_us;  // the filter predicts from the IMU's clock on
+  body.p_WB = mocap.p_WB;
+  body.v_WB_W = mocap.v_WB_W;
+  body.q_WB = mocap.q_WB;
+  tactile_filter_.Start(wall, body, s.body_attitude);
+}
+
+MocapSample Simulation::OnboardBodyPose() const {
+  if (!tactile_filter_.started()) return onboard_mocap_body_;
+  MocapSample pose;
+  pose.t_us = tactile_state_.t_us;
+  pose.p_W = tactile_state_.p_WB;
+  pose.q_W = tactile_state_.q_WB;
+  return pose;
+}
+
+const control::VehicleState& Simulation::feedback_state() const {
+  return tactile_filter_.started() ? tactile_state_ : state_filter_.state();
 }
 
 bool Simulation::CheckEnvelope() {
@@ -251,6 +298,12 @@ void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
   row.aligned = mission_output_.aligned;
   row.trajectory_active = mission_output_.trajectory_active;
   row.fault_flags = faults_.active_flags();
+  if (mission_output_.wall_frame_valid) {
+    row.p_SB_feedback =
+        mission_output_.R_WS.transpose() * (feedback_state().p_WB - mission_output_.p_WO_c);
+  }
+  row.feedback_tactile = tactile_filter_.started();
+  row.p_SO_des = mission_output_.p_SO_des;
   if (!log_.Append(row) && result_.ok) Fail("log capacity exhausted");
 }
 
@@ -282,20 +335,32 @@ bool Simulation::Step() {
   }
   sensors_.Update(truth, tick_, faults_.sensor_faults());
   const sensors::SensorReadings& s = sensors_.latest();
-  if (sensors_.body_imu_new()) state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
+  if (sensors_.body_imu_new()) {
+    state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
+    if (tactile_filter_.started()) tactile_filter_.OnImu(s.body_imu, s.body_attitude);
+  }
   // what the vehicle receives of the motion capture (all of it unless a mocap_dropout holds it)
   const bool mocap_link_up = !faults_.sensor_faults().mocap_body.link_down;
   if (mocap_link_up) onboard_mocap_body_ = s.mocap_body;
   if (sensors_.updated().mocap_body && mocap_link_up) state_filter_.OnMocap(s.mocap_body);
   if (!MocapFresh(t_us)) return false;
-  if (sensors_.joints_new()) odometry_.OnJoints(DefectiveJoints(s.joints));
+  if (sensors_.joints_new()) {
+    odometry_.OnJoints(DefectiveJoints(s.joints));
+    // a tactile fix needs the TCP on the wall: pressed (|d| above epsilon_JS) in a contact state;
+    // the mission notices a loss only contact_lost_s later, and a fix of a ball off the wall
+    // (it reads no motion) would be taken as the truth
+    tcp_pressed_ = std::abs(s.joints.d_m) > scenario_.mission.contact_d_threshold_m;
+    if (tactile_filter_.started() && mission_output_.in_contact && tcp_pressed_) {
+      tactile_filter_.OnJointsInContact(s.joints);
+    }
+  }
   if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
   if (sensors_.updated().body_attitude) odometry_.OnBodyAttitude(s.body_attitude);
 
   if (planner_rate_.Due(tick_)) {
     control::MissionInputs inputs;
     inputs.t_us = t_us;
-    inputs.body = onboard_mocap_body_;
+    inputs.body = OnboardBodyPose();
     inputs.joint = s.joints;
     inputs.trackball = s.trackball[0];
     if (!started_) {
@@ -310,6 +375,7 @@ bool Simulation::Step() {
     RecordMissionEvents();
     if (mission_.ContactStartedThisTick()) {
       odometry_.StartContact(t_us);
+      if (tactile_feedback_) StartTactileFeedback(s);
       result_.t_contact_us = t_us;
       faults_.MarkAnchor(faults::FaultAnchor::kContact, tick_);
     }
@@ -318,6 +384,7 @@ bool Simulation::Step() {
     }
     if (mission_output_.events.Contains(control::MissionEventType::kContactLost)) {
       odometry_.StopContact(t_us);
+      tactile_filter_.RebaseWallFixes();
     }
     if (mission_output_.events.Contains(control::MissionEventType::kContactRegained)) {
       odometry_.StartContact(t_us);
@@ -333,17 +400,26 @@ bool Simulation::Step() {
   if (sensors_.trackball_new(0)) {
     estimator::EstimatorOutput estimate;
     odometry_.OnTrackballs(s.trackball[0], s.trackball[1], &estimate);
+    if (tactile_filter_.started() && estimate.valid && mission_output_.in_contact && tcp_pressed_) {
+      // stamped with the trackball sample: the median delays a change of speed by a sample, but
+      // at a steady speed its sum is not behind (measured: a 50 ms lag put the fix 5 mm ahead)
+      tactile_filter_.OnWallFix(estimate.t_us, estimate.p_SB);
+    }
+    if (tactile_filter_.started()) UpdateTactileState();
     if (logging_) AppendLogRow(estimate);
   }
+  if (tactile_filter_.started()) UpdateTactileState();
+  if (!TactileFresh(t_us)) return false;
 
   const bool motors_off = mission_.done();
-  if (position_rate_.Due(tick_) && state_filter_.state().valid && !motors_off) {
-    flight_controller_.UpdatePosition(state_filter_.state(), setpoint_, position_dt_s_);
+  const control::VehicleState& feedback = feedback_state();
+  if (position_rate_.Due(tick_) && feedback.valid && !motors_off) {
+    flight_controller_.UpdatePosition(feedback, setpoint_, position_dt_s_);
   }
   if (attitude_rate_.Due(tick_)) {
     const control::RotorCommand command =
         motors_off ? flight_controller_.Idle()
-                   : flight_controller_.UpdateAttitude(state_filter_.state(), attitude_dt_s_);
+                   : flight_controller_.UpdateAttitude(feedback, attitude_dt_s_);
     for (int i = 0; i < 4; ++i) rotor_command_n_[i] = command.thrust_n[i];
   }
   if (!plant_.EndTick(rotor_command_n_)) {
@@ -357,6 +433,16 @@ bool Simulation::Step() {
     return false;
   }
   return true;
+}
+
+void Simulation::UpdateTactileState() {
+  const estimator::InertialEstimate& e = tactile_filter_.estimate();
+  tactile_state_.t_us = e.t_us;
+  tactile_state_.p_WB = e.p_WB;
+  tactile_state_.v_WB_W = e.v_WB_W;
+  tactile_state_.q_WB = e.q_WB;
+  tactile_state_.w_WB_B = e.w_WB_B;
+  tactile_state_.valid = e.valid;
 }
 
 RunResult Simulation::Finish() {

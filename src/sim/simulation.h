@@ -7,9 +7,11 @@
 //      contact-loss push-off) written to the model before mj_step1 (sim/fault_physics.h)
 //   1. mj_step1: kinematics of the current state; ground truth of the tick
 //   2. sensor models sample the truth (each at its own rate; mocap asynchronous)
-//   3. onboard: state filter (mocap, gyro), estimator inputs (joints, EE attitude)
+//   3. onboard: state filter (mocap, gyro), estimator inputs (joints, EE attitude); with
+//      mission.feedback: tactile, from t_c on the tactile-inertial filter (IMU, joints)
 //   4. planner (20 Hz): mission step; first stable contact starts the odometry
-//   5. estimator on a new trackball sample; one log row
+//   5. estimator on a new trackball sample (and its fix of the tactile-inertial filter); one
+//      log row
 //   6. position loop, attitude/rate loop -> rotor thrust commands
 //   7. motor lag, mj_step2: integration
 // Accelerometers are read from the previous tick's mj_step2 (one physics step stale).
@@ -21,6 +23,7 @@
 #include "control/flight_controller.h"
 #include "control/mission.h"
 #include "control/state_filter.h"
+#include "estimator/tactile_inertial_filter.h"
 #include "estimator/tactile_odometry.h"
 #include "faults/fault_injector.h"
 #include "metrics/run_log.h"
@@ -93,6 +96,10 @@ class Simulation {
   const control::MissionOutput& mission_output() const { return mission_output_; }
   const estimator::EstimatorOutput& estimate() const { return odometry_.output(); }
   const faults::FaultInjector& fault_injector() const { return faults_; }
+  /// The state the flight controller is fed: the mocap filter's, or with mission.feedback:
+  /// tactile from t_c on the tactile-inertial filter's.
+  const control::VehicleState& feedback_state() const;
+  const estimator::TactileInertialFilter& tactile_filter() const { return tactile_filter_; }
   Tick tick() const { return tick_; }
   /// The result so far; its events are complete only after Finish() (the tick loop records them
   /// as plain data and turns them into text outside the loop) or a failure.
@@ -123,6 +130,15 @@ class Simulation {
   /// False (and the run failed) when the flight has had no motion capture for longer than
   /// flight_control.mocap_timeout_s.
   bool MocapFresh(int64_t t_us);
+  /// With the tactile feedback at the wall: false (and the run failed) after more than
+  /// estimator.inertial.hold_s without a tactile fix.
+  bool TactileFresh(int64_t t_us);
+  /// Starts the tactile-inertial filter at t_c (mission.feedback: tactile).
+  void StartTactileFeedback(const sensors::SensorReadings& s);
+  /// Copies the tactile-inertial estimate into tactile_state_.
+  void UpdateTactileState();
+  /// The onboard body pose the mission sees: the last mocap received, or the tactile estimate.
+  MocapSample OnboardBodyPose() const;
 
   // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;
@@ -133,6 +149,10 @@ class Simulation {
   estimator::TactileOdometry odometry_;
   control::Mission mission_;
   control::MocapStateFilter state_filter_;
+  estimator::TactileInertialFilter tactile_filter_;
+  bool tactile_feedback_ = false;        ///< mission.feedback: tactile
+  control::VehicleState tactile_state_;  ///< the filter's estimate as the controller's state
+  bool tcp_pressed_ = false;             ///< the last joint sample's |d| is above epsilon_JS
   control::FlightController flight_controller_;
   faults::FaultInjector faults_;
   FaultPhysics fault_physics_;

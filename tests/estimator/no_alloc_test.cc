@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "common/malloc_interposition.h"
+#include "estimator/tactile_inertial_filter.h"
 #include "odometry_rig.h"
 #if defined(TACSIM_COUNT_MALLOC)
 extern "C" void* __libc_malloc(size_t size);
@@ -119,6 +120,36 @@ TEST(OdometryNoAllocTest, DualBallHotPathDoesNotAllocate) {
   g_counting = false;
   EXPECT_EQ(g_allocations, 0) << "heap allocations in 400 dual-ball hot-path cycles";
   EXPECT_GT(flagged, 100) << "flagged samples (the detector did run)";
+#endif
+}
+
+TEST(OdometryNoAllocTest, TactileInertialFilterDoesNotAllocate) {
+#ifndef TACSIM_COUNT_MALLOC
+  GTEST_SKIP() << "malloc counting needs glibc without sanitizers";
+#else
+  TactileInertialFilter filter(TactileInertialParams{}, EeGeometry{});
+  ImuSample imu;
+  imu.accel_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);
+  AttitudeSample attitude;
+  JointSample joints;
+  joints.d_m = -0.003;
+  g_allocations = 0;
+  g_counting = true;
+  filter.Start(WallFrameInW{}, InitialBodyState{}, attitude);
+  for (int i = 1; i <= 5000; ++i) {  // 10 s at 500 Hz, wall fixes 20 Hz, joints 25 Hz
+    imu.t_us = attitude.t_us = 2000 * i;
+    filter.OnImu(imu, attitude);
+    if (i % 25 == 0) filter.OnWallFix(imu.t_us - 50000, Eigen::Vector3d(0.001 * i, 0.46, 0.0));
+    if (i % 20 == 0) {
+      joints.t_us = imu.t_us;
+      filter.OnJointsInContact(joints);
+    }
+  }
+  const int64_t wall_fixes = filter.estimate().wall_fixes;
+  filter.Reset();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0) << "heap allocations in 10 s of tactile-inertial filtering";
+  EXPECT_EQ(wall_fixes, 200) << "wall fixes used (the filter did run)";
 #endif
 }
 

@@ -79,7 +79,7 @@ TEST(EstimatorParamsTest, SerializeListsTheOptions) {
       "k_scale,phi_offset_deg,median_window,ball_diameter_m,counts_per_rev,"
       "median_spike_counts,ik_use_tilt,tilt_source,tilt_compensation,fusion,second_ball_diameter_m,"
       "second_counts_per_rev,second_sign_x,second_sign_z,slip_margin_counts,slip_ratio,"
-      "slip_noise_m_per_sqrtm,")
+      "slip_noise_m_per_sqrtm,inertial,")
       << "keys visited by EstimatorParams::Serialize";
 }
 

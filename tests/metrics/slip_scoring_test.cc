@@ -65,32 +65,41 @@ TEST(SlipScoringTest, UndefinedWithoutFlagsOrSlipAndOutsideThePhase) {
 
 TEST(SlipLogColumnsTest, WrittenAndReadBackAndAbsentInOlderLogs) {
   const auto& columns = LogColumns();
-  ASSERT_GE(columns.size(), kLogColumnsAddedForSlip);
-  EXPECT_EQ(columns[columns.size() - 3], "true_slip_x19_m") << "appended column";
-  EXPECT_EQ(columns[columns.size() - 2], "true_slip_x13_m") << "appended column";
-  EXPECT_EQ(columns.back(), "est_slip") << "appended column";
+  const size_t slip_end = columns.size() - kLogColumnsAddedForFeedback;
+  ASSERT_GE(slip_end, kLogColumnsAddedForSlip);
+  EXPECT_EQ(columns[slip_end - 3], "true_slip_x19_m") << "appended column";
+  EXPECT_EQ(columns[slip_end - 2], "true_slip_x13_m") << "appended column";
+  EXPECT_EQ(columns[slip_end - 1], "est_slip") << "appended column";
+  EXPECT_EQ(columns[slip_end], "fb_p_SB_x") << "feedback columns after the slip columns";
+  EXPECT_EQ(columns.back(), "des_p_SO_z") << "appended column";
 
-  // an older log: the header and the rows without the three columns
-  std::string header, row;
-  for (size_t i = 0; i + kLogColumnsAddedForSlip < columns.size(); ++i) {
-    header += (i ? "," : "") + columns[i];
-    row += i ? ",0" : "0.05";
+  // the two older layouts: before the feedback columns, and before the slip columns too
+  for (const size_t missing :
+       {kLogColumnsAddedForFeedback, kLogColumnsAddedForFeedback + kLogColumnsAddedForSlip}) {
+    std::string header, row;
+    for (size_t i = 0; i + missing < columns.size(); ++i) {
+      header += (i ? "," : "") + columns[i];
+      row += i ? ",0" : "0.05";
+    }
+    std::istringstream old_log(header + "\n" + row + "\n");
+    const std::vector<LogRow> rows = ParseLogCsv(old_log, "old.csv");
+    ASSERT_EQ(rows.size(), 1u) << "rows of the older log without " << missing << " columns";
+    EXPECT_EQ(rows[0].t_us, 50000) << "t_s of the older log";
+    EXPECT_EQ(rows[0].est_slip, 0) << "est_slip of an older log";
+    EXPECT_EQ(rows[0].true_slip_m[0], 0.0) << "true_slip_x19_m of an older log";
+    EXPECT_FALSE(rows[0].feedback_tactile) << "fb_tactile of an older log";
+    EXPECT_TRUE(IsLogHeader(std::vector<std::string>(columns.begin(), columns.end() - missing)))
+        << "the older header (" << missing << " columns fewer) is a tacsim log header";
+    // a row of the older layout in a new-layout file is still an error
+    std::string new_header;
+    for (const std::string& c : columns) new_header += (new_header.empty() ? "" : ",") + c;
+    std::istringstream mixed(new_header + "\n" + row + "\n");
+    EXPECT_THROW(ParseLogCsv(mixed, "mixed.csv"), std::runtime_error) << "short row, new header";
   }
-  std::istringstream old_log(header + "\n" + row + "\n");
-  const std::vector<LogRow> rows = ParseLogCsv(old_log, "old.csv");
-  ASSERT_EQ(rows.size(), 1u) << "rows of the older log";
-  EXPECT_EQ(rows[0].t_us, 50000) << "t_s of the older log";
-  EXPECT_EQ(rows[0].est_slip, 0) << "est_slip of an older log";
-  EXPECT_EQ(rows[0].true_slip_m[0], 0.0) << "true_slip_x19_m of an older log";
-  EXPECT_TRUE(IsLogHeader(std::vector<std::string>(columns.begin(), columns.end() - 3)))
-      << "the older header is a tacsim log header";
   EXPECT_FALSE(IsLogHeader(std::vector<std::string>(columns.begin(), columns.end() - 1)))
       << "a header missing only some of the new columns is not";
-  // a row of the older layout in a new-layout file is still an error
-  std::string new_header;
-  for (const std::string& c : columns) new_header += (new_header.empty() ? "" : ",") + c;
-  std::istringstream mixed(new_header + "\n" + row + "\n");
-  EXPECT_THROW(ParseLogCsv(mixed, "mixed.csv"), std::runtime_error) << "short row, new header";
+  EXPECT_FALSE(IsLogHeader(std::vector<std::string>(columns.begin(), columns.end() - 3)))
+      << "a header missing part of a column group is not";
 }
 
 }  // namespace

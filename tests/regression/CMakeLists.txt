@@ -11,6 +11,14 @@ add_test(NAME regression.paper_sets_nominal_meet_bands
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_nominal}" -DOUT=${_out}/nominal
           -DEXPECT=pass -P ${_check})
 
+# contact-based flight control (issue 19): the nominal sets 2, 4 and 5 flown on the tactile
+# feedback with motion capture dropped from the first contact
+file(GLOB _tactile ${_scenarios}/tactile_set*.yaml)
+string(REPLACE ";" "," _tactile "${_tactile}")
+add_test(NAME regression.tactile_feedback_sets_meet_bands
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_tactile}" -DOUT=${_out}/tactile
+          -DEXPECT=pass -P ${_check})
+
 file(GLOB _faults ${PROJECT_SOURCE_DIR}/scenarios/faults/*.yaml)
 string(REPLACE ";" "," _faults "${_faults}")
 add_test(NAME regression.fault_scenarios_degrade_as_documented
@@ -53,8 +61,10 @@ set_tests_properties(regression.paper_campaign_functional_calibration_and_covera
   PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
 
 set_tests_properties(regression.paper_sets_nominal_meet_bands
+  regression.tactile_feedback_sets_meet_bands
   regression.fault_scenarios_degrade_as_documented ${_broken}
   PROPERTIES LABELS regression TIMEOUT 600)
 # each runs a -j 2 batch: let ctest count them as two processors
 set_tests_properties(regression.paper_sets_nominal_meet_bands
+  regression.tactile_feedback_sets_meet_bands
   regression.fault_scenarios_degrade_as_documented ${_broken} PROPERTIES PROCESSORS 2)

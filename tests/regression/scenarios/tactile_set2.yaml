@@ -1,0 +1,67 @@
+# Regression (issue 19): paper set 2's nominal regression flight (paper_set2_nominal.yaml, the
+# same seeds) flown with mission.feedback: tactile, motion capture dropped from the first contact
+# on. Bands: the mission completes, the odometry scores as with the mocap feedback, the true TCP
+# follows the commanded wall path and the fed position's error at the path end stays small
+# (measured values beside each band; README "Contact-based flight control").
+name: regression_set2_tactile
+seed: 201
+trials: 2
+duration_s: 90
+wall: {yaw_deg: 0, position_m: [0.0, 2.0], friction: 0.8}
+# per-trial variation drawn from the seed: wall angle, take-off heading, friction and the angle
+# the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
+# zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
+# the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
+# contact over 1 m (README, "The paper campaign")
+randomize: {wall_yaw_deg: 2.0, initial_yaw_deg: 4.0, friction: 0.1, hinge_rest_deg: 1.0}
+mission:
+  feedback: tactile
+  # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
+  # hand-placed take-offs of the paper's flights
+  approach_heading: takeoff
+  # and presses on at whatever angle the plate met the wall (the paper's approach; the approach
+  # turn would also catch set 3's first-touch swing past 20 deg)
+  approach_turn_deg: 0
+  alignment: true
+  distance_control: true
+  trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
+# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
+sensors:
+  trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
+  encoders: {rotary_noise_counts: 0.5, pot_noise_lsb: 0.5}
+  # EE IMU of the BNO055/ICM-20948 class: gyro 0.015 deg/s/sqrt(Hz), accel 200 ug/sqrt(Hz)
+  ee_imu: {gyro_noise_density: 2.6e-4, accel_noise_density: 2.0e-3}
+  body_imu: {gyro_noise_density: 5.0e-5, accel_noise_density: 7.0e-4}
+  mocap: {position_noise_m: 0.0, angle_noise_deg: 0.0}
+estimator: {k_scale: 1.04, median_window: 3}
+# motion capture stops reaching the vehicle at the first stable contact, for the rest of the
+# flight (the log's ground truth still records it): the tactile feedback must not need it
+faults:
+  - {type: mocap_dropout, anchor: contact, start_s: 0.0}
+expect:
+  coverage_pct: {min: 90}
+  # the odometry flown on its own feedback: the 0.1 m segments read up to 5.2 % (seed 201), the
+  # mocap-fed flights' band is 5
+  on_track_pct: {band: 5, min_length_m: 0.2}
+  on_track_pct@0.1: {band: 6}
+  off_track_pct: {band: 2.5, min_length_m: 0.1}
+  yaw_error_deg_mean: {band: 3}
+  # every in-contact sample: the estimate -theta follows the true yaw within ~1.2 deg (measured)
+  yaw_error_deg_min: {min: -4}
+  yaw_error_deg_max: {max: 4}
+  # the same scores against the simulation's contact-point truth (metrics.json physical_truth:
+  # the simulated ball tip and wall, no mocap noise); measured on the regression seeds: coverage
+  # 100 %, |yaw error mean| <= 0.97 deg, yaw error std <= 0.06 deg
+  physical_truth.coverage_pct: {min: 95}
+  physical_truth.on_track_pct: {band: 5, min_length_m: 0.2}
+  physical_truth.on_track_pct@0.1: {band: 6}
+  physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
+  physical_truth.yaw_error_deg_mean: {band: 2}
+  physical_truth.yaw_error_deg_std: {max: 0.2}
+  # issue 19 targets: the true TCP on the commanded wall path within 2 cm RMS over the path
+  # (measured 11.2-13.0 mm on seeds 201-204; 5.7-11.0 mm with the mocap feedback), and the
+  # fed body position at the path end within 2 cm of the truth (measured 2.7-12.8 mm, 0.93-1.10
+  # times the odometry's own error: the filter adds little)
+  tcp_tracking_rms_m: {max: 0.02}
+  feedback_body_error_final_m: {max: 0.02}

@@ -1,0 +1,117 @@
+// Integration (issue 19): contact-based flight control. The five paper sets' nominal regression
+// flights flown twice, mission.feedback mocap and tactile (motion capture dropped from the first
+// contact on), scored by the metrics code against the truth.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "metrics/run_metrics.h"
+#include "scenario/scenario_io.h"
+#include "sim/simulation.h"
+
+namespace tacsim::sim {
+namespace {
+
+faults::FaultSpec MocapDroppedFromContact() {
+  faults::FaultSpec dropout;
+  dropout.type = "mocap_dropout";
+  dropout.anchor = "contact";
+  dropout.start_s = 0.0;
+  return dropout;
+}
+
+Scenario NominalSet(int set) {
+  return LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) + "/tests/regression/scenarios/paper_set" +
+                          std::to_string(set) + "_nominal.yaml");
+}
+
+Scenario OnTactileFeedback(Scenario scenario) {
+  scenario.mission.feedback = "tactile";
+  scenario.faults.push_back(MocapDroppedFromContact());
+  return scenario;
+}
+
+metrics::RunMetrics Score(const RunResult& result) {
+  metrics::PhaseTimes phase;
+  phase.t_contact_us = result.t_contact_us;
+  phase.t_aligned_us = result.t_aligned_us;
+  for (const RunEvent& event : result.events) {
+    if (event.type == "trajectory_finished") {
+      phase.t_end_us = event.t_us;
+      break;
+    }
+  }
+  return metrics::ComputeRunMetrics(result.log, phase, EeGeometry());
+}
+
+class TactileFeedback : public ::testing::TestWithParam<int> {};
+
+TEST_P(TactileFeedback, FliesThePathWithoutMotionCaptureAsWellAsWithIt) {
+  const int set = GetParam();
+  const Scenario mocap_scenario = NominalSet(set);
+  const RunResult mocap = Simulation(mocap_scenario).Run();
+  const RunResult tactile = Simulation(OnTactileFeedback(mocap_scenario)).Run();
+  ASSERT_TRUE(mocap.ok) << "set " << set << " mocap feedback: " << mocap.failure;
+  ASSERT_TRUE(tactile.ok) << "set " << set << " tactile feedback: " << tactile.failure;
+  EXPECT_EQ(tactile.mission_outcome, "completed") << "set " << set << " tactile: mission outcome";
+  const metrics::RunMetrics m = Score(mocap);
+  const metrics::RunMetrics t = Score(tactile);
+  std::printf(
+      "set %d: coverage %.1f / %.1f %%, TCP tracking RMS %.1f / %.1f mm, fed body error at the "
+      "path end %.1f mm (odometry %.1f mm) [mocap / tactile]\n",
+      set, m.coverage_pct, t.coverage_pct, 1e3 * m.feedback.tcp_tracking_rms_m,
+      1e3 * t.feedback.tcp_tracking_rms_m, 1e3 * t.feedback.body_error_final_m,
+      1e3 * t.feedback.odometry_body_error_final_m);
+  EXPECT_TRUE(t.feedback.tactile) << "set " << set << ": the log records the tactile feedback";
+  EXPECT_FALSE(m.feedback.tactile) << "set " << set << ": the log records the mocap feedback";
+  EXPECT_GE(t.coverage_pct, m.coverage_pct - 2.0)
+      << "set " << set << ": coverage [%] on the tactile feedback against the mocap-fed run";
+  EXPECT_GT(t.feedback.tracking_rows, 100) << "set " << set << ": rows of the path";
+  EXPECT_LT(t.feedback.tcp_tracking_rms_m, 0.02)
+      << "set " << set << ": RMS of the true TCP against the commanded wall path [m]";
+  // the loop adds little to the odometry's own error (+1 mm where that error is tiny)
+  EXPECT_LT(t.feedback.body_error_final_m, 1.5 * t.feedback.odometry_body_error_final_m + 0.001)
+      << "set " << set << ": fed body position error at the path end [m]";
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperSets, TactileFeedback, ::testing::Values(1, 2, 3, 4, 5),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "set" + std::to_string(info.param);
+                         });
+
+// After t_c the tactile feedback uses no motion capture at all: dropping it changes nothing
+TEST(TactileFeedbackDropout, MotionCaptureDroppedFromContactChangesNothing) {
+  const Scenario tactile = OnTactileFeedback(NominalSet(4));
+  Scenario with_mocap = tactile;
+  with_mocap.faults.clear();
+  const RunResult dropped = Simulation(tactile).Run();
+  const RunResult received = Simulation(with_mocap).Run();
+  ASSERT_TRUE(dropped.ok && received.ok) << dropped.failure << received.failure;
+  ASSERT_EQ(dropped.log.size(), received.log.size()) << "log rows";
+  for (size_t i = 0; i < dropped.log.size(); ++i) {
+    ASSERT_EQ(dropped.log[i].p_WB, received.log[i].p_WB) << "true body position, row " << i;
+    ASSERT_EQ(dropped.log[i].p_SB_feedback, received.log[i].p_SB_feedback)
+        << "fed body position, row " << i;
+  }
+}
+
+// A contact loss: the vehicle flies on the IMU, re-approaches and resumes; a hold shorter than
+// the re-approach ends the run with a named reason
+TEST(TactileFeedbackContactLoss, HoldsOnTheImuForHoldSecondsAndNoLonger) {
+  const Scenario scenario = LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) +
+                                             "/scenarios/faults/contact_loss_tactile.yaml");
+  const RunResult resumed = Simulation(scenario).Run();
+  ASSERT_TRUE(resumed.ok) << resumed.failure;
+  EXPECT_EQ(resumed.mission_outcome, "completed") << "mission after the re-approach";
+  Scenario short_hold = scenario;
+  short_hold.estimator.inertial.hold_s = 6.0;
+  const RunResult lost = Simulation(short_hold).Run();
+  EXPECT_FALSE(lost.ok) << "a 6 s hold is shorter than the 7.2 s re-approach";
+  EXPECT_NE(lost.failure.find("position feedback lost: no tactile fix"), std::string::npos)
+      << lost.failure;
+  EXPECT_EQ(lost.mission_outcome, "sim_failed");
+}
+
+}  // namespace
+}  // namespace tacsim::sim
