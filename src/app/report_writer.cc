@@ -200,10 +200,12 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
        (data / "fig8_body_error.csv").string(),
        "fig8_body_error.png",
        {}},
+      {"plot_feedback_paths.py", (data / "feedback_paths.csv").string(), "feedback_paths.png", {}},
   };
   WriteFileAtomic(jobs[0].data, metrics::Fig6SegmentsCsv(runs));
   WriteFileAtomic(jobs[1].data, metrics::Fig7StationsCsv(figure_runs));
   WriteFileAtomic(jobs[2].data, metrics::Fig8BodyErrorCsv(figure_runs));
+  WriteFileAtomic(jobs[3].data, metrics::FeedbackPathsCsv(figure_runs));
   if (!scored.empty()) {
     const ScoredRun& run = scored[chosen];
     const std::string label = runs[run.report_index].dir;

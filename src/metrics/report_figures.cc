@@ -80,6 +80,25 @@ std::string Fig7StationsCsv(const std::vector<FigureRun>& runs, double station_m
   return o.str();
 }
 
+std::string FeedbackPathsCsv(const std::vector<FigureRun>& runs) {
+  std::ostringstream o;
+  o << "run,feedback,true_x_m,true_z_m,est_x_m,est_z_m,des_x_m,des_z_m\n";
+  for (const FigureRun& run : runs) {
+    const PhaseSamples& p = run.samples;
+    bool tactile = false;
+    for (const LogRow& row : p.rows) tactile = tactile || row.feedback_tactile;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const LogRow& row = p.rows[i];
+      if (!row.trajectory_active) continue;
+      o << run.label << ',' << (tactile ? "tactile" : "mocap") << ',' << Num(p.p_true_xz[i].x())
+        << ',' << Num(p.p_true_xz[i].y()) << ',' << Num(p.p_est_xz[i].x()) << ','
+        << Num(p.p_est_xz[i].y()) << ',' << Num(row.p_SO_des.x()) << ',' << Num(row.p_SO_des.z())
+        << '\n';
+    }
+  }
+  return o.str();
+}
+
 std::string Fig8BodyErrorCsv(const std::vector<FigureRun>& runs) {
   std::ostringstream o;
   o << "run,s_m,ex_m,ey_m,ez_m\n";

@@ -42,4 +42,9 @@ std::string Fig9YawCsv(const std::vector<LogRow>& rows, const PhaseTimes& phase,
 /// (p_SB,est mapped to W through the true wall frame): t_s,true_x_m,true_y_m,est_x_m,est_y_m
 std::string Fig10TopViewCsv(const PhaseSamples& samples);
 
+/// Issue 19: the wall-plane path of each run over the rows that fly it (FOLLOW): the true TCP in
+/// the true S, the odometry's p_SO and the commanded p_SO_des, with the feedback the controller
+/// flew on: run,feedback,true_x_m,true_z_m,est_x_m,est_z_m,des_x_m,des_z_m
+std::string FeedbackPathsCsv(const std::vector<FigureRun>& runs);
+
 }  // namespace tacsim::metrics

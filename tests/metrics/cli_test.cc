@@ -169,7 +169,7 @@ TEST_F(CliTest, ReportOnTwoRunsGivesTheRightNAndMeans) {
   for (const char* f : {"summary.md", "summary.csv", "summary.json", "summary_track_errors.csv",
                         "plots/data/fig6_segments.csv", "plots/data/fig7_stations.csv",
                         "plots/data/fig8_body_error.csv", "plots/data/fig9_yaw.csv",
-                        "plots/data/fig10_top_view.csv"}) {
+                        "plots/data/fig10_top_view.csv", "plots/data/feedback_paths.csv"}) {
     EXPECT_TRUE(fs::exists(batch + "/" + f)) << "report writes " << f;
   }
   const double yaw1 = ReadJson(batch + "/run1/metrics.json")["yaw_error_deg"]["mean"];
@@ -194,7 +194,7 @@ TEST_F(CliTest, ReportOnTwoRunsGivesTheRightNAndMeans) {
   // the plots need Debian's matplotlib; when it is there every figure is drawn
   if (r.out.find("plots skipped") == std::string::npos) {
     for (const char* f : {"fig6_track_errors.png", "fig7_wall_paths.png", "fig8_body_error.png",
-                          "fig9_yaw.png", "fig10_top_view.png"}) {
+                          "fig9_yaw.png", "fig10_top_view.png", "feedback_paths.png"}) {
       EXPECT_TRUE(fs::exists(batch + "/plots/" + f)) << "report draws " << f << "\n" << r.out;
     }
   }
