@@ -31,6 +31,14 @@ struct EstimatorParams {
   /// the EE IMU's roll phi and pitch theta (pushing pitches the plate a few degrees, and the
   /// sensor sees only cos(theta) of the rolling about the wall's vertical).
   bool tilt_compensation = false;
+  /// Which EE attitude eqs 3-4 pair with a trackball increment (issue 18): "held" (paper) = the
+  /// latest sample at the trackball sample's time, the end of the 50 ms the increment rolled over;
+  /// "window_mean" = the mean of the EE attitude samples received since the previous trackball
+  /// sample (phi and theta_IMU), i.e. the attitude at the middle of the increment. The vehicle
+  /// rolls about the wall normal in step with the 20 Hz planner, so the end-of-window heading is
+  /// biased against the travel (measured: 0.5-0.7 mm per metre of vertical drift on the paper
+  /// sets with noise-free sensors, README "Tilt compensation"). Eq 1 keeps the held attitude.
+  std::string attitude_pairing = "held";
   /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (issue 18: X19 and X13
   /// compared every trackball sample, the fused increment from the ball that did not slip;
   /// src/estimator/slip_detector.h).
@@ -64,6 +72,9 @@ struct EstimatorParams {
     a->Visit("tilt_compensation", &tilt_compensation,
              "project the ball travel onto the wall plane with the EE IMU roll and pitch (true) "
              "or take the sensor axes as the wall's (false, paper)");
+    a->Visit("attitude_pairing", &attitude_pairing,
+             "EE attitude paired with a trackball increment in eqs 3-4: held (paper, the latest "
+             "sample) | window_mean (the mean since the previous trackball sample)");
     a->Visit("fusion", &fusion,
              "odometry source: none (paper, X19 only) | dual_ball (X19 and X13 with slip "
              "detection)");

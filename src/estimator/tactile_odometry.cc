@@ -39,6 +39,9 @@ std::string TactileOdometry::ValidateParams(const EstimatorParams& params) {
   if (params.tilt_source != "ee_imu" && params.tilt_source != "body_imu") {
     return "tilt_source: must be ee_imu or body_imu, got '" + params.tilt_source + "'";
   }
+  if (params.attitude_pairing != "held" && params.attitude_pairing != "window_mean") {
+    return "attitude_pairing: must be held or window_mean, got '" + params.attitude_pairing + "'";
+  }
   if (params.fusion != "none" && params.fusion != "dual_ball") {
     return "fusion: must be none or dual_ball, got '" + params.fusion + "'";
   }
@@ -78,6 +81,7 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
   phi_offset_rad_ = params_.phi_offset_deg * kDegToRad;
   tilt_source_ = params_.tilt_source == "body_imu" ? TiltSource::kBodyImu : TiltSource::kEeImu;
   fusion_ = params_.fusion == "dual_ball" ? Fusion::kDualBall : Fusion::kNone;
+  window_mean_pairing_ = params_.attitude_pairing == "window_mean";
   slip_params_.k_x19_m_per_count = k_m_per_count_;
   slip_params_.k_x13_m_per_count = params_.k_scale * kPi * params_.second_ball_diameter_m /
                                    static_cast<double>(params_.second_counts_per_rev);
@@ -115,6 +119,7 @@ void TactileOdometry::Reset() noexcept {
   pending_x13_m_x_ = 0;
   pending_x13_m_z_ = 0;
   prev_heading_rad_ = 0.0;
+  ClearAttitudeWindow();
   p_SO_.setZero();
   path_length_m_ = 0.0;
   samples_integrated_ = 0;
@@ -133,6 +138,32 @@ void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
   ee_attitude_ = stale && ee_attitude_samples_ > 0 ? newest_ee_attitude_ : sample;
   newest_ee_attitude_ = sample;
   ++ee_attitude_samples_;
+  if (window_mean_pairing_) {
+    // phi summed relative to the window's first sample, so a heading near +-180 deg averages
+    if (window_attitudes_ == 0) window_phi_ref_rad_ = ee_attitude_.phi_rad;
+    window_phi_sum_rad_ += WrapAngle(ee_attitude_.phi_rad - window_phi_ref_rad_);
+    window_theta_sum_rad_ += ee_attitude_.theta_rad;
+    ++window_attitudes_;
+  }
+}
+
+void TactileOdometry::ClearAttitudeWindow() {
+  window_attitudes_ = 0;
+  window_phi_ref_rad_ = 0.0;
+  window_phi_sum_rad_ = 0.0;
+  window_theta_sum_rad_ = 0.0;
+}
+
+void TactileOdometry::PairedAttitude(double* heading_rad, double* pitch_rad) const {
+  if (!window_mean_pairing_ || window_attitudes_ == 0) {
+    // paper (or no EE attitude arrived since the previous trackball sample): the held sample
+    *heading_rad = HeadingRad();
+    *pitch_rad = ee_attitude_.theta_rad;
+    return;
+  }
+  const double n = static_cast<double>(window_attitudes_);
+  *heading_rad = WrapAngle(window_phi_ref_rad_ + window_phi_sum_rad_ / n) + phi_offset_rad_;
+  *pitch_rad = window_theta_sum_rad_ / n;
 }
 
 void TactileOdometry::OnBodyAttitude(const AttitudeSample& sample) noexcept {
@@ -177,38 +208,39 @@ void TactileOdometry::StartSegment() {
   flush_pending_ = false;
 }
 
-void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad) {
+void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad, double pitch_rad) {
   if (fusion_ == Fusion::kDualBall) {
     IntegrateWith(&median_fused_x_, &median_fused_z_, static_cast<double>(m_x),
-                  static_cast<double>(m_z), heading_rad);
+                  static_cast<double>(m_z), heading_rad, pitch_rad);
   } else {
-    IntegrateWith(&median_x_, &median_z_, m_x, m_z, heading_rad);
+    IntegrateWith(&median_x_, &median_z_, m_x, m_z, heading_rad, pitch_rad);
   }
 }
 
-void TactileOdometry::IntegrateDual(int64_t m_x, int64_t m_z) {
-  const double heading_rad = HeadingRad();
+void TactileOdometry::IntegrateDual(int64_t m_x, int64_t m_z, double heading_rad,
+                                    double pitch_rad) {
   if (!x13_pending_) {
     // no X13 sample came with this one (OnTrackball called directly): the X19 alone
-    Integrate(m_x, m_z, heading_rad);
+    Integrate(m_x, m_z, heading_rad, pitch_rad);
     return;
   }
+  // the plate's rotation about the pivot over the window: held heading now minus then
   const SlipDecision decision = DetectSlip(slip_params_, m_x, m_z, pending_x13_m_x_,
-                                           pending_x13_m_z_, heading_rad - prev_heading_rad_);
+                                           pending_x13_m_z_, HeadingRad() - prev_heading_rad_);
   call_slip_ = decision.flag;
   call_slip_tolerance_m_ = decision.tolerance_m;
   if (decision.flag == SlipFlag::kX19) {
     // the X13 travel moved to O, in X19 counts so the median and its spike gate work as usual
     IntegrateWith(&median_fused_x_, &median_fused_z_, decision.fused_O_m.x() / k_m_per_count_,
-                  decision.fused_O_m.y() / k_m_per_count_, heading_rad);
+                  decision.fused_O_m.y() / k_m_per_count_, heading_rad, pitch_rad);
   } else {
-    Integrate(m_x, m_z, heading_rad);
+    Integrate(m_x, m_z, heading_rad, pitch_rad);
   }
 }
 
 template <typename T>
 void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* median_z, T m_x,
-                                    T m_z, double heading_rad) {
+                                    T m_z, double heading_rad, double pitch_rad) {
   const T med_x = median_x->Push(m_x);
   const T med_z = median_z->Push(m_z);
   const T f_x = Gate(med_x, median_x->Centre());
@@ -217,7 +249,7 @@ void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* 
   const int window = median_x->window();
   const int delay = median_x->delay_samples();
   heading_history_rad_[heading_next_] = heading_rad;
-  pitch_history_rad_[heading_next_] = ee_attitude_.theta_rad;
+  pitch_history_rad_[heading_next_] = pitch_rad;
   const int paired = (heading_next_ - delay + window) % window;
   const double paired_heading_rad = heading_history_rad_[paired];
   heading_next_ = (heading_next_ + 1) % window;
@@ -268,7 +300,9 @@ T TactileOdometry::Gate(T median, T centre) const {
 
 void TactileOdometry::Flush() {
   const double heading_rad = HeadingRad();
-  for (int i = 0; i < median_x_.delay_samples(); ++i) Integrate(0, 0, heading_rad);
+  for (int i = 0; i < median_x_.delay_samples(); ++i) {
+    Integrate(0, 0, heading_rad, ee_attitude_.theta_rad);
+  }
   flush_pending_ = false;
 }
 
@@ -295,10 +329,12 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
       phase_ != ContactPhase::kBeforeContact && after_start && before_stop && !first_sample;
   if (phase_ == ContactPhase::kContactLost && flush_pending_ && sample.t_us > stop_us_) Flush();
   if (integrate) {
+    double heading_rad = 0.0, pitch_rad = 0.0;
+    PairedAttitude(&heading_rad, &pitch_rad);
     if (fusion_ == Fusion::kDualBall) {
-      IntegrateDual(m_raw_x, m_raw_z);
+      IntegrateDual(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     } else {
-      Integrate(m_raw_x, m_raw_z, HeadingRad());
+      Integrate(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     }
     ++samples_integrated_;
   } else {
@@ -362,6 +398,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   o.attitude_age_us = ee_attitude_samples_ > 0 ? sample.t_us - ee_attitude_.t_us : -1;
   x13_pending_ = false;
   prev_heading_rad_ = HeadingRad();
+  ClearAttitudeWindow();
   if (out != nullptr) *out = o;
   return o.valid;
 }

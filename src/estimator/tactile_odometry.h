@@ -23,7 +23,9 @@ namespace tacsim::estimator {
 ///   m'       = causal median of the last median_window increments, per axis (1 = off); with
 ///              median_spike_counts > 0 the centre increment is kept unless it is a spike
 ///   p_SO    += Ry(phi_IMU + phi_offset) * k * (m'_x, 0, m'_z),  k = k_scale pi D / N (eqs 3-4)
-///              (tilt_compensation: the rolling solved in the wall plane, see TravelInS)
+///              (tilt_compensation: the rolling solved in the wall plane, see TravelInS;
+///              attitude_pairing window_mean: phi_IMU and theta_IMU averaged over the EE attitude
+///              samples since the previous trackball sample instead of the latest one)
 ///   R_SB     = Rz(-theta) Ry(phi_IMU) Rx(theta_IMU),  gamma_SB = -theta             (eq 1)
 ///   p_SB     = p_SO - R * (p_BE0 - e_y d + Rz(theta) p_EO)                       (eqs 5-7)
 /// where R = R_SB (ik_use_tilt, paper) or Rz(-theta). phi_offset enters eq 4 only, since the
@@ -90,19 +92,23 @@ class TactileOdometry {
   // resets the median filters and the heading history at the start of a contact segment
   void StartSegment();
   // pushes one raw increment through the median and eq 3-4; adds the result to p_SO
-  void Integrate(int64_t m_x, int64_t m_z, double heading_rad);
+  void Integrate(int64_t m_x, int64_t m_z, double heading_rad, double pitch_rad);
   // dual_ball: compares the X19 increment with the pending X13 one, integrates the fused one
-  void IntegrateDual(int64_t m_x, int64_t m_z);
+  void IntegrateDual(int64_t m_x, int64_t m_z, double heading_rad, double pitch_rad);
   // the median and eqs 3-4 on increments in X19 counts (int64: paper; double: fused)
   template <typename T>
   void IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* median_z, T m_x, T m_z,
-                     double heading_rad);
+                     double heading_rad, double pitch_rad);
   // the median, or the window's centre increment when it is within median_spike_counts of it
   template <typename T>
   T Gate(T median, T centre) const;
   // pushes zero increments so the median's last (w - 1) / 2 inputs reach p_SO
   void Flush();
   double HeadingRad() const;
+  // attitude_pairing: the heading (phi_IMU + phi_offset) and theta_IMU paired with this
+  // trackball sample's increment (held: the latest; window_mean: the mean since the last sample)
+  void PairedAttitude(double* heading_rad, double* pitch_rad) const;
+  void ClearAttitudeWindow();
   // eqs 3-4: the O-frame travel into S (Ry(heading), or the tilt-compensated projection)
   Eigen::Vector3d TravelInS(const Eigen::Vector3d& dp_OO, double heading_rad,
                             double pitch_rad) const;
@@ -112,6 +118,7 @@ class TactileOdometry {
   double phi_offset_rad_ = 0.0;
   TiltSource tilt_source_ = TiltSource::kEeImu;
   Fusion fusion_ = Fusion::kNone;
+  bool window_mean_pairing_ = false;
   SlipDetectorParams slip_params_;
 
   // contact state
@@ -130,6 +137,12 @@ class TactileOdometry {
   int64_t joint_samples_ = 0;
   int64_t ee_attitude_samples_ = 0;
   int64_t body_attitude_samples_ = 0;
+
+  // attitude_pairing window_mean: EE attitude samples since the previous trackball sample
+  int window_attitudes_ = 0;
+  double window_phi_ref_rad_ = 0.0;  ///< the window's first phi (the sum is relative to it)
+  double window_phi_sum_rad_ = 0.0;
+  double window_theta_sum_rad_ = 0.0;
 
   // trackball
   bool has_prev_counts_ = false;

@@ -28,6 +28,13 @@ std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
           "attitude in this replay, so p_SB differs from the flown estimate";
     }
   }
+  if (effective.attitude_pairing == "window_mean" && warning != nullptr) {
+    if (!warning->empty()) *warning += "; ";
+    *warning +=
+        "estimator.attitude_pairing is window_mean but log.csv holds one EE attitude per "
+        "trackball sample: the window mean is that sample in this replay, so p_SO differs from "
+        "the flown estimate";
+  }
   estimator::TactileOdometry odometry(effective);
   std::vector<LogRow> out = rows;
   size_t next_transition = 0;

@@ -17,7 +17,8 @@ namespace tacsim::metrics {
 /// OnTrackball(the row's cumulative counts). Returns a copy of `rows` whose est_valid, est_p_SO,
 /// est_p_SB and est_gamma_SB are the new estimate; everything else is unchanged.
 /// With tilt_source = body_imu eq 1 needs the body attitude, which log.csv does not hold: the
-/// replay then uses the EE attitude and sets *warning.
+/// replay then uses the EE attitude and sets *warning. With attitude_pairing = window_mean the
+/// log's one EE attitude per row is the whole window (= held), which also sets *warning.
 /// @throws std::invalid_argument for invalid params (TactileOdometry's message).
 std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
                                     const estimator::EstimatorParams& params,

@@ -43,6 +43,12 @@ inline const std::vector<std::string>& FusionModes() {
   return kModes;
 }
 
+/// Valid `estimator.attitude_pairing` values.
+inline const std::vector<std::string>& AttitudePairings() {
+  static const std::vector<std::string> kPairings = {"held", "window_mean"};
+  return kPairings;
+}
+
 /// Valid `paper_set` values ("" = not a paper set).
 inline const std::vector<std::string>& PaperSets() {
   static const std::vector<std::string> kSets = {"set1", "set2", "set3", "set4", "set5"};

@@ -226,6 +226,8 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
   c->Positive("estimator.counts_per_rev", e.counts_per_rev);
   c->OneOf("estimator.fusion", e.fusion, "fusion mode", FusionModes());
+  c->OneOf("estimator.attitude_pairing", e.attitude_pairing, "attitude pairing",
+           AttitudePairings());
   c->Positive("estimator.second_ball_diameter_m", e.second_ball_diameter_m);
   c->Positive("estimator.second_counts_per_rev", e.second_counts_per_rev);
   for (const auto& [key, sign] :

@@ -74,12 +74,12 @@ TEST(EstimatorParamsTest, SerializeListsTheOptions) {
   EstimatorParams p;
   KeyCollector c;
   p.Serialize(&c);
-  EXPECT_EQ(
-      c.keys,
-      "k_scale,phi_offset_deg,median_window,ball_diameter_m,counts_per_rev,"
-      "median_spike_counts,ik_use_tilt,tilt_source,tilt_compensation,fusion,second_ball_diameter_m,"
-      "second_counts_per_rev,second_sign_x,second_sign_z,slip_margin_counts,slip_ratio,"
-      "slip_noise_m_per_sqrtm,")
+  EXPECT_EQ(c.keys,
+            "k_scale,phi_offset_deg,median_window,ball_diameter_m,counts_per_rev,"
+            "median_spike_counts,ik_use_tilt,tilt_source,tilt_compensation,attitude_pairing,fusion,"
+            "second_ball_diameter_m,second_counts_per_rev,second_sign_x,second_sign_z,slip_margin_"
+            "counts,slip_ratio,"
+            "slip_noise_m_per_sqrtm,")
       << "keys visited by EstimatorParams::Serialize";
 }
 

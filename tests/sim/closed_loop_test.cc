@@ -11,6 +11,7 @@
 #include "core/rotation.h"
 #include "metrics/run_metrics.h"
 #include "scenario/scenario_io.h"
+#include "sensors/so3.h"
 #include "sim/simulation.h"
 
 namespace tacsim::sim {
@@ -30,7 +31,26 @@ struct Sample {
   Eigen::Vector3d p_SO_des;
   Eigen::Vector3d p_SO_track;  // TCP in the mission's ESTIMATED wall frame (what it tracks)
   bool estimate_valid;
+  // since t_c: the wall-plane travel that the tilt-compensated eqs 3-4 read into the odometry
+  // from the sensing ball's spin about the wall normal relative to the plate (SpinLeak)
+  Eigen::Vector3d spin_leak_S;
 };
+
+// The tilt-compensated projection (estimator.tilt_compensation) solves the ball's rotation in
+// the wall plane assuming it has no component about the wall normal y_S. A relative spin
+// w_S = (0, s, 0) still reaches the sensor of a pitched plate: w_P = R_PS w_S, read as
+// r (-w_P.z, w_P.x). Returns the wall travel the solve makes of that reading; for a plate
+// pitched by alpha (heading 0) it is (r s tan(alpha), 0, 0), by hand.
+Eigen::Vector3d SpinLeak(const Eigen::Matrix3d& R_SP, double spin_rad, double radius_m) {
+  const Eigen::Matrix3d R_PS = R_SP.transpose();
+  const Eigen::Vector3d w_P = R_PS.col(1) * spin_rad;
+  // (w_P.x, w_P.z) = M (a, b) for a rotation (a, 0, b) in S: invert M
+  const double m00 = R_PS(0, 0), m01 = R_PS(0, 2), m10 = R_PS(2, 0), m11 = R_PS(2, 2);
+  const double det = m00 * m11 - m01 * m10;
+  const double a = (m11 * w_P.x() - m01 * w_P.z()) / det;
+  const double b = (m00 * w_P.z() - m10 * w_P.x()) / det;
+  return radius_m * Eigen::Vector3d(-b, 0.0, a);
+}
 
 struct Flight {
   RunResult result;
@@ -50,10 +70,23 @@ Flight Fly(const Scenario& scenario) {
   Eigen::Vector3d p_WO_c = Eigen::Vector3d::Zero();
   bool have_contact = false;
   const int planner_period = static_cast<int>(scenario.physics.rate_hz / 20);
+  const double radius_m = 0.5 * simulation.scenario().sensors.trackball.ball_diameter_m;
+  Eigen::Vector3d spin_leak_S = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_PBall_prev = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q_WP_prev = Eigen::Quaterniond::Identity();
   while (simulation.Step()) {
+    const Truth& truth = simulation.plant().truth();
+    if (have_contact) {
+      // the ball's rotation relative to the plate over the tick, as the sensor model forms it
+      const Eigen::Vector3d dtheta_P =
+          sensors::RotationVector(truth.ball[0].q_PBall * q_PBall_prev.conjugate());
+      const Eigen::Matrix3d R_SP = R_WS_true.transpose() * q_WP_prev.toRotationMatrix();
+      spin_leak_S += SpinLeak(R_SP, (R_SP * dtheta_P).y(), radius_m);
+    }
+    q_PBall_prev = truth.ball[0].q_PBall;
+    q_WP_prev = truth.q_WP;
     if ((simulation.tick() - 1) % planner_period != 0) continue;
     const control::MissionOutput& out = simulation.mission_output();
-    const Truth& truth = simulation.plant().truth();
     if (out.t_contact_us >= 0 && !have_contact) {
       p_WO_c = truth.p_WO;
       have_contact = true;
@@ -70,6 +103,7 @@ Flight Fly(const Scenario& scenario) {
     s.estimate_valid = simulation.estimate().valid;
     s.p_SO_des = out.p_SO_des;
     s.p_SO_track = out.R_WS.transpose() * (truth.p_WO - out.p_WO_c);
+    s.spin_leak_S = spin_leak_S;
     flight.samples.push_back(s);
   }
   flight.result = simulation.Finish();
@@ -136,32 +170,88 @@ TEST_P(PaperSet, MissionCompletesInContactAndOdometryFollowsTheTcp) {
       << " m";
 }
 
-// issue 18: estimator.tilt_compensation projects the ball travel onto the wall plane with the EE
-// IMU's roll and pitch, which removes the pushing tilt's cos error. Measured (end-of-path TCP error
-// per metre, without / with): set 1 2.07 / 1.68, set 2 1.89 / 0.98, set 3 1.77 / 1.40, set 4
-// 1.84 / 0.83, set 5 3.48 / 0.75 mm/m: the 1 mm/m target holds on sets 2, 4 and 5 only, so the
-// band is "better than without, and within 2 mm/m"
-TEST_P(PaperSet, TiltCompensationKeepsTheOdometryWithinOneMillimetrePerMetre) {
-  double error_per_m[2] = {0.0, 0.0};
-  for (const bool compensate : {false, true}) {
-    Scenario scenario = LoadPaperSet(GetParam());
-    scenario.estimator.tilt_compensation = compensate;
-    const Flight flight = Fly(scenario);
-    ASSERT_TRUE(flight.result.ok) << GetParam() << ": " << flight.result.failure;
-    const std::vector<Sample> follow = InState(flight, MissionState::kFollow);
-    ASSERT_GT(follow.size(), 100u) << GetParam() << ": planner ticks in FOLLOW";
-    double true_length_m = 0.0;
-    for (size_t i = 1; i < follow.size(); ++i) {
-      true_length_m += (follow[i].p_SO_true - follow[i - 1].p_SO_true).norm();
-    }
-    const Sample& last = follow.back();
-    error_per_m[compensate] = (last.p_SO_est - last.p_SO_true).norm() / true_length_m;
+// the end-of-path odometry of a flight: the TCP error, its true path length and the spin leak
+struct EndOfPath {
+  Eigen::Vector3d error_S = Eigen::Vector3d::Zero();  // p_SO_est - p_SO_true
+  Eigen::Vector3d spin_leak_S = Eigen::Vector3d::Zero();
+  double true_length_m = 0.0;
+  double error_per_m() const { return error_S.norm() / true_length_m; }
+  // what remains once the spin about the wall normal is taken out
+  double unexplained_per_m() const { return (error_S - spin_leak_S).norm() / true_length_m; }
+};
+
+EndOfPath FlyToTheEnd(const Scenario& scenario, const std::string& what) {
+  const Flight flight = Fly(scenario);
+  EndOfPath end;
+  EXPECT_TRUE(flight.result.ok) << what << ": " << flight.result.failure;
+  const std::vector<Sample> follow = InState(flight, MissionState::kFollow);
+  EXPECT_GT(follow.size(), 100u) << what << ": planner ticks in FOLLOW";
+  if (follow.size() < 2) return end;
+  for (size_t i = 1; i < follow.size(); ++i) {
+    end.true_length_m += (follow[i].p_SO_true - follow[i - 1].p_SO_true).norm();
   }
-  std::printf("%s: noise-free odometry error %.2f mm/m without, %.2f mm/m with tilt compensation\n",
-              GetParam().c_str(), 1e3 * error_per_m[0], 1e3 * error_per_m[1]);
-  EXPECT_LT(error_per_m[1], error_per_m[0])
-      << GetParam() << ": TCP error per metre with tilt_compensation against without";
-  EXPECT_LT(error_per_m[1], 0.002) << GetParam() << ": TCP error per metre, tilt_compensation";
+  end.error_S = follow.back().p_SO_est - follow.back().p_SO_true;
+  end.spin_leak_S = follow.back().spin_leak_S;
+  return end;
+}
+
+// issue 18: estimator.tilt_compensation projects the ball travel onto the wall plane with the EE
+// IMU's roll and pitch, and estimator.attitude_pairing: window_mean pairs each increment with the
+// attitude over its window (the vehicle rolls about the wall normal in step with the 20 Hz
+// planner, so the held end-of-window heading drifts the path vertically). Measured, end-of-path
+// TCP error per metre (paper / compensated, held / compensated, window_mean): set 1 2.07 / 1.68 /
+// 1.44, set 2 1.89 / 0.98 / 0.55, set 3 1.77 / 1.40 / 1.20, set 4 1.84 / 0.83 / 0.40, set 5 3.48 /
+// 0.75 / 0.51 mm/m. What stays on sets 1 and 3 lies along the path and is the spin leak: the
+// ball spins about the wall normal relative to the plate (MuJoCo's ball-joint frictionloss acts
+// per ball-fixed axis and drags the spin; 1.8 rad over set 1's metre), and the pitched plate's
+// sensor reads r tan(pitch) of it as travel, which two sensor axes cannot tell from rolling. With
+// the leak taken out (from the simulation's ball rotation) every set is within 1 mm/m.
+TEST_P(PaperSet, TiltCompensationKeepsTheOdometryWithinOneMillimetrePerMetre) {
+  Scenario paper = LoadPaperSet(GetParam());
+  Scenario held = paper;
+  held.estimator.tilt_compensation = true;
+  Scenario windowed = held;
+  windowed.estimator.attitude_pairing = "window_mean";
+  const EndOfPath e_paper = FlyToTheEnd(paper, GetParam() + " paper");
+  const EndOfPath e_held = FlyToTheEnd(held, GetParam() + " tilt_compensation");
+  const EndOfPath e_windowed = FlyToTheEnd(windowed, GetParam() + " window_mean");
+  if (HasFailure()) return;
+  std::printf(
+      "%s: noise-free odometry error per metre: paper %.2f, tilt_compensation %.2f, + "
+      "window_mean %.2f mm/m; spin leak (%.2f, %.2f) mm, error without it %.2f mm/m\n",
+      GetParam().c_str(), 1e3 * e_paper.error_per_m(), 1e3 * e_held.error_per_m(),
+      1e3 * e_windowed.error_per_m(), 1e3 * e_windowed.spin_leak_S.x(),
+      1e3 * e_windowed.spin_leak_S.z(), 1e3 * e_windowed.unexplained_per_m());
+  EXPECT_LT(e_held.error_per_m(), e_paper.error_per_m())
+      << GetParam() << ": TCP error per metre, tilt_compensation against the paper's eq 4";
+  EXPECT_LT(e_windowed.error_per_m(), e_held.error_per_m())
+      << GetParam() << ": TCP error per metre, attitude_pairing window_mean against held";
+  // the remainder is the spin leak: along the path it agrees to 0.2 mm (measured <= 0.08 mm)
+  EXPECT_NEAR(e_windowed.error_S.x(), e_windowed.spin_leak_S.x(), 2e-4)
+      << GetParam() << ": along-path TCP error [m] against the spin leak r tan(pitch) s";
+  EXPECT_LT(e_windowed.unexplained_per_m(), 0.001)
+      << GetParam() << ": TCP error per metre without the spin leak, window_mean";
+  // regression band on the raw error (measured at most 1.44 mm/m, set 1)
+  EXPECT_LT(e_windowed.error_per_m(), 0.0016)
+      << GetParam() << ": TCP error per metre, tilt_compensation + window_mean";
+}
+
+// The same flights with an isotropic bearing (end_effector.ball_bearing_friction_nm: 0, only the
+// viscous damping, which pulls the relative rotation's wall-normal part to zero): no spin leak,
+// and the improved estimator meets 1 mm/m on every set (measured 0.04-0.36 mm/m).
+TEST_P(PaperSet, IsotropicBearingLeavesNoSpinAndMeetsOneMillimetrePerMetre) {
+  Scenario scenario = LoadPaperSet(GetParam());
+  scenario.end_effector.ball_bearing_friction_nm = 0.0;
+  scenario.estimator.tilt_compensation = true;
+  scenario.estimator.attitude_pairing = "window_mean";
+  const EndOfPath end = FlyToTheEnd(scenario, GetParam() + " isotropic bearing");
+  if (HasFailure()) return;
+  std::printf("%s, isotropic bearing: %.2f mm/m, spin leak %.3f mm\n", GetParam().c_str(),
+              1e3 * end.error_per_m(), 1e3 * end.spin_leak_S.norm());
+  EXPECT_LT(end.spin_leak_S.norm(), 1e-4)
+      << GetParam() << ": spin leak [m] with a frictionless (isotropic, viscous) bearing";
+  EXPECT_LT(end.error_per_m(), 0.001)
+      << GetParam() << ": TCP error per metre, isotropic bearing, tilt_compensation + window_mean";
 }
 
 INSTANTIATE_TEST_SUITE_P(TableII, PaperSet,
