@@ -11,5 +11,6 @@ tacsim_add_test(NAME estimator_unit_tests
     slip_detector_test.cc
     dual_ball_test.cc
     tilt_compensation_test.cc
+    attitude_pairing_test.cc
   LIBS tacsim_estimator
   LABELS unit)

@@ -83,6 +83,22 @@ TEST(ReplayTest, BodyImuTiltSourceWarns) {
   EXPECT_TRUE(rows[50].est_valid) << "replayed with the EE attitude instead";
 }
 
+TEST(ReplayTest, WindowMeanPairingWarnsAndPairsTheOneLoggedAttitude) {
+  // log.csv holds one EE attitude per trackball row: the window mean is that sample, so the
+  // replay equals the held pairing bit for bit, and says so
+  const CalibrationRun run = MakeRun(WavyPath(20.0), 1.0, 0.0);
+  estimator::EstimatorParams held;
+  held.tilt_compensation = true;
+  estimator::EstimatorParams windowed = held;
+  windowed.attitude_pairing = "window_mean";
+  std::string warning;
+  const std::vector<LogRow> a = ReplayEstimator(run.rows, held, run.transitions);
+  const std::vector<LogRow> b = ReplayEstimator(run.rows, windowed, run.transitions, &warning);
+  EXPECT_NE(warning.find("attitude_pairing"), std::string::npos) << warning;
+  EXPECT_EQ(CountEstimateDifferences(a, b), 0) << "window_mean replay against held replay";
+  EXPECT_TRUE(b[50].est_valid) << "replayed estimate valid";
+}
+
 TEST(CalibrationTest, RecoversKnownScaleAndHeadingOffset) {
   // the ball reads 3.7 % long per count and the plate is turned 0.8 deg beyond the logged phi
   const std::vector<CalibrationRun> runs = {MakeRun(WavyPath(), 1.037, 0.8, 2.0),
