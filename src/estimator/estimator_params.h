@@ -50,7 +50,9 @@ struct EstimatorParams {
   int second_sign_z = 1;            ///< X13 count axis against z_O: +1 or -1
   double slip_margin_counts = 3.0;  ///< detector: absolute tolerance [counts of the coarser ball]
   double slip_ratio = 0.02;         ///< detector: relative tolerance (share of the longer travel)
-  double slip_noise_m_per_sqrtm = 0.004;  ///< detector: travel-noise tolerance [m/sqrt(m)]
+  /// detector: travel-noise tolerance [m/sqrt(m)]; 0.003 = 1.5 sigma of the paper sets' noise
+  /// (0.004 = 2 sigma missed slides of 0.75-0.9 mm: recall 0.907 on scenarios/dual_ball, README)
+  double slip_noise_m_per_sqrtm = 0.003;
   EeGeometry geometry;
 
   template <typename A>

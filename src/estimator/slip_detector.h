@@ -28,7 +28,7 @@ struct SlipDetectorParams {
   double ratio = 0.02;         ///< relative tolerance: share of the longer travel
   /// travel-noise tolerance: n_sigma sigma of the difference of two random-walk travels,
   /// noise * sqrt(2 L) for the longer travel L [m/sqrt(m)]
-  double noise_m_per_sqrtm = 0.004;
+  double noise_m_per_sqrtm = 0.003;
   /// share of the rotation term |dphi| |r| added to the tolerance (IMU noise and the zero-order
   /// hold of the attitude against the count window)
   double rotation_uncertainty = 0.2;
@@ -57,7 +57,8 @@ struct SlipDecision {
 /// The margin covers the count quantisation (each ball's increment is within 1 count per axis of
 /// its true value, so the two lengths differ by up to sqrt(2) (k0 + k1) ~ 2.8 counts without any
 /// slip), the noise term the balls' random-walk travel noise (independent per ball, so the
-/// difference has sqrt(2) sigma sqrt(L); 0.004 = 2 sigma of the paper sets' 0.002 m/sqrt(m)), the
+/// difference has sqrt(2) sigma sqrt(L); 0.003 = 1.5 sigma of the paper sets' 0.002 m/sqrt(m):
+/// with the margin the whole tolerance stays ~4 sigma of the no-slip difference at 0.1 m/s), the
 /// ratio a scale mismatch between the balls, the rotation term the error of the held heading.
 SlipDecision DetectSlip(const SlipDetectorParams& params, int64_t m19_x, int64_t m19_z,
                         int64_t m13_x, int64_t m13_z, double dphi_rad) noexcept;
