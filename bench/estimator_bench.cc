@@ -125,5 +125,44 @@ void BM_DualBallSample(benchmark::State& state) {
 }
 BENCHMARK(BM_DualBallSample)->ArgName("median_window")->Arg(1)->Arg(3);
 
+// one trackball sample with the 12 EE attitude samples (250 Hz) of its window, tilt-compensated:
+// attitude_pairing held (0, paper) against window_mean (1)
+void BM_AttitudePairingSample(benchmark::State& state) {
+  EstimatorParams params;
+  params.tilt_compensation = true;
+  params.attitude_pairing = state.range(0) == 1 ? "window_mean" : "held";
+  TactileOdometry odometry(params);
+  const std::vector<SampleInputs> trace = MakeTrace();
+  TrackballSample ball;
+  JointSample joints;
+  AttitudeSample attitude;
+  EstimatorOutput out;
+  odometry.OnTrackball(ball, &out);  // the baseline sample at t_c
+  odometry.StartContact(0);
+  int64_t k = 0;
+  for (auto _ : state) {
+    const SampleInputs& s = trace[k % kTraceSamples];
+    ++k;
+    const int64_t t_us = k * kSamplePeriodUs;
+    for (int j = 1; j <= 12; ++j) {
+      attitude.t_us = t_us - kSamplePeriodUs + 4000 * j;
+      attitude.phi_rad = s.phi_rad;
+      attitude.theta_rad = s.theta_imu_rad;
+      odometry.OnEeAttitude(attitude);
+    }
+    joints.t_us = t_us;
+    joints.d_m = s.d_m;
+    joints.theta_rad = s.theta_rad;
+    odometry.OnJoints(joints);
+    ball.t_us = t_us;
+    ball.counts_x += s.m_x;
+    ball.counts_z += s.m_z;
+    odometry.OnTrackball(ball, &out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AttitudePairingSample)->ArgName("window_mean")->Arg(0)->Arg(1);
+
 }  // namespace
 }  // namespace tacsim::estimator

@@ -122,5 +122,45 @@ TEST(OdometryNoAllocTest, DualBallHotPathDoesNotAllocate) {
 #endif
 }
 
+TEST(OdometryNoAllocTest, WindowMeanPairingHotPathDoesNotAllocate) {
+#ifndef TACSIM_COUNT_MALLOC
+  GTEST_SKIP() << "malloc counting needs glibc without sanitizers";
+#else
+  EstimatorParams params;
+  params.median_window = 3;
+  params.tilt_compensation = true;
+  params.attitude_pairing = "window_mean";
+  TactileOdometry odometry(params);
+  AttitudeSample attitude;
+  JointSample joints;
+  TrackballSample ball;
+  EstimatorOutput out;
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 400; ++i) {
+    const int64_t t_us = 50000 * i;
+    // the EE attitude at 250 Hz: 12 samples per trackball window
+    for (int j = 1; j <= 12; ++j) {
+      attitude.t_us = t_us - 50000 + 4000 * j;
+      attitude.phi_rad = 0.2 * kDeg * i + 0.01 * kDeg * j;
+      attitude.theta_rad = 0.05;
+      odometry.OnEeAttitude(attitude);
+    }
+    joints.t_us = t_us;
+    odometry.OnJoints(joints);
+    ball.t_us = t_us;
+    ball.counts_x += 30;
+    odometry.OnTrackball(ball, &out);
+    if (i == 10) odometry.StartContact(t_us);
+    if (i == 200) odometry.StopContact(t_us);
+    if (i == 250) odometry.StartContact(t_us);
+  }
+  odometry.Reset();
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0) << "heap allocations in 400 window_mean hot-path cycles";
+  EXPECT_GT(out.p_SO.norm(), 0.0) << "|p_SO| (the loop did integrate)";
+#endif
+}
+
 }  // namespace
 }  // namespace tacsim::estimator
