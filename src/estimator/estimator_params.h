@@ -32,6 +32,14 @@ struct EstimatorParams {
   /// the EE IMU's roll phi and pitch theta (pushing pitches the plate a few degrees, and the
   /// sensor sees only cos(theta) of the rolling about the wall's vertical).
   bool tilt_compensation = false;
+  /// Which EE attitude eqs 3-4 pair with a trackball increment (issue 18): "held" (paper) = the
+  /// latest sample at the trackball sample's time, the end of the 50 ms the increment rolled over;
+  /// "window_mean" = the mean of the EE attitude samples received since the previous trackball
+  /// sample (phi and theta_IMU), i.e. the attitude at the middle of the increment. The vehicle
+  /// rolls about the wall normal in step with the 20 Hz planner, so the end-of-window heading is
+  /// biased against the travel (measured: 0.5-0.7 mm per metre of vertical drift on the paper
+  /// sets with noise-free sensors, README "Tilt compensation"). Eq 1 keeps the held attitude.
+  std::string attitude_pairing = "held";
   /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (issue 18: X19 and X13
   /// compared every trackball sample, the fused increment from the ball that did not slip;
   /// src/estimator/slip_detector.h).
@@ -43,7 +51,9 @@ struct EstimatorParams {
   int second_sign_z = 1;            ///< X13 count axis against z_O: +1 or -1
   double slip_margin_counts = 3.0;  ///< detector: absolute tolerance [counts of the coarser ball]
   double slip_ratio = 0.02;         ///< detector: relative tolerance (share of the longer travel)
-  double slip_noise_m_per_sqrtm = 0.004;  ///< detector: travel-noise tolerance [m/sqrt(m)]
+  /// detector: travel-noise tolerance [m/sqrt(m)]; 0.003 = 1.5 sigma of the paper sets' noise
+  /// (0.004 = 2 sigma missed slides of 0.75-0.9 mm: recall 0.907 on scenarios/dual_ball, README)
+  double slip_noise_m_per_sqrtm = 0.003;
   /// The tactile-inertial estimator of mission.feedback: tactile (issue 19).
   TactileInertialParams inertial;
   EeGeometry geometry;
@@ -67,6 +77,9 @@ struct EstimatorParams {
     a->Visit("tilt_compensation", &tilt_compensation,
              "project the ball travel onto the wall plane with the EE IMU roll and pitch (true) "
              "or take the sensor axes as the wall's (false, paper)");
+    a->Visit("attitude_pairing", &attitude_pairing,
+             "EE attitude paired with a trackball increment in eqs 3-4: held (paper, the latest "
+             "sample) | window_mean (the mean since the previous trackball sample)");
     a->Visit("fusion", &fusion,
              "odometry source: none (paper, X19 only) | dual_ball (X19 and X13 with slip "
              "detection)");

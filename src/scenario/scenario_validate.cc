@@ -226,6 +226,8 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
   c->Positive("estimator.counts_per_rev", e.counts_per_rev);
   c->OneOf("estimator.fusion", e.fusion, "fusion mode", FusionModes());
+  c->OneOf("estimator.attitude_pairing", e.attitude_pairing, "attitude pairing",
+           AttitudePairings());
   const estimator::TactileInertialParams& in = e.inertial;
   c->NonNegative("estimator.inertial.accel_noise_mps2_per_sqrthz", in.accel_noise_mps2_per_sqrthz);
   c->NonNegative("estimator.inertial.accel_bias_walk_mps3_per_sqrthz",

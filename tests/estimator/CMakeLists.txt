@@ -12,5 +12,6 @@ tacsim_add_test(NAME estimator_unit_tests
     dual_ball_test.cc
     tilt_compensation_test.cc
     tactile_inertial_filter_test.cc
+    attitude_pairing_test.cc
   LIBS tacsim_estimator
   LABELS unit)
