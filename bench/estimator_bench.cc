@@ -4,12 +4,14 @@
 // drifting by a degree. Args: median window (1 = off, 3 = the paper's median).
 // BM_DualBallSample: the same with estimator.fusion = dual_ball, the X13 rolling beside it and the
 // X19 slipping for the first half of every 0.2 s (the slip detector runs on every sample).
+// BM_TactileInertialStep: the tactile-inertial filter's 500 Hz step (issue 19).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "estimator/tactile_inertial_filter.h"
 #include "estimator/tactile_odometry.h"
 
 namespace tacsim::estimator {
@@ -163,6 +165,36 @@ void BM_AttitudePairingSample(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_AttitudePairingSample)->ArgName("window_mean")->Arg(0)->Arg(1);
+
+// The tactile-inertial filter of mission.feedback: tactile (issue 19), one body-IMU step (the
+// 500 Hz prediction), and one step with the fixes that arrive on average with it (a wall fix
+// every 25th step, a joint fix every 20th) cycled over 100 steps. Arg 0: prediction only.
+void BM_TactileInertialStep(benchmark::State& state) {
+  const bool with_fixes = state.range(0) != 0;
+  TactileInertialFilter filter(TactileInertialParams{}, EeGeometry{});
+  AttitudeSample attitude;
+  filter.Start(WallFrameInW{}, InitialBodyState{}, attitude);
+  ImuSample imu;
+  imu.accel_mps2 = Eigen::Vector3d(0.01, -0.02, 9.81);
+  JointSample joints;
+  joints.d_m = -0.003;
+  int64_t step = 0;
+  for (auto _ : state) {
+    ++step;
+    imu.t_us = attitude.t_us = 2000 * step;
+    filter.OnImu(imu, attitude);
+    if (with_fixes && step % 25 == 0) {
+      filter.OnWallFix(imu.t_us,
+                       Eigen::Vector3d(1e-4 * static_cast<double>(step % 1000), 0.46, 0.0));
+    }
+    if (with_fixes && step % 20 == 0) {
+      joints.t_us = imu.t_us;
+      filter.OnJointsInContact(joints);
+    }
+    benchmark::DoNotOptimize(filter.estimate().p_WB);
+  }
+}
+BENCHMARK(BM_TactileInertialStep)->ArgName("with_fixes")->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace tacsim::estimator
