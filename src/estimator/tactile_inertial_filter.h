@@ -105,8 +105,6 @@ class TactileInertialFilter {
   const InertialEstimate& estimate() const { return estimate_; }
   /// Microseconds since the last position fix at t_us (-1 before the first one).
   int64_t FixAgeMicros(int64_t t_us) const;
-  /// Covariance of one axis' [p, v, b] (tests, diagnostics).
-  const Eigen::Matrix3d& covariance(int axis) const { return P_[axis]; }
 
  private:
   struct HistoryEntry {

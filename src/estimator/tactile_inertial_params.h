@@ -16,6 +16,11 @@ struct TactileInertialParams {
   double wall_fix_noise_m = 0.002;
   /// 1 sigma of the wall-normal body position from the joints (d, theta) per joint sample [m]
   double normal_fix_noise_m = 0.001;
+  /// The TCP counts as on the wall (a fix may be taken) while the linear joint is compressed by
+  /// more than this: d < -pressed_d_m. Far below the mission's contact threshold epsilon_JS
+  /// (1 mm; the plate presses only 0.4-0.9 mm while aligning on a 20 deg wall) and far above the
+  /// potentiometer's noise (0.03 mm); a ball off the wall reads d >= 0 [m]
+  double pressed_d_m = 0.0002;
   /// Time constant of the heading correction toward yaw_WS - theta [s]
   double yaw_time_constant_s = 1.0;
   /// A joint sample whose heading disagrees with the estimate by more than this is not used (a
@@ -23,7 +28,7 @@ struct TactileInertialParams {
   double joint_gate_deg = 5.0;
   /// Longest time without a tactile fix while the mission is at the wall (contact, alignment,
   /// path, lost contact): beyond it the position feedback is lost and the run fails. 10 s covers
-  /// a re-approach after a push-off (measured: 7.2 s blind on scenarios/faults/contact_loss) [s]
+  /// a re-approach after a push-off (measured: 7.8 s blind on scenarios/faults/contact_loss_tactile) [s]
   double hold_s = 10.0;
 
   template <typename A>
@@ -36,6 +41,8 @@ struct TactileInertialParams {
              "1 sigma of the odometry's body position along the wall per sample [m]");
     a->Visit("normal_fix_noise_m", &normal_fix_noise_m,
              "1 sigma of the wall-normal body position from the joints per sample [m]");
+    a->Visit("pressed_d_m", &pressed_d_m,
+             "fixes only while the linear joint is compressed by more than this (d < -value) [m]");
     a->Visit("yaw_time_constant_s", &yaw_time_constant_s,
              "time constant of the heading correction toward wall yaw - theta [s]");
     a->Visit(

@@ -234,6 +234,7 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
                  in.accel_bias_walk_mps3_per_sqrthz);
   c->Positive("estimator.inertial.wall_fix_noise_m", in.wall_fix_noise_m);
   c->Positive("estimator.inertial.normal_fix_noise_m", in.normal_fix_noise_m);
+  c->Positive("estimator.inertial.pressed_d_m", in.pressed_d_m);
   c->Positive("estimator.inertial.yaw_time_constant_s", in.yaw_time_constant_s);
   c->Positive("estimator.inertial.joint_gate_deg", in.joint_gate_deg);
   c->Positive("estimator.inertial.hold_s", in.hold_s);

@@ -173,15 +173,25 @@ void Simulation::StartTactileFeedback(const sensors::SensorReadings& s) {
 
 MocapSample Simulation::OnboardBodyPose() const {
   if (!tactile_filter_.started()) return onboard_mocap_body_;
+  const estimator::InertialEstimate& e = tactile_filter_.estimate();
   MocapSample pose;
-  pose.t_us = tactile_state_.t_us;
-  pose.p_W = tactile_state_.p_WB;
-  pose.q_W = tactile_state_.q_WB;
+  pose.t_us = e.t_us;
+  pose.p_W = e.p_WB;
+  pose.q_W = e.q_WB;
   return pose;
 }
 
-const control::VehicleState& Simulation::feedback_state() const {
-  return tactile_filter_.started() ? tactile_state_ : state_filter_.state();
+control::VehicleState Simulation::feedback_state() const {
+  if (!tactile_filter_.started()) return state_filter_.state();
+  const estimator::InertialEstimate& e = tactile_filter_.estimate();
+  control::VehicleState state;
+  state.t_us = e.t_us;
+  state.p_WB = e.p_WB;
+  state.v_WB_W = e.v_WB_W;
+  state.q_WB = e.q_WB;
+  state.w_WB_B = e.w_WB_B;
+  state.valid = e.valid;
+  return state;
 }
 
 bool Simulation::CheckEnvelope() {
@@ -346,10 +356,10 @@ bool Simulation::Step() {
   if (!MocapFresh(t_us)) return false;
   if (sensors_.joints_new()) {
     odometry_.OnJoints(DefectiveJoints(s.joints));
-    // a tactile fix needs the TCP on the wall: pressed (|d| above epsilon_JS) in a contact state;
-    // the mission notices a loss only contact_lost_s later, and a fix of a ball off the wall
-    // (it reads no motion) would be taken as the truth
-    tcp_pressed_ = std::abs(s.joints.d_m) > scenario_.mission.contact_d_threshold_m;
+    // a tactile fix needs the TCP on the wall: the joint compressed, in a contact state (the
+    // mission notices a loss only contact_lost_s later, and a ball off the wall reads no motion,
+    // which taken as the truth would hold the estimate still while the body moves)
+    tcp_pressed_ = s.joints.d_m < -scenario_.estimator.inertial.pressed_d_m;
     if (tactile_filter_.started() && mission_output_.in_contact && tcp_pressed_) {
       tactile_filter_.OnJointsInContact(s.joints);
     }
@@ -405,14 +415,12 @@ bool Simulation::Step() {
       // at a steady speed its sum is not behind (measured: a 50 ms lag put the fix 5 mm ahead)
       tactile_filter_.OnWallFix(estimate.t_us, estimate.p_SB);
     }
-    if (tactile_filter_.started()) UpdateTactileState();
     if (logging_) AppendLogRow(estimate);
   }
-  if (tactile_filter_.started()) UpdateTactileState();
   if (!TactileFresh(t_us)) return false;
 
   const bool motors_off = mission_.done();
-  const control::VehicleState& feedback = feedback_state();
+  const control::VehicleState feedback = feedback_state();
   if (position_rate_.Due(tick_) && feedback.valid && !motors_off) {
     flight_controller_.UpdatePosition(feedback, setpoint_, position_dt_s_);
   }
@@ -433,16 +441,6 @@ bool Simulation::Step() {
     return false;
   }
   return true;
-}
-
-void Simulation::UpdateTactileState() {
-  const estimator::InertialEstimate& e = tactile_filter_.estimate();
-  tactile_state_.t_us = e.t_us;
-  tactile_state_.p_WB = e.p_WB;
-  tactile_state_.v_WB_W = e.v_WB_W;
-  tactile_state_.q_WB = e.q_WB;
-  tactile_state_.w_WB_B = e.w_WB_B;
-  tactile_state_.valid = e.valid;
 }
 
 RunResult Simulation::Finish() {

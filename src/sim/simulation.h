@@ -98,8 +98,7 @@ class Simulation {
   const faults::FaultInjector& fault_injector() const { return faults_; }
   /// The state the flight controller is fed: the mocap filter's, or with mission.feedback:
   /// tactile from t_c on the tactile-inertial filter's.
-  const control::VehicleState& feedback_state() const;
-  const estimator::TactileInertialFilter& tactile_filter() const { return tactile_filter_; }
+  control::VehicleState feedback_state() const;
   Tick tick() const { return tick_; }
   /// The result so far; its events are complete only after Finish() (the tick loop records them
   /// as plain data and turns them into text outside the loop) or a failure.
@@ -135,8 +134,6 @@ class Simulation {
   bool TactileFresh(int64_t t_us);
   /// Starts the tactile-inertial filter at t_c (mission.feedback: tactile).
   void StartTactileFeedback(const sensors::SensorReadings& s);
-  /// Copies the tactile-inertial estimate into tactile_state_.
-  void UpdateTactileState();
   /// The onboard body pose the mission sees: the last mocap received, or the tactile estimate.
   MocapSample OnboardBodyPose() const;
 
@@ -150,9 +147,8 @@ class Simulation {
   control::Mission mission_;
   control::MocapStateFilter state_filter_;
   estimator::TactileInertialFilter tactile_filter_;
-  bool tactile_feedback_ = false;        ///< mission.feedback: tactile
-  control::VehicleState tactile_state_;  ///< the filter's estimate as the controller's state
-  bool tcp_pressed_ = false;             ///< the last joint sample's |d| is above epsilon_JS
+  bool tactile_feedback_ = false;  ///< mission.feedback: tactile
+  bool tcp_pressed_ = false;       ///< the last joint sample's |d| is above epsilon_JS
   control::FlightController flight_controller_;
   faults::FaultInjector faults_;
   FaultPhysics fault_physics_;

@@ -233,7 +233,7 @@ TEST(TactileInertialFilterTest, JointsFixTheNormalAndTheHeadingAndRejectAFailedS
   EXPECT_NEAR(WrapAngle(YawOf(e.q_WB.toRotationMatrix()) - yaw_WB), 0.0, 0.2 * kDegToRad)
       << "yaw_WB held to wall yaw - theta under a drifting attitude heading";
   EXPECT_EQ(e.joint_fixes_gated, 1) << "the failed servo read is not used";
-  EXPECT_EQ(e.yaw_fixes, 249) << "every other joint sample corrects the heading";
+  EXPECT_EQ(e.yaw_fixes, 249) << "every joint sample but the gated one corrects the heading";
 }
 
 TEST(TactileInertialFilterTest, AFixOlderThanThePredictionBufferIsNotUsed) {

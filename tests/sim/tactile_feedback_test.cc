@@ -3,6 +3,7 @@
 // contact on), scored by the metrics code against the truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -80,6 +81,48 @@ INSTANTIATE_TEST_SUITE_P(PaperSets, TactileFeedback, ::testing::Values(1, 2, 3, 
                            return "set" + std::to_string(info.param);
                          });
 
+// Across the envelope: wall angle, path speed and friction drawn uniformly (Python
+// random.Random(19) over [-25, 25] deg, [0.05, 0.2] m/s, [0.4, 1.0]; the four hardest of ten
+// draws: the steep walls, where the plate presses only 0.4-0.9 mm while aligning, and the fast
+// paths). Measured on all ten: every run completes, the fed position ends at 0.97-1.07 times the
+// odometry's own error, the tracking RMS is 9.6-27.6 mm and exceeds 2 cm above ~0.15 m/s.
+struct EnvelopeDraw {
+  double wall_yaw_deg, speed_mps, friction;
+};
+
+class TactileFeedbackEnvelope : public ::testing::TestWithParam<EnvelopeDraw> {};
+
+TEST_P(TactileFeedbackEnvelope, CompletesAndFeedsTheOdometrysPosition) {
+  const EnvelopeDraw draw = GetParam();
+  Scenario scenario = OnTactileFeedback(NominalSet(4));
+  scenario.wall.yaw_deg = draw.wall_yaw_deg;
+  scenario.wall.friction = draw.friction;
+  scenario.randomize.friction = 0.0;
+  scenario.mission.trajectory.speed_mps = draw.speed_mps;
+  const RunResult run = Simulation(scenario).Run();
+  ASSERT_TRUE(run.ok) << "wall " << draw.wall_yaw_deg << " deg: " << run.failure;
+  EXPECT_EQ(run.mission_outcome, "completed") << "wall " << draw.wall_yaw_deg << " deg";
+  const metrics::RunMetrics t = Score(run);
+  std::printf(
+      "wall %.1f deg, %.3f m/s, friction %.2f: coverage %.1f %%, TCP tracking RMS %.1f mm, "
+      "fed body error %.1f mm (odometry %.1f mm)\n",
+      draw.wall_yaw_deg, draw.speed_mps, draw.friction, t.coverage_pct,
+      1e3 * t.feedback.tcp_tracking_rms_m, 1e3 * t.feedback.body_error_final_m,
+      1e3 * t.feedback.odometry_body_error_final_m);
+  EXPECT_GE(t.coverage_pct, 90.0) << "wall " << draw.wall_yaw_deg << " deg: coverage [%]";
+  EXPECT_LT(t.feedback.body_error_final_m, 1.5 * t.feedback.odometry_body_error_final_m + 0.001)
+      << "wall " << draw.wall_yaw_deg << " deg: fed body position error at the path end [m]";
+  EXPECT_LT(t.feedback.tcp_tracking_rms_m, 0.02 + 0.15 * std::max(0.0, draw.speed_mps - 0.1))
+      << "wall " << draw.wall_yaw_deg << " deg, " << draw.speed_mps
+      << " m/s: TCP tracking RMS [m] (2 cm at the paper's 0.1 m/s, +1.5 cm per 0.1 m/s above)";
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomDraws, TactileFeedbackEnvelope,
+                         ::testing::Values(EnvelopeDraw{-19.6, 0.099, 0.59},
+                                           EnvelopeDraw{-14.9, 0.131, 0.63},
+                                           EnvelopeDraw{11.7, 0.17, 0.65},
+                                           EnvelopeDraw{-20.0, 0.159, 0.85}));
+
 // After t_c the tactile feedback uses no motion capture at all: dropping it changes nothing
 TEST(TactileFeedbackDropout, MotionCaptureDroppedFromContactChangesNothing) {
   const Scenario tactile = OnTactileFeedback(NominalSet(4));
@@ -107,7 +150,7 @@ TEST(TactileFeedbackContactLoss, HoldsOnTheImuForHoldSecondsAndNoLonger) {
   Scenario short_hold = scenario;
   short_hold.estimator.inertial.hold_s = 6.0;
   const RunResult lost = Simulation(short_hold).Run();
-  EXPECT_FALSE(lost.ok) << "a 6 s hold is shorter than the 7.2 s re-approach";
+  EXPECT_FALSE(lost.ok) << "a 6 s hold is shorter than the 7.8 s re-approach";
   EXPECT_NE(lost.failure.find("position feedback lost: no tactile fix"), std::string::npos)
       << lost.failure;
   EXPECT_EQ(lost.mission_outcome, "sim_failed");

@@ -60,8 +60,8 @@ expect:
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
   # issue 19 targets: the true TCP on the commanded wall path within 2 cm RMS over the path
-  # (measured 10.3-14.0 mm on seeds 401-404; 5.7-11.0 mm with the mocap feedback), and the
-  # fed body position at the path end within 2 cm of the truth (measured 3.6-11.1 mm, 0.93-1.10
+  # (measured 10.3-12.8 mm on seeds 401-404; 5.7-11.0 mm with the mocap feedback), and the
+  # fed body position at the path end within 2 cm of the truth (measured 2.3-10.2 mm, 0.94-1.19
   # times the odometry's own error: the filter adds little)
   tcp_tracking_rms_m: {max: 0.02}
   feedback_body_error_final_m: {max: 0.02}

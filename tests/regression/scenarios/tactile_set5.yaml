@@ -83,8 +83,8 @@ expect:
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
   # issue 19 targets: the true TCP on the commanded wall path within 2 cm RMS over the path
-  # (measured 14.2-19.5 mm on seeds 501-504; 5.7-11.0 mm with the mocap feedback), and the
-  # fed body position at the path end within 2 cm of the truth (measured 10.2-13.2 mm, 0.93-1.10
+  # (measured 13.7-19.6 mm on seeds 501-504; 5.7-11.0 mm with the mocap feedback), and the
+  # fed body position at the path end within 2 cm of the truth (measured 12.0-13.9 mm, 0.94-1.19
   # times the odometry's own error: the filter adds little)
   tcp_tracking_rms_m: {max: 0.02}
   feedback_body_error_final_m: {max: 0.02}
