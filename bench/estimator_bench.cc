@@ -48,14 +48,29 @@ std::vector<SampleInputs> MakeTrace() {
   return trace;
 }
 
+// the joint sample and the EE attitude of trace sample `s` at t_us
+JointSample JointsOf(const SampleInputs& s, int64_t t_us) {
+  JointSample joints;
+  joints.t_us = t_us;
+  joints.d_m = s.d_m;
+  joints.theta_rad = s.theta_rad;
+  return joints;
+}
+
+AttitudeSample AttitudeOf(const SampleInputs& s, int64_t t_us) {
+  AttitudeSample attitude;
+  attitude.t_us = t_us;
+  attitude.phi_rad = s.phi_rad;
+  attitude.theta_rad = s.theta_imu_rad;
+  return attitude;
+}
+
 void BM_OdometrySample(benchmark::State& state) {
   EstimatorParams params;
   params.median_window = static_cast<int>(state.range(0));
   TactileOdometry odometry(params);
   const std::vector<SampleInputs> trace = MakeTrace();
   TrackballSample ball;
-  JointSample joints;
-  AttitudeSample attitude;
   EstimatorOutput out;
   odometry.OnTrackball(ball, &out);  // the baseline sample at t_c
   odometry.StartContact(0);
@@ -64,13 +79,8 @@ void BM_OdometrySample(benchmark::State& state) {
     const SampleInputs& s = trace[k % kTraceSamples];
     ++k;
     const int64_t t_us = k * kSamplePeriodUs;
-    joints.t_us = t_us;
-    joints.d_m = s.d_m;
-    joints.theta_rad = s.theta_rad;
-    attitude.t_us = t_us;
-    attitude.phi_rad = s.phi_rad;
-    attitude.theta_rad = s.theta_imu_rad;
-    odometry.OnJoints(joints);
+    const AttitudeSample attitude = AttitudeOf(s, t_us);
+    odometry.OnJoints(JointsOf(s, t_us));
     odometry.OnEeAttitude(attitude);
     odometry.OnBodyAttitude(attitude);
     ball.t_us = t_us;
@@ -92,8 +102,6 @@ void BM_DualBallSample(benchmark::State& state) {
   // the X13's counts for the same travel: k0 / k1 = (0.019 / 425) / (0.013 / 300)
   const double x13_per_x19 = (0.019 / 425.0) / (0.013 / 300.0);
   TrackballSample x19, x13;
-  JointSample joints;
-  AttitudeSample attitude;
   EstimatorOutput out;
   odometry.OnTrackballs(x19, x13, &out);  // the baseline sample at t_c
   odometry.StartContact(0);
@@ -103,14 +111,8 @@ void BM_DualBallSample(benchmark::State& state) {
     const SampleInputs& s = trace[k % kTraceSamples];
     ++k;
     const int64_t t_us = k * kSamplePeriodUs;
-    joints.t_us = t_us;
-    joints.d_m = s.d_m;
-    joints.theta_rad = s.theta_rad;
-    attitude.t_us = t_us;
-    attitude.phi_rad = s.phi_rad;
-    attitude.theta_rad = s.theta_imu_rad;
-    odometry.OnJoints(joints);
-    odometry.OnEeAttitude(attitude);
+    odometry.OnJoints(JointsOf(s, t_us));
+    odometry.OnEeAttitude(AttitudeOf(s, t_us));
     x19.t_us = x13.t_us = t_us;
     if (k % 4 >= 2) {  // traction on the X19 for half of every 4 samples
       x19.counts_x += s.m_x;
@@ -136,8 +138,6 @@ void BM_AttitudePairingSample(benchmark::State& state) {
   TactileOdometry odometry(params);
   const std::vector<SampleInputs> trace = MakeTrace();
   TrackballSample ball;
-  JointSample joints;
-  AttitudeSample attitude;
   EstimatorOutput out;
   odometry.OnTrackball(ball, &out);  // the baseline sample at t_c
   odometry.StartContact(0);
@@ -147,15 +147,9 @@ void BM_AttitudePairingSample(benchmark::State& state) {
     ++k;
     const int64_t t_us = k * kSamplePeriodUs;
     for (int j = 1; j <= 12; ++j) {
-      attitude.t_us = t_us - kSamplePeriodUs + 4000 * j;
-      attitude.phi_rad = s.phi_rad;
-      attitude.theta_rad = s.theta_imu_rad;
-      odometry.OnEeAttitude(attitude);
+      odometry.OnEeAttitude(AttitudeOf(s, t_us - kSamplePeriodUs + 4000 * j));
     }
-    joints.t_us = t_us;
-    joints.d_m = s.d_m;
-    joints.theta_rad = s.theta_rad;
-    odometry.OnJoints(joints);
+    odometry.OnJoints(JointsOf(s, t_us));
     ball.t_us = t_us;
     ball.counts_x += s.m_x;
     ball.counts_z += s.m_z;
