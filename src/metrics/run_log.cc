@@ -168,7 +168,8 @@ struct Reader {
   template <typename Int>
   Int ParseInteger(const char* name, double scale, bool round) {
     const double value = Parse(name) / scale;
-    const double cast = round ? value + (value >= 0 ? 0.5 : -0.5) : value;
+    // std::round is exact; value + 0.5 is not above 2^52 (it rounds to an even double)
+    const double cast = round ? std::round(value) : value;
     // [min, 2^digits) and |v| <= 2^53: all bounds are exact in a double
     const double min =
         std::max(static_cast<double>(std::numeric_limits<Int>::min()), -kMaxLogInteger);

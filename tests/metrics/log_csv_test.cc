@@ -103,6 +103,24 @@ TEST(LogCsvTest, TimesUpTo2To53MicrosecondsSurviveAWriteAndRead) {
   EXPECT_EQ(ParseError(Header() + RowWith("t_s", "1.5e3")), "") << "other number forms still read";
 }
 
+TEST(LogCsvTest, CountsAbove2To52SurviveAWriteAndRead) {
+  // fuzz finding (CI): a count was rounded as value + 0.5, which above 2^52 is itself rounded
+  // to an even double, so 4503599627370497 read back as ...498 and a second write differed
+  std::vector<LogRow> rows(1);
+  rows[0].tb_counts_x = 4503599627370497;  // 2^52 + 1
+  rows[0].tb_counts_z = -4503599627370497;
+  rows[0].tb2_counts_x = 9007199254740991;  // 2^53 - 1
+  rows[0].tb2_counts_z = 7;
+  const std::string path = ::testing::TempDir() + "tacsim_large_counts.csv";
+  WriteLogCsv(rows, path);
+  const std::vector<LogRow> back = ReadLogCsv(path);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].tb_counts_x, rows[0].tb_counts_x) << "tb_counts_x";
+  EXPECT_EQ(back[0].tb_counts_z, rows[0].tb_counts_z) << "tb_counts_z";
+  EXPECT_EQ(back[0].tb2_counts_x, rows[0].tb2_counts_x) << "tb2_counts_x";
+  EXPECT_EQ(back[0].tb2_counts_z, rows[0].tb2_counts_z) << "tb2_counts_z";
+}
+
 TEST(LogCsvTest, FlightCsvTimesOutOfRangeNameLineAndColumn) {
   std::istringstream in(
       "t_s,tb_mouse_x_counts,tb_mouse_y_counts,joint_d_m,joint_theta_code_rad,imu_qw,imu_qx,"
