@@ -43,6 +43,12 @@ inline const std::vector<std::string>& FusionModes() {
   return kModes;
 }
 
+/// Valid `end_effector.ball_bearing_model` values.
+inline const std::vector<std::string>& BearingModels() {
+  static const std::vector<std::string> kModels = {"per_dof", "isotropic"};
+  return kModels;
+}
+
 /// Valid `mission.feedback` values.
 inline const std::vector<std::string>& FeedbackModes() {
   static const std::vector<std::string> kModes = {"mocap", "tactile"};

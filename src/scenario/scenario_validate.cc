@@ -185,6 +185,10 @@ void CheckVehicle(const Scenario& s, Checker* c) {
   c->Positive("vehicle.rotor_max_thrust_n", v.rotor_max_thrust_n);
   c->Positive("end_effector.spring_stiffness_npm", s.end_effector.spring_stiffness_npm);
   c->Positive("end_effector.stroke_m", s.end_effector.stroke_m);
+  c->OneOf("end_effector.ball_bearing_model", s.end_effector.ball_bearing_model, "bearing model",
+           BearingModels());
+  c->Positive("end_effector.ball_bearing_smoothing_radps",
+              s.end_effector.ball_bearing_smoothing_radps);
 }
 
 void CheckWall(const Scenario& s, Checker* c) {

@@ -42,9 +42,11 @@ BareStepTimer::BareStepTimer(const MujocoWorld& world, int64_t steps, Collisions
     : reference_model_(collisions == Collisions::kReference ? MakeReferenceModel(world) : nullptr),
       model_(reference_model_ != nullptr ? reference_model_ : world.model()),
       snapshot_(mj_makeData(model_)),
-      nu_(world.model()->nu) {
+      nu_(world.model()->nu),
+      nv_(world.model()->nv) {
   mj_copyData(snapshot_, world.model(), world.data());
   ctrl_.reserve(static_cast<size_t>(steps * nu_));
+  qfrc_applied_.reserve(static_cast<size_t>(steps * nv_));
 }
 
 BareStepTimer::~BareStepTimer() {
@@ -54,6 +56,8 @@ BareStepTimer::~BareStepTimer() {
 
 void BareStepTimer::Record(const MujocoWorld& world) {
   ctrl_.insert(ctrl_.end(), world.data()->ctrl, world.data()->ctrl + nu_);
+  const mjtNum* applied = world.data()->qfrc_applied;
+  qfrc_applied_.insert(qfrc_applied_.end(), applied, applied + nv_);
 }
 
 int64_t BareStepTimer::ReplayNext(int64_t steps) {
@@ -61,6 +65,7 @@ int64_t BareStepTimer::ReplayNext(int64_t steps) {
   const int64_t done = end - next_step_;
   for (; next_step_ < end; ++next_step_) {
     for (int k = 0; k < nu_; ++k) snapshot_->ctrl[k] = ctrl_[next_step_ * nu_ + k];
+    for (int k = 0; k < nv_; ++k) snapshot_->qfrc_applied[k] = qfrc_applied_[next_step_ * nv_ + k];
     mj_step(model_, snapshot_);
   }
   return done;

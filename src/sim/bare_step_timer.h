@@ -1,8 +1,9 @@
 #pragma once
 // The reference for `tacsim bench`: the same physics as a stretch of the full SIL loop, stepped
 // with bare mj_step. It snapshots the state before the stretch, records the rotor commands the
-// full loop applied at every step, then replays them on the snapshot, so both loops integrate the
-// same trajectory with the same contacts on the same compiled model.
+// full loop applied at every step (and the generalized forces it applied: the isotropic bearing
+// friction), then replays them on the snapshot, so both loops integrate the same trajectory with
+// the same contacts on the same compiled model.
 
 #include <cstdint>
 #include <vector>
@@ -25,7 +26,7 @@ class BareStepTimer {
   BareStepTimer(const BareStepTimer&) = delete;
   BareStepTimer& operator=(const BareStepTimer&) = delete;
 
-  /// Records the controls `world` holds after one full-loop step.
+  /// Records the controls and applied generalized forces `world` holds after one full-loop step.
   void Record(const MujocoWorld& world);
   /// Replays the next `steps` recorded controls (continuing where the last call stopped) with
   /// bare mj_step, so the bare loop can be timed in turns with the full one; returns the steps
@@ -38,7 +39,9 @@ class BareStepTimer {
   const mjModel* model_;
   mjData* snapshot_;
   int nu_;
+  int nv_;
   std::vector<mjtNum> ctrl_;
+  std::vector<mjtNum> qfrc_applied_;
   int64_t next_step_ = 0;  ///< ReplayNext's position in the recording
 };
 

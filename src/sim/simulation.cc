@@ -436,7 +436,8 @@ bool Simulation::Step() {
   }
   ++tick_;
   if (mission_.done()) {
-    result_.mission_complete = true;
+    // DONE is also reached by landing after an abort: only a finished path is a complete mission
+    result_.mission_complete = mission_.outcome() == control::MissionOutcome::kCompleted;
     finished_ = true;
     return false;
   }

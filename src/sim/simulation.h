@@ -55,6 +55,8 @@ struct RunResult {
   std::string failure;  ///< reason when !ok
   double failure_time_s = 0.0;
   double sim_time_s = 0.0;
+  /// the path was flown and the vehicle landed (outcome "completed"); false after an abort, even
+  /// one that landed (its outcome names it)
   bool mission_complete = false;
   /// Why the mission ended: control::ToString(MissionOutcome) of the mission, "duration_elapsed"
   /// when duration_s stopped the run before the mission was done, "sim_failed" when !ok.

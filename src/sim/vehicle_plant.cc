@@ -21,6 +21,13 @@ VehiclePlant::VehiclePlant(const ModelSpec& spec)
       world_(std::make_unique<MujocoWorld>(xml_, "generated model")),
       motors_(MakeMotors(spec)) {
   clock_.dt_us = 1000000 / spec.physics.rate_hz;
+  const EndEffectorParams& ee = spec.end_effector;
+  if (ee.ball_bearing_model == "isotropic") {
+    const ModelIds& ids = world_->ids();
+    bearing_friction_ =
+        IsotropicBearingFriction(world_->model(), {ids.ball_qvel[0], ids.ball_qvel[1]},
+                                 ee.ball_bearing_friction_nm, ee.ball_bearing_smoothing_radps);
+  }
 }
 
 bool VehiclePlant::BeginTick(Tick tick) {
@@ -41,6 +48,7 @@ bool VehiclePlant::EndTick(const std::array<double, 4>& thrust_command_n) {
   mjData* d = world_->data();
   const ModelIds& ids = world_->ids();
   for (int i = 0; i < 4; ++i) d->ctrl[ids.rotor_actuator[i]] = motors_[i].Step(thrust_command_n[i]);
+  bearing_friction_.Apply(d);
   if (!GuardedStep2(world_->model(), d)) {
     divergence_ = {true, LastMujocoMessage(), clock_.ToMicros(tick_)};
     return false;

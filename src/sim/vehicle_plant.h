@@ -9,6 +9,7 @@
 
 #include "core/time.h"
 #include "core/truth.h"
+#include "sim/bearing_friction.h"
 #include "sim/model_builder.h"
 #include "sim/motor_model.h"
 #include "sim/mujoco_world.h"
@@ -56,6 +57,7 @@ class VehiclePlant {
   std::unique_ptr<MujocoWorld> world_;
   TickClock clock_;
   std::array<MotorModel, 4> motors_;
+  IsotropicBearingFriction bearing_friction_;  ///< inactive unless ball_bearing_model: isotropic
   Truth truth_;
   Divergence divergence_;
   Tick tick_ = 0;

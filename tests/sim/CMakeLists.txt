@@ -1,5 +1,5 @@
 tacsim_add_test(NAME sim_integration_tests
-  SOURCES plant_test.cc rolling_contact_test.cc wall_clearance_test.cc
+  SOURCES plant_test.cc rolling_contact_test.cc wall_clearance_test.cc bearing_friction_test.cc
   LIBS tacsim_sim
   LABELS integration)
 tacsim_add_test(NAME closed_loop_integration_tests

@@ -254,6 +254,31 @@ TEST_P(PaperSet, IsotropicBearingLeavesNoSpinAndMeetsOneMillimetrePerMetre) {
       << GetParam() << ": TCP error per metre, isotropic bearing, tilt_compensation + window_mean";
 }
 
+// The default bearing friction (1e-4 N m) with end_effector.ball_bearing_model: isotropic, a
+// torque opposite the ball's rotation relative to the plate instead of a frictionloss on each of
+// the ball's own axes: the spin leak is gone with the friction still there, and the improved
+// estimator meets 1 mm/m on every set.
+TEST_P(PaperSet, IsotropicDryBearingMeetsOneMillimetrePerMetre) {
+  Scenario scenario = LoadPaperSet(GetParam());
+  scenario.end_effector.ball_bearing_model = "isotropic";
+  Scenario paper = scenario;
+  scenario.estimator.tilt_compensation = true;
+  scenario.estimator.attitude_pairing = "window_mean";
+  const EndOfPath e_paper = FlyToTheEnd(paper, GetParam() + " isotropic dry bearing, paper");
+  const EndOfPath end = FlyToTheEnd(scenario, GetParam() + " isotropic dry bearing");
+  if (HasFailure()) return;
+  std::printf(
+      "%s, isotropic dry bearing: paper %.2f mm/m, tilt_compensation + window_mean %.2f mm/m, "
+      "spin leak %.3f mm\n",
+      GetParam().c_str(), 1e3 * e_paper.error_per_m(), 1e3 * end.error_per_m(),
+      1e3 * end.spin_leak_S.norm());
+  EXPECT_LT(end.spin_leak_S.norm(), 2e-4)
+      << GetParam() << ": spin leak [m] with the isotropic dry bearing";
+  EXPECT_LT(end.error_per_m(), 0.001)
+      << GetParam()
+      << ": TCP error per metre, isotropic dry bearing, tilt_compensation + window_mean";
+}
+
 INSTANTIATE_TEST_SUITE_P(TableII, PaperSet,
                          ::testing::Values("set1_line_0deg", "set2_line_0deg", "set3_line_15deg",
                                            "set4_line_-10deg", "set5_sine_0deg"),

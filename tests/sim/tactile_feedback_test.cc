@@ -156,5 +156,41 @@ TEST(TactileFeedbackContactLoss, HoldsOnTheImuForHoldSecondsAndNoLonger) {
   EXPECT_EQ(lost.mission_outcome, "sim_failed");
 }
 
+// Contact that cannot be regained: the push-off held to the end of the flight (8 N, which the
+// re-approach cannot overcome). With the default hold the run fails hold_s after the loss was
+// noticed; with a hold longer than the flight the mission's re-approach gives up instead
+// (reapproach_max_m past the last contact), departs and lands on the IMU, and says so.
+TEST(TactileFeedbackContactLoss, ContactThatCannotBeRegainedEndsAtTheHoldOrTheReapproachLimit) {
+  Scenario scenario = LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) +
+                                       "/scenarios/faults/contact_loss_tactile.yaml");
+  ASSERT_EQ(scenario.faults[0].type, "contact_loss");
+  scenario.faults[0].push_force_n = 8.0;
+  scenario.faults[0].end_s = 59.0;
+  const RunResult held = Simulation(scenario).Run();
+  EXPECT_FALSE(held.ok) << "contact never regained, yet the run succeeded";
+  EXPECT_NE(held.failure.find("no tactile fix for 10 s (estimator.inertial.hold_s)"),
+            std::string::npos)
+      << held.failure;
+  EXPECT_EQ(held.mission_outcome, "sim_failed");
+  const auto lost = std::find_if(held.events.begin(), held.events.end(),
+                                 [](const RunEvent& e) { return e.type == "contact_lost"; });
+  ASSERT_NE(lost, held.events.end()) << "no contact_lost event";
+  // the last fix came before the loss was noticed (the mission notices it ~0.5 s late)
+  const double after_loss_s = held.failure_time_s - 1e-6 * lost->t_us;
+  EXPECT_GT(after_loss_s, 9.0) << "failure [s] after the contact_lost event";
+  EXPECT_LE(after_loss_s, 10.0 + 1e-3) << "failure [s] after the contact_lost event";
+
+  Scenario long_hold = scenario;
+  long_hold.estimator.inertial.hold_s = 60.0;
+  const RunResult gave_up = Simulation(long_hold).Run();
+  ASSERT_TRUE(gave_up.ok) << gave_up.failure;
+  EXPECT_EQ(gave_up.mission_outcome, "recovery_failed") << "mission outcome";
+  EXPECT_FALSE(gave_up.mission_complete) << "a mission that gave up is not complete";
+  const auto landed = std::find_if(
+      gave_up.events.begin(), gave_up.events.end(),
+      [](const RunEvent& e) { return e.type == "state_changed" && e.detail == "LAND->DONE"; });
+  EXPECT_NE(landed, gave_up.events.end()) << "the vehicle did not land after giving up";
+}
+
 }  // namespace
 }  // namespace tacsim::sim
