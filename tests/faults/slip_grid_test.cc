@@ -145,8 +145,10 @@ TEST(SlipBalls, EachBallSlipsAloneOrTogether) {
 // bearing, mu N r below the bearing friction torque (1e-4 N m; at r = 9.5 mm mu N ~ 0.011 N).
 // Measured (DISABLED_OnsetSweep): > 50 % lost below mu N ~ 0.012 N, < 1 % above ~ 0.02 N at
 // 0.1 m/s (~ 0.03 N at 0.5 m/s).
-testing::SlipRigResult NaturalSlide(double wall_friction, double press_m, double speed_mps) {
+testing::SlipRigResult NaturalSlide(double wall_friction, double press_m, double speed_mps,
+                                    const std::string& bearing_model = "per_dof") {
   testing::SlipRigCase c;
+  c.bearing_model = bearing_model;
   c.wall_friction = wall_friction;
   c.press_m = press_m;
   c.speed_mps = speed_mps;
@@ -167,6 +169,27 @@ TEST(NaturalSlip, StartsWhereFrictionTimesNormalForceFallsBelowTheBearingTorque)
   std::printf("natural slip: mu 0.03 lost %.4f, mu 0.01 lost %.4f\n", rolls, slides);
   EXPECT_LT(rolls, 0.01) << "share of rolling lost above the onset (mu N = 0.022 N)";
   EXPECT_GT(slides, 0.5) << "share of rolling lost below the onset (mu N = 0.007 N)";
+}
+
+// With end_effector.ball_bearing_model: isotropic the onset is where the documentation puts it:
+// the ball slides once mu N r falls below the bearing's friction torque f. Measured with the
+// press's own normal force (0.72 N): 92 % of the rolling lost at 0.9 f, 3-8 % at 1.1-1.5 f (the
+// ball sticks and slips), none from 1.7 f; the per_dof model reads the same on this rig (77 %,
+// 2-8 %, none), its difference shows in flight (docs/faults.md).
+TEST(NaturalSlip, IsotropicBearingSlidesBelowMuNrEqualsF) {
+  const double f_nm = EndEffectorParams().ball_bearing_friction_nm;
+  const double r_m = 0.5 * ModelSpec().sensing_ball_diameter_m;
+  const double press_m = 0.003;
+  // the normal force of this press, measured on a rolling flight
+  const double normal_n = NaturalSlide(0.8, press_m, 0.1, "isotropic").windows[0].mean_normal_n;
+  ASSERT_GT(normal_n, 0.1) << "sensing ball normal force [N]";
+  const double onset_mu = f_nm / (r_m * normal_n);
+  const double below = NaturalSlide(0.9 * onset_mu, press_m, 0.1, "isotropic").windows[0].lost[0];
+  const double above = NaturalSlide(1.7 * onset_mu, press_m, 0.1, "isotropic").windows[0].lost[0];
+  std::printf("isotropic bearing: N %.3f N, onset mu %.4f; lost %.4f at 0.9 f, %.4f at 1.7 f\n",
+              normal_n, onset_mu, below, above);
+  EXPECT_GT(below, 0.5) << "share of rolling lost at mu N r = 0.9 f";
+  EXPECT_LT(above, 0.01) << "share of rolling lost at mu N r = 1.7 f";
 }
 
 // the measured sweep of docs/faults.md (scripts/slip-grid runs it)

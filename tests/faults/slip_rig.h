@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/kinematics.h"
@@ -30,6 +31,7 @@ struct SlipRigCase {
   double press_m = 0.003;            ///< spring compression held by the driver (N = k press)
   double body_yaw_offset_deg = 0.0;  ///< body yaw against the wall normal (the hinge takes it)
   double wall_friction = 0.8;
+  std::string bearing_model = "per_dof";       ///< end_effector.ball_bearing_model
   std::vector<faults::FaultSpec> faults;       ///< anchor run; windows after kSlipRigPathStartS
   std::vector<std::array<double, 2>> windows;  ///< measured [t0, t1) [s]
 };
@@ -55,6 +57,7 @@ inline SlipRigResult RunSlipRig(const SlipRigCase& c, double end_s) {
   spec.wall.yaw_deg = c.wall_yaw_deg;
   spec.wall.position_m = {0.0, 2.0};
   spec.wall.friction = c.wall_friction;
+  spec.end_effector.ball_bearing_model = c.bearing_model;
   VehiclePlant plant(spec);
   plant.SetDriverWeld(true);
   MujocoWorld& world = plant.world();
