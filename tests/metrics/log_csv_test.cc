@@ -67,15 +67,20 @@ TEST(LogCsvTest, TimesAndCountsBeyond2To53AreRejected) {
   EXPECT_EQ(ParseError(Header() + RowWith("t_s", "1765612800.123456")), "");
 }
 
+// rows written to a scratch file and read back
+std::vector<LogRow> WrittenAndReadBack(const std::vector<LogRow>& rows, const std::string& name) {
+  const std::string path = ::testing::TempDir() + name;
+  WriteLogCsv(rows, path);
+  return ReadLogCsv(path);
+}
+
 TEST(LogCsvTest, NegativeTimesSurviveAWriteAndRead) {
   // fuzz finding: -291231 us was written as "0.-291231" (a replayed flight can start before 0)
   std::vector<LogRow> rows(1);
   rows[0].t_us = -1291231;
   rows[0].imu_t_us = -291231;
   rows[0].joint_t_us = -5;
-  const std::string path = ::testing::TempDir() + "tacsim_negative_times.csv";
-  WriteLogCsv(rows, path);
-  const std::vector<LogRow> back = ReadLogCsv(path);
+  const std::vector<LogRow> back = WrittenAndReadBack(rows, "tacsim_negative_times.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].t_us, -1291231);
   EXPECT_EQ(back[0].imu_t_us, -291231);
@@ -90,9 +95,7 @@ TEST(LogCsvTest, TimesUpTo2To53MicrosecondsSurviveAWriteAndRead) {
   rows[0].tb_t_us = 4503599627370497;
   rows[0].joint_t_us = -9007199254740991;
   rows[0].imu_t_us = 1765612800123457;
-  const std::string path = ::testing::TempDir() + "tacsim_large_times.csv";
-  WriteLogCsv(rows, path);
-  const std::vector<LogRow> back = ReadLogCsv(path);
+  const std::vector<LogRow> back = WrittenAndReadBack(rows, "tacsim_large_times.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].t_us, rows[0].t_us) << "t_s";
   EXPECT_EQ(back[0].tb_t_us, rows[0].tb_t_us) << "tb_t_s";
@@ -111,9 +114,7 @@ TEST(LogCsvTest, CountsAbove2To52SurviveAWriteAndRead) {
   rows[0].tb_counts_z = -4503599627370497;
   rows[0].tb2_counts_x = 9007199254740991;  // 2^53 - 1
   rows[0].tb2_counts_z = 7;
-  const std::string path = ::testing::TempDir() + "tacsim_large_counts.csv";
-  WriteLogCsv(rows, path);
-  const std::vector<LogRow> back = ReadLogCsv(path);
+  const std::vector<LogRow> back = WrittenAndReadBack(rows, "tacsim_large_counts.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].tb_counts_x, rows[0].tb_counts_x) << "tb_counts_x";
   EXPECT_EQ(back[0].tb_counts_z, rows[0].tb_counts_z) << "tb_counts_z";
