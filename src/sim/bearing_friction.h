@@ -4,8 +4,9 @@
 // are the ball's own: its torque is not opposite the ball's rotation unless that rotation lies on
 // one of them. A ball in a cup of support bearings feels a torque opposite its rotation relative
 // to the plate whatever the axis; this applies that torque, -f w / max(|w|, w_s), as a
-// generalized force on the ball dofs before each mj_step2 (explicit: below w_s the friction fades
-// linearly to zero, which keeps the integration stable).
+// generalized force on the ball dofs before each mj_step2. It is explicit, so below w_s the
+// friction fades linearly to zero, and w_s is at least f dt / I of each ball (the rate the
+// friction takes out of the ball alone in one step), or the step would overshoot and chatter.
 
 #include <mujoco/mujoco.h>
 
@@ -24,7 +25,6 @@ class IsotropicBearingFriction {
   /// Writes the friction torque of the current relative rates (d->qvel) into d->qfrc_applied.
   void Apply(mjData* d) const;
 
-  bool active() const { return active_; }
   /// the rate below which ball i's friction fades (after the time-step floor)
   double smoothing_radps(int i) const { return smoothing_radps_[i]; }
 

@@ -62,7 +62,7 @@ struct EndEffectorParams {
   double carriage_mass_kg = 0.08;            ///< slider carriage (moves with d)
   double plate_mass_kg = 0.06;               ///< mounting plate with IMU (moves with d and theta)
   double ball_density_kgpm3 = 1200.0;        ///< epoxy
-  double ball_bearing_friction_nm = 1e-4;    ///< ball joint frictionloss [N m]
+  double ball_bearing_friction_nm = 1e-4;    ///< ball bearing dry friction torque [N m]
   double ball_bearing_damping_nmspr = 1e-6;  ///< ball joint damping [N m s/rad]
   /// how the bearing friction acts: per_dof (a MuJoCo frictionloss on each of the ball joint's
   /// three axes, which turn with the ball) | isotropic (a torque opposite the ball's rotation
@@ -84,7 +84,7 @@ struct EndEffectorParams {
     a->Visit("plate_mass_kg", &plate_mass_kg, "mounting plate mass [kg]");
     a->Visit("ball_density_kgpm3", &ball_density_kgpm3, "trackball density [kg/m^3]");
     a->Visit("ball_bearing_friction_nm", &ball_bearing_friction_nm,
-             "trackball bearing friction (joint frictionloss) [N m]");
+             "trackball bearing dry friction torque [N m] (per_dof: the joint frictionloss)");
     a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
              "trackball bearing viscous damping [N m s/rad]");
     a->Visit("ball_bearing_model", &ball_bearing_model,
