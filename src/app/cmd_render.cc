@@ -49,7 +49,8 @@ void PrintBenchmark(const render::VideoOptions& options, const render::VideoReco
   if (!options.compare_frame) return;
   const double compare_s = stats.compare_scene_s + stats.compare_read_s;
   std::printf(
-      "  previous defaults (floor grid %.2g m), the same frames in turns: scene %.2f ms, "
+      "  previous defaults (floor grid %.2g m, the model's geom tessellation), the same frames in "
+      "turns: scene %.2f ms, "
       "readPixels %.2f ms, %.1f fps; the chosen options render %.2fx as fast\n",
       options.compare_frame->floor_grid_m, 1e3 * stats.compare_scene_s / frames,
       1e3 * stats.compare_read_s / frames, compare_s > 0 ? frames / compare_s : 0.0,

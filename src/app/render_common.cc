@@ -57,6 +57,12 @@ void AddFrameArgs(CLI::App* command, FrameArgs* args, const std::vector<std::str
                    "grid spacing the floor is drawn with [m] (0.1 = the model's own, slower)")
       ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
+  command
+      ->add_option("--geom-slices", args->geom_slices,
+                   "slices the round geoms are drawn with, stacks half of it (0 = the model's "
+                   "own 28 and 16, slower)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
 }
 
 #if TACSIM_HAVE_RENDER
@@ -68,6 +74,8 @@ render::FrameOptions ToFrameOptions(const FrameArgs& args) {
   frame.camera = *render::ParseCameraMode(args.camera);
   frame.quality = *render::ParseQuality(args.quality);
   frame.floor_grid_m = args.floor_grid_m;
+  frame.geom_slices = args.geom_slices;
+  frame.geom_stacks = args.geom_slices / 2;
   return frame;
 }
 #endif

@@ -43,6 +43,7 @@ struct FrameArgs {
   int height = 480;
   double fps = 30.0;
   double floor_grid_m = 2.0;  ///< render::FrameOptions::floor_grid_m
+  int geom_slices = 16;       ///< render::FrameOptions::geom_slices (stacks: half of it)
 };
 
 /// Adds the frame arguments to `command`; `cameras` are the accepted --camera values, `surface`

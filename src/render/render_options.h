@@ -44,10 +44,17 @@ struct FrameOptions {
   /// model's 0.1 m makes llvmpipe draw 360 000 quads; under directional lights a flat plane
   /// looks the same at 2 m, at 0.5-0.57 of the frame time (docs/render.md "Speed").
   double floor_grid_m = 2.0;
+  /// Slices and stacks the round geoms (spheres, capsules, cylinders: rotors, legs, balls) are
+  /// tessellated with (MuJoCo vis.quality numslices / numstacks, rendering only; 0 = the
+  /// model's own 28 / 16). 16 / 8 halves llvmpipe's scene time; at the frame's scale the
+  /// vehicle looks the same (docs/render.md "Speed").
+  int geom_slices = 16;
+  int geom_stacks = 8;
 };
 
 /// The frame options `tacsim render --benchmark` times beside the chosen ones: the defaults
-/// before 2026-12-17 (floor grid 0.1 m), so a speed-up is measured in one run.
+/// before 2026-12-17 (floor grid 0.1 m, the model's own tessellation), so a speed-up is measured
+/// in one run.
 FrameOptions PreviousDefaults(const FrameOptions& frame);
 
 }  // namespace tacsim::render

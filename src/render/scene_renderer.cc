@@ -76,6 +76,8 @@ std::unique_ptr<SceneRenderer> SceneRenderer::Create(const mjModel* m, int frame
   copy->vis.global.offwidth = std::max(options.width, 16);
   copy->vis.global.offheight = std::max(options.height, 16);
   copy->vis.quality.offsamples = options.quality == Quality::kHigh ? 4 : 0;
+  if (options.geom_slices > 0) copy->vis.quality.numslices = options.geom_slices;
+  if (options.geom_stacks > 0) copy->vis.quality.numstacks = options.geom_stacks;
   const int floor = mj_name2id(copy, mjOBJ_GEOM, "floor");
   if (floor >= 0 && copy->geom_type[floor] == mjGEOM_PLANE) {
     copy->geom_size[3 * floor + 2] = options.floor_grid_m;

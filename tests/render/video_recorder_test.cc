@@ -202,16 +202,17 @@ TEST(VideoRecorderOptions, RejectsAnOddSizeForH264AndAFrameRateAboveThePhysics) 
   EXPECT_FALSE(fs::exists(options.mp4_path));
 }
 
-// the last PNG frame of a 1.5 s recording of the side camera with the floor drawn at `grid_m`
-std::vector<unsigned char> LastSideFrame(double grid_m, RenderError* error) {
-  const fs::path dir = fs::path(RENDER_TEST_OUT) /
-                       ("floor_grid_" + std::to_string(::getpid()) + "_" + std::to_string(grid_m));
+// the last PNG frame of a 1.5 s recording of the side camera drawn with `frame` (fps 2)
+std::vector<unsigned char> LastSideFrame(FrameOptions frame, const std::string& tag,
+                                         RenderError* error) {
+  const fs::path dir =
+      fs::path(RENDER_TEST_OUT) / ("last_frame_" + std::to_string(::getpid()) + "_" + tag);
   fs::remove_all(dir);
   sim::Simulation simulation(ShortScenario());
   VideoOptions options;
   options.png_dir = dir.string();
+  options.frame = frame;
   options.frame.fps = 2.0;
-  options.frame.floor_grid_m = grid_m;
   std::unique_ptr<VideoRecorder> recorder = VideoRecorder::Create(simulation, options, error);
   if (!recorder) return {};
   while (simulation.Step()) recorder->OnTick(simulation);
@@ -226,19 +227,47 @@ std::vector<unsigned char> LastSideFrame(double grid_m, RenderError* error) {
   return rgb;
 }
 
+std::vector<unsigned char> LastSideFrameWithGrid(double grid_m, RenderError* error) {
+  FrameOptions frame;
+  frame.floor_grid_m = grid_m;
+  return LastSideFrame(frame, "grid_" + std::to_string(grid_m), error);
+}
+
 TEST(FloorGrid, TheFastDefaultLooksLikeTheModelsOwnGrid) {
   // the default draws the floor plane with 2 m quads instead of the model's 0.1 m (half the frame
   // time in llvmpipe); under directional lights a flat plane must look the same
   EXPECT_EQ(FrameOptions{}.floor_grid_m, 2.0) << "default floor grid [m]";
   EXPECT_EQ(PreviousDefaults(FrameOptions{}).floor_grid_m, 0.1) << "previous floor grid [m]";
   RenderError error;
-  const std::vector<unsigned char> coarse = LastSideFrame(2.0, &error);
+  const std::vector<unsigned char> coarse = LastSideFrameWithGrid(2.0, &error);
   if (error.kind == RenderFailure::kUnavailable) GTEST_SKIP() << error.message;
-  const std::vector<unsigned char> fine = LastSideFrame(0.1, &error);
+  const std::vector<unsigned char> fine = LastSideFrameWithGrid(0.1, &error);
   ASSERT_EQ(coarse.size(), fine.size());
   ASSERT_GT(PixelStdDev(coarse), 10.0) << "the frame is not blank";
   EXPECT_LT(ChangedPixelShare(coarse, fine, 8), 0.005)
       << "share of pixels that differ by more than 8 levels between floor grids 2 m and 0.1 m";
+}
+
+TEST(GeomTessellation, TheFastDefaultLooksLikeTheModelsOwn) {
+  // the default draws round geoms with 16 slices and 8 stacks instead of the model's 28 and 16
+  // (half llvmpipe's scene time); at the frame's scale the vehicle must look the same
+  EXPECT_EQ(FrameOptions{}.geom_slices, 16) << "default slices";
+  EXPECT_EQ(FrameOptions{}.geom_stacks, 8) << "default stacks";
+  EXPECT_EQ(PreviousDefaults(FrameOptions{}).geom_slices, 0) << "previous: the model's own";
+  RenderError error;
+  const std::vector<unsigned char> coarse = LastSideFrame(FrameOptions{}, "slices_16", &error);
+  if (error.kind == RenderFailure::kUnavailable) GTEST_SKIP() << error.message;
+  FrameOptions own;
+  own.geom_slices = 0;
+  own.geom_stacks = 0;
+  const std::vector<unsigned char> fine = LastSideFrame(own, "slices_model", &error);
+  ASSERT_EQ(coarse.size(), fine.size());
+  ASSERT_GT(PixelStdDev(coarse), 10.0) << "the frame is not blank";
+  const double changed = ChangedPixelShare(coarse, fine, 8);
+  std::printf("geom tessellation 16/8 vs 28/16: %.5f of the pixels differ by more than 8\n",
+              changed);
+  EXPECT_LT(changed, 0.005)
+      << "share of pixels that differ by more than 8 levels between 16/8 and 28/16 slices/stacks";
 }
 
 }  // namespace
