@@ -7,11 +7,10 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "sim/mujoco_world.h"
 
 namespace tacsim::sim {
 namespace {
