@@ -96,6 +96,12 @@ struct EndEffectorParams {
   }
 };
 
+/// The isotropic bearing model: the dry friction is applied as a generalized force
+/// (sim/bearing_friction.h), and the ball joints carry no frictionloss.
+inline bool IsotropicBearing(const EndEffectorParams& ee) {
+  return ee.ball_bearing_model == "isotropic";
+}
+
 struct WallParams {
   double yaw_deg = 0.0;                        ///< rotation about z through position_m (CCW)
   std::array<double, 2> position_m{0.0, 2.0};  ///< a point of the wall surface (x, y) [m]

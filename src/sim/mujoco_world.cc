@@ -61,8 +61,7 @@ bool GuardedStep2(const mjModel* m, mjData* d) {
   return true;
 }
 
-MujocoWorld::MujocoWorld(const std::string& xml, const std::string& source) {
-  InstallMujocoHandlers();
+mjModel* LoadModelFromXml(const std::string& xml, const std::string& source) {
   // the VFS is ~2 MB: keep it off the stack
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -73,10 +72,16 @@ MujocoWorld::MujocoWorld(const std::string& xml, const std::string& source) {
   const int index = mj_findFileVFS(vfs.get(), file_name);
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   char error[1000] = "";
-  model_ = mj_loadXML(file_name, vfs.get(), error, sizeof(error));
+  mjModel* model = mj_loadXML(file_name, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (model_ == nullptr)
+  if (model == nullptr)
     throw std::runtime_error(source + ": MuJoCo cannot load the model: " + error);
+  return model;
+}
+
+MujocoWorld::MujocoWorld(const std::string& xml, const std::string& source) {
+  InstallMujocoHandlers();
+  model_ = LoadModelFromXml(xml, source);
   data_ = mj_makeData(model_);
 
   const mjModel* m = model_;

@@ -26,6 +26,10 @@ struct ModelIds {
   int rotor_actuator[4] = {-1, -1, -1, -1};
 };
 
+/// Compiles an MJCF string through an in-memory file; throws std::runtime_error with MuJoCo's
+/// message (prefixed by `source`). The caller owns the model (mj_deleteModel).
+mjModel* LoadModelFromXml(const std::string& xml, const std::string& source);
+
 class MujocoWorld {
  public:
   /// Compiles `xml`; throws std::runtime_error with MuJoCo's message (prefixed by `source`).

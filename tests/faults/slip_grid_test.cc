@@ -24,6 +24,7 @@ struct GridCell {
   SlipPath path;
   double direction;
   double press_m;
+  std::string bearing_model;  ///< end_effector.ball_bearing_model
 };
 
 constexpr double kSeverities[] = {0.0, 0.3, 0.7, 1.0};
@@ -49,6 +50,7 @@ testing::SlipRigCase MakeCase(const GridCell& cell, const std::string& ball) {
   c.path = cell.path;
   c.direction = cell.direction;
   c.press_m = cell.press_m;
+  c.bearing_model = cell.bearing_model;
   c.body_yaw_offset_deg = 0.25 * cell.wall_yaw_deg;
   for (size_t k = 0; k < std::size(kSeverities); ++k) {
     const double t0 = kFirstWindowS + k * kWindowS;
@@ -79,33 +81,33 @@ TEST_P(SlipGrid, EveryWindowLosesItsSeverityAndTheSecondBallKeepsRolling) {
   for (size_t k = 0; k < std::size(kSeverities); ++k) {
     const testing::BallShares& w = r.windows[k];
     std::printf(
-        "slip grid: wall %+5.1f deg %-10s dir %+.0f speed %.2f m/s press %.1f mm N %.2f N"
+        "slip grid (%s): wall %+5.1f deg %-10s dir %+.0f speed %.2f m/s press %.1f mm N %.2f N"
         " | severity %.2f: x19 lost %.4f x13 lost %.4f (true %.3f m, contact %.3f %.3f)\n",
-        cell.wall_yaw_deg, PathName(cell.path), cell.direction, cell.speed_mps, 1e3 * cell.press_m,
-        w.mean_normal_n, kSeverities[k], w.lost[0], w.lost[1], w.true_m[0], r.contact_share[0],
-        r.contact_share[1]);
+        cell.bearing_model.c_str(), cell.wall_yaw_deg, PathName(cell.path), cell.direction,
+        cell.speed_mps, 1e3 * cell.press_m, w.mean_normal_n, kSeverities[k], w.lost[0], w.lost[1],
+        w.true_m[0], r.contact_share[0], r.contact_share[1]);
     EXPECT_NEAR(w.lost[0], kSeverities[k], kSeverities[k] == 0.0 ? 0.005 : 0.05)
         << "x19 share of rolling lost at severity " << kSeverities[k];
     EXPECT_LT(std::abs(w.lost[1]), 0.01) << "x13 share of rolling lost while only x19 slips";
   }
 }
 
-std::vector<GridCell> Cells() {
+std::vector<GridCell> Cells(const std::string& bearing_model) {
   std::vector<GridCell> cells;
   for (double angle : {-40.0, 0.0, 40.0}) {
     for (double speed : {0.03, 0.1, 0.5}) {
       for (SlipPath path : {SlipPath::kHorizontal, SlipPath::kVertical}) {
-        cells.push_back({angle, speed, path, 1.0, 0.003});
+        cells.push_back({angle, speed, path, 1.0, 0.003, bearing_model});
       }
     }
-    cells.push_back({angle, 0.1, SlipPath::kSine, 1.0, 0.003});
+    cells.push_back({angle, 0.1, SlipPath::kSine, 1.0, 0.003, bearing_model});
   }
   // the other direction, and the spring's normal-force range (k = 500 N/m: 1 N and 4 N)
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, -1.0, 0.003});
-  cells.push_back({0.0, 0.1, SlipPath::kVertical, -1.0, 0.003});
-  cells.push_back({15.0, 0.3, SlipPath::kSine, -1.0, 0.003});
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.002});
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.008});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, -1.0, 0.003, bearing_model});
+  cells.push_back({0.0, 0.1, SlipPath::kVertical, -1.0, 0.003, bearing_model});
+  cells.push_back({15.0, 0.3, SlipPath::kSine, -1.0, 0.003, bearing_model});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.002, bearing_model});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.008, bearing_model});
   return cells;
 }
 
@@ -120,10 +122,14 @@ std::string CellName(const ::testing::TestParamInfo<GridCell>& info) {
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Envelope, SlipGrid, ::testing::ValuesIn(Cells()), CellName);
+INSTANTIATE_TEST_SUITE_P(Envelope, SlipGrid, ::testing::ValuesIn(Cells("per_dof")), CellName);
+// the same cells with the bearing's friction opposite the ball's rotation: a slip fault means its
+// severity whichever bearing model the ball turns in
+INSTANTIATE_TEST_SUITE_P(IsotropicBearing, SlipGrid, ::testing::ValuesIn(Cells("isotropic")),
+                         CellName);
 
 TEST(SlipBalls, EachBallSlipsAloneOrTogether) {
-  const GridCell cell{0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.003};
+  const GridCell cell{0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.003, "per_dof"};
   for (const char* ball : {"x13", "both"}) {
     const testing::SlipRigResult r = testing::RunSlipRig(MakeCase(cell, ball), EndS());
     ASSERT_TRUE(r.ok) << ball;

@@ -7,10 +7,10 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "sim/mujoco_world.h"
 
 namespace tacsim::sim {
 namespace {
@@ -29,17 +29,8 @@ std::string FreeBallXml(double frictionloss) {
 
 class FreeBall {
  public:
-  explicit FreeBall(double frictionloss) {
-    char error[1000] = "";
-    mjVFS vfs;
-    mj_defaultVFS(&vfs);
-    const std::string xml = FreeBallXml(frictionloss);
-    mj_makeEmptyFileVFS(&vfs, "ball.xml", static_cast<int>(xml.size()));
-    const int index = mj_findFileVFS(&vfs, "ball.xml");
-    std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[index]));
-    model_ = mj_loadXML("ball.xml", &vfs, error, sizeof(error));
-    mj_deleteVFS(&vfs);
-    if (model_ == nullptr) throw std::runtime_error(error);
+  explicit FreeBall(double frictionloss)
+      : model_(LoadModelFromXml(FreeBallXml(frictionloss), "free ball")) {
     data_ = mj_makeData(model_);
   }
   ~FreeBall() {

@@ -290,6 +290,54 @@ INSTANTIATE_TEST_SUITE_P(TableII, PaperSet,
                            return name;
                          });
 
+// the default mission flying a path of `type` (line, sine, circle, rectangle) with the given
+// trajectory sizes and a sine amplitude of 0.15 m
+Scenario ShapeScenario(const std::string& type, const std::string& sizes, double duration_s) {
+  return LoadScenarioString("name: " + type + "\nduration_s: " + std::to_string(duration_s) +
+                                "\nmission: {trajectory: {type: " + type + ", " + sizes +
+                                ", amplitude_m: 0.15}}\n",
+                            type + ".yaml");
+}
+
+// The bearing model across path shapes (measured on the envelope soak, README "Operating
+// envelope"): with MuJoCo's per-axis frictionloss the ball's friction torque is not opposite its
+// rotation relative to the plate, so a path that keeps turning (the circle) leaves the ball
+// spinning about the wall normal, and the pitched plate's sensor reads that spin as travel. The
+// isotropic bearing (a torque opposite the relative rotation) leaves the paper's odometry within
+// its closed-loop bound on every shape. Noise-free sensors, the paper's estimator.
+class BearingModelPath : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BearingModelPath, IsotropicBearingKeepsThePapersOdometryOnEveryShape) {
+  Scenario per_dof = ShapeScenario(GetParam(), "length_m: 1.0, height_m: 0.4, radius_m: 0.3", 120);
+  per_dof.sensors = sensors::SensorParams();
+  per_dof.randomize.hinge_rest_deg = 0.0;
+  Scenario isotropic = per_dof;
+  isotropic.end_effector.ball_bearing_model = "isotropic";
+  const EndOfPath e_per_dof = FlyToTheEnd(per_dof, GetParam() + " per_dof bearing");
+  const EndOfPath e_isotropic = FlyToTheEnd(isotropic, GetParam() + " isotropic bearing");
+  if (HasFailure()) return;
+  std::printf(
+      "%s (%.2f m): noise-free odometry error per metre, per_dof bearing %.2f mm/m (spin leak "
+      "%.2f mm), isotropic %.2f mm/m (spin leak %.3f mm)\n",
+      GetParam().c_str(), e_isotropic.true_length_m, 1e3 * e_per_dof.error_per_m(),
+      1e3 * e_per_dof.spin_leak_S.norm(), 1e3 * e_isotropic.error_per_m(),
+      1e3 * e_isotropic.spin_leak_S.norm());
+  // the bound of MissionCompletesInContactAndOdometryFollowsTheTcp: 3 mm per metre + 1 mm
+  EXPECT_LT(e_isotropic.error_S.norm(), 0.003 * std::max(1.0, e_isotropic.true_length_m) + 0.001)
+      << GetParam() << ": TCP odometry error at the end of the path [m], isotropic bearing";
+  EXPECT_LT(e_isotropic.spin_leak_S.norm(), 2e-4)
+      << GetParam() << ": spin leak [m], isotropic bearing";
+  if (GetParam() == "circle") {
+    // the artefact the bound must see (measured 23 mm/m, 46 mm of spin leak over 1.96 m); if this
+    // fails, the per_dof model no longer spins the ball on a circle: re-measure the README
+    EXPECT_GT(e_per_dof.error_S.norm(), 0.003 * std::max(1.0, e_per_dof.true_length_m) + 0.001)
+        << "circle: TCP odometry error at the end of the path [m], per_dof bearing";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, BearingModelPath,
+                         ::testing::Values("line", "sine", "circle", "rectangle"));
+
 struct AlignmentCase {
   double wall_yaw_deg;
   double initial_offset_deg;
@@ -354,10 +402,7 @@ TEST(DistanceControl, HoldsTheCompressionOnALongLine) {
 class Tracking : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Tracking, EveryTrajectoryTypeIsTrackedOnTheWall) {
-  Scenario scenario = LoadScenarioString(
-      "name: track\nduration_s: 100\nmission: {trajectory: {type: " + GetParam() +
-          ", length_m: 0.6, height_m: 0.3, radius_m: 0.2, amplitude_m: 0.15}}\n",
-      "track.yaml");
+  Scenario scenario = ShapeScenario(GetParam(), "length_m: 0.6, height_m: 0.3, radius_m: 0.2", 100);
   const Flight flight = Fly(scenario);
   ASSERT_TRUE(flight.result.ok) << flight.result.failure;
   EXPECT_TRUE(flight.result.mission_complete) << GetParam() << ": mission reached DONE";
