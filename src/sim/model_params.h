@@ -64,10 +64,11 @@ struct EndEffectorParams {
   double ball_density_kgpm3 = 1200.0;        ///< epoxy
   double ball_bearing_friction_nm = 1e-4;    ///< ball bearing dry friction torque [N m]
   double ball_bearing_damping_nmspr = 1e-6;  ///< ball joint damping [N m s/rad]
-  /// how the bearing friction acts: per_dof (a MuJoCo frictionloss on each of the ball joint's
-  /// three axes, which turn with the ball) | isotropic (a torque opposite the ball's rotation
-  /// relative to the plate, whatever its axis)
-  std::string ball_bearing_model = "per_dof";
+  /// how the bearing friction acts: isotropic (default: a torque opposite the ball's rotation
+  /// relative to the plate, whatever its axis) | per_dof (a MuJoCo frictionloss on each of the
+  /// ball joint's three axes, which turn with the ball: spins the ball on turning paths; the
+  /// default until 2026-12-20)
+  std::string ball_bearing_model = "isotropic";
   /// isotropic model: below this relative rate the dry friction fades linearly to zero (a
   /// regularised Coulomb law; explicit, so never below f dt / I of the ball, which is used instead)
   double ball_bearing_smoothing_radps = 0.5;
@@ -88,8 +89,8 @@ struct EndEffectorParams {
     a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
              "trackball bearing viscous damping [N m s/rad]");
     a->Visit("ball_bearing_model", &ball_bearing_model,
-             "trackball bearing friction: per_dof (a frictionloss on each ball joint axis) | "
-             "isotropic (opposite the ball's rotation relative to the plate)");
+             "trackball bearing friction: isotropic (opposite the ball's rotation relative to "
+             "the plate) | per_dof (a frictionloss on each ball joint axis)");
     a->Visit("ball_bearing_smoothing_radps", &ball_bearing_smoothing_radps,
              "isotropic bearing: relative rate below which the friction fades to zero, at least "
              "friction * dt / the ball's inertia [rad/s]");

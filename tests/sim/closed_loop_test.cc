@@ -208,6 +208,7 @@ EndOfPath FlyToTheEnd(const Scenario& scenario, const std::string& what) {
 // the leak taken out (from the simulation's ball rotation) every set is within 1 mm/m.
 TEST_P(PaperSet, TiltCompensationKeepsTheOdometryWithinOneMillimetrePerMetre) {
   Scenario paper = LoadPaperSet(GetParam());
+  paper.end_effector.ball_bearing_model = "per_dof";  // the model whose spin leak this measures
   Scenario held = paper;
   held.estimator.tilt_compensation = true;
   Scenario windowed = held;
@@ -311,6 +312,7 @@ TEST_P(BearingModelPath, IsotropicBearingKeepsThePapersOdometryOnEveryShape) {
   Scenario per_dof = ShapeScenario(GetParam(), "length_m: 1.0, height_m: 0.4, radius_m: 0.3", 120);
   per_dof.sensors = sensors::SensorParams();
   per_dof.randomize.hinge_rest_deg = 0.0;
+  per_dof.end_effector.ball_bearing_model = "per_dof";
   Scenario isotropic = per_dof;
   isotropic.end_effector.ball_bearing_model = "isotropic";
   const EndOfPath e_per_dof = FlyToTheEnd(per_dof, GetParam() + " per_dof bearing");

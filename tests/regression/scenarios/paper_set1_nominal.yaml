@@ -65,13 +65,14 @@ expect:
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# 2026-12-20 on the isotropic bearing.
 expect_batch:
-  coverage_pct: {min: 92.5}  # measured 94.5-100.0
+  coverage_pct: {min: 93}  # measured 95.0-100.0
   yaw_error_deg_mean: {band: 2}  # measured -0.73..0.95
-  on_track_pct@0.1.p50: {min: -0.7, max: 1.4}  # measured -0.22..0.91
-  on_track_pct@0.25.p50: {min: -0.3, max: 1.7}  # measured 0.17..1.30
-  on_track_pct@0.5.p50: {min: 0, max: 1.7}  # measured 0.41..1.29
-  off_track_pct@0.1.p50: {min: -0.8, max: 0.8}  # measured -0.36..0.40
-  off_track_pct@0.25.p50: {min: -0.9, max: 0.9}  # measured -0.49..0.44
-  off_track_pct@0.5.p50: {min: -0.9, max: 0.8}  # measured -0.43..0.38
+  on_track_pct@0.1.p50: {min: -0.4, max: 1.2}  # measured 0.05..0.80
+  on_track_pct@0.25.p50: {min: -0.2, max: 2}  # measured 0.20..1.57
+  on_track_pct@0.5.p50: {min: 0, max: 1.8}  # measured 0.50..1.35
+  off_track_pct@0.1.p50: {min: -0.9, max: 0.7}  # measured -0.43..0.30
+  off_track_pct@0.25.p50: {min: -0.8, max: 0.9}  # measured -0.30..0.48
+  off_track_pct@0.5.p50: {min: -0.8, max: 0.9}  # measured -0.33..0.47

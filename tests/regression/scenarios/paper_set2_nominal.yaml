@@ -59,13 +59,14 @@ expect:
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# 2026-12-20 on the isotropic bearing.
 expect_batch:
   coverage_pct: {min: 98}  # measured 100.0-100.0
-  yaw_error_deg_mean: {band: 2}  # measured -0.73..0.94
-  on_track_pct@0.1.p50: {min: -0.6, max: 1.2}  # measured -0.10..0.74
-  on_track_pct@0.25.p50: {min: -0.5, max: 1.6}  # measured -0.09..1.12
-  on_track_pct@0.5.p50: {min: 0.1, max: 2.5}  # measured 0.50..2.02
-  off_track_pct@0.1.p50: {min: -0.7, max: 1.2}  # measured -0.30..0.73
-  off_track_pct@0.25.p50: {min: -0.8, max: 0.9}  # measured -0.30..0.48
-  off_track_pct@0.5.p50: {min: -1, max: 0.9}  # measured -0.51..0.42
+  yaw_error_deg_mean: {band: 2}  # measured -0.74..0.94
+  on_track_pct@0.1.p50: {min: -0.5, max: 1.2}  # measured -0.03..0.77
+  on_track_pct@0.25.p50: {min: -0.4, max: 1.6}  # measured 0.07..1.18
+  on_track_pct@0.5.p50: {min: 0.2, max: 2.4}  # measured 0.69..1.94
+  off_track_pct@0.1.p50: {min: -0.7, max: 1.2}  # measured -0.29..0.77
+  off_track_pct@0.25.p50: {min: -0.9, max: 1}  # measured -0.41..0.51
+  off_track_pct@0.5.p50: {min: -0.7, max: 0.9}  # measured -0.29..0.47

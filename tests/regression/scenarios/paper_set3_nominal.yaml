@@ -55,7 +55,9 @@ expect:
   physical_truth.coverage_pct: {min: 95}
   physical_truth.on_track_pct: {band: 5, min_length_m: 0.2}
   physical_truth.on_track_pct@0.1: {band: 7}
-  physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
+  physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.2}
+  # 0.1 m: p90 2.50 % at seed 11800 (scripts/band-spread, 2026-12-20, isotropic bearing)
+  physical_truth.off_track_pct@0.1: {band: 3}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
 # Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
@@ -63,13 +65,14 @@ expect:
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# 2026-12-20 on the isotropic bearing.
 expect_batch:
-  coverage_pct: {min: 96.8}  # measured 98.8-100.0
+  coverage_pct: {min: 97}  # measured 99.0-100.0
   yaw_error_deg_mean: {band: 2}  # measured -0.76..0.91
-  on_track_pct@0.1.p50: {min: -0.7, max: 1.2}  # measured -0.28..0.71
-  on_track_pct@0.25.p50: {min: -0.5, max: 1.6}  # measured -0.02..1.13
-  on_track_pct@0.5.p50: {min: 0.3, max: 2.3}  # measured 0.75..1.88
-  off_track_pct@0.1.p50: {min: -0.8, max: 1}  # measured -0.31..0.53
-  off_track_pct@0.25.p50: {min: -0.7, max: 1.2}  # measured -0.26..0.75
-  off_track_pct@0.5.p50: {min: -0.6, max: 1.1}  # measured -0.18..0.60
+  on_track_pct@0.1.p50: {min: -0.5, max: 1}  # measured -0.10..0.55
+  on_track_pct@0.25.p50: {min: -0.3, max: 1.6}  # measured 0.15..1.14
+  on_track_pct@0.5.p50: {min: 0.5, max: 2.3}  # measured 0.95..1.84
+  off_track_pct@0.1.p50: {min: -0.7, max: 1}  # measured -0.24..0.56
+  off_track_pct@0.25.p50: {min: -0.9, max: 1.1}  # measured -0.41..0.62
+  off_track_pct@0.5.p50: {min: -0.6, max: 1.1}  # measured -0.12..0.62

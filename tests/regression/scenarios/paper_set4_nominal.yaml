@@ -59,13 +59,14 @@ expect:
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# 2026-12-20 on the isotropic bearing.
 expect_batch:
-  coverage_pct: {min: 96.8}  # measured 98.9-100.0
+  coverage_pct: {min: 96.9}  # measured 99.0-100.0
   yaw_error_deg_mean: {band: 2}  # measured -0.73..0.94
-  on_track_pct@0.1.p50: {min: -0.8, max: 1}  # measured -0.36..0.57
-  on_track_pct@0.25.p50: {min: -0.2, max: 1.4}  # measured 0.20..0.90
-  on_track_pct@0.5.p50: {min: 0.1, max: 1.7}  # measured 0.52..1.22
-  off_track_pct@0.1.p50: {min: -0.9, max: 1}  # measured -0.46..0.52
-  off_track_pct@0.25.p50: {min: -0.9, max: 1}  # measured -0.40..0.50
-  off_track_pct@0.5.p50: {min: -0.8, max: 1}  # measured -0.33..0.50
+  on_track_pct@0.1.p50: {min: -0.7, max: 0.8}  # measured -0.26..0.39
+  on_track_pct@0.25.p50: {min: -0.3, max: 1.2}  # measured 0.12..0.70
+  on_track_pct@0.5.p50: {min: 0.1, max: 1.8}  # measured 0.57..1.32
+  off_track_pct@0.1.p50: {min: -0.8, max: 1}  # measured -0.39..0.54
+  off_track_pct@0.25.p50: {min: -0.9, max: 1}  # measured -0.48..0.56
+  off_track_pct@0.5.p50: {min: -0.8, max: 0.9}  # measured -0.33..0.47

@@ -86,13 +86,14 @@ expect:
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands".
+# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# 2026-12-20 on the isotropic bearing.
 expect_batch:
-  coverage_pct: {min: 93.5}  # measured 95.5-100.0
+  coverage_pct: {min: 94.3}  # measured 96.4-100.0
   yaw_error_deg_mean: {band: 2}  # measured -0.73..0.95
-  on_track_pct@0.1.p50: {min: -1.2, max: 1}  # measured -0.70..0.53
-  on_track_pct@0.25.p50: {min: 0.3, max: 2}  # measured 0.73..1.57
-  on_track_pct@0.5.p50: {min: 0.2, max: 2.4}  # measured 0.64..1.91
-  off_track_pct@0.1.p50: {min: -0.2, max: 1.5}  # measured 0.24..1.09
-  off_track_pct@0.25.p50: {min: -0.6, max: 1.5}  # measured -0.19..1.03
-  off_track_pct@0.5.p50: {min: -1.6, max: -0.1}  # measured -1.18..-0.54
+  on_track_pct@0.1.p50: {min: -0.2, max: 1.5}  # measured 0.25..1.03
+  on_track_pct@0.25.p50: {min: 0, max: 1.5}  # measured 0.42..1.03
+  on_track_pct@0.5.p50: {min: 0, max: 1.6}  # measured 0.42..1.12
+  off_track_pct@0.1.p50: {min: -1, max: 1.4}  # measured -0.52..0.97
+  off_track_pct@0.25.p50: {min: -1.1, max: 1.2}  # measured -0.63..0.75
+  off_track_pct@0.5.p50: {min: -1, max: 0.6}  # measured -0.55..0.20
