@@ -97,17 +97,18 @@ std::vector<GridCell> Cells(const std::string& bearing_model) {
   for (double angle : {-40.0, 0.0, 40.0}) {
     for (double speed : {0.03, 0.1, 0.5}) {
       for (SlipPath path : {SlipPath::kHorizontal, SlipPath::kVertical}) {
-        cells.push_back({angle, speed, path, 1.0, 0.003, bearing_model});
+        cells.push_back({angle, speed, path, 1.0, 0.003, ""});
       }
     }
-    cells.push_back({angle, 0.1, SlipPath::kSine, 1.0, 0.003, bearing_model});
+    cells.push_back({angle, 0.1, SlipPath::kSine, 1.0, 0.003, ""});
   }
   // the other direction, and the spring's normal-force range (k = 500 N/m: 1 N and 4 N)
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, -1.0, 0.003, bearing_model});
-  cells.push_back({0.0, 0.1, SlipPath::kVertical, -1.0, 0.003, bearing_model});
-  cells.push_back({15.0, 0.3, SlipPath::kSine, -1.0, 0.003, bearing_model});
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.002, bearing_model});
-  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.008, bearing_model});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, -1.0, 0.003, ""});
+  cells.push_back({0.0, 0.1, SlipPath::kVertical, -1.0, 0.003, ""});
+  cells.push_back({15.0, 0.3, SlipPath::kSine, -1.0, 0.003, ""});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.002, ""});
+  cells.push_back({0.0, 0.1, SlipPath::kHorizontal, 1.0, 0.008, ""});
+  for (GridCell& cell : cells) cell.bearing_model = bearing_model;
   return cells;
 }
 

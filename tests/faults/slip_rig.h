@@ -17,6 +17,7 @@
 #include "core/rotation.h"
 #include "faults/fault_injector.h"
 #include "sim/fault_physics.h"
+#include "sim/model_params.h"
 #include "sim/vehicle_plant.h"
 
 namespace tacsim::sim::testing {
@@ -31,7 +32,8 @@ struct SlipRigCase {
   double press_m = 0.003;            ///< spring compression held by the driver (N = k press)
   double body_yaw_offset_deg = 0.0;  ///< body yaw against the wall normal (the hinge takes it)
   double wall_friction = 0.8;
-  std::string bearing_model = "per_dof";       ///< end_effector.ball_bearing_model
+  /// end_effector.ball_bearing_model (the simulation's default unless a case says otherwise)
+  std::string bearing_model = sim::EndEffectorParams().ball_bearing_model;
   std::vector<faults::FaultSpec> faults;       ///< anchor run; windows after kSlipRigPathStartS
   std::vector<std::array<double, 2>> windows;  ///< measured [t0, t1) [s]
 };

@@ -112,14 +112,23 @@ Flight Fly(const Scenario& scenario) {
 
 // a paper set as flown nominally: its wall, path and mission options, but noise-free default
 // sensors, no faults and the revolute joint resting at 0 (the paper's error mechanisms off)
-Scenario LoadPaperSet(const std::string& name) {
-  Scenario scenario =
-      LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml");
+// noise-free default sensors, no faults and the revolute joint resting at 0 (the paper's error
+// mechanisms off)
+Scenario NoiseFree(Scenario scenario) {
   scenario.faults.clear();
   scenario.sensors = sensors::SensorParams();
   scenario.randomize.hinge_rest_deg = 0.0;
   return scenario;
 }
+
+Scenario LoadPaperSet(const std::string& name) {
+  return NoiseFree(
+      LoadScenarioFile(std::string(TACSIM_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml"));
+}
+
+// the closed-loop odometry bound with noise-free sensors: 3 mm per metre of path (at least one
+// metre) + 1 mm (why not 1 mm/m: MissionCompletesInContactAndOdometryFollowsTheTcp)
+double OdometryBoundM(double true_length_m) { return 0.003 * std::max(1.0, true_length_m) + 0.001; }
 
 std::vector<Sample> InState(const Flight& flight, MissionState state) {
   std::vector<Sample> out;
@@ -165,7 +174,7 @@ TEST_P(PaperSet, MissionCompletesInContactAndOdometryFollowsTheTcp) {
   // The estimator alone meets 1 mm/m on ideal inputs (estimator_unit_tests OdometryPathTest).
   const Sample& last = follow.back();
   const double error_m = (last.p_SO_est - last.p_SO_true).norm();
-  EXPECT_LT(error_m, 0.003 * std::max(1.0, true_length_m) + 0.001)
+  EXPECT_LT(error_m, OdometryBoundM(true_length_m))
       << GetParam() << ": TCP odometry error at the end of the path [m] after " << true_length_m
       << " m";
 }
@@ -292,53 +301,74 @@ INSTANTIATE_TEST_SUITE_P(TableII, PaperSet,
                          });
 
 // the default mission flying a path of `type` (line, sine, circle, rectangle) with the given
-// trajectory sizes and a sine amplitude of 0.15 m
-Scenario ShapeScenario(const std::string& type, const std::string& sizes, double duration_s) {
+// trajectory sizes and a sine amplitude of 0.15 m; `extra` adds top-level scenario keys
+Scenario ShapeScenario(const std::string& type, const std::string& sizes, double duration_s,
+                       const std::string& extra = "") {
   return LoadScenarioString("name: " + type + "\nduration_s: " + std::to_string(duration_s) +
                                 "\nmission: {trajectory: {type: " + type + ", " + sizes +
-                                ", amplitude_m: 0.15}}\n",
+                                ", amplitude_m: 0.15}}\n" + extra,
                             type + ".yaml");
 }
 
-// The bearing model across path shapes (measured on the envelope soak, README "Operating
-// envelope"): with MuJoCo's per-axis frictionloss the ball's friction torque is not opposite its
-// rotation relative to the plate, so a path that keeps turning (the circle) leaves the ball
-// spinning about the wall normal, and the pitched plate's sensor reads that spin as travel. The
-// isotropic bearing (a torque opposite the relative rotation) leaves the paper's odometry within
-// its closed-loop bound on every shape. Noise-free sensors, the paper's estimator.
-class BearingModelPath : public ::testing::TestWithParam<std::string> {};
+struct ShapeCase {
+  std::string type;
+  double wall_yaw_deg;
+  double speed_mps;
+};
+
+// The bearing model across path shapes, wall angles and speeds (measured on the envelope soak,
+// README "Operating envelope"): with MuJoCo's per-axis frictionloss the ball's friction torque is
+// not opposite its rotation relative to the plate, so a path that keeps turning (the circle)
+// leaves the ball spinning about the wall normal, and the pitched plate's sensor reads that spin
+// as travel. The isotropic bearing (the default) leaves the paper's odometry within its
+// closed-loop bound on every shape. Noise-free sensors, the paper's estimator.
+class BearingModelPath : public ::testing::TestWithParam<ShapeCase> {};
 
 TEST_P(BearingModelPath, IsotropicBearingKeepsThePapersOdometryOnEveryShape) {
-  Scenario per_dof = ShapeScenario(GetParam(), "length_m: 1.0, height_m: 0.4, radius_m: 0.3", 120);
-  per_dof.sensors = sensors::SensorParams();
-  per_dof.randomize.hinge_rest_deg = 0.0;
+  const ShapeCase& c = GetParam();
+  char what[96];
+  std::snprintf(what, sizeof(what), "%s, wall %+.0f deg, %.2f m/s", c.type.c_str(), c.wall_yaw_deg,
+                c.speed_mps);
+  const Scenario isotropic = NoiseFree(ShapeScenario(
+      c.type,
+      "length_m: 1.0, height_m: 0.4, radius_m: 0.3, speed_mps: " + std::to_string(c.speed_mps), 120,
+      "wall: {yaw_deg: " + std::to_string(c.wall_yaw_deg) + "}\n"));
+  Scenario per_dof = isotropic;
   per_dof.end_effector.ball_bearing_model = "per_dof";
-  Scenario isotropic = per_dof;
-  isotropic.end_effector.ball_bearing_model = "isotropic";
-  const EndOfPath e_per_dof = FlyToTheEnd(per_dof, GetParam() + " per_dof bearing");
-  const EndOfPath e_isotropic = FlyToTheEnd(isotropic, GetParam() + " isotropic bearing");
+  const EndOfPath e_per_dof = FlyToTheEnd(per_dof, std::string(what) + ", per_dof bearing");
+  const EndOfPath e_isotropic = FlyToTheEnd(isotropic, std::string(what) + ", isotropic bearing");
   if (HasFailure()) return;
   std::printf(
       "%s (%.2f m): noise-free odometry error per metre, per_dof bearing %.2f mm/m (spin leak "
       "%.2f mm), isotropic %.2f mm/m (spin leak %.3f mm)\n",
-      GetParam().c_str(), e_isotropic.true_length_m, 1e3 * e_per_dof.error_per_m(),
+      what, e_isotropic.true_length_m, 1e3 * e_per_dof.error_per_m(),
       1e3 * e_per_dof.spin_leak_S.norm(), 1e3 * e_isotropic.error_per_m(),
       1e3 * e_isotropic.spin_leak_S.norm());
-  // the bound of MissionCompletesInContactAndOdometryFollowsTheTcp: 3 mm per metre + 1 mm
-  EXPECT_LT(e_isotropic.error_S.norm(), 0.003 * std::max(1.0, e_isotropic.true_length_m) + 0.001)
-      << GetParam() << ": TCP odometry error at the end of the path [m], isotropic bearing";
-  EXPECT_LT(e_isotropic.spin_leak_S.norm(), 2e-4)
-      << GetParam() << ": spin leak [m], isotropic bearing";
-  if (GetParam() == "circle") {
-    // the artefact the bound must see (measured 23 mm/m, 46 mm of spin leak over 1.96 m); if this
-    // fails, the per_dof model no longer spins the ball on a circle: re-measure the README
-    EXPECT_GT(e_per_dof.error_S.norm(), 0.003 * std::max(1.0, e_per_dof.true_length_m) + 0.001)
-        << "circle: TCP odometry error at the end of the path [m], per_dof bearing";
+  EXPECT_LT(e_isotropic.error_S.norm(), OdometryBoundM(e_isotropic.true_length_m))
+      << what << ": TCP odometry error at the end of the path [m], isotropic bearing";
+  EXPECT_LT(e_isotropic.spin_leak_S.norm(), 2e-4) << what << ": spin leak [m], isotropic bearing";
+  if (c.type == "circle") {
+    // the artefact the bound must see (0 deg, 0.1 m/s: 23 mm/m, 46 mm of spin leak over 1.96 m);
+    // if this fails, the per_dof model no longer spins the ball on a circle: re-measure the README
+    EXPECT_GT(e_per_dof.error_S.norm(), OdometryBoundM(e_per_dof.true_length_m))
+        << what << ": TCP odometry error at the end of the path [m], per_dof bearing";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, BearingModelPath,
-                         ::testing::Values("line", "sine", "circle", "rectangle"));
+// the four shapes at the paper's 0 deg and 0.1 m/s, then the circle and the sine toward the
+// envelope's limits (walls +-20 deg of its +-25, 0.05-0.25 m/s)
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, BearingModelPath,
+    ::testing::Values(ShapeCase{"line", 0.0, 0.1}, ShapeCase{"sine", 0.0, 0.1},
+                      ShapeCase{"circle", 0.0, 0.1}, ShapeCase{"rectangle", 0.0, 0.1},
+                      ShapeCase{"circle", 20.0, 0.25}, ShapeCase{"circle", -20.0, 0.05},
+                      ShapeCase{"sine", 15.0, 0.2}),
+    [](const ::testing::TestParamInfo<ShapeCase>& info) {
+      const ShapeCase& c = info.param;
+      return c.type + (c.wall_yaw_deg < 0 ? "_m" : "_p") +
+             std::to_string(static_cast<int>(std::abs(c.wall_yaw_deg))) + "deg_" +
+             std::to_string(static_cast<int>(std::lround(1000 * c.speed_mps))) + "mmps";
+    });
 
 struct AlignmentCase {
   double wall_yaw_deg;
