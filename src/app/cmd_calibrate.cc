@@ -1,4 +1,5 @@
-// tacsim calibrate RUN_DIR|BATCH_DIR ... [--json] [--median-window N] [--set key=value ...]
+// tacsim calibrate RUN_DIR|BATCH_DIR ... [--json] [--median-window N] [--functional]
+//                  [--truth mocap|physical] [--set key=value ...]
 // Fits estimator.k_scale and estimator.phi_offset_deg as the paper did (section VI-B) by
 // re-running the estimator on each run's log.csv.
 #include <filesystem>
@@ -18,23 +19,38 @@ struct CalibrateOptions {
   bool json = false;
   int median_window = 0;
   bool functional = false;
+  std::string truth = "mocap";  ///< mocap (the paper's) | physical (simulated runs only)
   std::vector<std::string> overrides;
 };
 
 int Calibrate(const CalibrateOptions& options) {
   std::vector<metrics::CalibrationRun> runs;
+  const bool physical = options.truth == "physical";
   try {
     for (const std::string& dir : options.dirs) {
       for (const std::string& run_dir : FindRunFolders(dir, "log.csv")) {
         LoadedRun loaded = LoadRunFolder(run_dir, false, options.overrides);
         std::error_code error;
-        if (std::filesystem::exists(std::filesystem::path(run_dir) / "metrics.json", error)) {
+        const bool has_metrics =
+            std::filesystem::exists(std::filesystem::path(run_dir) / "metrics.json", error);
+        if (physical && !has_metrics) {
+          throw InputError(run_dir +
+                           ": no metrics.json, so no physical truth (--truth physical "
+                           "needs tacsim's own run folders)");
+        }
+        if (has_metrics) {
           const nlohmann::json metrics = LoadMetricsJson(run_dir);
           const std::string status = metrics.value("status", std::string("ok"));
           if (status != "ok") {
             std::cerr << "tacsim calibrate: warning: " << run_dir << " has status " << status
                       << ": skipped\n";
             continue;
+          }
+          if (physical &&
+              !(metrics.contains("physical_truth") && metrics["physical_truth"].is_object())) {
+            throw InputError(run_dir +
+                             "/metrics.json: no physical_truth (a replay of an external "
+                             "log has no simulation truth; use --truth mocap)");
           }
         }
         if (!loaded.has_scenario_file) {
@@ -62,6 +78,7 @@ int Calibrate(const CalibrateOptions& options) {
   metrics::CalibrationOptions calibration;
   calibration.median_window = options.median_window;
   calibration.functional_only = options.functional;
+  calibration.truth = physical ? metrics::TruthSource::kPhysical : metrics::TruthSource::kMocap;
   metrics::CalibrationResult fit;
   try {
     fit = metrics::Calibrate(runs, calibration);
@@ -84,7 +101,8 @@ int Calibrate(const CalibrateOptions& options) {
   }
   std::cout << std::setprecision(6) << "tacsim calibrate: " << runs.size() << " runs, "
             << fit.segments << (options.functional ? " functional" : "")
-            << " segments (all lengths pooled), median window " << fit.median_window << "\n"
+            << " segments (all lengths pooled), median window " << fit.median_window
+            << (physical ? ", against the contact-point truth" : "") << "\n"
             << "  k_scale        = " << fit.k_scale << "   (median on-track error "
             << fit.on_track_median_before_pct << " % -> " << fit.on_track_median_after_pct
             << " %)\n"
@@ -109,6 +127,10 @@ void RegisterCalibrateCommand(CLI::App* app) {
                   "median window of the fit (default: each run's own estimator.median_window)");
   cmd->add_flag("--functional", options->functional,
                 "fit on the segments where the odometry was functional only (coverage windows)");
+  cmd->add_option("--truth", options->truth,
+                  "what the errors are scored against: mocap (the paper's, default) or physical "
+                  "(the simulation's contact-point truth, tacsim run folders only)")
+      ->check(CLI::IsMember({"mocap", "physical"}));
   cmd->add_option(
       "--set", options->overrides,
       "override key.path=value in every run's scenario (e.g. estimator.median_window=3)");

@@ -19,6 +19,15 @@ struct ScoredRun {
   size_t report_index = 0;
   LoadedRun loaded;
   metrics::PhaseSamples samples;
+  bool physical_truth = false;  ///< metrics.json has physical_truth (a simulated run)
+};
+
+// the batch's calibrations, each fitted on all its scored runs
+struct BatchFits {
+  metrics::CalibrationResult all;             ///< against the motion-capture truth (the paper's)
+  metrics::CalibrationResult functional;      ///< the same on the functional windows
+  bool physical = false;                      ///< every scored run holds the simulation's truth
+  metrics::CalibrationResult physical_truth;  ///< fitted and scored against that truth
 };
 
 std::string Str(double value) {
@@ -97,6 +106,7 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
       ScoredRun s;
       s.report_index = runs.size();
       s.loaded = LoadRunFolder(dir, false);
+      s.physical_truth = j.contains("physical_truth") && j["physical_truth"].is_object();
       s.samples = metrics::ExtractPhase(s.loaded.rows, s.loaded.phase,
                                         s.loaded.scenario.estimator.geometry);
       run.segments_raw =
@@ -113,14 +123,15 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
   return runs;
 }
 
-// the calibrated variant: one global fit on the batch (the paper's 3-sample median by default),
-// replayed into every scored run's segments_calibrated; false (and a warning) when it fails
+// the calibrated variants: one global fit on the batch (the paper's 3-sample median by default),
+// replayed into every scored run's segments_calibrated*, and the fit against the contact-point
+// truth where every run holds it; false (and a warning) when the mocap fit fails
 bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& scored,
-               std::vector<metrics::ReportRun>* runs, metrics::CalibrationResult* fit,
-               metrics::CalibrationResult* fit_functional, std::ostream& warnings,
+               std::vector<metrics::ReportRun>* runs, BatchFits* fits, std::ostream& warnings,
                const std::string& who) {
   if (!request.calibration || scored.empty()) return false;
   std::vector<metrics::CalibrationRun> calibration_runs;
+  bool physical = true;
   for (const ScoredRun& s : scored) {
     calibration_runs.push_back({s.loaded.dir,
                                 s.loaded.rows,
@@ -128,34 +139,52 @@ bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& score
                                 s.loaded.transitions,
                                 s.loaded.phase,
                                 {}});
+    physical = physical && s.physical_truth;
   }
   metrics::CalibrationOptions calibration;
   calibration.median_window = request.median_window;
   const std::vector<double> lengths = metrics::MetricsConfig{}.segment_lengths_m;
+  const auto replay = [&](const ScoredRun& s, const metrics::CalibrationResult& f,
+                          metrics::TruthSource truth) {
+    estimator::EstimatorParams params = s.loaded.scenario.estimator;
+    params.k_scale = f.k_scale;
+    params.phi_offset_deg = f.phi_offset_deg;
+    params.median_window = request.median_window;
+    const std::vector<metrics::LogRow> rows =
+        metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
+    return metrics::AllSegmentErrors(
+        metrics::ExtractPhase(rows, s.loaded.phase, params.geometry, truth), lengths);
+  };
   try {
-    *fit = metrics::Calibrate(calibration_runs, calibration);
+    fits->all = metrics::Calibrate(calibration_runs, calibration);
     // the functional-window variant: fitted on the segments where the odometry worked
     calibration.functional_only = true;
-    *fit_functional = metrics::Calibrate(calibration_runs, calibration);
-    const auto replay = [&](const ScoredRun& s, const metrics::CalibrationResult& f) {
-      estimator::EstimatorParams params = s.loaded.scenario.estimator;
-      params.k_scale = f.k_scale;
-      params.phi_offset_deg = f.phi_offset_deg;
-      params.median_window = request.median_window;
-      const std::vector<metrics::LogRow> rows =
-          metrics::ReplayEstimator(s.loaded.rows, params, s.loaded.transitions);
-      return metrics::AllSegmentErrors(metrics::ExtractPhase(rows, s.loaded.phase, params.geometry),
-                                       lengths);
-    };
+    fits->functional = metrics::Calibrate(calibration_runs, calibration);
     for (const ScoredRun& s : scored) {
-      (*runs)[s.report_index].segments_calibrated = replay(s, *fit);
-      (*runs)[s.report_index].segments_calibrated_functional = replay(s, *fit_functional);
+      (*runs)[s.report_index].segments_calibrated =
+          replay(s, fits->all, metrics::TruthSource::kMocap);
+      (*runs)[s.report_index].segments_calibrated_functional =
+          replay(s, fits->functional, metrics::TruthSource::kMocap);
     }
-    return true;
   } catch (const std::exception& e) {
     warnings << who << ": warning: no calibrated variant: " << e.what() << "\n";
     return false;
   }
+  if (!physical) return true;  // replays of the authors' logs: no simulation truth to fit on
+  try {
+    // the same fit with the motion-capture noise out of the truth: what the odometry itself does
+    calibration.functional_only = false;
+    calibration.truth = metrics::TruthSource::kPhysical;
+    fits->physical_truth = metrics::Calibrate(calibration_runs, calibration);
+    for (const ScoredRun& s : scored) {
+      (*runs)[s.report_index].segments_calibrated_physical =
+          replay(s, fits->physical_truth, metrics::TruthSource::kPhysical);
+    }
+    fits->physical = true;
+  } catch (const std::exception& e) {
+    warnings << who << ": warning: no calibrated physical-truth variant: " << e.what() << "\n";
+  }
+  return true;
 }
 
 // the plot data, and the PNGs when asked; returns the PNG folder, empty when none were drawn
@@ -260,12 +289,13 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
     throw InputError(e.what());  // anything unreadable in a run folder is bad input
   }
   ReportResult result;
-  metrics::CalibrationResult fit_functional;
-  result.calibrated =
-      Calibrate(request, scored, &runs, &result.fit, &fit_functional, warnings, who);
+  BatchFits fits;
+  result.calibrated = Calibrate(request, scored, &runs, &fits, warnings, who);
+  result.fit = fits.all;
   const metrics::Report report = metrics::BuildReport(
-      runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &result.fit : nullptr,
-      result.calibrated ? &fit_functional : nullptr);
+      runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &fits.all : nullptr,
+      result.calibrated ? &fits.functional : nullptr,
+      result.calibrated && fits.physical ? &fits.physical_truth : nullptr);
   try {
     std::error_code error;
     fs::create_directories(out, error);

@@ -19,7 +19,7 @@ double Median(std::vector<double> values) { return values.empty() ? 0.0 : Percen
 PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, double k_scale,
                                   double phi_offset_deg, int median_window,
                                   const std::vector<double>& segment_lengths_m,
-                                  bool functional_only) {
+                                  bool functional_only, TruthSource truth) {
   std::vector<double> on, off;
   for (const CalibrationRun& run : runs) {
     estimator::EstimatorParams params = run.params;
@@ -27,7 +27,7 @@ PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, doubl
     params.phi_offset_deg = phi_offset_deg;
     if (median_window > 0) params.median_window = median_window;
     const std::vector<LogRow> rows = ReplayEstimator(run.rows, params, run.transitions);
-    const PhaseSamples samples = ExtractPhase(rows, run.phase, params.geometry);
+    const PhaseSamples samples = ExtractPhase(rows, run.phase, params.geometry, truth);
     std::vector<SegmentError> segments = AllSegmentErrors(samples, segment_lengths_m);
     if (functional_only) MarkFunctional(run.functional_increments, &segments);
     for (const SegmentError& e : segments) {
@@ -104,7 +104,8 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
       if (!run.functional_increments.empty()) continue;
       const std::vector<LogRow> rows = ReplayEstimator(run.rows, run.params, run.transitions);
       run.functional_increments = FunctionalIncrements(
-          CoverageSamples(ExtractPhase(rows, run.phase, run.params.geometry)), CoverageParams{});
+          CoverageSamples(ExtractPhase(rows, run.phase, run.params.geometry, options.truth)),
+          CoverageParams{});
     }
   }
   CalibrationResult result;
@@ -114,7 +115,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
   const double phi_start = runs.front().params.phi_offset_deg;
   const PooledMedians before =
       EvaluateCalibration(runs, k_start, phi_start, options.median_window,
-                          options.segment_lengths_m, options.functional_only);
+                          options.segment_lengths_m, options.functional_only, options.truth);
   result.evaluations = 1;
   if (before.segments == 0) {
     throw std::runtime_error(
@@ -130,7 +131,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
   const auto on_track = [&](double k) {
     ++result.evaluations;
     return EvaluateCalibration(runs, k, phi_start, options.median_window, options.segment_lengths_m,
-                               options.functional_only)
+                               options.functional_only, options.truth)
         .on_track_pct;
   };
   // search log(k) so that the relative tolerance holds over the whole range
@@ -142,7 +143,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
   const auto off_track = [&](double phi_deg) {
     ++result.evaluations;
     return EvaluateCalibration(runs, result.k_scale, phi_deg, options.median_window,
-                               options.segment_lengths_m, options.functional_only)
+                               options.segment_lengths_m, options.functional_only, options.truth)
         .off_track_pct;
   };
   result.phi_offset_deg =
@@ -159,7 +160,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
 
   const PooledMedians after =
       EvaluateCalibration(runs, result.k_scale, result.phi_offset_deg, options.median_window,
-                          options.segment_lengths_m, options.functional_only);
+                          options.segment_lengths_m, options.functional_only, options.truth);
   ++result.evaluations;
   result.on_track_median_after_pct = after.on_track_pct;
   result.off_track_median_after_pct = after.off_track_pct;

@@ -10,6 +10,7 @@
 
 #include "estimator/estimator_params.h"
 #include "metrics/contact_phase.h"
+#include "metrics/contact_truth.h"
 #include "metrics/run_log.h"
 
 namespace tacsim::metrics {
@@ -37,6 +38,9 @@ struct CalibrationOptions {
   double phi_offset_tolerance_deg = 1e-5;
   /// fit on the segments where the odometry was functional only (coverage windows)
   bool functional_only = false;
+  /// what the segments are scored against: the motion-capture truth (the paper's) or, for
+  /// simulated runs, the contact-point truth (no motion-capture noise in the true path)
+  TruthSource truth = TruthSource::kMocap;
 };
 
 struct CalibrationResult {
@@ -55,7 +59,7 @@ struct CalibrationResult {
 
 /// Pooled medians of the on-track and off-track errors [% of segment length] of `runs`
 /// re-estimated with k_scale, phi_offset_deg and the median window (0 = each run's own), over
-/// all segments or the functional ones.
+/// all segments or the functional ones, scored against `truth`.
 struct PooledMedians {
   double on_track_pct = 0.0;
   double off_track_pct = 0.0;
@@ -64,7 +68,8 @@ struct PooledMedians {
 PooledMedians EvaluateCalibration(const std::vector<CalibrationRun>& runs, double k_scale,
                                   double phi_offset_deg, int median_window,
                                   const std::vector<double>& segment_lengths_m,
-                                  bool functional_only = false);
+                                  bool functional_only = false,
+                                  TruthSource truth = TruthSource::kMocap);
 
 /// Fits k_scale (root of the pooled median on-track error, which only depends on k and falls
 /// with it) and then phi_offset_deg (root of the pooled median off-track error, which rises with

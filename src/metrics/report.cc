@@ -20,13 +20,14 @@ std::string Fixed(double value, int digits) {
 
 GroupSummary Summarize(const std::string& name, const std::string& paper_set,
                        const std::vector<const ReportRun*>& runs,
-                       const std::vector<double>& lengths_m, bool calibrated) {
+                       const std::vector<double>& lengths_m, bool calibrated,
+                       bool calibrated_physical) {
   GroupSummary g;
   g.name = name;
   g.paper_set = paper_set;
   g.runs = static_cast<int>(runs.size());
   std::vector<double> yaw, coverage;
-  std::vector<SegmentError> raw, cal, cal_functional, raw_physical;
+  std::vector<SegmentError> raw, cal, cal_functional, raw_physical, cal_physical;
   for (const ReportRun* run : runs) {
     const std::string outcome = run->mission_outcome.empty() ? "unknown" : run->mission_outcome;
     auto counted = std::find_if(g.outcomes.begin(), g.outcomes.end(),
@@ -59,6 +60,8 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
                           run->segments_calibrated_functional.end());
     raw_physical.insert(raw_physical.end(), run->segments_raw_physical.begin(),
                         run->segments_raw_physical.end());
+    cal_physical.insert(cal_physical.end(), run->segments_calibrated_physical.begin(),
+                        run->segments_calibrated_physical.end());
   }
   g.n = static_cast<int>(yaw.size());
   g.yaw_error_deg = ComputeStats(yaw);
@@ -70,6 +73,7 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     g.calibrated = SummarizeTrackErrors(cal, lengths_m);
     g.calibrated_functional = SummarizeTrackErrors(FunctionalOnly(cal_functional), lengths_m);
   }
+  if (calibrated_physical) g.calibrated_physical = SummarizeTrackErrors(cal_physical, lengths_m);
   g.paper = paper_set.empty() ? nullptr : FindPaperSet(paper_set);
   FinishSlipScore(&g.slip_detection);
   return g;
@@ -117,14 +121,18 @@ Json GroupJson(const GroupSummary& g) {
       {"raw_functional", TrackJson(g.raw_functional, true)},
       {"calibrated_functional",
        g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, true)},
-      {"raw_physical_truth", TrackJson(g.raw_physical, true)}};
+      {"raw_physical_truth", TrackJson(g.raw_physical, true)},
+      {"calibrated_physical_truth",
+       g.calibrated_physical.empty() ? Json(nullptr) : TrackJson(g.calibrated_physical, true)}};
   j["off_track_pct"] = {
       {"raw", TrackJson(g.raw, false)},
       {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)},
       {"raw_functional", TrackJson(g.raw_functional, false)},
       {"calibrated_functional",
        g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, false)},
-      {"raw_physical_truth", TrackJson(g.raw_physical, false)}};
+      {"raw_physical_truth", TrackJson(g.raw_physical, false)},
+      {"calibrated_physical_truth",
+       g.calibrated_physical.empty() ? Json(nullptr) : TrackJson(g.calibrated_physical, false)}};
   // only batches with dual-ball runs get the key: the paper batches' summary keeps its keys
   if (g.slip_scored_runs > 0) {
     j["slip_detection"] = SlipDetectionJson(g.slip_detection);
@@ -195,13 +203,19 @@ void TrackMarkdown(const GroupSummary& g, std::ostringstream* out) {
   o << "| l [m] | variant | n | on p10 | p25 | p50 | p75 | p90 | out | off p10 | p25 | p50 | p75 "
        "| p90 | out |\n";
   o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const char* names[] = {"raw", "calibrated", "raw functional", "calibrated functional",
-                         "raw, physical truth"};
-  const std::vector<TrackErrorSummary>* lists[] = {&g.raw, &g.calibrated, &g.raw_functional,
-                                                   &g.calibrated_functional, &g.raw_physical};
+  const char* names[] = {"raw",
+                         "calibrated",
+                         "raw functional",
+                         "calibrated functional",
+                         "raw, physical truth",
+                         "calibrated, physical truth"};
+  const std::vector<TrackErrorSummary>* lists[] = {
+      &g.raw,          &g.calibrated,         &g.raw_functional, &g.calibrated_functional,
+      &g.raw_physical, &g.calibrated_physical};
   for (size_t i = 0; i < g.raw.size(); ++i) {
-    for (int variant = 0; variant < 5; ++variant) {
+    for (int variant = 0; variant < 6; ++variant) {
       if (!cal && (variant == 1 || variant == 3)) continue;
+      if (lists[variant]->empty()) continue;
       const TrackErrorSummary& s = (*lists[variant])[i];
       o << "| " << LengthKey(s.length_m) << " | " << names[variant] << " | " << s.segments;
       for (const BoxStats* b : {&s.on_track_pct, &s.off_track_pct}) {
@@ -240,18 +254,24 @@ const PaperSetRow* FindPaperSet(const std::string& set) {
 
 Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>& lengths_m,
                    const CalibrationResult* calibration,
-                   const CalibrationResult* calibration_functional) {
+                   const CalibrationResult* calibration_functional,
+                   const CalibrationResult* calibration_physical) {
   Report report;
   report.segment_lengths_m = lengths_m;
   for (const ReportRun& run : runs) {
     ReportRun listed = run;
     listed.segments_raw.clear();
     listed.segments_calibrated.clear();
+    listed.segments_calibrated_functional.clear();
+    listed.segments_raw_physical.clear();
+    listed.segments_calibrated_physical.clear();
     report.runs.push_back(std::move(listed));
   }
   report.calibrated = calibration != nullptr;
   if (calibration != nullptr) report.calibration = *calibration;
   if (calibration_functional != nullptr) report.calibration_functional = *calibration_functional;
+  report.calibrated_physical = calibration_physical != nullptr;
+  if (calibration_physical != nullptr) report.calibration_physical = *calibration_physical;
   std::vector<std::string> names;
   for (const ReportRun& run : runs) {
     bool known = false;
@@ -268,12 +288,14 @@ Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>
       if (paper_set.empty()) paper_set = run.paper_set;
     }
     if (FindPaperSet(paper_set) != nullptr) paper_sets.insert(paper_set);
-    report.scenarios.push_back(Summarize(name, paper_set, group, lengths_m, report.calibrated));
+    report.scenarios.push_back(Summarize(name, paper_set, group, lengths_m, report.calibrated,
+                                         report.calibrated_physical));
   }
   std::vector<const ReportRun*> all;
   for (const ReportRun& run : runs) all.push_back(&run);
   const bool all_sets = paper_sets.size() == 5 && paper_sets.count("total") == 0;
-  report.total = Summarize("total", all_sets ? "total" : "", all, lengths_m, report.calibrated);
+  report.total = Summarize("total", all_sets ? "total" : "", all, lengths_m, report.calibrated,
+                           report.calibrated_physical);
   return report;
 }
 
@@ -348,8 +370,15 @@ std::string ReportMarkdown(const Report& report) {
       << report.calibration_functional.segments << " segments)";
   }
   o << ". Raw, physical truth = as flown, scored against the simulation's contact-point truth "
-       "(the simulated ball tip and wall, no motion-capture noise; docs/metrics.md). Paper: "
-       "calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % off-track.\n";
+       "(the simulated ball tip and wall, no motion-capture noise; docs/metrics.md)";
+  if (report.calibrated_physical) {
+    o << "; calibrated, physical truth = re-estimated with the fit against that truth: k_scale "
+      << Fixed(report.calibration_physical.k_scale, 5) << ", phi_offset_deg "
+      << Fixed(report.calibration_physical.phi_offset_deg, 4) << " ("
+      << report.calibration_physical.segments << " segments)";
+  }
+  o << ". Paper: calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % "
+       "off-track.\n";
   for (const GroupSummary& g : report.scenarios) TrackMarkdown(g, &o);
   if (report.scenarios.size() > 1) TrackMarkdown(report.total, &o);
 
@@ -400,11 +429,16 @@ std::string TrackErrorsCsv(const Report& report) {
   for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
   groups.push_back(&report.total);
   for (const GroupSummary* g : groups) {
-    const char* names[] = {"raw", "calibrated", "raw_functional", "calibrated_functional",
-                           "raw_physical_truth"};
-    const std::vector<TrackErrorSummary>* lists[] = {&g->raw, &g->calibrated, &g->raw_functional,
-                                                     &g->calibrated_functional, &g->raw_physical};
-    for (int variant = 0; variant < 5; ++variant) {
+    const char* names[] = {"raw",
+                           "calibrated",
+                           "raw_functional",
+                           "calibrated_functional",
+                           "raw_physical_truth",
+                           "calibrated_physical_truth"};
+    const std::vector<TrackErrorSummary>* lists[] = {
+        &g->raw,          &g->calibrated,         &g->raw_functional, &g->calibrated_functional,
+        &g->raw_physical, &g->calibrated_physical};
+    for (int variant = 0; variant < 6; ++variant) {
       for (const TrackErrorSummary& s : *lists[variant]) {
         for (int metric = 0; metric < 2; ++metric) {
           const BoxStats& b = metric == 0 ? s.on_track_pct : s.off_track_pct;
@@ -439,6 +473,15 @@ Json ReportJson(const Report& report) {
   } else {
     j["calibration"] = nullptr;
     j["calibration_functional"] = nullptr;
+  }
+  if (report.calibrated_physical) {
+    j["calibration_physical_truth"] = {
+        {"k_scale", report.calibration_physical.k_scale},
+        {"phi_offset_deg", report.calibration_physical.phi_offset_deg},
+        {"median_window", report.calibration_physical.median_window},
+        {"segments", report.calibration_physical.segments}};
+  } else {
+    j["calibration_physical_truth"] = nullptr;
   }
   Json scenarios = Json::array();
   for (const GroupSummary& g : report.scenarios) scenarios.push_back(GroupJson(g));

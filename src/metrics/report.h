@@ -49,6 +49,8 @@ struct ReportRun {
   std::vector<SegmentError> segments_calibrated_functional;
   /// as flown, scored against the simulation's contact-point truth (TruthSource::kPhysical)
   std::vector<SegmentError> segments_raw_physical;
+  /// re-estimated with the calibration fitted against the contact-point truth, scored against it
+  std::vector<SegmentError> segments_calibrated_physical;
   /// metrics.json slip_detection (runs with estimator.fusion = dual_ball only)
   bool has_slip_detection = false;
   SlipDetectionScore slip_detection;
@@ -72,6 +74,8 @@ struct GroupSummary {
   std::vector<TrackErrorSummary> raw_functional;
   std::vector<TrackErrorSummary> calibrated_functional;  ///< with the functional-window fit
   std::vector<TrackErrorSummary> raw_physical;  ///< as flown, against the contact-point truth
+  /// fitted and scored against the contact-point truth; empty without that calibration
+  std::vector<TrackErrorSummary> calibrated_physical;
   const PaperSetRow* paper = nullptr;
   int slip_scored_runs = 0;           ///< scored runs with a slip_detection
   SlipDetectionScore slip_detection;  ///< their counts pooled (precision/recall of the pool)
@@ -85,19 +89,25 @@ struct Report {
   bool calibrated = false;
   CalibrationResult calibration;             ///< fitted on all segments
   CalibrationResult calibration_functional;  ///< fitted on the functional segments
+  bool calibrated_physical = false;
+  CalibrationResult calibration_physical;  ///< fitted against the contact-point truth
 };
 
 /// Groups `runs` by scenario name. The total row's paper values are the paper's total when the
-/// batch holds all five paper sets. `calibration_functional` may be null when `calibration` is.
+/// batch holds all five paper sets. `calibration_functional` may be null when `calibration` is;
+/// `calibration_physical` (the fit against the contact-point truth) is null for logs without
+/// that truth or when the fit failed.
 Report BuildReport(const std::vector<ReportRun>& runs, const std::vector<double>& lengths_m,
                    const CalibrationResult* calibration,
-                   const CalibrationResult* calibration_functional = nullptr);
+                   const CalibrationResult* calibration_functional = nullptr,
+                   const CalibrationResult* calibration_physical = nullptr);
 
 std::string ReportMarkdown(const Report& report);
 /// Table II layout, one line per scenario and the total.
 std::string ReportCsv(const Report& report);
 /// Long format: scenario,variant,metric,length_m,n,p10,p25,p50,p75,p90,outliers; variants raw,
-/// calibrated, raw_functional, calibrated_functional.
+/// calibrated, raw_functional, calibrated_functional, raw_physical_truth and (when fitted)
+/// calibrated_physical_truth.
 std::string TrackErrorsCsv(const Report& report);
 nlohmann::ordered_json ReportJson(const Report& report);
 

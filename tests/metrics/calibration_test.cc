@@ -155,6 +155,36 @@ TEST(CalibrationTest, FunctionalWindowFitIgnoresTheSlidingStretches) {
   EXPECT_GT(functional.segments, 50);
 }
 
+TEST(CalibrationTest, FitAgainstThePhysicalTruthIgnoresTheMotionCaptureLength) {
+  // the mocap truth reads the path 5 % long (the simulated contact point does not): the fit
+  // against the mocap takes the 5 % into k, the fit against the contact-point truth does not
+  const std::vector<Eigen::Vector2d> path = WavyPath();
+  std::vector<Eigen::Vector2d> mocap_path;
+  for (const Eigen::Vector2d& p : path) mocap_path.push_back(1.05 * p);
+  test::SyntheticOptions o;
+  std::vector<LogRow> rows = test::MakeLog(mocap_path, mocap_path, o);
+  const std::vector<LogRow> physical = test::MakeLog(path, path, o);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    rows[i].p_WO = physical[i].p_WO;  // the simulation's tip, body and wall
+    rows[i].p_WB = physical[i].p_WB;
+    rows[i].q_WB = physical[i].q_WB;
+  }
+  test::WriteCounts(path, 1.02 * kK0, 0.0, o.pre_contact_rows, &rows);
+  CalibrationRun run;
+  run.rows = rows;
+  run.transitions = TransitionsFromLog(rows);
+  run.phase = PhaseTimesFromLog(rows);
+  const CalibrationResult mocap = Calibrate({run});
+  CalibrationOptions options;
+  options.truth = TruthSource::kPhysical;
+  const CalibrationResult contact_point = Calibrate({run}, options);
+  EXPECT_NEAR(mocap.k_scale, 1.02 * 1.05, 0.005) << "k_scale against the mocap truth";
+  EXPECT_NEAR(contact_point.k_scale, 1.02, 0.005) << "k_scale against the contact-point truth";
+  EXPECT_NEAR(contact_point.phi_offset_deg, 0.0, 0.1) << "phi_offset_deg";
+  EXPECT_LT(std::abs(contact_point.on_track_median_after_pct), 0.05)
+      << "calibrated on-track median against the contact-point truth";
+}
+
 TEST(CalibrationTest, FitIsAbsoluteWhateverTheRunsFlewWith) {
   // the starting k_scale / offset of the runs do not change the fitted absolute values
   std::vector<CalibrationRun> runs = {MakeRun(WavyPath(), 1.02, 0.5)};

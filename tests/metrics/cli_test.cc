@@ -162,6 +162,33 @@ TEST_F(CliTest, CalibrateJsonPrintsAbsoluteValues) {
   EXPECT_NE(batch.out.find("2 runs"), std::string::npos) << batch.out;
 }
 
+TEST_F(CliTest, CalibrateAgainstThePhysicalTruthNeedsSimulatedRuns) {
+  const Result r = Tacsim("calibrate " + kOut + "/batch --truth physical");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("against the contact-point truth"), std::string::npos) << r.out;
+  const Result report = Tacsim("report " + kOut + "/batch --no-plots");
+  ASSERT_EQ(report.status, 0) << report.out;
+  const nlohmann::json summary = ReadJson(kOut + "/batch/summary.json");
+  ASSERT_TRUE(summary["calibration_physical_truth"].is_object())
+      << "the report fits against the contact-point truth of simulated runs";
+  EXPECT_GT(summary["calibration_physical_truth"]["segments"].get<int>(), 0);
+  EXPECT_TRUE(summary["total"]["on_track_pct"]["calibrated_physical_truth"].contains("0.1"));
+  // a run folder without the simulation's truth (as a replay of an external log writes it)
+  const std::string external = kOut + "/external/run1";
+  fs::create_directories(external);
+  fs::copy(kOut + "/batch/run1", external, fs::copy_options::recursive);
+  nlohmann::json metrics = ReadJson(external + "/metrics.json");
+  metrics.erase("physical_truth");
+  std::ofstream(external + "/metrics.json") << metrics.dump(2);
+  const Result bad = Tacsim("calibrate " + external + " --truth physical");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find(external + "/metrics.json: no physical_truth"), std::string::npos)
+      << bad.out;
+  EXPECT_EQ(Tacsim("report " + kOut + "/external --no-plots").status, 0);
+  EXPECT_TRUE(ReadJson(kOut + "/external/summary.json")["calibration_physical_truth"].is_null())
+      << "no physical-truth fit without the simulation's truth";
+}
+
 TEST_F(CliTest, ReportOnTwoRunsGivesTheRightNAndMeans) {
   const std::string batch = kOut + "/batch";
   const Result r = Tacsim("report " + batch);

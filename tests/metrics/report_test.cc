@@ -86,9 +86,47 @@ TEST(ReportTest, PhysicalTruthVariantPoolsItsOwnSegments) {
   const nlohmann::ordered_json j = ReportJson(report);
   EXPECT_EQ(j["scenarios"][0]["on_track_pct"]["raw_physical_truth"]["0.1"]["n"].get<int>(), 2);
   EXPECT_NE(ReportMarkdown(report).find("| 0.1 | raw, physical truth | 2 |"), std::string::npos);
-  EXPECT_NE(TrackErrorsCsv(report).find("set2_line_0deg,raw_physical_truth,on_track_pct,0.1,2,1.2000"),
-            std::string::npos)
+  EXPECT_NE(
+      TrackErrorsCsv(report).find("set2_line_0deg,raw_physical_truth,on_track_pct,0.1,2,1.2000"),
+      std::string::npos)
       << TrackErrorsCsv(report);
+}
+
+TEST(ReportTest, CalibratedPhysicalTruthVariantOnlyWithItsFit) {
+  std::vector<ReportRun> runs = {MakeRun("set2_line_0deg", "set2", 2.0, 90.0),
+                                 MakeRun("set2_line_0deg", "set2", 4.0, 100.0)};
+  for (ReportRun& run : runs) {
+    run.segments_calibrated = run.segments_raw;
+    run.segments_calibrated_physical = run.segments_raw;
+    run.segments_calibrated_physical[0].on_track_m -= 2e-3;  // 2 points better than mocap
+  }
+  CalibrationResult fit, physical;
+  physical.k_scale = 1.05;
+  physical.segments = 2;
+  const Report without = BuildReport(runs, {0.1}, &fit, &fit);
+  EXPECT_TRUE(without.scenarios[0].calibrated_physical.empty())
+      << "no physical-truth fit given: no calibrated physical-truth summary";
+  EXPECT_TRUE(ReportJson(without)["calibration_physical_truth"].is_null());
+  EXPECT_TRUE(
+      ReportJson(without)["scenarios"][0]["on_track_pct"]["calibrated_physical_truth"].is_null());
+  EXPECT_EQ(ReportMarkdown(without).find("calibrated, physical truth"), std::string::npos);
+
+  const Report with = BuildReport(runs, {0.1}, &fit, &fit, &physical);
+  const GroupSummary& g = with.scenarios[0];
+  ASSERT_EQ(g.calibrated_physical.size(), 1u);
+  EXPECT_NEAR(g.calibrated_physical[0].on_track_pct.p50, 1.0, 1e-9)
+      << "calibrated physical-truth on-track median pooled over the runs";
+  EXPECT_NEAR(g.calibrated[0].on_track_pct.p50, 3.0, 1e-9) << "the mocap calibrated variant";
+  const nlohmann::ordered_json j = ReportJson(with);
+  EXPECT_DOUBLE_EQ(j["calibration_physical_truth"]["k_scale"].get<double>(), 1.05);
+  EXPECT_EQ(j["total"]["on_track_pct"]["calibrated_physical_truth"]["0.1"]["n"].get<int>(), 2);
+  const std::string md = ReportMarkdown(with);
+  EXPECT_NE(md.find("| 0.1 | calibrated, physical truth | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("k_scale 1.05000"), std::string::npos) << "the fit is named in summary.md";
+  EXPECT_NE(TrackErrorsCsv(with).find(
+                "set2_line_0deg,calibrated_physical_truth,on_track_pct,0.1,2,0.2000"),
+            std::string::npos)
+      << TrackErrorsCsv(with);
 }
 
 TEST(ReportTest, TotalRowPoolsEveryScenarioAndGetsThePaperTotalWithAllFiveSets) {
