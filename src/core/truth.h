@@ -38,7 +38,8 @@ struct Truth {
   Eigen::Quaterniond q_WP = Eigen::Quaterniond::Identity();
   Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_WO_W = Eigen::Vector3d::Zero();
-  // inertial sensor sites: angular rate and specific force in the site frame
+  // inertial sensor sites: angular rate and specific force in the site frame; in a Simulation
+  // fresh only at the ticks an IMU samples (VehiclePlant::SetSensorReads), else the last values
   Eigen::Vector3d ee_imu_gyro_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d ee_imu_accel_mps2 = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_W_ee_imu = Eigen::Quaterniond::Identity();

@@ -37,14 +37,23 @@ ImuSensor::ImuSensor(const ImuParams& params, ImuSite site, int64_t physics_rate
   accel_white_sigma_ = params.accel_noise_density * sqrt_f;
   gyro_bias_step_sigma_ = params.gyro_random_walk / sqrt_f;
   accel_bias_step_sigma_ = params.accel_random_walk / sqrt_f;
+  noisy_ = params.gyro_noise_density > 0.0 || params.gyro_random_walk > 0.0 ||
+           params.gyro_turn_on_bias_sigma > 0.0 || params.accel_noise_density > 0.0 ||
+           params.accel_random_walk > 0.0 || params.accel_turn_on_bias_sigma > 0.0;
   Reset();
 }
 
 void ImuSensor::Reset() {
   rng_ =
       RandomStream(seed_, site_ == ImuSite::kEndEffector ? StreamId::kEeImu : StreamId::kBodyImu);
-  gyro_bias_ = params_.gyro_turn_on_bias_sigma * NormalVector(&rng_);
-  accel_bias_ = params_.accel_turn_on_bias_sigma * NormalVector(&rng_);
+  gyro_bias_ = params_.gyro_turn_on_bias_sigma * Draw();
+  accel_bias_ = params_.accel_turn_on_bias_sigma * Draw();
+}
+
+Eigen::Vector3d ImuSensor::Draw() {
+  // a noise-free IMU draws nothing: every draw would be multiplied by zero, and the stream is its
+  // own
+  return noisy_ ? NormalVector(&rng_) : Eigen::Vector3d::Zero();
 }
 
 bool ImuSensor::Update(const Truth& truth, Tick tick, ImuSample* sample) {
@@ -57,12 +66,12 @@ bool ImuSensor::Update(const Truth& truth, Tick tick, const ImuFaults& faults, I
   const Eigen::Vector3d& gyro_true = ee ? truth.ee_imu_gyro_radps : truth.body_imu_gyro_radps;
   const Eigen::Vector3d& accel_true = ee ? truth.ee_imu_accel_mps2 : truth.body_imu_accel_mps2;
   // fixed draw order: gyro white, accel white, gyro bias step, accel bias step
-  const Eigen::Vector3d gyro_white = gyro_white_sigma_ * NormalVector(&rng_);
-  const Eigen::Vector3d accel_white = accel_white_sigma_ * NormalVector(&rng_);
+  const Eigen::Vector3d gyro_white = gyro_white_sigma_ * Draw();
+  const Eigen::Vector3d accel_white = accel_white_sigma_ * Draw();
   const Eigen::Vector3d gyro_meas = gyro_true + gyro_bias_ + gyro_white;
   const Eigen::Vector3d accel_meas = accel_true + accel_bias_ + accel_white;
-  gyro_bias_ += gyro_bias_step_sigma_ * NormalVector(&rng_);
-  accel_bias_ += accel_bias_step_sigma_ * NormalVector(&rng_);
+  gyro_bias_ += gyro_bias_step_sigma_ * Draw();
+  accel_bias_ += accel_bias_step_sigma_ * Draw();
 
   // a lost sample was still measured: the noise processes advance regardless
   if (faults.drop_sample) return false;

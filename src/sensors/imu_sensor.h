@@ -63,6 +63,10 @@ class ImuSensor {
   double gyro_bias_step_sigma_;
   double accel_bias_step_sigma_;
 
+  /// three standard normal deviates of the stream (zeros when the IMU has no noise at all)
+  Eigen::Vector3d Draw();
+
+  bool noisy_ = false;  ///< any noise parameter > 0
   RandomStream rng_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();

@@ -52,9 +52,11 @@ void MocapSensor::Capture(int64_t stamp_us, int64_t t_now_us, const Eigen::Vecto
   frame.stamp_us = stamp_us;
   frame.p_W = p_prev_ + alpha * (p_now - p_prev_);
   frame.q_W = q_prev_.slerp(alpha, q_now);
-  // fixed draw order: position x y z, then rotation x y z
-  const double nx = rng_.Normal(), ny = rng_.Normal(), nz = rng_.Normal();
-  const double rx = rng_.Normal(), ry = rng_.Normal(), rz = rng_.Normal();
+  // fixed draw order: position x y z, then rotation x y z; a noise-free capture draws nothing
+  const bool noisy = params_.position_noise_m > 0.0 || angle_noise_rad_ > 0.0;
+  const auto draw = [&] { return noisy ? rng_.Normal() : 0.0; };
+  const double nx = draw(), ny = draw(), nz = draw();
+  const double rx = draw(), ry = draw(), rz = draw();
   frame.p_W += params_.position_noise_m * Eigen::Vector3d(nx, ny, nz);
   frame.q_W =
       (QuaternionFromRotationVector(angle_noise_rad_ * Eigen::Vector3d(rx, ry, rz)) * frame.q_W)

@@ -72,9 +72,11 @@ bool TrackballSensor::Update(const Truth& truth, Tick tick, TrackballSample* sam
 bool TrackballSensor::Update(const Truth& truth, Tick tick, const TrackballFaults& faults,
                              TrackballSample* sample) {
   const Eigen::Quaterniond q_PBall = truth.ball[ball_index_].q_PBall.normalized();
-  // the noise is drawn every tick so that the stream does not depend on the motion
-  const double noise_x = rng_.Normal();
-  const double noise_z = rng_.Normal();
+  // the noise is drawn every tick so that the stream does not depend on the motion; a noise-free
+  // ball draws nothing (its stream is its own, and nothing else reads it)
+  const bool noisy = params_.travel_noise_m_per_sqrtm > 0.0;
+  const double noise_x = noisy ? rng_.Normal() : 0.0;
+  const double noise_z = noisy ? rng_.Normal() : 0.0;
   if (has_prev_) {
     // per-step rotation of the ball relative to the plate, expressed in P
     const Eigen::Vector3d dtheta_P = RotationVector(q_PBall * q_PBall_prev_.conjugate());
@@ -88,7 +90,7 @@ bool TrackballSensor::Update(const Truth& truth, Tick tick, const TrackballFault
       travel_x_m *= k;
       travel_z_m *= k;
     }
-    if (params_.travel_noise_m_per_sqrtm > 0.0) {
+    if (noisy) {
       // random walk in travel: the variance grows with the distance rolled
       const double sigma_m =
           params_.travel_noise_m_per_sqrtm * std::sqrt(std::hypot(travel_x_m, travel_z_m));

@@ -24,6 +24,9 @@ struct ModelIds {
   int sensor_body_gyro = -1, sensor_body_accel = -1, sensor_ee_gyro = -1, sensor_ee_accel = -1;
   int driver_weld = -1;
   int rotor_actuator[4] = {-1, -1, -1, -1};
+  /// radius about the body frame's origin that holds every collision geom of the vehicle body
+  /// (frame, rotor disks, legs): the wall check's early out
+  double vehicle_geom_radius_m = 0.0;
 };
 
 /// Compiles an MJCF string through an in-memory file; throws std::runtime_error with MuJoCo's

@@ -87,6 +87,8 @@ Simulation::Simulation(const Scenario& scenario)
       flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_.vehicle)),
       faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       fault_physics_(&plant_.world()) {
+  // only the IMUs read MuJoCo's sensors
+  plant_.SetSensorReads({sensors_.ee_imu_sensor().rate(), sensors_.body_imu_sensor().rate()});
   const int rate = scenario_.physics.rate_hz;
   planner_rate_ = MakeRate(scenario_.mission.planner_rate_hz, rate, "mission.planner_rate_hz");
   position_rate_ =

@@ -96,7 +96,7 @@ void ExtractTruth(const MujocoWorld& world, Truth* truth) {
   for (int i = 0; i < 2; ++i) f_W += truth->ball[i].normal_force_n * R_W_wall.col(1);
   truth->f_contact_W = f_W;
 
-  truth->vehicle_touches_wall = VehicleWallPenetration(m, d, ids) > 0.0;
+  truth->vehicle_touches_wall = VehicleTouchesWall(m, d, ids);
 
   truth->p_W_wall = Vec3Map(d->xpos + 3 * ids.wall);
   truth->q_W_wall = Eigen::Quaterniond(R_W_wall);

@@ -14,6 +14,16 @@ std::array<MotorModel, 4> MakeMotors(const ModelSpec& spec) {
   return {motor, motor, motor, motor};
 }
 
+// one half-step with MuJoCo's sensors off unless `sensors`; the model's own flags come back after
+template <typename HalfStep>
+bool StepWithSensors(mjModel* m, mjData* d, bool sensors, HalfStep half_step) {
+  const int flags = m->opt.disableflags;
+  if (!sensors) m->opt.disableflags |= mjDSBL_SENSOR;
+  const bool ok = half_step(m, d);
+  m->opt.disableflags = flags;
+  return ok;
+}
+
 }  // namespace
 
 VehiclePlant::VehiclePlant(const ModelSpec& spec)
@@ -34,14 +44,15 @@ bool VehiclePlant::BeginTick(Tick tick) {
   tick_ = tick;
   mjData* d = world_->data();
   d->time = clock_.ToSeconds(tick);
-  if (!GuardedStep1(world_->model(), d)) {
+  if (!StepWithSensors(world_->model(), d, SensorsReadAt(tick), GuardedStep1)) {
     divergence_ = {true, LastMujocoMessage(), clock_.ToMicros(tick)};
     return false;
   }
   truth_.tick = tick;
   truth_.t_us = clock_.ToMicros(tick);
   ExtractTruth(*world_, &truth_);
-  return CheckState();
+  // mj_step1 leaves qpos and qvel as they were (its checks reset them only with a warning)
+  return CheckState(false);
 }
 
 bool VehiclePlant::EndTick(const std::array<double, 4>& thrust_command_n) {
@@ -49,14 +60,23 @@ bool VehiclePlant::EndTick(const std::array<double, 4>& thrust_command_n) {
   const ModelIds& ids = world_->ids();
   for (int i = 0; i < 4; ++i) d->ctrl[ids.rotor_actuator[i]] = motors_[i].Step(thrust_command_n[i]);
   bearing_friction_.Apply(d);
-  if (!GuardedStep2(world_->model(), d)) {
+  // the accelerometer read at the next tick is evaluated in this step's acceleration stage
+  if (!StepWithSensors(world_->model(), d, SensorsReadAt(tick_ + 1), GuardedStep2)) {
     divergence_ = {true, LastMujocoMessage(), clock_.ToMicros(tick_)};
     return false;
   }
-  return CheckState();
+  return CheckState(true);
 }
 
-bool VehiclePlant::CheckState() {
+bool VehiclePlant::SensorsReadAt(Tick tick) const {
+  if (sensor_reads_.empty()) return true;
+  for (const Rate& rate : sensor_reads_) {
+    if (rate.Due(tick)) return true;
+  }
+  return false;
+}
+
+bool VehiclePlant::CheckState(bool integrated) {
   if (divergence_.diverged) return false;
   const mjModel* m = world_->model();
   const mjData* d = world_->data();
@@ -70,6 +90,7 @@ bool VehiclePlant::CheckState() {
       return false;
     }
   }
+  if (!integrated) return true;
   for (int i = 0; i < m->nq; ++i) {
     if (!std::isfinite(d->qpos[i])) {
       divergence_ = {true, "non-finite state (qpos)", t_us};

@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/time.h"
 #include "core/truth.h"
@@ -43,6 +44,12 @@ class VehiclePlant {
   void SetDriverPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W);
   /// Applies a world-frame force at the body's centre of mass (e.g. gravity compensation).
   void SetBodyForce(const Eigen::Vector3d& f_W);
+  /// The schedules of whatever reads MuJoCo's sensors (the IMUs' gyro and accelerometer, through
+  /// the truth): MuJoCo then evaluates them only for the ticks that read them, the gyro in that
+  /// tick's mj_step1 and the accelerometer in the mj_step2 before it. Sensors are outputs, so the
+  /// dynamics and the values read at those ticks stay bit for bit the same; between them the
+  /// truth's IMU fields hold the last evaluated values. Empty (the default): every tick.
+  void SetSensorReads(std::vector<Rate> reads) { sensor_reads_ = std::move(reads); }
 
   const MujocoWorld& world() const { return *world_; }
   MujocoWorld& world() { return *world_; }
@@ -51,7 +58,9 @@ class VehiclePlant {
   const Divergence& divergence() const { return divergence_; }
 
  private:
-  bool CheckState();
+  /// MuJoCo's fatal warnings, and with `integrated` (after mj_step2) a finite qpos and qvel
+  bool CheckState(bool integrated);
+  bool SensorsReadAt(Tick tick) const;
 
   std::string xml_;
   std::unique_ptr<MujocoWorld> world_;
@@ -61,6 +70,7 @@ class VehiclePlant {
   Truth truth_;
   Divergence divergence_;
   Tick tick_ = 0;
+  std::vector<Rate> sensor_reads_;
 };
 
 }  // namespace tacsim::sim

@@ -64,4 +64,14 @@ double VehicleWallPenetration(const mjModel* m, const mjData* d, const ModelIds&
   return deepest;
 }
 
+bool VehicleTouchesWall(const mjModel* m, const mjData* d, const ModelIds& ids) {
+  const int wall = ids.wall_geom;
+  const Eigen::Vector3d n_W = Mat3Map(d->geom_xmat + 9 * wall).col(1);
+  const Eigen::Vector3d p_WB = Vec3Map(d->xpos + 3 * ids.body);
+  const double clearance_m =
+      n_W.dot(p_WB - Vec3Map(d->geom_xpos + 3 * wall)) - m->geom_size[3 * wall + 1];
+  if (clearance_m > ids.vehicle_geom_radius_m) return false;
+  return VehicleWallPenetration(m, d, ids) > 0.0;
+}
+
 }  // namespace tacsim::sim

@@ -17,4 +17,9 @@ namespace tacsim::sim {
 /// not seen. The balls are the end-effector's and not counted.
 double VehicleWallPenetration(const mjModel* m, const mjData* d, const ModelIds& ids);
 
+/// VehicleWallPenetration(...) > 0, with an early out when the sphere that holds the vehicle's
+/// collision geoms (ids.vehicle_geom_radius_m about the body origin) is clear of the wall's face
+/// plane: the same answer for less work on most ticks of a flight.
+bool VehicleTouchesWall(const mjModel* m, const mjData* d, const ModelIds& ids);
+
 }  // namespace tacsim::sim

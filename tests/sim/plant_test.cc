@@ -71,6 +71,38 @@ TEST(PlantModel, StartsFacingTheWallOnTheGround) {
   EXPECT_NEAR(plant.truth().p_WB.z(), 0.168, 0.01) << "body height on the feet";
 }
 
+TEST(PlantModel, SensorsEvaluatedOnlyWhereReadGiveTheSameValuesAndDynamics) {
+  // two plants under the same thrusts; one lets MuJoCo evaluate its sensors only every 4th tick
+  // (the EE IMU's 250 Hz at 1 kHz): the state must stay bit for bit the same, and so must the
+  // IMU truth at the ticks that read it
+  VehiclePlant every_tick(DefaultSpec());
+  VehiclePlant scheduled(DefaultSpec());
+  scheduled.SetSensorReads({Rate{4, 0}});
+  int skipped_differently = 0;
+  for (Tick t = 0; t < 400; ++t) {
+    ASSERT_TRUE(every_tick.BeginTick(t));
+    ASSERT_TRUE(scheduled.BeginTick(t));
+    const Truth& a = every_tick.truth();
+    const Truth& b = scheduled.truth();
+    ASSERT_EQ(a.p_WB, b.p_WB) << "body position at tick " << t;
+    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << "body attitude at tick " << t;
+    ASSERT_EQ(a.v_WB_W, b.v_WB_W) << "body velocity at tick " << t;
+    if (t % 4 == 0) {
+      ASSERT_EQ(a.ee_imu_gyro_radps, b.ee_imu_gyro_radps) << "EE gyro at read tick " << t;
+      ASSERT_EQ(a.ee_imu_accel_mps2, b.ee_imu_accel_mps2) << "EE accelerometer at read tick " << t;
+      ASSERT_EQ(a.body_imu_accel_mps2, b.body_imu_accel_mps2) << "body accelerometer, tick " << t;
+    } else {
+      skipped_differently += a.ee_imu_accel_mps2 != b.ee_imu_accel_mps2;
+    }
+    // a take-off thrust that changes every tick, so the accelerations do too
+    const double f_n = 6.0 + 2.0 * std::sin(0.05 * static_cast<double>(t));
+    ASSERT_TRUE(every_tick.EndTick({f_n, f_n, f_n, f_n}));
+    ASSERT_TRUE(scheduled.EndTick({f_n, f_n, f_n, f_n}));
+  }
+  EXPECT_GT(skipped_differently, 200)
+      << "between read ticks the scheduled plant's accelerometer holds its last value";
+}
+
 TEST(FlightControl, HoverThrustEqualsWeight) {
   const ModelSpec spec = DefaultSpec();
   FlightRig rig(spec);

@@ -48,7 +48,7 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
   const Eigen::Vector3d p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
 
   RandomStream rng(7, 0);
-  int touching = 0, clear = 0, compared = 0;
+  int touching = 0, clear = 0, compared = 0, early_outs = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     // the body centre 0.02-0.40 m in front of the surface, 1 m up, any yaw, tilts to 30 deg
     const double distance_m = 0.02 + 0.38 * rng.Uniform();
@@ -66,6 +66,14 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
     d->qpos[ids.root_qpos + 6] = q_WB.z();
     mj_forward(m, d);
     const double penetration_m = VehicleWallPenetration(m, d, ids);
+    EXPECT_EQ(VehicleTouchesWall(m, d, ids), penetration_m > 0.0)
+        << "trial " << trial << ": the early-out check against the full one, body " << distance_m
+        << " m from the wall";
+    const Eigen::Vector3d p_W_wall_centre =
+        Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * ids.wall_geom);
+    const double clearance_m =
+        n_W.dot(p_WB - p_W_wall_centre) - m->geom_size[3 * ids.wall_geom + 1];
+    early_outs += clearance_m > ids.vehicle_geom_radius_m;
     // MuJoCo's convex solver (MPR) decides a grazing touch within its tolerance either way
     if (std::abs(penetration_m) < 2e-4) continue;
     ++compared;
@@ -78,6 +86,9 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
   EXPECT_GT(touching, 300) << "poses that touch the wall";
   EXPECT_GT(clear, 300) << "poses that clear the wall";
   EXPECT_GT(compared, 2900) << "poses compared";
+  EXPECT_GT(early_outs, 100) << "poses beyond the vehicle's geom sphere (the early out)";
+  EXPECT_GT(ids.vehicle_geom_radius_m, 0.3) << "the rotor disks reach ~0.3 m from the centre";
+  EXPECT_LT(ids.vehicle_geom_radius_m, 0.6) << "vehicle geom sphere radius";
   mj_deleteData(d);
   mj_deleteModel(m);
 }
