@@ -60,6 +60,15 @@ add_test(NAME regression.paper_campaign_functional_calibration_and_coverage
 set_tests_properties(regression.paper_campaign_functional_calibration_and_coverage
   PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
 
+# issue 18: on the X19-only slip flights the dual-ball fusion shrinks the calibrated on-track p90
+# (against the contact-point truth) at least 5x against the paper's estimator on the same seeds
+add_test(NAME regression.dual_ball_beats_the_paper_estimator_on_slip
+  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim}
+          "-DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios/dual_ball" -DOUT=${_out}/dual_ball
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dual_ball.cmake)
+set_tests_properties(regression.dual_ball_beats_the_paper_estimator_on_slip
+  PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
+
 set_tests_properties(regression.paper_sets_nominal_meet_bands
   regression.tactile_feedback_sets_meet_bands
   regression.fault_scenarios_degrade_as_documented ${_broken}
