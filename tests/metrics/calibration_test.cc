@@ -28,6 +28,15 @@ std::vector<Eigen::Vector2d> WavyPath(double direction_deg = 0.0) {
       30.0);
 }
 
+// a run to calibrate on: the rows with the transitions and phase they log
+CalibrationRun RunOf(const std::vector<LogRow>& rows) {
+  CalibrationRun run;
+  run.rows = rows;
+  run.transitions = TransitionsFromLog(rows);
+  run.phase = PhaseTimesFromLog(rows);
+  return run;
+}
+
 // a run whose ball reads k_true per count and whose O frame is turned by heading_error_deg more
 // than the logged phi says
 CalibrationRun MakeRun(const std::vector<Eigen::Vector2d>& path, double k_true_scale,
@@ -37,11 +46,7 @@ CalibrationRun MakeRun(const std::vector<Eigen::Vector2d>& path, double k_true_s
   std::vector<LogRow> rows = test::MakeLog(path, path, o);
   test::WriteCounts(path, k_true_scale * kK0, (phi_logged_deg + heading_error_deg) * kDeg,
                     o.pre_contact_rows, &rows);
-  CalibrationRun run;
-  run.rows = rows;
-  run.transitions = TransitionsFromLog(rows);
-  run.phase = PhaseTimesFromLog(rows);
-  return run;
+  return RunOf(rows);
 }
 
 TEST(ReplayTest, CorrectParametersGiveBackTheTruePath) {
@@ -141,10 +146,7 @@ TEST(CalibrationTest, FunctionalWindowFitIgnoresTheSlidingStretches) {
   test::SyntheticOptions o;
   std::vector<LogRow> rows = test::MakeLog(path, path, o);
   test::WriteCounts(seen, 1.04 * kK0, 0.0, o.pre_contact_rows, &rows);
-  CalibrationRun run;
-  run.rows = rows;
-  run.transitions = TransitionsFromLog(rows);
-  run.phase = PhaseTimesFromLog(rows);
+  const CalibrationRun run = RunOf(rows);
   const CalibrationResult all = Calibrate({run});
   CalibrationOptions options;
   options.functional_only = true;
@@ -170,10 +172,7 @@ TEST(CalibrationTest, FitAgainstThePhysicalTruthIgnoresTheMotionCaptureLength) {
     rows[i].q_WB = physical[i].q_WB;
   }
   test::WriteCounts(path, 1.02 * kK0, 0.0, o.pre_contact_rows, &rows);
-  CalibrationRun run;
-  run.rows = rows;
-  run.transitions = TransitionsFromLog(rows);
-  run.phase = PhaseTimesFromLog(rows);
+  const CalibrationRun run = RunOf(rows);
   const CalibrationResult mocap = Calibrate({run});
   CalibrationOptions options;
   options.truth = TruthSource::kPhysical;

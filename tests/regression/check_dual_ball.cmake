@@ -46,22 +46,31 @@ foreach(window default window1)
     set(paper_summary ${OUT}/paper_window1/summary.json)
     set(dual_summary ${OUT}/dual_window1/summary.json)
   endif()
-  total_stat(${paper_summary} on_track_pct p90 paper_p90)
-  total_stat(${dual_summary} on_track_pct p90 dual_p90)
-  total_stat(${paper_summary} on_track_pct p50 paper_p50)
-  total_stat(${dual_summary} on_track_pct p50 dual_p50)
-  # if() compares floating-point numbers; CMake has no float arithmetic, so the bounds go
-  # through a one-line python3 -c
+  foreach(variant paper dual)
+    foreach(metric on_track_pct off_track_pct)
+      foreach(stat p10 p50 p90)
+        total_stat(${${variant}_summary} ${metric} ${stat} ${variant}_${metric}_${stat})
+      endforeach()
+    endforeach()
+  endforeach()
+  set(paper_p90 ${paper_on_track_pct_p90})
+  set(dual_p90 ${dual_on_track_pct_p90})
+  set(paper_p50 ${paper_on_track_pct_p50})
+  set(dual_p50 ${dual_on_track_pct_p50})
+  # CMake has no floating-point arithmetic (if() only compares): shrink, shift and widening
+  # through one python3 -c
   execute_process(
-    COMMAND python3 -c
-      "p90p,p90d,p50p,p50d=${paper_p90},${dual_p90},${paper_p50},${dual_p50}; print('%.6f %.6f' % (p90p/max(p90d,1e-9), abs(p50d-p50p)))"
-    OUTPUT_VARIABLE shrink_and_shift OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+    COMMAND python3 -c "print('%.6f %.6f %.6f' % (${paper_p90} / max(${dual_p90}, 1e-9), \
+abs(${dual_p50} - ${paper_p50}), max(${paper_off_track_pct_p10} - ${dual_off_track_pct_p10}, \
+${dual_off_track_pct_p90} - ${paper_off_track_pct_p90})))"
+    OUTPUT_VARIABLE numbers OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "python3 failed to compare the summaries")
   endif()
-  separate_arguments(shrink_and_shift)
-  list(GET shrink_and_shift 0 shrink)
-  list(GET shrink_and_shift 1 shift)
+  separate_arguments(numbers)
+  list(GET numbers 0 shrink)
+  list(GET numbers 1 shift)
+  list(GET numbers 2 wider)
   message(STATUS "${window}: calibrated physical-truth on-track p90 at 0.1 m paper ${paper_p90} %"
                  " -> dual_ball ${dual_p90} % (${shrink}x), p50 ${paper_p50} -> ${dual_p50}")
   if(shrink LESS 5.0)
@@ -72,17 +81,11 @@ foreach(window default window1)
     message(FATAL_ERROR "${window}: on-track p50 at 0.1 m moves by ${shift} points with dual_ball "
                         "(paper ${paper_p50} %, dual_ball ${dual_p50} %), want <= 1")
   endif()
-  total_stat(${paper_summary} off_track_pct p10 paper_off10)
-  total_stat(${dual_summary} off_track_pct p10 dual_off10)
-  total_stat(${paper_summary} off_track_pct p90 paper_off90)
-  total_stat(${dual_summary} off_track_pct p90 dual_off90)
-  execute_process(
-    COMMAND python3 -c "print('%.6f' % max(${paper_off10}-${dual_off10}, ${dual_off90}-${paper_off90}))"
-    OUTPUT_VARIABLE wider OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(wider GREATER 0.5)
-    message(FATAL_ERROR "${window}: off-track p10/p90 at 0.1 m ${dual_off10}/${dual_off90} % with "
-                        "dual_ball, ${paper_off10}/${paper_off90} % with the paper's: ${wider} "
-                        "points wider, want <= 0.5")
+    message(FATAL_ERROR "${window}: off-track p10/p90 at 0.1 m ${dual_off_track_pct_p10}/"
+                        "${dual_off_track_pct_p90} % with dual_ball, ${paper_off_track_pct_p10}/"
+                        "${paper_off_track_pct_p90} % with the paper's: ${wider} points wider, "
+                        "want <= 0.5")
   endif()
 endforeach()
 
