@@ -84,8 +84,9 @@ INSTANTIATE_TEST_SUITE_P(PaperSets, TactileFeedback, ::testing::Values(1, 2, 3, 
 // Across the envelope: wall angle, path speed and friction drawn uniformly (Python
 // random.Random(19) over [-25, 25] deg, [0.05, 0.2] m/s, [0.4, 1.0]; the four hardest of ten
 // draws: the steep walls, where the plate presses only 0.4-0.9 mm while aligning, and the fast
-// paths). Measured on all ten: every run completes, the fed position ends at 0.97-1.07 times the
-// odometry's own error, the tracking RMS is 9.6-27.6 mm and exceeds 2 cm above ~0.15 m/s.
+// paths). Measured on all ten (2026-12-20, isotropic bearing, README): every run completes, the
+// fed position ends 0.6-4.6 mm off (the odometry's own error 0.7-4.7 mm), the tracking RMS is
+// 7.4-29.5 mm and exceeds 2 cm above ~0.14 m/s.
 struct EnvelopeDraw {
   double wall_yaw_deg, speed_mps, friction;
 };
