@@ -46,8 +46,7 @@ int Calibrate(const CalibrateOptions& options) {
                       << ": skipped\n";
             continue;
           }
-          if (physical &&
-              !(metrics.contains("physical_truth") && metrics["physical_truth"].is_object())) {
+          if (physical && !HasPhysicalTruth(metrics)) {
             throw InputError(run_dir +
                              "/metrics.json: no physical_truth (a replay of an external "
                              "log has no simulation truth; use --truth mocap)");

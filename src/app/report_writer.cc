@@ -1,6 +1,7 @@
 #include "app/report_writer.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "app/plot_runner.h"
 #include "app/run_folder.h"
@@ -24,10 +25,10 @@ struct ScoredRun {
 
 // the batch's calibrations, each fitted on all its scored runs
 struct BatchFits {
-  metrics::CalibrationResult all;             ///< against the motion-capture truth (the paper's)
-  metrics::CalibrationResult functional;      ///< the same on the functional windows
-  bool physical = false;                      ///< every scored run holds the simulation's truth
-  metrics::CalibrationResult physical_truth;  ///< fitted and scored against that truth
+  metrics::CalibrationResult all;         ///< against the motion-capture truth (the paper's)
+  metrics::CalibrationResult functional;  ///< the same on the functional windows
+  /// fitted and scored against the simulation's truth, when every scored run holds it
+  std::optional<metrics::CalibrationResult> physical_truth;
 };
 
 std::string Str(double value) {
@@ -106,15 +107,18 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
       ScoredRun s;
       s.report_index = runs.size();
       s.loaded = LoadRunFolder(dir, false);
-      s.physical_truth = j.contains("physical_truth") && j["physical_truth"].is_object();
+      s.physical_truth = HasPhysicalTruth(j);
       s.samples = metrics::ExtractPhase(s.loaded.rows, s.loaded.phase,
                                         s.loaded.scenario.estimator.geometry);
       run.segments_raw =
           metrics::AllSegmentErrors(s.samples, metrics::MetricsConfig{}.segment_lengths_m);
-      run.segments_raw_physical = metrics::AllSegmentErrors(
-          metrics::ExtractPhase(s.loaded.rows, s.loaded.phase, s.loaded.scenario.estimator.geometry,
-                                metrics::TruthSource::kPhysical),
-          metrics::MetricsConfig{}.segment_lengths_m);
+      if (s.physical_truth) {  // a replayed external log has no simulation truth to score on
+        run.segments_raw_physical =
+            metrics::AllSegmentErrors(metrics::ExtractPhase(s.loaded.rows, s.loaded.phase,
+                                                            s.loaded.scenario.estimator.geometry,
+                                                            metrics::TruthSource::kPhysical),
+                                      metrics::MetricsConfig{}.segment_lengths_m);
+      }
       scored->push_back(std::move(s));
       groups->push_back(scenario.mission.trajectory.type);
     }
@@ -175,12 +179,12 @@ bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& score
     // the same fit with the motion-capture noise out of the truth: what the odometry itself does
     calibration.functional_only = false;
     calibration.truth = metrics::TruthSource::kPhysical;
-    fits->physical_truth = metrics::Calibrate(calibration_runs, calibration);
+    const metrics::CalibrationResult fit = metrics::Calibrate(calibration_runs, calibration);
     for (const ScoredRun& s : scored) {
       (*runs)[s.report_index].segments_calibrated_physical =
-          replay(s, fits->physical_truth, metrics::TruthSource::kPhysical);
+          replay(s, fit, metrics::TruthSource::kPhysical);
     }
-    fits->physical = true;
+    fits->physical_truth = fit;
   } catch (const std::exception& e) {
     warnings << who << ": warning: no calibrated physical-truth variant: " << e.what() << "\n";
   }
@@ -295,7 +299,7 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
   const metrics::Report report = metrics::BuildReport(
       runs, metrics::MetricsConfig{}.segment_lengths_m, result.calibrated ? &fits.all : nullptr,
       result.calibrated ? &fits.functional : nullptr,
-      result.calibrated && fits.physical ? &fits.physical_truth : nullptr);
+      result.calibrated && fits.physical_truth ? &*fits.physical_truth : nullptr);
   try {
     std::error_code error;
     fs::create_directories(out, error);

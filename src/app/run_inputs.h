@@ -43,6 +43,12 @@ Scenario LoadRunScenario(const std::string& dir, const std::vector<std::string>&
 /// Reads metrics.json of `dir`; throws InputError naming the file.
 nlohmann::json LoadMetricsJson(const std::string& dir);
 
+/// metrics.json holds the simulation's contact-point truth (`physical_truth`): a tacsim run, not a
+/// replay of an external log.
+inline bool HasPhysicalTruth(const nlohmann::json& metrics) {
+  return metrics.contains("physical_truth") && metrics["physical_truth"].is_object();
+}
+
 /// Reads a run folder: scenario, log.csv, events.csv (optional) and, when `with_metrics`,
 /// metrics.json. Throws InputError naming the file.
 LoadedRun LoadRunFolder(const std::string& dir, bool with_metrics,

@@ -1,6 +1,7 @@
 #include "metrics/report.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -91,6 +92,25 @@ Json TrackJson(const std::vector<TrackErrorSummary>& summaries, bool on_track) {
   return j;
 }
 
+// the track-error variants of a group, in table order: JSON/CSV key, summary.md label, and
+// whether the variant exists only with its calibration (absent: null in JSON, no table rows)
+struct TrackVariant {
+  const char* key;
+  const char* label;
+  const std::vector<TrackErrorSummary>* summaries;
+  bool needs_fit;
+};
+
+std::array<TrackVariant, 6> TrackVariants(const GroupSummary& g) {
+  return {
+      {{"raw", "raw", &g.raw, false},
+       {"calibrated", "calibrated", &g.calibrated, true},
+       {"raw_functional", "raw functional", &g.raw_functional, false},
+       {"calibrated_functional", "calibrated functional", &g.calibrated_functional, true},
+       {"raw_physical_truth", "raw, physical truth", &g.raw_physical, false},
+       {"calibrated_physical_truth", "calibrated, physical truth", &g.calibrated_physical, true}}};
+}
+
 Json GroupJson(const GroupSummary& g) {
   Json j;
   j["name"] = g.name;
@@ -115,24 +135,14 @@ Json GroupJson(const GroupSummary& g) {
   } else {
     j["paper"] = nullptr;
   }
-  j["on_track_pct"] = {
-      {"raw", TrackJson(g.raw, true)},
-      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, true)},
-      {"raw_functional", TrackJson(g.raw_functional, true)},
-      {"calibrated_functional",
-       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, true)},
-      {"raw_physical_truth", TrackJson(g.raw_physical, true)},
-      {"calibrated_physical_truth",
-       g.calibrated_physical.empty() ? Json(nullptr) : TrackJson(g.calibrated_physical, true)}};
-  j["off_track_pct"] = {
-      {"raw", TrackJson(g.raw, false)},
-      {"calibrated", g.calibrated.empty() ? Json(nullptr) : TrackJson(g.calibrated, false)},
-      {"raw_functional", TrackJson(g.raw_functional, false)},
-      {"calibrated_functional",
-       g.calibrated_functional.empty() ? Json(nullptr) : TrackJson(g.calibrated_functional, false)},
-      {"raw_physical_truth", TrackJson(g.raw_physical, false)},
-      {"calibrated_physical_truth",
-       g.calibrated_physical.empty() ? Json(nullptr) : TrackJson(g.calibrated_physical, false)}};
+  for (const bool on_track : {true, false}) {
+    Json variants = Json::object();
+    for (const TrackVariant& v : TrackVariants(g)) {
+      const bool absent = v.needs_fit && v.summaries->empty();
+      variants[v.key] = absent ? Json(nullptr) : TrackJson(*v.summaries, on_track);
+    }
+    j[on_track ? "on_track_pct" : "off_track_pct"] = variants;
+  }
   // only batches with dual-ball runs get the key: the paper batches' summary keeps its keys
   if (g.slip_scored_runs > 0) {
     j["slip_detection"] = SlipDetectionJson(g.slip_detection);
@@ -198,26 +208,15 @@ void TableIIMarkdownRow(const GroupSummary& g, std::ostringstream* out) {
 
 void TrackMarkdown(const GroupSummary& g, std::ostringstream* out) {
   std::ostringstream& o = *out;
-  const bool cal = !g.calibrated.empty();
   o << "\n### " << g.name << ": on-track / off-track error [% of segment length]\n\n";
   o << "| l [m] | variant | n | on p10 | p25 | p50 | p75 | p90 | out | off p10 | p25 | p50 | p75 "
        "| p90 | out |\n";
   o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const char* names[] = {"raw",
-                         "calibrated",
-                         "raw functional",
-                         "calibrated functional",
-                         "raw, physical truth",
-                         "calibrated, physical truth"};
-  const std::vector<TrackErrorSummary>* lists[] = {
-      &g.raw,          &g.calibrated,         &g.raw_functional, &g.calibrated_functional,
-      &g.raw_physical, &g.calibrated_physical};
   for (size_t i = 0; i < g.raw.size(); ++i) {
-    for (int variant = 0; variant < 6; ++variant) {
-      if (!cal && (variant == 1 || variant == 3)) continue;
-      if (lists[variant]->empty()) continue;
-      const TrackErrorSummary& s = (*lists[variant])[i];
-      o << "| " << LengthKey(s.length_m) << " | " << names[variant] << " | " << s.segments;
+    for (const TrackVariant& v : TrackVariants(g)) {
+      if (v.summaries->empty()) continue;
+      const TrackErrorSummary& s = (*v.summaries)[i];
+      o << "| " << LengthKey(s.length_m) << " | " << v.label << " | " << s.segments;
       for (const BoxStats* b : {&s.on_track_pct, &s.off_track_pct}) {
         if (b->count == 0) {
           o << " | - | - | - | - | - | -";
@@ -330,6 +329,19 @@ void SlipMarkdown(const Report& report, std::ostringstream* out) {
 
 }  // namespace
 
+namespace {
+
+// "k_scale K, phi_offset_deg P (N segments)" of a secondary fit, warned when it hit its range
+std::string FitText(const CalibrationResult& fit) {
+  std::string text = "k_scale " + Fixed(fit.k_scale, 5) + ", phi_offset_deg " +
+                     Fixed(fit.phi_offset_deg, 4) + " (" + std::to_string(fit.segments) +
+                     " segments";
+  if (fit.k_scale_at_bound || fit.phi_offset_at_bound) text += ", at the end of its search range";
+  return text + ")";
+}
+
+}  // namespace
+
 std::string ReportMarkdown(const Report& report) {
   std::ostringstream o;
   o << "# tacsim report\n\n";
@@ -364,18 +376,14 @@ std::string ReportMarkdown(const Report& report) {
        "windows (the odometry was functional: spring compressed, estimate valid, at least "
        "min_ratio of the true motion seen; docs/metrics.md)";
   if (report.calibrated) {
-    o << "; calibrated functional = re-estimated with the fit on those segments: k_scale "
-      << Fixed(report.calibration_functional.k_scale, 5) << ", phi_offset_deg "
-      << Fixed(report.calibration_functional.phi_offset_deg, 4) << " ("
-      << report.calibration_functional.segments << " segments)";
+    o << "; calibrated functional = re-estimated with the fit on those segments: "
+      << FitText(report.calibration_functional);
   }
   o << ". Raw, physical truth = as flown, scored against the simulation's contact-point truth "
        "(the simulated ball tip and wall, no motion-capture noise; docs/metrics.md)";
   if (report.calibrated_physical) {
-    o << "; calibrated, physical truth = re-estimated with the fit against that truth: k_scale "
-      << Fixed(report.calibration_physical.k_scale, 5) << ", phi_offset_deg "
-      << Fixed(report.calibration_physical.phi_offset_deg, 4) << " ("
-      << report.calibration_physical.segments << " segments)";
+    o << "; calibrated, physical truth = re-estimated with the fit against that truth: "
+      << FitText(report.calibration_physical);
   }
   o << ". Paper: calibrated p10/p90 a little above +-5 % on-track and within +-2.5 % "
        "off-track.\n";
@@ -429,24 +437,14 @@ std::string TrackErrorsCsv(const Report& report) {
   for (const GroupSummary& g : report.scenarios) groups.push_back(&g);
   groups.push_back(&report.total);
   for (const GroupSummary* g : groups) {
-    const char* names[] = {"raw",
-                           "calibrated",
-                           "raw_functional",
-                           "calibrated_functional",
-                           "raw_physical_truth",
-                           "calibrated_physical_truth"};
-    const std::vector<TrackErrorSummary>* lists[] = {
-        &g->raw,          &g->calibrated,         &g->raw_functional, &g->calibrated_functional,
-        &g->raw_physical, &g->calibrated_physical};
-    for (int variant = 0; variant < 6; ++variant) {
-      for (const TrackErrorSummary& s : *lists[variant]) {
+    for (const TrackVariant& v : TrackVariants(*g)) {
+      for (const TrackErrorSummary& s : *v.summaries) {
         for (int metric = 0; metric < 2; ++metric) {
           const BoxStats& b = metric == 0 ? s.on_track_pct : s.off_track_pct;
           const bool present = b.count > 0;
-          o << g->name << ',' << names[variant] << ','
-            << (metric == 0 ? "on_track_pct" : "off_track_pct") << ',' << LengthKey(s.length_m)
-            << ',' << b.count << ',' << CsvNumber(b.p10, present) << ','
-            << CsvNumber(b.p25, present) << ',' << CsvNumber(b.p50, present) << ','
+          o << g->name << ',' << v.key << ',' << (metric == 0 ? "on_track_pct" : "off_track_pct")
+            << ',' << LengthKey(s.length_m) << ',' << b.count << ',' << CsvNumber(b.p10, present)
+            << ',' << CsvNumber(b.p25, present) << ',' << CsvNumber(b.p50, present) << ','
             << CsvNumber(b.p75, present) << ',' << CsvNumber(b.p90, present) << ',' << b.outliers
             << '\n';
         }
@@ -461,28 +459,16 @@ Json ReportJson(const Report& report) {
   Json lengths = Json::array();
   for (double l : report.segment_lengths_m) lengths.push_back(l);
   j["segment_lengths_m"] = lengths;
-  if (report.calibrated) {
-    j["calibration"] = {{"k_scale", report.calibration.k_scale},
-                        {"phi_offset_deg", report.calibration.phi_offset_deg},
-                        {"median_window", report.calibration.median_window},
-                        {"segments", report.calibration.segments}};
-    j["calibration_functional"] = {{"k_scale", report.calibration_functional.k_scale},
-                                   {"phi_offset_deg", report.calibration_functional.phi_offset_deg},
-                                   {"median_window", report.calibration_functional.median_window},
-                                   {"segments", report.calibration_functional.segments}};
-  } else {
-    j["calibration"] = nullptr;
-    j["calibration_functional"] = nullptr;
-  }
-  if (report.calibrated_physical) {
-    j["calibration_physical_truth"] = {
-        {"k_scale", report.calibration_physical.k_scale},
-        {"phi_offset_deg", report.calibration_physical.phi_offset_deg},
-        {"median_window", report.calibration_physical.median_window},
-        {"segments", report.calibration_physical.segments}};
-  } else {
-    j["calibration_physical_truth"] = nullptr;
-  }
+  const auto fit = [](bool fitted, const CalibrationResult& c) {
+    if (!fitted) return Json(nullptr);
+    return Json{{"k_scale", c.k_scale},
+                {"phi_offset_deg", c.phi_offset_deg},
+                {"median_window", c.median_window},
+                {"segments", c.segments}};
+  };
+  j["calibration"] = fit(report.calibrated, report.calibration);
+  j["calibration_functional"] = fit(report.calibrated, report.calibration_functional);
+  j["calibration_physical_truth"] = fit(report.calibrated_physical, report.calibration_physical);
   Json scenarios = Json::array();
   for (const GroupSummary& g : report.scenarios) scenarios.push_back(GroupJson(g));
   j["scenarios"] = scenarios;

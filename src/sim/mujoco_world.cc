@@ -1,10 +1,10 @@
 #include "sim/mujoco_world.h"
 
-#include <algorithm>
-#include <cmath>
 #include <csetjmp>
 #include <cstring>
 #include <stdexcept>
+
+#include "sim/wall_clearance.h"
 
 namespace tacsim::sim {
 namespace {
@@ -123,13 +123,7 @@ MujocoWorld::MujocoWorld(const std::string& xml, const std::string& source) {
   ids_.driver_weld = RequireId(m, mjOBJ_EQUALITY, "driver_weld");
   const char* rotors[4] = {"rotor0", "rotor1", "rotor2", "rotor3"};
   for (int i = 0; i < 4; ++i) ids_.rotor_actuator[i] = RequireId(m, mjOBJ_ACTUATOR, rotors[i]);
-  for (int g = 0; g < m->ngeom; ++g) {
-    const bool collides = (m->geom_contype[g] | m->geom_conaffinity[g]) != 0;
-    if (m->geom_bodyid[g] != ids_.body || !collides) continue;
-    const mjtNum* p_B = m->geom_pos + 3 * g;  // geom centre in the body frame
-    const double reach_m = std::sqrt(p_B[0] * p_B[0] + p_B[1] * p_B[1] + p_B[2] * p_B[2]);
-    ids_.vehicle_geom_radius_m = std::max(ids_.vehicle_geom_radius_m, reach_m + m->geom_rbound[g]);
-  }
+  ids_.vehicle_geom_radius_m = VehicleGeomRadius(m, ids_);
   mj_forward(model_, data_);
 }
 

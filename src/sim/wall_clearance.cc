@@ -13,6 +13,11 @@ using Mat3Map = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 
 double Sign(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
+// a collision geom of the vehicle body (frame, rotor disks, legs); the balls sit on other bodies
+bool IsVehicleCollisionGeom(const mjModel* m, const ModelIds& ids, int g) {
+  return m->geom_bodyid[g] == ids.body && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0;
+}
+
 // the point of geom g that lies deepest along -n_W (n_W: the wall's outward normal)
 Eigen::Vector3d DeepestPoint(const mjModel* m, const mjData* d, int g, const Eigen::Vector3d& n_W) {
   const Eigen::Vector3d c_W = Vec3Map(d->geom_xpos + 3 * g);
@@ -54,14 +59,23 @@ double VehicleWallPenetration(const mjModel* m, const mjData* d, const ModelIds&
   const Eigen::Vector3d n_W = R_WWall.col(1);  // the wall's y axis points out, toward the UAV
   double deepest = -std::numeric_limits<double>::infinity();
   for (int g = 0; g < m->ngeom; ++g) {
-    const bool collides = (m->geom_contype[g] | m->geom_conaffinity[g]) != 0;
-    if (m->geom_bodyid[g] != ids.body || !collides) continue;
+    if (!IsVehicleCollisionGeom(m, ids, g)) continue;
     const Eigen::Vector3d p_Wall = R_WWall.transpose() * (DeepestPoint(m, d, g, n_W) - c_W);
     // beside or above the wall it cannot touch the face
     if (std::abs(p_Wall.x()) > half.x() || std::abs(p_Wall.z()) > half.z()) continue;
     deepest = std::max(deepest, half.y() - p_Wall.y());
   }
   return deepest;
+}
+
+double VehicleGeomRadius(const mjModel* m, const ModelIds& ids) {
+  double radius_m = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!IsVehicleCollisionGeom(m, ids, g)) continue;
+    const double reach_m = Vec3Map(m->geom_pos + 3 * g).norm();  // geom centre in the body frame
+    radius_m = std::max(radius_m, reach_m + m->geom_rbound[g]);
+  }
+  return radius_m;
 }
 
 bool VehicleTouchesWall(const mjModel* m, const mjData* d, const ModelIds& ids) {

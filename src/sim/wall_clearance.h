@@ -17,6 +17,10 @@ namespace tacsim::sim {
 /// not seen. The balls are the end-effector's and not counted.
 double VehicleWallPenetration(const mjModel* m, const mjData* d, const ModelIds& ids);
 
+/// Radius about the body frame's origin of the sphere that holds every collision geom of the
+/// vehicle body (each geom's bounding sphere), from the model alone.
+double VehicleGeomRadius(const mjModel* m, const ModelIds& ids);
+
 /// VehicleWallPenetration(...) > 0, with an early out when the sphere that holds the vehicle's
 /// collision geoms (ids.vehicle_geom_radius_m about the body origin) is clear of the wall's face
 /// plane: the same answer for less work on most ticks of a flight.

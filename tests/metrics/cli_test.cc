@@ -185,8 +185,14 @@ TEST_F(CliTest, CalibrateAgainstThePhysicalTruthNeedsSimulatedRuns) {
   EXPECT_NE(bad.out.find(external + "/metrics.json: no physical_truth"), std::string::npos)
       << bad.out;
   EXPECT_EQ(Tacsim("report " + kOut + "/external --no-plots").status, 0);
-  EXPECT_TRUE(ReadJson(kOut + "/external/summary.json")["calibration_physical_truth"].is_null())
+  const nlohmann::json external_summary = ReadJson(kOut + "/external/summary.json");
+  EXPECT_TRUE(external_summary["calibration_physical_truth"].is_null())
       << "no physical-truth fit without the simulation's truth";
+  EXPECT_EQ(external_summary["total"]["on_track_pct"]["raw_physical_truth"]["0.1"]["n"].get<int>(),
+            0)
+      << "no raw physical-truth segments without the simulation's truth";
+  EXPECT_GT(summary["total"]["on_track_pct"]["raw_physical_truth"]["0.1"]["n"].get<int>(), 0)
+      << "raw physical-truth segments of the simulated runs";
 }
 
 TEST_F(CliTest, ReportOnTwoRunsGivesTheRightNAndMeans) {

@@ -151,7 +151,7 @@ TEST(TactileFeedbackContactLoss, HoldsOnTheImuForHoldSecondsAndNoLonger) {
   Scenario short_hold = scenario;
   short_hold.estimator.inertial.hold_s = 6.0;
   const RunResult lost = Simulation(short_hold).Run();
-  EXPECT_FALSE(lost.ok) << "a 6 s hold is shorter than the 7.8 s re-approach";
+  EXPECT_FALSE(lost.ok) << "a 6 s hold is shorter than the 7.3 s re-approach";
   EXPECT_NE(lost.failure.find("position feedback lost: no tactile fix"), std::string::npos)
       << lost.failure;
   EXPECT_EQ(lost.mission_outcome, "sim_failed");
