@@ -16,7 +16,7 @@ option(TACSIM_BUILD_BENCHMARKS "Build the Google Benchmark targets in bench/ (if
 option(TACSIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz)" OFF)
 
 option(TACSIM_ONBOARD_ONLY
-       "Only the onboard libraries (core, estimator, control) and their CMake package, for a companion computer: Eigen only, no MuJoCo, yaml-cpp or GL"
+       "Only the onboard libraries (core, estimator, control, onboard) and their CMake package, for a companion computer: Eigen only, no MuJoCo, yaml-cpp or GL"
        OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
@@ -27,6 +27,7 @@ if(TACSIM_ONBOARD_ONLY)
   add_subdirectory(src/core)
   add_subdirectory(src/estimator)
   add_subdirectory(src/control)
+  add_subdirectory(src/onboard)
   include(TacsimInstall)
   return()
 endif()
@@ -37,6 +38,7 @@ include(TacsimSanitizers)  # TACSIM_SANITIZE, and the instrumentation TACSIM_BUI
 add_subdirectory(src/core)
 add_subdirectory(src/estimator)
 add_subdirectory(src/control)
+add_subdirectory(src/onboard)
 add_subdirectory(src/sensors)
 add_subdirectory(src/metrics)
 add_subdirectory(src/scenario)

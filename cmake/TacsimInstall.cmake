@@ -2,10 +2,11 @@
 #
 #   <prefix>/bin/tacsim
 #   <prefix>/share/tacsim/{models,scripts,scenarios}   found by the binary from its own location
-#   <prefix>/include/tacsim/{core,estimator,control}    the onboard headers
-#   <prefix>/lib/libtacsim_{core,estimator,control}.a
+#   <prefix>/include/tacsim/{core,estimator,control,onboard}   the onboard headers
+#   <prefix>/lib/libtacsim_{core,estimator,control,onboard}.a
 #   <prefix>/lib/cmake/tacsim/                          find_package(tacsim): tacsim::core,
-#                                                        tacsim::estimator, tacsim::control
+#                                                        tacsim::estimator, tacsim::control,
+#                                                        tacsim::onboard (the flight stack)
 # With TACSIM_ONBOARD_ONLY only the onboard part (headers, libraries, package).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -43,11 +44,12 @@ endif()
 
 # The onboard libraries: what a companion computer links (Eigen only; no MuJoCo, yaml-cpp or GL,
 # which tests/build_isolation and the package test check).
-set(_tacsim_onboard tacsim_core tacsim_estimator tacsim_control)
+set(_tacsim_onboard tacsim_core tacsim_estimator tacsim_control tacsim_onboard)
 set_target_properties(tacsim_core PROPERTIES EXPORT_NAME core)
 set_target_properties(tacsim_estimator PROPERTIES EXPORT_NAME estimator)
 set_target_properties(tacsim_control PROPERTIES EXPORT_NAME control)
-foreach(_dir core estimator control)
+set_target_properties(tacsim_onboard PROPERTIES EXPORT_NAME onboard)
+foreach(_dir core estimator control onboard)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/${_dir}/"
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h")
 endforeach()

@@ -53,4 +53,29 @@ struct MocapSample {
   Eigen::Quaterniond q_W = Eigen::Quaterniond::Identity();
 };
 
+/// The newest sample of every stream (default-constructed until the first one arrives): what the
+/// sensor models hand the onboard stack each tick.
+struct SensorReadings {
+  TrackballSample trackball[2];  ///< [0] X19 sensing ball, [1] X13 second ball
+  JointSample joints;
+  ImuSample ee_imu;
+  AttitudeSample ee_attitude;  ///< attitude filter on the EE IMU (phi_IMU, theta_IMU)
+  ImuSample body_imu;
+  AttitudeSample body_attitude;  ///< attitude filter on the body IMU
+  MocapSample mocap_body;
+  MocapSample mocap_wall;
+};
+
+/// One flag per stream of SensorReadings.
+struct SensorFlags {
+  bool trackball[2] = {false, false};
+  bool joints = false;
+  bool ee_imu = false;
+  bool ee_attitude = false;
+  bool body_imu = false;
+  bool body_attitude = false;
+  bool mocap_body = false;
+  bool mocap_wall = false;
+};
+
 }  // namespace tacsim

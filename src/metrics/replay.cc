@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "estimator/tactile_odometry.h"
+#include "onboard/estimation_path.h"
 
 namespace tacsim::metrics {
 namespace {
@@ -35,41 +35,41 @@ std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
         "trackball sample: the window mean is that sample in this replay, so p_SO differs from "
         "the flown estimate";
   }
-  estimator::TactileOdometry odometry(effective);
+  onboard::EstimationPath estimation(effective);
   std::vector<LogRow> out = rows;
   size_t next_transition = 0;
+  // each row is one trackball sample with the joint and EE-attitude samples it was paired with
+  SensorFlags fresh;
+  fresh.joints = true;
+  fresh.ee_attitude = true;
+  SensorReadings latest;
   estimator::EstimatorOutput estimate;
   for (LogRow& row : out) {
-    JointSample joints;
-    joints.t_us = row.joint_t_us;
-    joints.d_m = row.joint_d_m;
-    joints.d_vel_mps = row.joint_d_vel_mps;
-    joints.theta_rad = row.joint_theta_rad;
-    joints.theta_vel_radps = row.joint_theta_vel_radps;
-    odometry.OnJoints(joints);
-    AttitudeSample attitude;
-    attitude.t_us = row.imu_t_us;
-    attitude.phi_rad = row.phi_imu_rad;
-    attitude.theta_rad = row.theta_imu_rad;
-    odometry.OnEeAttitude(attitude);
+    latest.joints.t_us = row.joint_t_us;
+    latest.joints.d_m = row.joint_d_m;
+    latest.joints.d_vel_mps = row.joint_d_vel_mps;
+    latest.joints.theta_rad = row.joint_theta_rad;
+    latest.joints.theta_vel_radps = row.joint_theta_vel_radps;
+    latest.ee_attitude.t_us = row.imu_t_us;
+    latest.ee_attitude.phi_rad = row.phi_imu_rad;
+    latest.ee_attitude.theta_rad = row.theta_imu_rad;
+    estimation.OnSamples(latest, fresh);
     // the planner runs before the estimator within a tick
     while (next_transition < transitions.size() && transitions[next_transition].t_us <= row.t_us) {
       const ContactTransition& transition = transitions[next_transition++];
       if (transition.start) {
-        odometry.StartContact(transition.t_us);
+        estimation.OnContactStarted(transition.t_us);
       } else {
-        odometry.StopContact(transition.t_us);
+        estimation.OnContactStopped(transition.t_us);
       }
     }
-    TrackballSample trackball;
-    trackball.t_us = row.tb_t_us;
-    trackball.counts_x = row.tb_counts_x;
-    trackball.counts_z = row.tb_counts_z;
-    TrackballSample second_ball;
-    second_ball.t_us = row.tb_t_us;
-    second_ball.counts_x = row.tb2_counts_x;
-    second_ball.counts_z = row.tb2_counts_z;
-    odometry.OnTrackballs(trackball, second_ball, &estimate);
+    latest.trackball[0].t_us = row.tb_t_us;
+    latest.trackball[0].counts_x = row.tb_counts_x;
+    latest.trackball[0].counts_z = row.tb_counts_z;
+    latest.trackball[1].t_us = row.tb_t_us;
+    latest.trackball[1].counts_x = row.tb2_counts_x;
+    latest.trackball[1].counts_z = row.tb2_counts_z;
+    estimation.OnTrackballs(latest, &estimate);
     row.est_valid = estimate.valid;
     row.p_SO_est = estimate.p_SO;
     row.p_SB_est = estimate.p_SB;

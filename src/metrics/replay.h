@@ -1,7 +1,7 @@
 #pragma once
-// Re-runs the tactile odometry on logged sensor samples, the way the simulation drives it, so a
-// log can be re-estimated with other parameters (calibration, reports) or a recorded flight can
-// be scored with the same code.
+// Re-runs the flight stack's estimation path (onboard/estimation_path.h) open loop on logged
+// sensor samples, with the calls the stack makes in a tick, so a log can be re-estimated with other
+// parameters (calibration, reports) or a recorded flight can be scored with the same code.
 
 #include <string>
 #include <vector>

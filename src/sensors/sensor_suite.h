@@ -17,29 +17,8 @@
 
 namespace tacsim::sensors {
 
-/// The newest sample of every stream (default-constructed until the first one arrives).
-struct SensorReadings {
-  TrackballSample trackball[2];  ///< [0] X19 sensing ball, [1] X13 second ball
-  JointSample joints;
-  ImuSample ee_imu;
-  AttitudeSample ee_attitude;  ///< attitude filter on the EE IMU (phi_IMU, theta_IMU)
-  ImuSample body_imu;
-  AttitudeSample body_attitude;  ///< attitude filter on the body IMU
-  MocapSample mocap_body;
-  MocapSample mocap_wall;
-};
-
-/// One flag per stream of SensorReadings.
-struct SensorFlags {
-  bool trackball[2] = {false, false};
-  bool joints = false;
-  bool ee_imu = false;
-  bool ee_attitude = false;
-  bool body_imu = false;
-  bool body_attitude = false;
-  bool mocap_body = false;
-  bool mocap_wall = false;
-};
+using ::tacsim::SensorFlags;
+using ::tacsim::SensorReadings;
 
 /// Owns the two trackballs, the joint encoders, the EE and body IMUs with their attitude filters
 /// and the body and wall motion capture, built from SensorParams, the physics rate and the run

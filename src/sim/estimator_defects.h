@@ -12,6 +12,9 @@ namespace tacsim::sim {
 /// The estimator configuration as a defective integration would set it up.
 estimator::EstimatorParams DefectiveEstimatorParams(const estimator::EstimatorParams& params);
 
+/// True when DefectiveJoints changes the samples (the simulation then copies them for the stack).
+bool JointsDefective();
+
 /// The joint sample as a defective integration would deliver it.
 JointSample DefectiveJoints(const JointSample& sample);
 

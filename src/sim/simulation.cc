@@ -24,15 +24,6 @@ ModelSpec MakeModelSpec(const Scenario& scenario) {
   return spec;
 }
 
-Rate MakeRate(double rate_hz, int physics_rate_hz, const char* key) {
-  const int64_t period = PeriodTicks(rate_hz, physics_rate_hz);
-  if (period <= 0) {
-    throw std::invalid_argument(std::string(key) + ": rate " + std::to_string(rate_hz) +
-                                " Hz does not divide the physics rate");
-  }
-  return Rate{period, 0};
-}
-
 }  // namespace
 
 control::AirframeModel MakeAirframe(const VehiclePlant& plant, const VehicleParams& vehicle) {
@@ -67,6 +58,17 @@ Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn) {
   return effective;
 }
 
+onboard::FlightStackConfig MakeFlightStackConfig(const Scenario& scenario,
+                                                 const VehiclePlant& plant) {
+  onboard::FlightStackConfig config;
+  config.estimator = DefectiveEstimatorParams(scenario.estimator);
+  config.mission = scenario.mission;
+  config.flight_control = scenario.flight_control;
+  config.airframe = MakeAirframe(plant, scenario.vehicle);
+  config.loop_rate_hz = scenario.physics.rate_hz;
+  return config;
+}
+
 static VehiclePlant MakePlant(const Scenario& scenario) {
   try {
     return VehiclePlant(MakeModelSpec(scenario));
@@ -79,24 +81,13 @@ Simulation::Simulation(const Scenario& scenario)
     : scenario_(ApplyRandomization(scenario, &randomization_)),
       plant_(MakePlant(scenario_)),
       sensors_(scenario_.sensors, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
-      odometry_(DefectiveEstimatorParams(scenario_.estimator)),
-      mission_(scenario_.mission, scenario_.estimator.geometry),
-      state_filter_(scenario_.flight_control.velocity_filter_hz),
-      tactile_filter_(scenario_.estimator.inertial, scenario_.estimator.geometry),
-      tactile_feedback_(scenario_.mission.feedback == "tactile"),
-      flight_controller_(scenario_.flight_control, MakeAirframe(plant_, scenario_.vehicle)),
+      stack_(MakeFlightStackConfig(scenario_, plant_)),
+      joints_defective_(JointsDefective()),
       faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       fault_physics_(&plant_.world()) {
   // only the IMUs read MuJoCo's sensors
   plant_.SetSensorReads({sensors_.ee_imu_sensor().rate(), sensors_.body_imu_sensor().rate()});
   const int rate = scenario_.physics.rate_hz;
-  planner_rate_ = MakeRate(scenario_.mission.planner_rate_hz, rate, "mission.planner_rate_hz");
-  position_rate_ =
-      MakeRate(scenario_.flight_control.position_rate_hz, rate, "flight_control.position_rate_hz");
-  attitude_rate_ =
-      MakeRate(scenario_.flight_control.attitude_rate_hz, rate, "flight_control.attitude_rate_hz");
-  position_dt_s_ = static_cast<double>(position_rate_.period_ticks) / rate;
-  attitude_dt_s_ = static_cast<double>(attitude_rate_.period_ticks) / rate;
   physics_dt_s_ = 1.0 / rate;
   end_tick_ = static_cast<Tick>(std::llround(scenario_.duration_s * rate));
 
@@ -126,74 +117,26 @@ void Simulation::Fail(const std::string& reason) {
   finished_ = true;
 }
 
-bool Simulation::MocapFresh(int64_t t_us) {
-  // on the ground before take-off and after landing the position loop is not flying; on the
-  // tactile feedback it does not need motion capture
-  if (!started_ || mission_.done() || tactile_filter_.started()) return true;
-  const int64_t age_us = state_filter_.MocapAgeMicros(t_us);
-  const double timeout_s = scenario_.flight_control.mocap_timeout_s;
-  if (age_us < 0 || 1e-6 * static_cast<double>(age_us) <= timeout_s) return true;
+void Simulation::FailFeedbackLoss(onboard::FeedbackLoss loss) {
   char reason[128];
-  std::snprintf(reason, sizeof(reason),
-                "position feedback lost: no motion capture for %.3g s "
-                "(flight_control.mocap_timeout_s)",
-                timeout_s);
+  if (loss == onboard::FeedbackLoss::kMocapTimeout) {
+    std::snprintf(reason, sizeof(reason),
+                  "position feedback lost: no motion capture for %.3g s "
+                  "(flight_control.mocap_timeout_s)",
+                  scenario_.flight_control.mocap_timeout_s);
+  } else {
+    std::snprintf(reason, sizeof(reason),
+                  "position feedback lost: no tactile fix for %.3g s (estimator.inertial.hold_s)",
+                  scenario_.estimator.inertial.hold_s);
+  }
   Fail(reason);
-  return false;
 }
 
-bool Simulation::TactileFresh(int64_t t_us) {
-  if (!tactile_filter_.started()) return true;
-  const control::MissionState state = mission_.state();
-  // at the wall the fixes must keep coming; departing and landing fly on the IMU alone
-  const bool at_wall =
-      state == control::MissionState::kContact || state == control::MissionState::kAlign ||
-      state == control::MissionState::kFollow || state == control::MissionState::kLostContact;
-  const int64_t age_us = tactile_filter_.FixAgeMicros(t_us);
-  const double hold_s = scenario_.estimator.inertial.hold_s;
-  if (!at_wall || age_us < 0 || 1e-6 * static_cast<double>(age_us) <= hold_s) return true;
-  char reason[128];
-  std::snprintf(reason, sizeof(reason),
-                "position feedback lost: no tactile fix for %.3g s (estimator.inertial.hold_s)",
-                hold_s);
-  Fail(reason);
-  return false;
-}
-
-void Simulation::StartTactileFeedback(const sensors::SensorReadings& s) {
-  estimator::WallFrameInW wall;
-  wall.yaw_WS_rad = mission_output_.yaw_WS_rad;
-  wall.p_WO_c = mission_output_.p_WO_c;
-  const control::VehicleState& mocap = state_filter_.state();
-  estimator::InitialBodyState body;
-  body.t_us = s.body_attitude.t_us;  // the filter predicts from the IMU's clock on
-  body.p_WB = mocap.p_WB;
-  body.v_WB_W = mocap.v_WB_W;
-  body.q_WB = mocap.q_WB;
-  tactile_filter_.Start(wall, body, s.body_attitude);
-}
-
-MocapSample Simulation::OnboardBodyPose() const {
-  if (!tactile_filter_.started()) return onboard_mocap_body_;
-  const estimator::InertialEstimate& e = tactile_filter_.estimate();
-  MocapSample pose;
-  pose.t_us = e.t_us;
-  pose.p_W = e.p_WB;
-  pose.q_W = e.q_WB;
-  return pose;
-}
-
-control::VehicleState Simulation::feedback_state() const {
-  if (!tactile_filter_.started()) return state_filter_.state();
-  const estimator::InertialEstimate& e = tactile_filter_.estimate();
-  control::VehicleState state;
-  state.t_us = e.t_us;
-  state.p_WB = e.p_WB;
-  state.v_WB_W = e.v_WB_W;
-  state.q_WB = e.q_WB;
-  state.w_WB_B = e.w_WB_B;
-  state.valid = e.valid;
-  return state;
+const SensorReadings& Simulation::OnboardReadings() {
+  if (!joints_defective_) return sensors_.latest();
+  defective_readings_ = sensors_.latest();
+  defective_readings_.joints = DefectiveJoints(defective_readings_.joints);
+  return defective_readings_;
 }
 
 bool Simulation::CheckEnvelope() {
@@ -213,9 +156,9 @@ bool Simulation::CheckEnvelope() {
     return false;
   }
   // an airborne vehicle that comes down on the floor fast has crashed
-  if (started_ && mission_.state() != control::MissionState::kTakeoff &&
-      mission_.state() != control::MissionState::kLand &&
-      mission_.state() != control::MissionState::kDone &&
+  const control::MissionState state = stack_.mission().state();
+  if (stack_.mission_started() && state != control::MissionState::kTakeoff &&
+      state != control::MissionState::kLand && state != control::MissionState::kDone &&
       p.z() < scenario_.vehicle.leg_height_m + 0.02 && truth.v_WB_W.z() < -0.5) {
     Fail("crashed into the floor");
     return false;
@@ -224,7 +167,7 @@ bool Simulation::CheckEnvelope() {
 }
 
 void Simulation::RecordMissionEvents() {
-  for (const control::MissionEvent& event : mission_output_.events) {
+  for (const control::MissionEvent& event : stack_.mission_output().events) {
     PendingEvent pending;
     pending.t_us = event.t_us;
     pending.mission = event;
@@ -261,10 +204,11 @@ void Simulation::FlushEvents() {
 
 void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
   const Truth& truth = plant_.truth();
-  const sensors::SensorReadings& s = sensors_.latest();
+  const SensorReadings& s = sensors_.latest();
+  const control::MissionOutput& mission = stack_.mission_output();
   metrics::LogRow row;
   row.t_us = truth.t_us;
-  row.mission_state = static_cast<int>(mission_output_.state);
+  row.mission_state = static_cast<int>(mission.state);
   row.p_WB = truth.p_WB;
   row.q_WB = truth.q_WB;
   row.p_WO = truth.p_WO;
@@ -303,19 +247,18 @@ void Simulation::AppendLogRow(const estimator::EstimatorOutput& estimate) {
   row.p_SO_est = estimate.p_SO;
   row.p_SB_est = estimate.p_SB;
   row.gamma_SB_est_rad = estimate.yaw_SB_rad;
-  row.p_WB_des = mission_output_.p_WB_des;
-  row.yaw_des_rad = mission_output_.yaw_des_rad;
-  row.pid_offset_m = mission_output_.pid_offset_m;
-  row.in_contact = mission_output_.in_contact;
-  row.aligned = mission_output_.aligned;
-  row.trajectory_active = mission_output_.trajectory_active;
+  row.p_WB_des = mission.p_WB_des;
+  row.yaw_des_rad = mission.yaw_des_rad;
+  row.pid_offset_m = mission.pid_offset_m;
+  row.in_contact = mission.in_contact;
+  row.aligned = mission.aligned;
+  row.trajectory_active = mission.trajectory_active;
   row.fault_flags = faults_.active_flags();
-  if (mission_output_.wall_frame_valid) {
-    row.p_SB_feedback =
-        mission_output_.R_WS.transpose() * (feedback_state().p_WB - mission_output_.p_WO_c);
+  if (mission.wall_frame_valid) {
+    row.p_SB_feedback = mission.R_WS.transpose() * (stack_.feedback_state().p_WB - mission.p_WO_c);
   }
-  row.feedback_tactile = tactile_filter_.started();
-  row.p_SO_des = mission_output_.p_SO_des;
+  row.feedback_tactile = stack_.tactile_feedback_active();
+  row.p_SO_des = mission.p_SO_des;
   if (!log_.Append(row) && result_.ok) Fail("log capacity exhausted");
 }
 
@@ -340,110 +283,57 @@ bool Simulation::Step() {
   // slip truth of this tick, summed until the next log row (the trackball sample's window)
   for (int i = 0; i < 2; ++i) slip_since_row_m_[i] += truth.ball[i].v_slip_W.norm() * physics_dt_s_;
 
-  if (!started_) {
+  if (!stack_.mission_started()) {
     // power-up: encoders zeroed at take-off, trackball driver reset (system-spec 2.1, 2.2)
     sensors_.ZeroRotary(truth);
     sensors_.ZeroTrackballs();
+    stack_.Arm(control::MakeApproachSetup(
+        scenario_.mission, scenario_.estimator.geometry, truth.p_WB, ApproachHeading_rad(),
+        Eigen::Vector2d(scenario_.wall.position_m[0], scenario_.wall.position_m[1]),
+        (scenario_.wall.yaw_deg - randomization_.wall_yaw_deg) * kDegToRad));
   }
   sensors_.Update(truth, tick_, faults_.sensor_faults());
-  const sensors::SensorReadings& s = sensors_.latest();
-  if (sensors_.body_imu_new()) {
-    state_filter_.OnGyro(s.body_imu.t_us, s.body_imu.gyro_radps);
-    if (tactile_filter_.started()) tactile_filter_.OnImu(s.body_imu, s.body_attitude);
-  }
   // what the vehicle receives of the motion capture (all of it unless a mocap_dropout holds it)
   const bool mocap_link_up = !faults_.sensor_faults().mocap_body.link_down;
-  if (mocap_link_up) onboard_mocap_body_ = s.mocap_body;
-  if (sensors_.updated().mocap_body && mocap_link_up) state_filter_.OnMocap(s.mocap_body);
-  if (!MocapFresh(t_us)) return false;
-  if (sensors_.joints_new()) {
-    odometry_.OnJoints(DefectiveJoints(s.joints));
-    // a tactile fix needs the TCP on the wall: the joint compressed, in a contact state (the
-    // mission notices a loss only contact_lost_s later, and a ball off the wall reads no motion,
-    // which taken as the truth would hold the estimate still while the body moves)
-    tcp_pressed_ = s.joints.d_m < -scenario_.estimator.inertial.pressed_d_m;
-    if (tactile_filter_.started() && mission_output_.in_contact && tcp_pressed_) {
-      tactile_filter_.OnJointsInContact(s.joints);
-    }
+  const onboard::FlightStackOutput& onboard =
+      stack_.Step(tick_, OnboardReadings(), sensors_.updated(), mocap_link_up);
+  if (onboard.feedback_loss == onboard::FeedbackLoss::kMocapTimeout) {
+    FailFeedbackLoss(onboard.feedback_loss);
+    return false;
   }
-  if (sensors_.ee_attitude_new()) odometry_.OnEeAttitude(s.ee_attitude);
-  if (sensors_.updated().body_attitude) odometry_.OnBodyAttitude(s.body_attitude);
-
-  if (planner_rate_.Due(tick_)) {
-    control::MissionInputs inputs;
-    inputs.t_us = t_us;
-    inputs.body = OnboardBodyPose();
-    inputs.joint = s.joints;
-    inputs.trackball = s.trackball[0];
-    if (!started_) {
-      const control::MissionSetup setup = control::MakeApproachSetup(
-          scenario_.mission, scenario_.estimator.geometry, truth.p_WB, ApproachHeading_rad(),
-          Eigen::Vector2d(scenario_.wall.position_m[0], scenario_.wall.position_m[1]),
-          (scenario_.wall.yaw_deg - randomization_.wall_yaw_deg) * kDegToRad);
-      mission_.Reset(setup, inputs);
-      started_ = true;
-    }
-    mission_output_ = mission_.Step(inputs);
-    RecordMissionEvents();
-    if (mission_.ContactStartedThisTick()) {
-      odometry_.StartContact(t_us);
-      if (tactile_feedback_) StartTactileFeedback(s);
-      result_.t_contact_us = t_us;
-      faults_.MarkAnchor(faults::FaultAnchor::kContact, tick_);
-    }
-    if (mission_output_.events.Contains(control::MissionEventType::kTrajectoryStarted)) {
-      faults_.MarkAnchor(faults::FaultAnchor::kPathStart, tick_);
-    }
-    if (mission_output_.events.Contains(control::MissionEventType::kContactLost)) {
-      odometry_.StopContact(t_us);
-      tactile_filter_.RebaseWallFixes();
-    }
-    if (mission_output_.events.Contains(control::MissionEventType::kContactRegained)) {
-      odometry_.StartContact(t_us);
-    }
-    if (result_.t_aligned_us < 0 && mission_output_.t_aligned_us >= 0) {
-      result_.t_aligned_us = mission_output_.t_aligned_us;
-    }
-    setpoint_.p_WB = mission_output_.p_WB_des;
-    setpoint_.v_WB_W_ff = mission_output_.v_WB_ff_mps;
-    setpoint_.yaw_rad = mission_output_.yaw_des_rad;
+  if (onboard.planner_stepped) OnPlannerStepped();
+  if (onboard.estimate_new && logging_) AppendLogRow(onboard.estimate);
+  if (onboard.feedback_loss != onboard::FeedbackLoss::kNone) {
+    FailFeedbackLoss(onboard.feedback_loss);
+    return false;
   }
-
-  if (sensors_.trackball_new(0)) {
-    estimator::EstimatorOutput estimate;
-    odometry_.OnTrackballs(s.trackball[0], s.trackball[1], &estimate);
-    if (tactile_filter_.started() && estimate.valid && mission_output_.in_contact && tcp_pressed_) {
-      // stamped with the trackball sample: the median delays a change of speed by a sample, but
-      // at a steady speed its sum is not behind (measured: a 50 ms lag put the fix 5 mm ahead)
-      tactile_filter_.OnWallFix(estimate.t_us, estimate.p_SB);
-    }
-    if (logging_) AppendLogRow(estimate);
-  }
-  if (!TactileFresh(t_us)) return false;
-
-  const bool motors_off = mission_.done();
-  const control::VehicleState feedback = feedback_state();
-  if (position_rate_.Due(tick_) && feedback.valid && !motors_off) {
-    flight_controller_.UpdatePosition(feedback, setpoint_, position_dt_s_);
-  }
-  if (attitude_rate_.Due(tick_)) {
-    const control::RotorCommand command =
-        motors_off ? flight_controller_.Idle()
-                   : flight_controller_.UpdateAttitude(feedback, attitude_dt_s_);
-    for (int i = 0; i < 4; ++i) rotor_command_n_[i] = command.thrust_n[i];
-  }
-  if (!plant_.EndTick(rotor_command_n_)) {
+  if (!plant_.EndTick(onboard.rotor_thrust_n)) {
     Fail(plant_.divergence().reason);
     return false;
   }
   ++tick_;
-  if (mission_.done()) {
+  if (stack_.mission().done()) {
     // DONE is also reached by landing after an abort: only a finished path is a complete mission
-    result_.mission_complete = mission_.outcome() == control::MissionOutcome::kCompleted;
+    result_.mission_complete = stack_.mission().outcome() == control::MissionOutcome::kCompleted;
     finished_ = true;
     return false;
   }
   return true;
+}
+
+void Simulation::OnPlannerStepped() {
+  RecordMissionEvents();
+  const control::MissionOutput& mission = stack_.mission_output();
+  if (stack_.output().contact_started) {
+    result_.t_contact_us = plant_.clock().ToMicros(tick_);
+    faults_.MarkAnchor(faults::FaultAnchor::kContact, tick_);
+  }
+  if (mission.events.Contains(control::MissionEventType::kTrajectoryStarted)) {
+    faults_.MarkAnchor(faults::FaultAnchor::kPathStart, tick_);
+  }
+  if (result_.t_aligned_us < 0 && mission.t_aligned_us >= 0) {
+    result_.t_aligned_us = mission.t_aligned_us;
+  }
 }
 
 RunResult Simulation::Finish() {
@@ -467,7 +357,7 @@ double Simulation::ApproachHeading_rad() const {
 
 std::string Simulation::MissionOutcomeName() const {
   if (!result_.ok) return "sim_failed";
-  const control::MissionOutcome outcome = mission_.outcome();
+  const control::MissionOutcome outcome = stack_.mission().outcome();
   // an abort is the reason even when the run ends before the vehicle has landed
   if (outcome == control::MissionOutcome::kInProgress) return "duration_elapsed";
   return control::ToString(outcome);

@@ -1,6 +1,7 @@
 #pragma once
-// One run: the physics plant, the sensor models and the onboard software (tactile odometry,
-// mission planner, flight controller) on one integer tick clock.
+// One run: the physics plant, the sensor models, the faults and the onboard flight stack
+// (onboard/flight_stack.h: tactile odometry, mission planner, flight controller) on one integer
+// tick clock, with the run's log.
 //
 // Order inside a tick (fixed; style-anchors 3.5):
 //   0. faults: schedule and draws of the tick; physics overrides (slip friction/damping,
@@ -20,13 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "control/flight_controller.h"
-#include "control/mission.h"
-#include "control/state_filter.h"
-#include "estimator/tactile_inertial_filter.h"
-#include "estimator/tactile_odometry.h"
 #include "faults/fault_injector.h"
 #include "metrics/run_log.h"
+#include "onboard/flight_stack.h"
 #include "scenario/scenario.h"
 #include "sensors/sensor_suite.h"
 #include "sim/estimator_defects.h"
@@ -72,6 +69,10 @@ struct RunResult {
 /// The flight controller's airframe configuration for a plant (mass and inertia with the EE).
 control::AirframeModel MakeAirframe(const VehiclePlant& plant, const VehicleParams& vehicle);
 
+/// The onboard stack's configuration of a scenario flown on `plant`.
+onboard::FlightStackConfig MakeFlightStackConfig(const Scenario& scenario,
+                                                 const VehiclePlant& plant);
+
 /// The scenario with its per-trial randomisation applied (wall yaw, take-off heading, friction).
 Scenario ApplyRandomization(const Scenario& scenario, Randomization* drawn);
 
@@ -95,12 +96,14 @@ class Simulation {
   const VehiclePlant& plant() const { return plant_; }
   VehiclePlant& plant() { return plant_; }
   const Scenario& scenario() const { return scenario_; }
-  const control::MissionOutput& mission_output() const { return mission_output_; }
-  const estimator::EstimatorOutput& estimate() const { return odometry_.output(); }
+  const control::MissionOutput& mission_output() const { return stack_.mission_output(); }
+  const estimator::EstimatorOutput& estimate() const { return stack_.estimate(); }
+  const onboard::FlightStack& flight_stack() const { return stack_; }
+  const sensors::SensorSuite& sensors() const { return sensors_; }
   const faults::FaultInjector& fault_injector() const { return faults_; }
   /// The state the flight controller is fed: the mocap filter's, or with mission.feedback:
   /// tactile from t_c on the tactile-inertial filter's.
-  control::VehicleState feedback_state() const;
+  control::VehicleState feedback_state() const { return stack_.feedback_state(); }
   Tick tick() const { return tick_; }
   /// The result so far; its events are complete only after Finish() (the tick loop records them
   /// as plain data and turns them into text outside the loop) or a failure.
@@ -128,46 +131,31 @@ class Simulation {
   void FlushEvents();
   void AppendLogRow(const estimator::EstimatorOutput& estimate);
   bool CheckEnvelope();
-  /// False (and the run failed) when the flight has had no motion capture for longer than
-  /// flight_control.mocap_timeout_s.
-  bool MocapFresh(int64_t t_us);
-  /// With the tactile feedback at the wall: false (and the run failed) after more than
-  /// estimator.inertial.hold_s without a tactile fix.
-  bool TactileFresh(int64_t t_us);
-  /// Starts the tactile-inertial filter at t_c (mission.feedback: tactile).
-  void StartTactileFeedback(const sensors::SensorReadings& s);
-  /// The onboard body pose the mission sees: the last mocap received, or the tactile estimate.
-  MocapSample OnboardBodyPose() const;
+  /// Fails the run for a feedback loss the stack reported.
+  void FailFeedbackLoss(onboard::FeedbackLoss loss);
+  /// The stack's inputs of this tick (the joint samples changed when a test defect says so).
+  const SensorReadings& OnboardReadings();
+  /// Mission events, fault anchors and contact times of a planner tick.
+  void OnPlannerStepped();
 
   // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;
   Scenario scenario_;
   VehiclePlant plant_;
   sensors::SensorSuite sensors_;
-  MocapSample onboard_mocap_body_;  ///< the body pose as last received onboard
-  estimator::TactileOdometry odometry_;
-  control::Mission mission_;
-  control::MocapStateFilter state_filter_;
-  estimator::TactileInertialFilter tactile_filter_;
-  bool tactile_feedback_ = false;  ///< mission.feedback: tactile
-  bool tcp_pressed_ = false;       ///< the last joint sample's |d| is above epsilon_JS
-  control::FlightController flight_controller_;
+  onboard::FlightStack stack_;
+  bool joints_defective_ = false;      ///< a test defect changes the joint samples the stack sees
+  SensorReadings defective_readings_;  ///< the stack's inputs when joints_defective_
   faults::FaultInjector faults_;
   FaultPhysics fault_physics_;
   Eigen::Vector3d n_W_away_ = Eigen::Vector3d::UnitY();  ///< true wall normal, away from the wall
-  Rate planner_rate_, position_rate_, attitude_rate_;
-  double position_dt_s_ = 0.01, attitude_dt_s_ = 0.002;
   double physics_dt_s_ = 0.001;
   /// truth: each ball's contact-point slip distance since the last log row [m]
   double slip_since_row_m_[2] = {0.0, 0.0};
   Tick end_tick_ = 0;
   Tick tick_ = 0;
-  bool started_ = false;
   bool finished_ = false;
   bool logging_ = true;
-  control::MissionOutput mission_output_;
-  control::PositionSetpoint setpoint_;
-  std::array<double, 4> rotor_command_n_{0, 0, 0, 0};
   metrics::RunLog log_;
   std::vector<PendingEvent> pending_events_;  ///< reserved at construction
   RunResult result_;

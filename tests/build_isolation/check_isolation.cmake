@@ -1,5 +1,5 @@
 set(forbidden "mujoco/" "yaml-cpp/" "/GL/" "GLFW/" "/fstream" "/filesystem" "/iostream")
-file(GLOB sources ${SRC}/estimator/*.cc ${SRC}/control/*.cc ${SRC}/core/*.cc)
+file(GLOB sources ${SRC}/estimator/*.cc ${SRC}/control/*.cc ${SRC}/core/*.cc ${SRC}/onboard/*.cc)
 if(NOT sources)
   message(FATAL_ERROR "no onboard sources found under ${SRC}")
 endif()
@@ -19,7 +19,7 @@ endforeach()
 # onboard code reaches the environment only through the mutation check's defect switch
 # (src/core/test_defect.*: one variable, read once); any other test switch or getenv belongs to
 # src/sim or src/app
-file(GLOB onboard_files ${SRC}/estimator/* ${SRC}/control/* ${SRC}/core/*)
+file(GLOB onboard_files ${SRC}/estimator/* ${SRC}/control/* ${SRC}/core/* ${SRC}/onboard/*)
 list(FILTER onboard_files EXCLUDE REGEX "/core/test_defect\\.(h|cc)$")
 foreach(file IN LISTS onboard_files)
   file(STRINGS "${file}" test_only REGEX "[Ss]abotage|TACSIM_TEST_|getenv")
@@ -32,6 +32,17 @@ string(REPLACE "|" ";" links "${LINKS}")
 foreach(link IN LISTS links)
   if(NOT link MATCHES "^(tacsim_core|Eigen3::Eigen)$")
     message(FATAL_ERROR "an onboard library links '${link}' (only tacsim_core and Eigen allowed)")
+  endif()
+endforeach()
+# the flight stack composes the two onboard libraries and nothing else
+string(REPLACE "|" ";" stack_links "${STACK_LINKS}")
+if(NOT stack_links)
+  message(FATAL_ERROR "no link list of tacsim_onboard given")
+endif()
+foreach(link IN LISTS stack_links)
+  if(NOT link MATCHES "^(tacsim_estimator|tacsim_control)$")
+    message(FATAL_ERROR "the flight stack links '${link}' (only tacsim_estimator and "
+                        "tacsim_control allowed)")
   endif()
 endforeach()
 list(LENGTH sources n)

@@ -23,3 +23,9 @@ tacsim_add_test(NAME tactile_feedback_integration_tests
   LIBS tacsim_sim tacsim_scenario
   LABELS integration
   TIMEOUT 600)
+# the flight stack holds the whole onboard software: a twin fed the sensor samples flies the same
+tacsim_add_test(NAME flight_stack_integration_tests
+  SOURCES flight_stack_twin_test.cc
+  LIBS tacsim_sim tacsim_scenario
+  LABELS integration
+  TIMEOUT 300)

@@ -1,0 +1,4 @@
+tacsim_add_test(NAME onboard_unit_tests
+  SOURCES flight_stack_test.cc
+  LIBS tacsim_onboard
+  LABELS unit)
