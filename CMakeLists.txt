@@ -19,8 +19,20 @@ option(TACSIM_ONBOARD_ONLY
        "Only the onboard libraries (core, estimator, control) and their CMake package, for a companion computer: Eigen only, no MuJoCo, yaml-cpp or GL"
        OFF)
 
+option(TACSIM_TEST_DEFECTS
+       "Compile in the mutation check's deliberate defects (src/core/test_defect.h), switched by the TACSIM_TEST_DEFECT environment variable: a test build only (scripts/setup configures build/ so); never ship it"
+       OFF)
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(TacsimWarnings)
+
+# one definition for every target of the tree, so no two translation units disagree on the hooks;
+# a directory property, not a usage requirement: the exported package never carries it
+if(TACSIM_TEST_DEFECTS)
+  add_compile_definitions(TACSIM_TEST_DEFECTS=1)
+  message(STATUS "TACSIM_TEST_DEFECTS=ON: a test build with the mutation check's defect hooks "
+                 "(do not install or ship it)")
+endif()
 
 if(TACSIM_ONBOARD_ONLY)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -10,6 +10,15 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# a test build (TACSIM_TEST_DEFECTS=ON, e.g. build/ from scripts/setup) holds the mutation
+# check's defect hooks in its binaries and libraries: say so whenever it is installed
+if(TACSIM_TEST_DEFECTS)
+  install(CODE "message(WARNING \"tacsim: this tree was configured with TACSIM_TEST_DEFECTS=ON \"
+    \"and installs test hooks: the binary and libraries hold the mutation check's deliberate \"
+    \"defects, switched by the TACSIM_TEST_DEFECT environment variable. Ship a tree \"
+    \"configured without that option.\")")
+endif()
+
 if(NOT TACSIM_ONBOARD_ONLY)  # the simulator and its data
   # Build tree: <build>/share/tacsim mirrors the installed share folder, so build/src/app/tacsim
   # and the test binaries find the models and plot scripts the way an installed binary does
@@ -47,9 +56,12 @@ set(_tacsim_onboard tacsim_core tacsim_estimator tacsim_control)
 set_target_properties(tacsim_core PROPERTIES EXPORT_NAME core)
 set_target_properties(tacsim_estimator PROPERTIES EXPORT_NAME estimator)
 set_target_properties(tacsim_control PROPERTIES EXPORT_NAME control)
+# the mutation check's defect switch (core/test_defect.h) is a test-only header: never installed
+# (package.onboard_only_build checks that no installed header names a test defect)
 foreach(_dir core estimator control)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/${_dir}/"
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h")
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h"
+          PATTERN "test_defect.h" EXCLUDE)
 endforeach()
 install(TARGETS ${_tacsim_onboard} EXPORT tacsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,8 +1,8 @@
 #include "app/test_switches.h"
 
-#include <iostream>
+#if TACSIM_TEST_DEFECT_HOOKS  // else the inline no-op of test_switches.h
 
-#include "core/test_defect.h"
+#include <iostream>
 
 namespace tacsim::app {
 
@@ -14,3 +14,5 @@ void WarnIfTestDefectActive(const char* command) {
 }
 
 }  // namespace tacsim::app
+
+#endif

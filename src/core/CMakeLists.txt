@@ -1,5 +1,10 @@
 # tacsim_core: time, frames and rotations, RNG streams, sample structs, kinematics. Eigen only.
-add_library(tacsim_core kinematics.cc rotation.cc test_defect.cc)
+add_library(tacsim_core kinematics.cc rotation.cc)
+# the mutation check's defect catalogue and its environment switch: test builds only (the option
+# TACSIM_TEST_DEFECTS, top-level CMakeLists.txt); the shipped library reads no environment
+if(TACSIM_TEST_DEFECTS)
+  target_sources(tacsim_core PRIVATE test_defect.cc)
+endif()
 # src/ in the build; the installed package adds include/tacsim (cmake/TacsimInstall.cmake)
 target_include_directories(tacsim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(tacsim_core PUBLIC Eigen3::Eigen)

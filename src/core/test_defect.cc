@@ -1,7 +1,13 @@
+// The defect catalogue and the environment switch: compiled into tacsim_core only with the CMake
+// option TACSIM_TEST_DEFECTS=ON (src/core/CMakeLists.txt).
 #include "core/test_defect.h"
 
 #include <cstdio>
 #include <cstdlib>
+
+#if !TACSIM_TEST_DEFECT_HOOKS
+#error "core/test_defect.cc belongs to a TACSIM_TEST_DEFECTS=ON build only"
+#endif
 
 namespace tacsim::core {
 namespace {
@@ -40,7 +46,7 @@ const std::vector<TestDefectInfo>& TestDefectCatalogue() {
       {D::kTrackballAxesSwapped, "trackball_axes_swapped", "x and z counts trade places in eq 2",
        "estimator_unit_tests.OdometryEquationsTest.Eq2to4NeutralHeadingMapsOAxesOntoSAxes"},
       {D::kStalePhiSample, "stale_phi_sample",
-       "eq 3 rotates by the EE-IMU sample before the newest",
+       "eq 3 rotates by the heading held at the previous trackball sample",
        "estimator_unit_tests.OdometryEquationsTest.Eq3UsesTheHeadingHeldAtEachSample"},
       {D::kIkTiltDropped, "ik_tilt_dropped", "eq 5 rotates the arm by Rz(-theta) only",
        "estimator_unit_tests.OdometryEquationsTest.Eq5WithAndWithoutTheImuTilt"},

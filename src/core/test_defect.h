@@ -1,9 +1,15 @@
 #pragma once
 // Deliberate defects for the mutation check (scripts/mutation-check): realistic bugs that the
-// test suite must catch, each switched on at run time by the TACSIM_TEST_DEFECT environment
-// variable of the process (never by a scenario key, a command-line option or an onboard
-// parameter), so the check needs no rebuild. One defect at a time; unset means none, and then
-// every hook is a no-op and the code behaves bit for bit as without them.
+// test suite must catch. They exist only in a test build, configured with the CMake option
+// TACSIM_TEST_DEFECTS=ON (scripts/setup does so for build/): there each is switched on at run
+// time by the TACSIM_TEST_DEFECT environment variable of the process (never by a scenario key, a
+// command-line option or an onboard parameter), so the check needs no rebuild. One defect at a
+// time; unset means none, and then every hook is a no-op and the code behaves bit for bit as
+// without them.
+//
+// In the default (shipped) build TestDefectActive() is a constexpr false and ActiveTestDefect()
+// a constexpr kNone: the compiler removes every hook, nothing reads the environment, and the
+// catalogue (test_defect.cc) is not compiled. This header is not installed.
 //
 // A hook sits where the bug would be written: in the onboard estimator or controller for the
 // defects of their logic, in the simulation for wrong configuration or inputs, in the metrics or
@@ -12,7 +18,16 @@
 #include <string>
 #include <vector>
 
+#if defined(TACSIM_TEST_DEFECTS) && TACSIM_TEST_DEFECTS
+#define TACSIM_TEST_DEFECT_HOOKS 1
+#else
+#define TACSIM_TEST_DEFECT_HOOKS 0
+#endif
+
 namespace tacsim::core {
+
+/// Whether this build holds the defect hooks (CMake option TACSIM_TEST_DEFECTS).
+inline constexpr bool kTestDefectHooks = TACSIM_TEST_DEFECT_HOOKS != 0;
 
 enum class TestDefect {
   kNone,
@@ -25,7 +40,7 @@ enum class TestDefect {
   // estimator logic
   kMedianWindowIgnored,   ///< the increment median filter runs with window 1 whatever is set
   kTrackballAxesSwapped,  ///< the sensor's x and z counts trade places in eq 2
-  kStalePhiSample,        ///< eq 3 rotates by the EE-IMU sample before the newest
+  kStalePhiSample,        ///< eq 3 rotates by the heading held at the previous trackball sample
   kIkTiltDropped,         ///< eq 5 rotates the arm by Rz(-theta) only, ignoring ik_use_tilt
   // controller logic
   kContactDetectionLate,  ///< stable contact declared 0.5 s after the documented hold
@@ -41,6 +56,8 @@ enum class TestDefect {
   kCoverageThreshold2p5mm,  ///< coverage counts compression from 2.5 mm instead of 1 mm
   kSeedIgnored,             ///< `tacsim run --seed N` keeps the scenario's seed
 };
+
+#if TACSIM_TEST_DEFECT_HOOKS
 
 struct TestDefectInfo {
   TestDefect defect;
@@ -61,5 +78,13 @@ TestDefect ActiveTestDefect();
 std::string TestDefectName(TestDefect defect);
 
 inline bool TestDefectActive(TestDefect defect) { return ActiveTestDefect() == defect; }
+
+#else  // the shipped build: no defect can be active, every hook folds away at compile time
+
+constexpr TestDefect ActiveTestDefect() { return TestDefect::kNone; }
+
+constexpr bool TestDefectActive(TestDefect /*defect*/) { return false; }
+
+#endif
 
 }  // namespace tacsim::core

@@ -1,8 +1,8 @@
 #pragma once
 // The test defects (core/test_defect.h) that are wrong estimator configuration or inputs: the
 // simulation hands the estimator a changed configuration or changed joint samples, so the
-// estimator and its parameters know nothing of them. With no defect active both functions return
-// their argument unchanged.
+// estimator and its parameters know nothing of them. With no defect active (always so in a build
+// without TACSIM_TEST_DEFECTS) both functions return their argument unchanged.
 
 #include "core/samples.h"
 #include "estimator/estimator_params.h"

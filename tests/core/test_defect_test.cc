@@ -1,5 +1,6 @@
 // The mutation check's defect catalogue: names that scripts/mutation-check can pass through the
-// environment, one entry per defect, each with the test that must kill it.
+// environment, one entry per defect, each with the test that must kill it (a TACSIM_TEST_DEFECTS
+// build); without the option every hook must be a compile-time no-op.
 
 #include "core/test_defect.h"
 
@@ -12,6 +13,8 @@
 
 namespace tacsim::core {
 namespace {
+
+#if TACSIM_TEST_DEFECT_HOOKS
 
 TEST(TestDefectCatalogue, NamesAreUniqueShellWordsAndEachNamesItsKiller) {
   const std::regex word("[a-z0-9_]+");
@@ -34,6 +37,20 @@ TEST(TestDefectCatalogue, TheActiveDefectIsTheEnvironmentsOne) {
   const std::string expected = value == nullptr || *value == '\0' ? "none" : value;
   EXPECT_EQ(TestDefectName(ActiveTestDefect()), expected) << "TACSIM_TEST_DEFECT";
 }
+
+#else
+
+// the default build: the hooks are constant expressions the compiler folds away
+static_assert(!kTestDefectHooks);
+static_assert(ActiveTestDefect() == TestDefect::kNone);
+static_assert(!TestDefectActive(TestDefect::kThetaSign));
+static_assert(!TestDefectActive(TestDefect::kSeedIgnored));
+
+TEST(TestDefectHooks, AreCompileTimeNoOpsWithoutTheOption) {
+  EXPECT_FALSE(kTestDefectHooks) << "TACSIM_TEST_DEFECTS is off in this build";
+}
+
+#endif
 
 }  // namespace
 }  // namespace tacsim::core
