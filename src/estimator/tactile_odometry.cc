@@ -104,7 +104,6 @@ void TactileOdometry::Reset() noexcept {
   contact_losses_ = 0;
   joints_ = JointSample{};
   ee_attitude_ = AttitudeSample{};
-  newest_ee_attitude_ = AttitudeSample{};
   body_attitude_ = AttitudeSample{};
   joint_samples_ = 0;
   ee_attitude_samples_ = 0;
@@ -134,9 +133,7 @@ void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
 }
 
 void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
-  const bool stale = core::TestDefectActive(core::TestDefect::kStalePhiSample);
-  ee_attitude_ = stale && ee_attitude_samples_ > 0 ? newest_ee_attitude_ : sample;
-  newest_ee_attitude_ = sample;
+  ee_attitude_ = sample;
   ++ee_attitude_samples_;
   if (window_mean_pairing_) {
     // phi summed relative to the window's first sample, so a heading near +-180 deg averages
@@ -331,6 +328,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   if (integrate) {
     double heading_rad = 0.0, pitch_rad = 0.0;
     PairedAttitude(&heading_rad, &pitch_rad);
+    if (core::TestDefectActive(core::TestDefect::kStalePhiSample)) heading_rad = prev_heading_rad_;
     if (fusion_ == Fusion::kDualBall) {
       IntegrateDual(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     } else {

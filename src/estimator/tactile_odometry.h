@@ -132,7 +132,6 @@ class TactileOdometry {
   // held inputs
   JointSample joints_;
   AttitudeSample ee_attitude_;
-  AttitudeSample newest_ee_attitude_;  ///< only for core::TestDefect::kStalePhiSample
   AttitudeSample body_attitude_;
   int64_t joint_samples_ = 0;
   int64_t ee_attitude_samples_ = 0;
