@@ -17,8 +17,8 @@ foreach(source IN LISTS sources)
   endforeach()
 endforeach()
 # onboard code reaches the environment only through the mutation check's defect switch
-# (src/core/test_defect.*: one variable, read once); any other test switch or getenv belongs to
-# src/sim or src/app
+# (src/core/test_defect.*: one variable, read once, and compiled only with TACSIM_TEST_DEFECTS);
+# any other test switch or getenv belongs to src/sim or src/app
 file(GLOB onboard_files ${SRC}/estimator/* ${SRC}/control/* ${SRC}/core/*)
 list(FILTER onboard_files EXCLUDE REGEX "/core/test_defect\\.(h|cc)$")
 foreach(file IN LISTS onboard_files)

@@ -19,10 +19,16 @@ foreach(_line IN LISTS _lines)
 endforeach()
 
 # self-test: a 5 % trackball-constant error must move the short_line case beyond tolerance
-add_test(NAME golden.detects_a_broken_estimator
-  COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DPYTHON=${Python3_EXECUTABLE}
-          -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/golden.py
-          -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/app/data/short_line.yaml -DSEED=1
-          -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/short_line -DOUT=${CMAKE_CURRENT_BINARY_DIR}/broken
-          -DBREAK=k_scale_5pct -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
-set_tests_properties(golden.detects_a_broken_estimator PROPERTIES LABELS regression TIMEOUT 300)
+# (a defect of the mutation check: test builds only, TACSIM_TEST_DEFECTS=ON)
+if(TACSIM_TEST_DEFECTS)
+  add_test(NAME golden.detects_a_broken_estimator
+    COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DPYTHON=${Python3_EXECUTABLE}
+            -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/golden.py
+            -DSCENARIO=${PROJECT_SOURCE_DIR}/tests/app/data/short_line.yaml -DSEED=1
+            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/short_line -DOUT=${CMAKE_CURRENT_BINARY_DIR}/broken
+            -DBREAK=k_scale_5pct -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
+  set_tests_properties(golden.detects_a_broken_estimator PROPERTIES LABELS regression TIMEOUT 300)
+else()
+  message(STATUS "tests/golden: golden.detects_a_broken_estimator not registered "
+                 "(TACSIM_TEST_DEFECTS is OFF: no defect hooks)")
+endif()

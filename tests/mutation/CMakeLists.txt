@@ -1,6 +1,11 @@
 # The mutation check (scripts/mutation-check): the defect catalogue's lister, and a ctest that
 # keeps the catalogue from rotting: every named test exists, and a few defects with fast named
-# tests are injected and killed.
+# tests are injected and killed. Only in a test build (TACSIM_TEST_DEFECTS=ON, as scripts/setup
+# configures build/): without the option no defect can be injected.
+if(NOT TACSIM_TEST_DEFECTS)
+  message(STATUS "tests/mutation: not registered (TACSIM_TEST_DEFECTS is OFF: no defect hooks)")
+  return()
+endif()
 add_executable(list_test_defects list_test_defects.cc)
 target_link_libraries(list_test_defects PRIVATE tacsim_core)
 tacsim_target_warnings(list_test_defects)

@@ -26,29 +26,36 @@ add_test(NAME regression.fault_scenarios_degrade_as_documented
           -DEXPECT=pass -P ${_check})
 
 # the suite's self-test: each deliberate estimator defect must fail the nominal bands (sets 2
-# and 4: aligned, one of them through a 10 deg alignment)
-set(_subset ${_scenarios}/paper_set2_nominal.yaml,${_scenarios}/paper_set4_nominal.yaml)
-foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset_2deg;off_track_pct")
-  list(GET _case 0 _break)
-  list(GET _case 1 _metric)
-  add_test(NAME regression.catches_defect_${_break}
-    COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
-            -DOUT=${_out}/broken_${_break} -DEXPECT=fail -DBREAK=${_break} -DMUST_FAIL=${_metric}
-            -P ${_check})
-  list(APPEND _broken regression.catches_defect_${_break})
-endforeach()
-# the defect sizes the paper calibrates away (2 % in k, 1 deg of heading) are smaller than the
-# per-run bands' spread: each must fail the pooled expect_batch: bands of sets 2 and 4 by a clear
-# margin, 0.3 point (the closest of 20 measured batches missed by 0.38, README)
-foreach(_case "k_off_2pct;on_track_pct@" "heading_offset_1deg;off_track_pct@")
-  list(GET _case 0 _break)
-  list(GET _case 1 _metric)
-  add_test(NAME regression.catches_defect_${_break}
-    COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
-            -DOUT=${_out}/broken_${_break} -DEXPECT=fail_pooled -DBREAK=${_break}
-            -DMUST_FAIL=${_metric} -DMARGIN=0.3 -P ${_check})
-  list(APPEND _broken regression.catches_defect_${_break})
-endforeach()
+# and 4: aligned, one of them through a 10 deg alignment); the defects exist only in a test build
+# (TACSIM_TEST_DEFECTS=ON)
+set(_broken "")
+if(TACSIM_TEST_DEFECTS)
+  set(_subset ${_scenarios}/paper_set2_nominal.yaml,${_scenarios}/paper_set4_nominal.yaml)
+  foreach(_case "theta_sign;yaw_error_deg" "k_scale_5pct;on_track_pct" "phi_offset_2deg;off_track_pct")
+    list(GET _case 0 _break)
+    list(GET _case 1 _metric)
+    add_test(NAME regression.catches_defect_${_break}
+      COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
+              -DOUT=${_out}/broken_${_break} -DEXPECT=fail -DBREAK=${_break} -DMUST_FAIL=${_metric}
+              -P ${_check})
+    list(APPEND _broken regression.catches_defect_${_break})
+  endforeach()
+  # the defect sizes the paper calibrates away (2 % in k, 1 deg of heading) are smaller than the
+  # per-run bands' spread: each must fail the pooled expect_batch: bands of sets 2 and 4 by a clear
+  # margin, 0.3 point (the closest of 20 measured batches missed by 0.38, README)
+  foreach(_case "k_off_2pct;on_track_pct@" "heading_offset_1deg;off_track_pct@")
+    list(GET _case 0 _break)
+    list(GET _case 1 _metric)
+    add_test(NAME regression.catches_defect_${_break}
+      COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_subset}"
+              -DOUT=${_out}/broken_${_break} -DEXPECT=fail_pooled -DBREAK=${_break}
+              -DMUST_FAIL=${_metric} -DMARGIN=0.3 -P ${_check})
+    list(APPEND _broken regression.catches_defect_${_break})
+  endforeach()
+else()
+  message(STATUS "tests/regression: regression.catches_defect_* not registered "
+                 "(TACSIM_TEST_DEFECTS is OFF: no defect hooks)")
+endif()
 
 # the paper campaign with its slip schedule: the functional-window fit finds the trackball scale
 # and sets 2-5 keep the paper's coverage (docs/batch.md "What was tuned to what")
