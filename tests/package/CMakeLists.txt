@@ -9,6 +9,7 @@ endif()
 add_test(NAME package.install_and_consume
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DTEST_DEFECTS=${TACSIM_TEST_DEFECTS}
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
           -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
@@ -16,10 +17,12 @@ add_test(NAME package.install_and_consume
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES LABELS integration TIMEOUT 300)
 # the companion-computer build (TACSIM_ONBOARD_ONLY): no MuJoCo, yaml-cpp or GL can be found,
-# the onboard libraries still build, install and serve the same consumer
+# the onboard libraries still build, install and serve the same consumer; built with the default
+# options, the install must hold no test hook (no getenv, no test defect in a header)
 add_test(NAME package.onboard_only_build
   COMMAND ${CMAKE_COMMAND}
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DNM=${CMAKE_NM}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/onboard_only
           -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           "-DCMAKE_GENERATOR_NAME=${CMAKE_GENERATOR}"

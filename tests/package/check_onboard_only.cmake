@@ -1,9 +1,12 @@
 # The companion-computer build: configures this source tree with TACSIM_ONBOARD_ONLY and with
 # MuJoCo, yaml-cpp, GLFW, OSMesa (pkg-config) and nlohmann_json made unfindable, builds and
-# installs the onboard libraries, and builds and runs the out-of-tree consumer against them.
-# Inputs: -DSOURCE_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
+# installs the onboard libraries with the default options, checks that the install holds no
+# test hook (no getenv in the libraries, no test defect named in a header: the shipped build has
+# none of the mutation check's defects), and builds and runs the out-of-tree consumer against it.
+# Inputs: -DSOURCE_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME -DNM
 cmake_minimum_required(VERSION 3.16)
 include(${CMAKE_CURRENT_LIST_DIR}/consumer_check.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/no_test_hooks_check.cmake)
 
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK}/build"
@@ -33,4 +36,5 @@ endif()
 if(EXISTS "${WORK}/prefix/bin/tacsim" OR EXISTS "${WORK}/prefix/share/tacsim")
   message(FATAL_ERROR "the onboard-only install holds the simulator")
 endif()
+check_no_test_hooks("${WORK}/prefix")
 build_and_run_consumer("${WORK}/prefix" "${WORK}/consumer")

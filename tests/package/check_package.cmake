@@ -10,7 +10,9 @@
 #   4. `tacsim report` of the moved prefix finds its plot scripts;
 #   5. an out-of-tree consumer builds against the moved package with find_package(tacsim) and
 #      its odometry matches the analytic answer.
-# Inputs: -DBUILD_DIR -DSOURCE_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME
+# Installing a test build (TEST_DEFECTS, the tree's TACSIM_TEST_DEFECTS) must warn that it
+# installs test hooks; no build installs the test-only core/test_defect.h.
+# Inputs: -DBUILD_DIR -DSOURCE_DIR -DWORK -DCONSUMER_SRC -DCMAKE_GENERATOR_NAME -DTEST_DEFECTS
 cmake_minimum_required(VERSION 3.16)
 include(${CMAKE_CURRENT_LIST_DIR}/consumer_check.cmake)
 
@@ -29,6 +31,15 @@ set(moved "${WORK}/moved")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 expect_ok("cmake --install ${BUILD_DIR} --prefix ${prefix}" "${rc}" "${out}${err}")
+if(TEST_DEFECTS AND NOT "${out}${err}" MATCHES "installs[ \n]+test[ \n]+hooks")
+  message(FATAL_ERROR "installing a TACSIM_TEST_DEFECTS=ON tree did not warn:\n${out}${err}")
+endif()
+if(NOT TEST_DEFECTS AND "${out}${err}" MATCHES "installs[ \n]+test[ \n]+hooks")
+  message(FATAL_ERROR "installing a tree without TACSIM_TEST_DEFECTS warned:\n${out}${err}")
+endif()
+if(EXISTS "${prefix}/include/tacsim/core/test_defect.h")
+  message(FATAL_ERROR "the install holds the test-only core/test_defect.h")
+endif()
 foreach(file bin/tacsim share/tacsim/models/tactile_quad.xml share/tacsim/models/wall.xml
         share/tacsim/scripts/plot_common.py share/tacsim/scripts/plot_fig6_track_errors.py
         share/tacsim/scenarios/examples/quick_line.yaml share/tacsim/scenarios/paper/set2_line_0deg.yaml

@@ -1,0 +1,56 @@
+# check_no_test_hooks(PREFIX): the installed onboard package of a default build (no
+# TACSIM_TEST_DEFECTS) holds no test hook: its libraries reference no getenv or secure_getenv
+# (nm), and no installed header or package file names a test defect. FATAL_ERROR on a hook, and
+# also when the checks could not look (no libraries, nm finding none of the libraries' own
+# symbols, no headers), so the check cannot pass by seeing nothing. Needs NM (the nm program).
+function(check_no_test_hooks prefix)
+  if(NOT NM)
+    find_program(NM nm)
+  endif()
+  if(NOT NM)
+    message(FATAL_ERROR "no nm to inspect the installed libraries with")
+  endif()
+  # each library with the namespace of its own functions (core's are tacsim::Ry and the like)
+  foreach(entry "core;tacsim::" "estimator;tacsim::estimator::" "control;tacsim::control::")
+    list(GET entry 0 name)
+    list(GET entry 1 namespace)
+    file(GLOB_RECURSE lib "${prefix}/lib*/libtacsim_${name}.a" "${prefix}/lib*/libtacsim_${name}.so")
+    if(NOT lib)
+      message(FATAL_ERROR "no installed libtacsim_${name} under ${prefix}")
+    endif()
+    list(GET lib 0 lib)
+    execute_process(COMMAND ${NM} -C "${lib}" RESULT_VARIABLE rc OUTPUT_VARIABLE symbols
+                    ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${NM} -C ${lib} failed (${rc}): ${err}")
+    endif()
+    # the library's own code must be seen first: a symbol defined (T) in its namespace
+    if(NOT symbols MATCHES "[\n ]T ${namespace}")
+      message(FATAL_ERROR "${NM} finds no defined ${namespace} function in ${lib}: the check "
+                          "cannot see the library's symbols:\n${symbols}")
+    endif()
+    if(symbols MATCHES "[^\n]*(secure_getenv|getenv)[^\n]*")
+      message(FATAL_ERROR "${lib} references the environment ('${CMAKE_MATCH_0}'): a test hook "
+                          "(core/test_defect.cc, TACSIM_TEST_DEFECTS) or another getenv is "
+                          "compiled into a shipped library")
+    endif()
+    message(STATUS "no getenv in ${lib}")
+  endforeach()
+
+  file(GLOB_RECURSE headers "${prefix}/include/*")
+  list(LENGTH headers n)
+  if(NOT EXISTS "${prefix}/include/tacsim/estimator/tactile_odometry.h" OR n LESS 5)
+    message(FATAL_ERROR "the installed headers under ${prefix}/include are missing (${n} found)")
+  endif()
+  file(GLOB_RECURSE package_files "${prefix}/lib*/cmake/tacsim/*")
+  foreach(file IN LISTS headers package_files)
+    if(file MATCHES "test_defect")
+      message(FATAL_ERROR "installed: ${file} (the mutation check's test-only switch)")
+    endif()
+    file(STRINGS "${file}" hits REGEX "TestDefect|TACSIM_TEST_DEFECT|test_defect")
+    if(hits)
+      message(FATAL_ERROR "${file} names a test defect: ${hits}")
+    endif()
+  endforeach()
+  message(STATUS "no test defect named in the ${n} installed headers")
+endfunction()
