@@ -10,15 +10,6 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# a test build (TACSIM_TEST_DEFECTS=ON, e.g. build/ from scripts/setup) holds the mutation
-# check's defect hooks in its binaries and libraries: say so whenever it is installed
-if(TACSIM_TEST_DEFECTS)
-  install(CODE "message(WARNING \"tacsim: this tree was configured with TACSIM_TEST_DEFECTS=ON \"
-    \"and installs test hooks: the binary and libraries hold the mutation check's deliberate \"
-    \"defects, switched by the TACSIM_TEST_DEFECT environment variable. Ship a tree \"
-    \"configured without that option.\")")
-endif()
-
 if(NOT TACSIM_ONBOARD_ONLY)  # the simulator and its data
   # Build tree: <build>/share/tacsim mirrors the installed share folder, so build/src/app/tacsim
   # and the test binaries find the models and plot scripts the way an installed binary does
@@ -77,3 +68,13 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmak
 install(FILES "${PROJECT_BINARY_DIR}/tacsimConfig.cmake"
               "${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"
         DESTINATION ${TACSIM_CMAKE_DIR})
+
+# a test build (TACSIM_TEST_DEFECTS=ON, e.g. build/ from scripts/setup) holds the mutation
+# check's defect hooks in its binaries and libraries: say so whenever it is installed (last, after
+# the list of installed files)
+if(TACSIM_TEST_DEFECTS)
+  install(CODE "message(WARNING \"tacsim: this tree was configured with TACSIM_TEST_DEFECTS=ON \"
+    \"and installs test hooks: the binary and libraries hold the mutation check's deliberate \"
+    \"defects, switched by the TACSIM_TEST_DEFECT environment variable. Ship a tree \"
+    \"configured without that option.\")")
+endif()
