@@ -48,10 +48,13 @@ set(_tacsim_onboard tacsim_core tacsim_estimator tacsim_control tacsim_onboard)
 set_target_properties(tacsim_core PROPERTIES EXPORT_NAME core)
 set_target_properties(tacsim_estimator PROPERTIES EXPORT_NAME estimator)
 set_target_properties(tacsim_control PROPERTIES EXPORT_NAME control)
+# the mutation check's defect switch (core/test_defect.h) is a test-only header: never installed
+# (package.onboard_only_build checks that no installed header names a test defect)
 set_target_properties(tacsim_onboard PROPERTIES EXPORT_NAME onboard)
 foreach(_dir core estimator control onboard)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/${_dir}/"
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h")
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h"
+          PATTERN "test_defect.h" EXCLUDE)
 endforeach()
 install(TARGETS ${_tacsim_onboard} EXPORT tacsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -67,3 +70,13 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmak
 install(FILES "${PROJECT_BINARY_DIR}/tacsimConfig.cmake"
               "${PROJECT_BINARY_DIR}/tacsimConfigVersion.cmake"
         DESTINATION ${TACSIM_CMAKE_DIR})
+
+# a test build (TACSIM_TEST_DEFECTS=ON, e.g. build/ from scripts/setup) holds the mutation
+# check's defect hooks in its binaries and libraries: say so whenever it is installed (last, after
+# the list of installed files)
+if(TACSIM_TEST_DEFECTS)
+  install(CODE "message(WARNING \"tacsim: this tree was configured with TACSIM_TEST_DEFECTS=ON \"
+    \"and installs test hooks: the binary and libraries hold the mutation check's deliberate \"
+    \"defects, switched by the TACSIM_TEST_DEFECT environment variable. Ship a tree \"
+    \"configured without that option.\")")
+endif()
