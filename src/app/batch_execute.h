@@ -28,13 +28,17 @@ struct ExecuteResult {
   std::vector<RunOutcome> outcomes;  ///< per run, in the order given
   bool finished = false;             ///< false when interrupted (SIGINT / SIGTERM)
   size_t started = 0;                ///< runs run now
+  size_t by_other = 0;               ///< runs another runner on the folder ran meanwhile
   size_t skipped = 0;                ///< complete before (resume)
   double runs_wall_s = 0.0;
   double runs_cpu_s = 0.0;
 };
 
 /// Runs `runs` (this folder's, in plan order) into `out`: `tacsim run FILE --seed N --out
-/// out/DIR --force` with `overrides` and then each run's own overrides as `--set`.
+/// out/DIR --force` with `overrides` and then each run's own overrides as `--set`. Each run is
+/// claimed first (app/run_claim.h): runs another runner on `out` holds are left to it and waited
+/// for, and their outcome is read from their folders when it has finished them; a run whose
+/// holder is gone (killed) is taken over. On return every run has finished, here or there.
 /// @throws OutputError when a run folder cannot be created.
 ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
                           const std::vector<std::string>& overrides, const std::string& out,
@@ -46,6 +50,9 @@ bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
                          const std::vector<std::string>& overrides, const std::string& out,
                          const ExecuteOptions& options, const std::string& shard_note,
                          ExecuteResult* result, int* exit_code);
+
+/// "N by another runner, " when another runner ran some of the runs meanwhile, else "".
+std::string ByOtherNote(const ExecuteResult& result);
 
 /// The batch.json timing object of an invocation.
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);

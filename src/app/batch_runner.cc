@@ -54,7 +54,8 @@ struct Running {
 };
 
 // in the child: only async-signal-safe calls until exec
-[[noreturn]] void ExecChild(const std::vector<char*>& argv, const char* log_path, pid_t parent) {
+[[noreturn]] void ExecChild(const std::vector<char*>& argv, const char* log_path, pid_t parent,
+                            int inherit_fd) {
 #ifdef __linux__
   // a batch killed with SIGKILL takes its runs with it
   prctl(PR_SET_PDEATHSIG, SIGTERM);
@@ -62,6 +63,7 @@ struct Running {
 #else
   (void)parent;
 #endif
+  if (inherit_fd >= 0) fcntl(inherit_fd, F_SETFD, 0);
   const int in = open("/dev/null", O_RDONLY);
   if (in >= 0) dup2(in, 0);
   const int log = open(log_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -82,7 +84,7 @@ pid_t Spawn(const ChildCommand& command) {
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) ExecChild(argv, command.log_path.c_str(), parent);
+  if (pid == 0) ExecChild(argv, command.log_path.c_str(), parent, command.inherit_fd);
   return pid;
 }
 
@@ -98,13 +100,13 @@ ChildResult ResultOf(int status, const struct rusage& usage, Clock::time_point s
 
 }  // namespace
 
-bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
-             const std::function<void(size_t)>& on_start,
-             const std::function<void(size_t, const ChildResult&)>& on_done) {
+bool RunDynamicPool(int jobs, const std::function<PoolNext(ChildCommand*, size_t*)>& next,
+                    const std::function<void(size_t)>& on_start,
+                    const std::function<void(size_t, const ChildResult&)>& on_done) {
   InterruptGuard guard;
   std::map<pid_t, Running> running;
-  size_t next = 0;
-  while (next < commands.size() || !running.empty()) {
+  bool all_started = false;
+  while (!all_started || !running.empty()) {
     if (interrupted) {
       for (const auto& [pid, run] : running) kill(pid, SIGTERM);
       for (const auto& [pid, run] : running) {
@@ -114,12 +116,17 @@ bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
       }
       return false;
     }
-    while (next < commands.size() && static_cast<int>(running.size()) < jobs) {
-      const pid_t pid = Spawn(commands[next]);
-      running[pid] = {next, Clock::now()};
-      on_start(next);
-      ++next;
+    while (!all_started && static_cast<int>(running.size()) < jobs) {
+      ChildCommand command;
+      size_t id = 0;
+      const PoolNext what = next(&command, &id);
+      if (what == PoolNext::kDone) all_started = true;
+      if (what != PoolNext::kStart) break;
+      const pid_t pid = Spawn(command);
+      running[pid] = {id, Clock::now()};
+      on_start(id);
     }
+    if (all_started && running.empty()) break;
     // reap what finished; poll so that an interrupt is seen within a few ms
     bool reaped = false;
     for (;;) {
@@ -137,6 +144,21 @@ bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return !interrupted;
+}
+
+bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
+             const std::function<void(size_t)>& on_start,
+             const std::function<void(size_t, const ChildResult&)>& on_done) {
+  size_t next = 0;
+  return RunDynamicPool(
+      jobs,
+      [&](ChildCommand* command, size_t* id) {
+        if (next == commands.size()) return PoolNext::kDone;
+        *command = commands[next];
+        *id = next++;
+        return PoolNext::kStart;
+      },
+      on_start, on_done);
 }
 
 ChildResult RunChild(const ChildCommand& command) {

@@ -13,6 +13,7 @@ namespace tacsim::app {
 struct ChildCommand {
   std::vector<std::string> argv;  ///< argv[0] is the executable path
   std::string log_path;           ///< stdout and stderr of the child (truncated)
+  int inherit_fd = -1;            ///< a close-on-exec descriptor the child keeps open (a claim)
 };
 
 struct ChildResult {
@@ -28,6 +29,16 @@ struct ChildResult {
 bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
              const std::function<void(size_t)>& on_start,
              const std::function<void(size_t, const ChildResult&)>& on_done);
+
+/// What a dynamic pool does when a worker is free: start a command, wait (ask again after a few
+/// milliseconds; nothing to start now) or stop asking (every command has been started).
+enum class PoolNext { kStart, kWait, kDone };
+
+/// RunPool with the commands made on demand: `next(&command, &id)` fills the command to start
+/// and an id that on_start / on_done get back. Returns false when interrupted.
+bool RunDynamicPool(int jobs, const std::function<PoolNext(ChildCommand*, size_t*)>& next,
+                    const std::function<void(size_t)>& on_start,
+                    const std::function<void(size_t, const ChildResult&)>& on_done);
 
 /// Runs one command to completion (same as a pool of one).
 ChildResult RunChild(const ChildCommand& command);

@@ -132,7 +132,10 @@ std::string OutcomeTable(const std::vector<RunOutcome>& outcomes) {
     if (o.yaw_error_mean_deg) std::snprintf(yaw, sizeof(yaw), "%.2f", *o.yaw_error_mean_deg);
     if (o.coverage_pct) std::snprintf(coverage, sizeof(coverage), "%.1f", *o.coverage_pct);
     const std::string status = o.ok ? "ok" : "FAILED";
-    const std::string note = !o.ok ? o.reason : (o.skipped ? "complete before (skipped)" : "");
+    const std::string note = !o.ok         ? o.reason
+                             : o.skipped   ? "complete before (skipped)"
+                             : o.elsewhere ? "run by another runner"
+                                           : "";
     const std::string mission = o.mission_outcome.empty() ? "-" : o.mission_outcome;
     std::snprintf(line, sizeof(line), "%-*s  %-10s %-18s %8.1f %12s %10s  %s\n",
                   static_cast<int>(width), o.dir.c_str(), status.c_str(), mission.c_str(),

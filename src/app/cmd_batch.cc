@@ -13,6 +13,7 @@
 #include "app/batch_summary.h"
 #include "app/commands.h"
 #include "app/exit_status.h"
+#include "app/run_claim.h"
 #include "app/run_folder.h"
 #include "app/run_inputs.h"
 #include "app/run_outcome.h"
@@ -81,15 +82,21 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   const double runs_wall_s = executed.runs_wall_s;
   const double cpu_s = executed.runs_cpu_s;
 
-  const BatchSummary summary = WriteBatchSummary(out, outcomes, options.plots);
-  const double total_wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  manifest.timing = TimingJson(executed, jobs, total_wall_s);
-  try {
-    WriteFileAtomic((fs::path(out) / "batch.json").string(),
-                    ManifestToJson(manifest).dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "tacsim batch: " << e.what() << "\n";
+  // every run has finished (here or in another runner on this folder); the summary is built
+  // from the folders, so each runner writes the same one, one at a time
+  double total_wall_s = 0.0;
+  BatchSummary summary;
+  {
+    const FolderLock lock(out, ".results.lock");
+    summary = WriteBatchSummary(out, outcomes, options.plots);
+    total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    manifest.timing = TimingJson(executed, jobs, total_wall_s);
+    try {
+      WriteFileAtomic((fs::path(out) / "batch.json").string(),
+                      ManifestToJson(manifest).dump(2) + "\n");
+    } catch (const std::exception& e) {
+      std::cerr << "tacsim batch: " << e.what() << "\n";
+    }
   }
 
   const int failed = CountFailed(outcomes);
@@ -98,7 +105,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   if (!options.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
             << failed << " failed, " << incomplete << " missions not completed ("
-            << executed.started << " run now, " << skipped << " skipped)\n";
+            << executed.started << " run now, " << ByOtherNote(executed) << skipped
+            << " skipped)\n";
   if (options.timing) {
     std::printf(
         "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "

@@ -11,6 +11,7 @@
 #include "app/batch_summary.h"
 #include "app/commands.h"
 #include "app/exit_status.h"
+#include "app/run_claim.h"
 #include "app/run_folder.h"
 #include "app/sweep_plan.h"
 #include "app/sweep_results.h"
@@ -83,29 +84,35 @@ int Sweep(const SweepOptions& options) {
                            &exit_code)) {
     return exit_code;
   }
+  // every run has finished (here or in another runner on this folder): the results come from the
+  // folders, so each runner writes the same ones, one at a time
   SweepWritten written;
-  try {
-    written = WriteSweepResults(out, manifest, executed.outcomes, options.metric, !options.no_plots,
-                                std::cerr);
-  } catch (const std::exception& e) {
-    std::cerr << "tacsim sweep: no results: " << e.what() << "\n";
-    return 1;
-  }
-  const double total_wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  manifest.timing = TimingJson(executed, jobs, total_wall_s);
-  try {
-    WriteFileAtomic((fs::path(out) / "batch.json").string(),
-                    ManifestToJson(manifest).dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "tacsim sweep: " << e.what() << "\n";
+  double total_wall_s = 0.0;
+  {
+    const FolderLock lock(out, ".results.lock");
+    try {
+      written = WriteSweepResults(out, manifest, executed.outcomes, options.metric,
+                                  !options.no_plots, std::cerr);
+    } catch (const std::exception& e) {
+      std::cerr << "tacsim sweep: no results: " << e.what() << "\n";
+      return 1;
+    }
+    total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    manifest.timing = TimingJson(executed, jobs, total_wall_s);
+    try {
+      WriteFileAtomic((fs::path(out) / "batch.json").string(),
+                      ManifestToJson(manifest).dump(2) + "\n");
+    } catch (const std::exception& e) {
+      std::cerr << "tacsim sweep: " << e.what() << "\n";
+    }
   }
   const int failed = CountFailed(executed.outcomes);
   if (!options.quiet) std::cout << OutcomeTable(executed.outcomes);
   std::cout << "tacsim sweep: " << written.tables.points << " points, " << runs.size() << " runs, "
             << runs.size() - failed << " ok, " << failed << " failed, "
             << written.tables.incomplete_points << " points not fully completed ("
-            << executed.started << " run now, " << executed.skipped << " skipped)\n";
+            << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
+            << " skipped)\n";
   if (options.timing) {
     std::printf(
         "tacsim sweep: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; results and "

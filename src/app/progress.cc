@@ -50,6 +50,19 @@ void Progress::Started(const std::string& dir) {
 
 void Progress::Finished(const RunOutcome& outcome) {
   --running_;
+  Done(outcome, "");
+}
+
+void Progress::FinishedElsewhere(const RunOutcome& outcome) {
+  Done(outcome, " (run by another runner)");
+}
+
+void Progress::Note(const std::string& text) {
+  if (quiet_) return;
+  *out_ << (tty_ ? "\r\033[K" : "") << who_ << ": " << text << "\n" << std::flush;
+}
+
+void Progress::Done(const RunOutcome& outcome, const std::string& note) {
   ++done_;
   if (!outcome.ok) ++failed_;
   if (quiet_) return;
@@ -57,7 +70,7 @@ void Progress::Finished(const RunOutcome& outcome) {
   std::snprintf(time, sizeof(time), "%.1f s", outcome.wall_time_s);
   std::string verdict = outcome.ok ? "ok" : "FAILED (" + outcome.reason + ")";
   if (outcome.ok && !outcome.MissionCompleted()) verdict += ", MISSION " + outcome.mission_outcome;
-  const std::string what = outcome.dir + " " + verdict + " " + time;
+  const std::string what = outcome.dir + " " + verdict + " " + time + note;
   if (tty_) {
     // failures stay on screen, successes are overdrawn
     if (!outcome.MissionCompleted()) *out_ << "\r\033[K" << who_ << ": " << what << "\n";

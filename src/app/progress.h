@@ -17,10 +17,15 @@ class Progress {
 
   void Started(const std::string& dir);
   void Finished(const RunOutcome& outcome);
+  /// A run another runner on the folder finished meanwhile (counted as done, marked as such).
+  void FinishedElsewhere(const RunOutcome& outcome);
+  /// A message line between the progress lines.
+  void Note(const std::string& text);
   /// Ends the in-place line.
   void Close();
 
  private:
+  void Done(const RunOutcome& outcome, const std::string& note);
   std::string Counts() const;
   std::string Eta() const;
 

@@ -13,11 +13,12 @@ namespace tacsim::app {
 
 struct RunOutcome {
   std::string dir;
-  bool complete = false;  ///< metrics.json present
-  bool ok = false;        ///< complete with status ok
-  bool skipped = false;   ///< complete before this invocation
-  std::string status;     ///< metrics.json status, or "crashed" / "no_metrics"
-  std::string reason;     ///< why it is not ok
+  bool complete = false;   ///< metrics.json present
+  bool ok = false;         ///< complete with status ok
+  bool skipped = false;    ///< complete before this invocation
+  bool elsewhere = false;  ///< run by another runner on the same folder during this invocation
+  std::string status;      ///< metrics.json status, or "crashed" / "no_metrics"
+  std::string reason;      ///< why it is not ok
   /// metrics.json mission_outcome ("completed", "recovery_failed", ...); "" when not recorded
   std::string mission_outcome;
   double wall_time_s = 0.0;

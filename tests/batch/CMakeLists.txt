@@ -35,3 +35,26 @@ set_tests_properties(batch.small_batch_end_to_end batch.failed_runs_are_reported
   batch.logs_identical_across_job_counts
   batch.bad_scenario_does_not_start batch.resume_reruns_only_unfinished
   batch.merged_shards_match_unsharded PROPERTIES LABELS integration TIMEOUT 300)
+
+# two runners on one folder split the runs: each run simulated once, no failure, exit 0 from
+# both, the summary of a single runner (8 quick examples; the paper campaign with -j 1 each)
+set(_quick ${PROJECT_SOURCE_DIR}/scenarios/examples/quick_line.yaml)
+add_test(NAME batch.two_runners_share_one_folder
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_two_runners.sh ${_tacsim} ${_out}/two_runners 1
+          ${_quick} --trials 8)
+add_test(NAME batch.two_runners_share_the_paper_campaign
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_two_runners.sh ${_tacsim} ${_out}/two_runners_paper
+          1 ${PROJECT_SOURCE_DIR}/scenarios/paper)
+# a runner killed with SIGKILL: its claims are stale, another runner takes them over
+add_test(NAME batch.killed_runner_is_taken_over
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_killed_runner.sh ${_tacsim} ${_out}/killed_runner
+          ${_quick} --trials 8)
+set_tests_properties(batch.two_runners_share_one_folder batch.two_runners_share_the_paper_campaign
+  batch.killed_runner_is_taken_over PROPERTIES LABELS integration TIMEOUT 300)
+
+# the claim primitive of a batch folder's runs (run_claim.cc is part of the tacsim executable, so
+# it is compiled in here; nothing calls MuJoCo)
+tacsim_add_test(NAME batch_claim_unit_tests
+  SOURCES run_claim_test.cc ${PROJECT_SOURCE_DIR}/src/app/run_claim.cc
+  LIBS tacsim_sim tacsim_scenario tacsim_metrics nlohmann_json::nlohmann_json
+  LABELS unit)
