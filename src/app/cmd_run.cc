@@ -1,4 +1,5 @@
 // tacsim run SCENARIO.yaml [--out DIR] [--seed N] [--set key.path=value ...] [--force]
+//            [--video FILE] [--flight-record]
 #include <chrono>
 #include <iostream>
 
@@ -22,7 +23,8 @@ struct RunOptions {
   bool seed_given = false;
   std::vector<std::string> overrides;
   bool force = false;
-  std::string video;  ///< also record an MP4 while running
+  std::string video;           ///< also record an MP4 while running
+  bool flight_record = false;  ///< also write flight_record.txt (onboard/flight_record.h)
 };
 
 int RunScenario(const RunOptions& options) {
@@ -58,6 +60,7 @@ int RunScenario(const RunOptions& options) {
     std::cerr << options.scenario_path << ": " << e.what() << "\n";
     return 2;
   }
+  simulation->set_flight_record(options.flight_record);
   std::unique_ptr<RunVideo> video;
   if (!options.video.empty()) {
     std::string message;
@@ -82,6 +85,9 @@ int RunScenario(const RunOptions& options) {
   try {
     const metrics::RunMetrics metrics = ScoreRun(result, scenario);
     WriteRunFolder(out_dir, scenario, simulation->plant().xml(), result, metrics, wall_time_s);
+    if (options.flight_record) {
+      WriteFileAtomic(out_dir + "/flight_record.txt", simulation->flight_record());
+    }
     std::cout << "tacsim run: " << scenario.name << " seed " << scenario.seed << ": "
               << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", mission "
               << result.mission_outcome << ", " << result.sim_time_s << " s simulated in "
@@ -107,6 +113,9 @@ void RegisterRunCommand(CLI::App* app) {
   run->add_flag("--force", options->force, "replace an existing run folder");
   run->add_option("--video", options->video,
                   "also record an MP4 while running (side camera, 640x480, 30 fps)");
+  run->add_flag("--flight-record", options->flight_record,
+                "also write flight_record.txt: the flight stack's samples and answers, tick by "
+                "tick, for driving the installed stack without the simulator");
   run->callback([options, run]() {
     options->seed_given = run->count("--seed") > 0;
     SetExitCode(RunScenario(*options));

@@ -295,8 +295,10 @@ bool Simulation::Step() {
   sensors_.Update(truth, tick_, faults_.sensor_faults());
   // what the vehicle receives of the motion capture (all of it unless a mocap_dropout holds it)
   const bool mocap_link_up = !faults_.sensor_faults().mocap_body.link_down;
+  const SensorReadings& onboard_readings = OnboardReadings();
   const onboard::FlightStackOutput& onboard =
-      stack_.Step(tick_, OnboardReadings(), sensors_.updated(), mocap_link_up);
+      stack_.Step(tick_, onboard_readings, sensors_.updated(), mocap_link_up);
+  if (flight_record_enabled_) RecordFlightTick(onboard_readings, mocap_link_up);
   if (onboard.feedback_loss == onboard::FeedbackLoss::kMocapTimeout) {
     FailFeedbackLoss(onboard.feedback_loss);
     return false;
@@ -319,6 +321,33 @@ bool Simulation::Step() {
     return false;
   }
   return true;
+}
+
+void Simulation::RecordFlightTick(const SensorReadings& latest, bool mocap_link_up) {
+  const onboard::FlightStackOutput& out = stack_.output();
+  const SensorFlags& fresh = sensors_.updated();
+  const bool any_fresh = fresh.trackball[0] || fresh.joints || fresh.ee_attitude ||
+                         fresh.body_imu || fresh.body_attitude || fresh.mocap_body;
+  const int state = static_cast<int>(stack_.mission().state());
+  if (flight_record_.empty()) {
+    flight_record_ = onboard::FormatFlightRecordHeader(stack_.config(), stack_.armed_setup());
+  } else if (!any_fresh && mocap_link_up == last_recorded_.mocap_link_up &&
+             out.rotor_thrust_n == last_recorded_.rotor_thrust_n &&
+             state == last_recorded_.mission_state) {
+    return;  // the stack was stepped with nothing new and answered as before
+  }
+  onboard::FlightRecordTick& tick = last_recorded_;
+  tick.tick = tick_;
+  tick.mocap_link_up = mocap_link_up;
+  tick.fresh = fresh;
+  tick.latest = latest;
+  tick.rotor_thrust_n = out.rotor_thrust_n;
+  tick.mission_state = state;
+  tick.estimate_new = out.estimate_new;
+  tick.estimate_valid = out.estimate.valid;
+  tick.p_SO = out.estimate.p_SO;
+  tick.p_SB = out.estimate.p_SB;
+  flight_record_ += onboard::FormatFlightRecordTick(tick);
 }
 
 void Simulation::OnPlannerStepped() {

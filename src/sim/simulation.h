@@ -23,6 +23,7 @@
 
 #include "faults/fault_injector.h"
 #include "metrics/run_log.h"
+#include "onboard/flight_record.h"
 #include "onboard/flight_stack.h"
 #include "scenario/scenario.h"
 #include "sensors/sensor_suite.h"
@@ -90,6 +91,12 @@ class Simulation {
   /// One tick; false when the run has ended (done, diverged or out of time).
   bool Step();
 
+  /// Records the flight stack's inputs and answers as a flight record (onboard/flight_record.h);
+  /// call before the first Step. Off by default: the record allocates as it grows.
+  void set_flight_record(bool enabled) { flight_record_enabled_ = enabled; }
+  /// The flight record so far (empty unless set_flight_record(true)).
+  const std::string& flight_record() const { return flight_record_; }
+
   /// Log rows on (default) or off; off only to measure what logging costs (`tacsim bench`).
   void set_logging(bool enabled) { logging_ = enabled; }
 
@@ -137,6 +144,8 @@ class Simulation {
   const SensorReadings& OnboardReadings();
   /// Mission events, fault anchors and contact times of a planner tick.
   void OnPlannerStepped();
+  /// Appends this tick to the flight record when something arrived or changed.
+  void RecordFlightTick(const SensorReadings& latest, bool mocap_link_up);
 
   // randomization_ is filled while scenario_ is initialised: it must be declared first
   Randomization randomization_;
@@ -157,6 +166,9 @@ class Simulation {
   bool finished_ = false;
   bool logging_ = true;
   metrics::RunLog log_;
+  bool flight_record_enabled_ = false;
+  std::string flight_record_;
+  onboard::FlightRecordTick last_recorded_;   ///< the last tick written to flight_record_
   std::vector<PendingEvent> pending_events_;  ///< reserved at construction
   RunResult result_;
 };

@@ -24,6 +24,8 @@ add_test(NAME package.onboard_only_build
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DNM=${CMAKE_NM}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/onboard_only
+          -DTACSIM_BIN=$<TARGET_FILE:tacsim>
+          -DRECORD_SCENARIO=${PROJECT_SOURCE_DIR}/scenarios/faults/contact_loss_tactile.yaml
           -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           "-DCMAKE_GENERATOR_NAME=${CMAKE_GENERATOR}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_onboard_only.cmake)

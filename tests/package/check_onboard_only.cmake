@@ -37,4 +37,12 @@ if(EXISTS "${WORK}/prefix/bin/tacsim" OR EXISTS "${WORK}/prefix/share/tacsim")
   message(FATAL_ERROR "the onboard-only install holds the simulator")
 endif()
 check_no_test_hooks("${WORK}/prefix")
-build_and_run_consumer("${WORK}/prefix" "${WORK}/consumer")
+# the simulator (the full build's binary) records a flight on the tactile feedback through a
+# contact loss; the onboard-only stack, built apart with the default options, must reproduce it
+execute_process(COMMAND "${TACSIM_BIN}" run "${RECORD_SCENARIO}" --flight-record --force
+                        --out "${WORK}/recorded"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "recording ${RECORD_SCENARIO} with ${TACSIM_BIN} failed:\n${out}${err}")
+endif()
+build_and_run_consumer("${WORK}/prefix" "${WORK}/consumer" "${WORK}/recorded/flight_record.txt")

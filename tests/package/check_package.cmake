@@ -107,5 +107,10 @@ if(err MATCHES "plot scripts not found")
   message(FATAL_ERROR "the moved tacsim report did not find its plot scripts:\n${err}")
 endif()
 
-# 5. an out-of-tree consumer of the moved package
-build_and_run_consumer("${moved}" "${WORK}/consumer")
+# 5. an out-of-tree consumer of the moved package, which drives the installed flight stack with
+# the samples of a whole simulated flight and must answer as the simulator's stack did
+execute_process(COMMAND "${moved}/bin/tacsim" run "${scenario}" --flight-record --force
+                        --out "${WORK}/recorded"
+                WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+expect_ok("the moved tacsim run --flight-record" "${rc}" "${out}${err}")
+build_and_run_consumer("${moved}" "${WORK}/consumer" "${WORK}/recorded/flight_record.txt")

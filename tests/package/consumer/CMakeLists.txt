@@ -22,3 +22,6 @@ target_link_libraries(odometry_consumer PRIVATE tacsim::estimator tacsim::contro
 # a companion-computer node wrapping the flight stack (the shape a ROS 2 node would take)
 add_executable(companion_node companion_node.cc)
 target_link_libraries(companion_node PRIVATE tacsim::onboard)
+# drives the stack with a simulated flight's recorded samples (tacsim run --flight-record)
+add_executable(flight_replay flight_replay.cc)
+target_link_libraries(flight_replay PRIVATE tacsim::onboard)
