@@ -3,8 +3,11 @@ file(GLOB sources ${SRC}/estimator/*.cc ${SRC}/control/*.cc ${SRC}/core/*.cc)
 if(NOT sources)
   message(FATAL_ERROR "no onboard sources found under ${SRC}")
 endif()
+# preprocessed as in a test build (TACSIM_TEST_DEFECTS): the defect hooks' includes are a superset
+# of the shipped build's, and core/test_defect.cc compiles only there
 foreach(source IN LISTS sources)
-  execute_process(COMMAND ${CXX} -std=c++17 -M -I${SRC} -isystem ${EIGEN_INC} ${source}
+  execute_process(COMMAND ${CXX} -std=c++17 -M -DTACSIM_TEST_DEFECTS=1 -I${SRC} -isystem
+                          ${EIGEN_INC} ${source}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE deps ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${source} does not preprocess with only src/ and Eigen: ${err}")
@@ -20,7 +23,8 @@ endforeach()
 # (src/core/test_defect.*: one variable, read once, and compiled only with TACSIM_TEST_DEFECTS);
 # any other test switch or getenv belongs to src/sim or src/app
 file(GLOB onboard_files ${SRC}/estimator/* ${SRC}/control/* ${SRC}/core/*)
-list(FILTER onboard_files EXCLUDE REGEX "/core/test_defect\\.(h|cc)$")
+# (core/CMakeLists.txt names the option only to compile core/test_defect.cc in test builds)
+list(FILTER onboard_files EXCLUDE REGEX "/core/(test_defect\\.(h|cc)|CMakeLists\\.txt)$")
 foreach(file IN LISTS onboard_files)
   file(STRINGS "${file}" test_only REGEX "[Ss]abotage|TACSIM_TEST_|getenv")
   if(test_only)
