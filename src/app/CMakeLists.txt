@@ -1,7 +1,27 @@
-# the `tacsim` command line
-file(GLOB TACSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_executable(tacsim ${TACSIM_APP_SOURCES})
-target_link_libraries(tacsim PRIVATE tacsim_sim tacsim_scenario tacsim_metrics CLI11::CLI11)
+# the `tacsim` command line: one cmd_*.cc per subcommand on the campaign library (src/campaign)
+add_executable(tacsim
+  band_line.cc
+  cmd_batch.cc
+  cmd_bench.cc
+  cmd_calibrate.cc
+  cmd_check.cc
+  cmd_envelope.cc
+  cmd_keys.cc
+  cmd_merge.cc
+  cmd_render.cc
+  cmd_replay.cc
+  cmd_report.cc
+  cmd_run.cc
+  cmd_sweep.cc
+  cmd_view.cc
+  commands.cc
+  main.cc
+  pooled_check.cc
+  render_common.cc
+  run_video.cc
+  test_switches.cc)
+target_link_libraries(tacsim PRIVATE tacsim_campaign tacsim_sim tacsim_scenario tacsim_metrics
+                      CLI11::CLI11)
 tacsim_target_warnings(tacsim)
 # render, view and run --video; without it those commands say "built without rendering", exit 3
 if(TACSIM_BUILD_RENDER)

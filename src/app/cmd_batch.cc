@@ -7,16 +7,16 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/batch_execute.h"
-#include "app/batch_manifest.h"
-#include "app/batch_plan.h"
-#include "app/batch_summary.h"
 #include "app/commands.h"
-#include "app/exit_status.h"
-#include "app/run_claim.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
-#include "app/run_outcome.h"
+#include "campaign/batch_execute.h"
+#include "campaign/batch_manifest.h"
+#include "campaign/batch_plan.h"
+#include "campaign/batch_summary.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_claim.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
+#include "campaign/run_outcome.h"
 
 namespace tacsim::app {
 namespace {

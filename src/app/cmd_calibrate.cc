@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/run_inputs.h"
+#include "campaign/run_inputs.h"
 #include "metrics/calibration.h"
 
 namespace tacsim::app {

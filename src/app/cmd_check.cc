@@ -8,7 +8,7 @@
 #include "app/band_line.h"
 #include "app/commands.h"
 #include "app/pooled_check.h"
-#include "app/run_inputs.h"
+#include "campaign/run_inputs.h"
 #include "metrics/expect_check.h"
 
 namespace tacsim::app {

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/run_folder.h"
+#include "campaign/run_folder.h"
 #include "scenario/envelope_draw.h"
 
 namespace tacsim::app {

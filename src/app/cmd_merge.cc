@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/batch_merge.h"
-#include "app/batch_summary.h"
 #include "app/commands.h"
-#include "app/run_inputs.h"
-#include "app/sweep_results.h"
+#include "campaign/batch_merge.h"
+#include "campaign/batch_summary.h"
+#include "campaign/run_inputs.h"
+#include "campaign/sweep_results.h"
 
 namespace tacsim::app {
 namespace {

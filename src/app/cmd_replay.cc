@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/exit_status.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 #include "metrics/flight_csv.h"
 #include "metrics/metrics_json.h"
 #include "metrics/replay.h"

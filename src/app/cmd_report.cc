@@ -1,15 +1,15 @@
 // tacsim report RUN_DIR|BATCH_DIR|SWEEP_DIR [--out DIR] [--metric M] [--no-plots]
 //   [--no-calibration] [--plot-run NAME] [--python PATH] [--scripts DIR]
 // Tables in the paper's Table II layout (summary.md, summary.csv, summary.json) and the plots of
-// paper Figs. 6-10 (PNG, drawn by scripts/plot_*.py); the work is app/report_writer.h. A sweep
-// folder gets its sweep.csv, sweep.md and map instead (app/sweep_results.h).
+// paper Figs. 6-10 (PNG, drawn by scripts/plot_*.py); the work is campaign/report_writer.h. A sweep
+// folder gets its sweep.csv, sweep.md and map instead (campaign/sweep_results.h).
 #include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/exit_status.h"
-#include "app/report_writer.h"
-#include "app/sweep_results.h"
+#include "campaign/exit_status.h"
+#include "campaign/report_writer.h"
+#include "campaign/sweep_results.h"
 
 namespace tacsim::app {
 namespace {

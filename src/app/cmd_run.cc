@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/exit_status.h"
-#include "app/run_folder.h"
 #include "app/run_video.h"
 #include "app/test_switches.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_folder.h"
 #include "core/test_defect.h"
 #include "scenario/envelope.h"
 #include "scenario/scenario_io.h"

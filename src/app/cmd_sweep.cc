@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/batch_execute.h"
-#include "app/batch_summary.h"
 #include "app/commands.h"
-#include "app/exit_status.h"
-#include "app/run_claim.h"
-#include "app/run_folder.h"
-#include "app/sweep_plan.h"
-#include "app/sweep_results.h"
+#include "campaign/batch_execute.h"
+#include "campaign/batch_summary.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_claim.h"
+#include "campaign/run_folder.h"
+#include "campaign/sweep_plan.h"
+#include "campaign/sweep_results.h"
 
 namespace tacsim::app {
 namespace {

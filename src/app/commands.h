@@ -3,12 +3,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "campaign/exit_status.h"  // kExitMissionIncomplete
+
 namespace tacsim::app {
 
 void RegisterCommands(CLI::App* app);
-/// `tacsim run` / `tacsim batch`: the simulation ran (status ok) but a mission did not complete
-/// (metrics.json mission_outcome says why).
-constexpr int kExitMissionIncomplete = 4;
 
 /// Exit status of the subcommand that ran (0 ok, 1 failed check/run, 2 bad input, 3 no
 /// rendering, 4 mission not completed).

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/band_line.h"
-#include "app/run_inputs.h"
+#include "campaign/run_inputs.h"
 #include "metrics/batch_expect_check.h"
 
 namespace tacsim::app {

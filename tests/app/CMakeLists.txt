@@ -42,11 +42,11 @@ add_test(NAME app.unwritable_output_exits_1
           -DOUT=${_out}/unwritable -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unwritable_out.cmake)
 set_tests_properties(app.unwritable_output_exits_1 PROPERTIES LABELS integration TIMEOUT 300)
 
-# WriteFileAtomic and PrepareRunFolder on their own (run_folder.cc is part of the tacsim
-# executable, so it is compiled in here; nothing calls MuJoCo)
+# WriteFileAtomic and PrepareRunFolder on their own (src/campaign/run_folder.cc; nothing calls
+# MuJoCo)
 tacsim_add_test(NAME app_unit_tests
-  SOURCES run_folder_test.cc ${PROJECT_SOURCE_DIR}/src/app/run_folder.cc
-  LIBS tacsim_sim tacsim_scenario tacsim_metrics nlohmann_json::nlohmann_json
+  SOURCES run_folder_test.cc
+  LIBS tacsim_campaign
   LABELS unit)
 
 # `tacsim check` exit codes and messages (regression bands of issue 9)

@@ -3,7 +3,7 @@
 // write short (EFBIG, the way a disk filling up mid-write looks). We run as root, so no case may
 // rely on permission bits. Every failure must be an OutputError (exit status 1) naming the path
 // and the reason, and must leave neither a partial file under the final name nor the temporary.
-#include "app/run_folder.h"
+#include "campaign/run_folder.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

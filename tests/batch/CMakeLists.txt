@@ -52,9 +52,8 @@ add_test(NAME batch.killed_runner_is_taken_over
 set_tests_properties(batch.two_runners_share_one_folder batch.two_runners_share_the_paper_campaign
   batch.killed_runner_is_taken_over PROPERTIES LABELS integration TIMEOUT 300)
 
-# the claim primitive of a batch folder's runs (run_claim.cc is part of the tacsim executable, so
-# it is compiled in here; nothing calls MuJoCo)
+# the claim primitive of a batch folder's runs (src/campaign/run_claim.cc; nothing calls MuJoCo)
 tacsim_add_test(NAME batch_claim_unit_tests
-  SOURCES run_claim_test.cc ${PROJECT_SOURCE_DIR}/src/app/run_claim.cc
-  LIBS tacsim_sim tacsim_scenario tacsim_metrics nlohmann_json::nlohmann_json
+  SOURCES run_claim_test.cc
+  LIBS tacsim_campaign
   LABELS unit)

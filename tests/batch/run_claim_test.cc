@@ -1,7 +1,7 @@
-// The claim primitive of a batch folder's runs (src/app/run_claim.h): claim, a second claim
+// The claim primitive of a batch folder's runs (src/campaign/run_claim.h): claim, a second claim
 // refused while the holder lives, release, and stale claims (a dead pid on this host, a free lock
 // of another host's holder) taken over.
-#include "app/run_claim.h"
+#include "campaign/run_claim.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "app/batch_execute.h"
+#include "campaign/batch_execute.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,12 +9,12 @@
 #include <set>
 #include <thread>
 
-#include "app/batch_runner.h"
-#include "app/exit_status.h"
-#include "app/progress.h"
-#include "app/run_claim.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/batch_runner.h"
+#include "campaign/exit_status.h"
+#include "campaign/progress.h"
+#include "campaign/run_claim.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 
 namespace tacsim::app {
 namespace fs = std::filesystem;
@@ -69,7 +69,7 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   ExecuteResult result;
   result.outcomes.resize(runs.size());
   // complete runs are kept (resume); the others are (re)run from scratch, each claimed first so
-  // that another runner on the same folder never runs it too (app/run_claim.h)
+  // that another runner on the same folder never runs it too (campaign/run_claim.h)
   const ClaimFolder claims(out);
   std::vector<size_t> todo;
   std::vector<FailureStamp> stamps(runs.size());

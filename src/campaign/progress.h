@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "app/run_outcome.h"
+#include "campaign/run_outcome.h"
 
 namespace tacsim::app {
 

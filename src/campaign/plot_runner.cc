@@ -1,4 +1,4 @@
-#include "app/plot_runner.h"
+#include "campaign/plot_runner.h"
 
 #include <fcntl.h>
 #include <spawn.h>

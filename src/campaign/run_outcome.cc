@@ -1,4 +1,4 @@
-#include "app/run_outcome.h"
+#include "campaign/run_outcome.h"
 
 #include <cstring>
 #include <deque>
@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 
 namespace tacsim::app {
 namespace {

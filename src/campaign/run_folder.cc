@@ -1,4 +1,4 @@
-#include "app/run_folder.h"
+#include "campaign/run_folder.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/sweep_plan.h"
+#include "campaign/sweep_plan.h"
 
 #include <filesystem>
 #include <set>

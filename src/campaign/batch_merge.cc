@@ -1,11 +1,11 @@
-#include "app/batch_merge.h"
+#include "campaign/batch_merge.h"
 
 #include <filesystem>
 #include <map>
 #include <set>
 
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 
 namespace tacsim::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/run_inputs.h"
+#include "campaign/run_inputs.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,11 +1,11 @@
-#include "app/report_writer.h"
+#include "campaign/report_writer.h"
 
 #include <filesystem>
 #include <optional>
 
-#include "app/plot_runner.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/plot_runner.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 #include "core/rotation.h"
 #include "metrics/replay.h"
 #include "metrics/report.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_manifest.h"
-#include "app/run_outcome.h"
+#include "campaign/batch_manifest.h"
+#include "campaign/run_outcome.h"
 
 namespace tacsim::app {
 
@@ -36,8 +36,8 @@ struct ExecuteResult {
 
 /// Runs `runs` (this folder's, in plan order) into `out`: `tacsim run FILE --seed N --out
 /// out/DIR --force` with `overrides` and then each run's own overrides as `--set`. Each run is
-/// claimed first (app/run_claim.h): runs another runner on `out` holds are left to it and waited
-/// for, and their outcome is read from their folders when it has finished them; a run whose
+/// claimed first (campaign/run_claim.h): runs another runner on `out` holds are left to it and
+/// waited for, and their outcome is read from their folders when it has finished them; a run whose
 /// holder is gone (killed) is taken over. On return every run has finished, here or there.
 /// @throws OutputError when a run folder cannot be created.
 ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,

@@ -17,7 +17,7 @@ struct PlannedRun {
   std::string name;           ///< scenario name
   int64_t seed = 0;
   std::string dir;  ///< run folder name inside the batch folder: `<name>-seed<N>`
-  int point = -1;   ///< sweep point (app/sweep_plan.h); -1 in a plain batch
+  int point = -1;   ///< sweep point (campaign/sweep_plan.h); -1 in a plain batch
   std::vector<std::string> overrides;  ///< this run's own `--set` (a sweep point's axes)
 };
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_plan.h"
+#include "campaign/batch_plan.h"
 
 namespace tacsim::app {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_manifest.h"
-#include "app/run_outcome.h"
+#include "campaign/batch_manifest.h"
+#include "campaign/run_outcome.h"
 
 namespace tacsim::app {
 

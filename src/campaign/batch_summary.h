@@ -1,13 +1,13 @@
 #pragma once
 // The batch folder's summary.md, summary.csv and summary.json: the report's Table II layout
-// (app/report_writer.h, called in this process, so batch and report share one loader), plus a
+// (campaign/report_writer.h, called in this process, so batch and report share one loader), plus a
 // "batch" section listing every run that failed, including those without metrics.json that the
 // report cannot see. And the final table of `tacsim batch` / `tacsim merge` on stdout.
 
 #include <string>
 #include <vector>
 
-#include "app/run_outcome.h"
+#include "campaign/run_outcome.h"
 
 namespace tacsim::app {
 

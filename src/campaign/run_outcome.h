@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "app/batch_plan.h"
-#include "app/batch_runner.h"
+#include "campaign/batch_plan.h"
+#include "campaign/batch_runner.h"
 
 namespace tacsim::app {
 

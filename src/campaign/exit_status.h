@@ -7,6 +7,10 @@
 
 namespace tacsim::app {
 
+/// `tacsim run` / `tacsim batch`: the simulation ran (status ok) but a mission did not complete
+/// (metrics.json mission_outcome says why).
+constexpr int kExitMissionIncomplete = 4;
+
 /// 1 when results could not be written (OutputError), 2 for bad input (ScenarioError,
 /// InputError and anything else a command's set-up throws).
 int ExitCodeFor(const std::exception& error);

@@ -1,4 +1,4 @@
-#include "app/batch_plan.h"
+#include "campaign/batch_plan.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "app/run_claim.h"
+#include "campaign/run_claim.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "app/run_folder.h"
+#include "campaign/run_folder.h"
 
 namespace tacsim::app {
 namespace {

@@ -1,8 +1,8 @@
-#include "app/exit_status.h"
+#include "campaign/exit_status.h"
 
 #include <iostream>
 
-#include "app/run_folder.h"
+#include "campaign/run_folder.h"
 #include "scenario/diagnostics.h"
 
 namespace tacsim::app {

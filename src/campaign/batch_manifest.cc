@@ -1,9 +1,9 @@
-#include "app/batch_manifest.h"
+#include "campaign/batch_manifest.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "app/run_inputs.h"
+#include "campaign/run_inputs.h"
 
 namespace tacsim::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/progress.h"
+#include "campaign/progress.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "app/batch_runner.h"
+#include "campaign/batch_runner.h"
 
 #include <fcntl.h>
 #include <signal.h>

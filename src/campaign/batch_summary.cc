@@ -1,4 +1,4 @@
-#include "app/batch_summary.h"
+#include "campaign/batch_summary.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -6,9 +6,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.h"
-#include "app/report_writer.h"
-#include "app/run_folder.h"
+#include "campaign/exit_status.h"
+#include "campaign/report_writer.h"
+#include "campaign/run_folder.h"
 
 namespace tacsim::app {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_manifest.h"
+#include "campaign/batch_manifest.h"
 #include "scenario/sweep_design.h"
 #include "scenario/sweep_spec.h"
 

@@ -1,4 +1,4 @@
-#include "app/sweep_results.h"
+#include "campaign/sweep_results.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "app/plot_runner.h"
-#include "app/run_folder.h"
-#include "app/run_inputs.h"
+#include "campaign/plot_runner.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
 #include "metrics/expect_check.h"
 
 namespace tacsim::app {
