@@ -4,7 +4,7 @@
 // drifting by a degree. Args: median window (1 = off, 3 = the paper's median).
 // BM_DualBallSample: the same with estimator.fusion = dual_ball, the X13 rolling beside it and the
 // X19 slipping for the first half of every 0.2 s (the slip detector runs on every sample).
-// BM_TactileInertialStep: the tactile-inertial filter's 500 Hz step (issue 19).
+// BM_TactileInertialStep: the tactile-inertial filter's 500 Hz step.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -160,7 +160,7 @@ void BM_AttitudePairingSample(benchmark::State& state) {
 }
 BENCHMARK(BM_AttitudePairingSample)->ArgName("window_mean")->Arg(0)->Arg(1);
 
-// The tactile-inertial filter of mission.feedback: tactile (issue 19), one body-IMU step (the
+// The tactile-inertial filter of mission.feedback: tactile, one body-IMU step (the
 // 500 Hz prediction), and one step with the fixes that arrive on average with it (a wall fix
 // every 25th step, a joint fix every 20th) cycled over 100 steps. Arg 0: prediction only.
 void BM_TactileInertialStep(benchmark::State& state) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 19: wall-plane paths over the rows that fly the path, one panel per run (the first
+"""Contact-based flight: wall-plane paths over the rows that fly the path, one panel per run (the first
 --runs of them): the commanded path point p_SO_des (dashed), the true TCP (blue, in the true wall
 frame with its origin at the true TCP at t_c) and the odometry's estimate p_SO (red), titled with
 the feedback the controller flew on (mocap or tactile). A report over the mocap-fed and the

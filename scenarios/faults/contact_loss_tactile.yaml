@@ -1,5 +1,5 @@
 # scenarios/faults/contact_loss.yaml flown with mission.feedback: tactile and motion capture
-# dropped from the first contact on (issue 19). The push-off ends the contact; the vehicle flies
+# dropped from the first contact on. The push-off ends the contact; the vehicle flies
 # on the IMU alone (estimator.inertial.hold_s bounds it: 10 s), re-approaches along the wall
 # normal, regains contact 7.3 s after losing it and finishes the path. What the IMU could not see
 # stays: the fed body position ends 95 mm off the truth (the odometry alone 148 mm: it missed

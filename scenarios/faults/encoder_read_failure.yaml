@@ -1,4 +1,4 @@
-# Rotary read failures (system-spec 2.2): a failed servo read returns raw 0, which the firmware
+# Rotary read failures (the authors' joint-encoder firmware): a failed servo read returns raw 0, which the firmware
 # turns into theta = +14.59 deg (zero offset 3930) with a matching velocity spike. Drawn per joint
 # message (25 Hz) inside the window.
 name: fault_encoder_read_failure

@@ -1,4 +1,4 @@
-# Slip with the dual-ball estimator (issue 18): scenarios/faults/slip.yaml (the sensing ball X19
+# Slip with the dual-ball estimator: scenarios/faults/slip.yaml (the sensing ball X19
 # slides for half of every 0.2 s over 4 s of the path) with estimator.fusion: dual_ball. The
 # second ball (X13) keeps rolling; the slip detector compares the two every trackball sample and
 # the odometry takes the X13's increment where the X19 read clearly less. The paper estimator on

@@ -1,5 +1,5 @@
 # scenarios/faults/slip.yaml flown with mission.feedback: tactile and motion capture dropped from
-# the first contact (issue 19): the vehicle flies where the odometry believes it is. The X19 loses
+# the first contact: the vehicle flies where the odometry believes it is. The X19 loses
 # half its rolling for 4 s, the odometry reads the path short, and the controller keeps flying
 # until the odometry has the commanded length: the true TCP ends ~0.40 m beyond the commanded end
 # point (TCP tracking RMS 0.25 m, against 7 mm with the mocap feedback, where only the estimate

@@ -22,11 +22,11 @@ mission:
   alignment: false
   distance_control: false
   # without distance control only the setpoint depth behind the wall holds the contact (the
-  # authors' blind planners fly a fixed point behind the wall, system-spec 5.7): 5 cm keeps the
+  # authors' blind planners fly a fixed point behind the wall): 5 cm keeps the
   # spring compressed over the path despite the +-1 deg wall-frame error (2 cm loses it on some)
   approach_depth_m: 0.05
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
@@ -36,7 +36,7 @@ sensors:
   body_imu: {gyro_noise_density: 5.0e-5, accel_noise_density: 7.0e-4}
   mocap: {position_noise_m: 0.0003, angle_noise_deg: 0.05}
 faults:
-  # the servo read fails now and then (raw 0 -> theta +14.59 deg, system-spec 2.2), more often
+  # the servo read fails now and then (raw 0 -> theta +14.59 deg, the authors' joint-encoder firmware), more often
   # around the fast axle rotation at contact (P:246)
   - {type: encoder_read_failure, probability: 0.01}
   - {type: encoder_read_failure, start_s: 15.0, end_s: 19.0, probability: 0.1}

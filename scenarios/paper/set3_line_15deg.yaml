@@ -22,7 +22,7 @@ mission:
   alignment: true
   distance_control: true
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}

@@ -22,11 +22,11 @@ mission:
   alignment: false
   distance_control: false
   # without distance control only the setpoint depth behind the wall holds the contact (the
-  # authors' blind planners fly a fixed point behind the wall, system-spec 5.7): 5 cm keeps the
+  # authors' blind planners fly a fixed point behind the wall): 5 cm keeps the
   # spring compressed over the path despite the +-1 deg wall-frame error (2 cm loses it on some)
   approach_depth_m: 0.05
   trajectory: {type: sine, speed_mps: 0.1, length_m: 1.0, amplitude_m: 0.2, wavelength_m: 1.0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}

@@ -58,11 +58,11 @@ else()
 endif()
 
 # the paper campaign with its slip schedule: the functional-window fit finds the trackball scale
-# and sets 2-5 keep the paper's coverage (docs/batch.md "What was tuned to what")
+# and sets 2-5 keep the paper's coverage (docs/results/paper-campaign.md "What was tuned to what")
 add_test(NAME regression.paper_campaign_functional_calibration_and_coverage
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${PROJECT_SOURCE_DIR}/scenarios/paper"
-          -DOUT=${_out}/paper_campaign -DDOC_TABLE=${PROJECT_SOURCE_DIR}/docs/batch.md
-          -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DOUT=${_out}/paper_campaign -DDOC_TABLE=${PROJECT_SOURCE_DIR}/docs/results/paper-campaign.md
+          -DREADME=${PROJECT_SOURCE_DIR}/docs/results/paper-campaign.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_campaign.cmake)
 set_tests_properties(regression.paper_campaign_functional_calibration_and_coverage
   PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
