@@ -18,9 +18,9 @@ t1=$(date +%s)
 runs=$(ls -d "$out"/ref/*-seed* | wc -l)
 [ "$runs" -ge 2 ] || fail "the reference batch holds $runs runs"
 
-"$tacsim" batch "$@" -j "$jobs" --out "$out/shared" >"$out/a.log" 2>&1 &
+"$tacsim" batch "$@" -j "$jobs" --out "$out/common" >"$out/a.log" 2>&1 &
 a=$!
-"$tacsim" batch "$@" -j "$jobs" --out "$out/shared" >"$out/b.log" 2>&1 &
+"$tacsim" batch "$@" -j "$jobs" --out "$out/common" >"$out/b.log" 2>&1 &
 b=$!
 pids="$a $b"
 wait $a; ra=$?
@@ -35,10 +35,11 @@ for log in a b; do
   if grep -q "FAILED" "$out/$log.log"; then fail "runner $log lists a failed run: $(cat "$out/$log.log")"; fi
 done
 
-# the progress line of a run simulated here: "tacsim batch: [d/t] ...: DIR ok 1.2 s"; one run by
+# the progress line of a run simulated here: "tacsim batch: [d/t] ... ETA 1:05: DIR ok 1.2 s" (the ETA
+# may hold a colon, so the run is after the last ": "); one run by
 # the other runner ends in "(run by another runner)"
-sed -n 's/^tacsim batch: \[[0-9]*\/[0-9]*\][^:]*: \([^ ]*\) ok [0-9.]* s$/\1/p' "$out/a.log" >"$out/a.runs"
-sed -n 's/^tacsim batch: \[[0-9]*\/[0-9]*\][^:]*: \([^ ]*\) ok [0-9.]* s$/\1/p' "$out/b.log" >"$out/b.runs"
+sed -n 's/^tacsim batch: \[[0-9]*\/[0-9]*\].*: \([^ ]*\) ok [0-9.]* s$/\1/p' "$out/a.log" >"$out/a.runs"
+sed -n 's/^tacsim batch: \[[0-9]*\/[0-9]*\].*: \([^ ]*\) ok [0-9.]* s$/\1/p' "$out/b.log" >"$out/b.runs"
 na=$(wc -l <"$out/a.runs"); nb=$(wc -l <"$out/b.runs")
 [ $((na + nb)) -eq "$runs" ] ||
   fail "$na + $nb runs simulated, expected $runs in all: $(cat "$out/a.log" "$out/b.log")"
@@ -52,15 +53,15 @@ grep -q "($na run now, $nb by another runner, 0 skipped)" "$out/a.log" ||
 grep -q "($nb run now, $na by another runner, 0 skipped)" "$out/b.log" ||
   [ "$na" -eq 0 ] || fail "runner B's final line: $(tail -3 "$out/b.log")"
 [ "$na" -gt 0 ] && [ "$nb" -gt 0 ] || fail "one runner ran everything ($na / $nb): no sharing seen"
-[ "$(ls "$out"/shared/*/metrics.json | wc -l)" -eq "$runs" ] || fail "not every run is complete"
+[ "$(ls "$out"/common/*/metrics.json | wc -l)" -eq "$runs" ] || fail "not every run is complete"
 
 for f in summary.json summary.csv summary.md; do
-  cmp -s "$out/ref/$f" "$out/shared/$f" || fail "$f differs: $(diff "$out/ref/$f" "$out/shared/$f")"
+  cmp -s "$out/ref/$f" "$out/common/$f" || fail "$f differs: $(diff "$out/ref/$f" "$out/common/$f")"
 done
 # no claim is left behind
-left=$(ls "$out/shared/.claims" | grep -v '\.lock$')
+left=$(ls "$out/common/.claims" | grep -v '\.lock$')
 [ -z "$left" ] || fail "claims left behind: $left"
 # and a resume afterwards skips everything
-"$tacsim" batch "$@" -j "$jobs" --out "$out/shared" >"$out/c.log" 2>&1 || fail "resume: $(cat "$out/c.log")"
+"$tacsim" batch "$@" -j "$jobs" --out "$out/common" >"$out/c.log" 2>&1 || fail "resume: $(cat "$out/c.log")"
 grep -q "$runs complete before (skipped), 0 to run" "$out/c.log" || fail "resume: $(cat "$out/c.log")"
 echo "two runners: $na + $nb of $runs runs, reference $((t1 - t0)) s, both runners $((t2 - t1)) s"
