@@ -6,6 +6,7 @@ python3-numpy are enough.
 """
 import argparse
 import csv
+import os
 
 import matplotlib
 
@@ -29,8 +30,9 @@ def floats(values):
     return np.array([float(v) for v in values], dtype=float)
 
 
-def save(fig, path):
-    fig.tight_layout()
+def save(fig, path, rect=None):
+    """Writes the PNG (dpi 120); `rect`: the tight-layout box, leaving room for a figure legend."""
+    fig.tight_layout(rect=rect)
     fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
 
@@ -41,6 +43,102 @@ def empty_figure(path, text):
     ax.text(0.5, 0.5, text, ha="center", va="center")
     ax.set_axis_off()
     save(fig, path)
+
+
+# A percentile band or a median is drawn only where at least this many runs contribute (fewer:
+# the runs are drawn one by one, or the station is left out); every figure shows the count.
+MIN_RUNS = 5
+# A run is set apart (drawn thin grey, named in the legend, out of the bands) when its contact
+# phase failed: less than this fraction of its contact-phase rows in contact ...
+MIN_CONTACT_FRACTION = 0.8
+# ... or its true path is more than this factor longer (or shorter) than its group's median
+PATH_LENGTH_FACTOR = 1.5
+
+
+def read_runs(data_path, name="figure_runs.csv"):
+    """The per-run table written beside the figure data (plots/data/figure_runs.csv): a dict
+    run -> row (strings), empty when the file is missing (an older report)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(data_path)), name)
+    if not os.path.exists(path):
+        return {}
+    table = read_csv(path)
+    return {run: {k: table[k][i] for k in table} for i, run in enumerate(table.get("run", []))}
+
+
+def set_apart(runs):
+    """Runs to draw apart from the bands: {run: reason}. `runs` as read_runs returns it."""
+    apart = {}
+    groups = {}
+    for run, row in runs.items():
+        groups.setdefault(row.get("group", ""), []).append(float(row["path_true_m"]))
+    for run, row in runs.items():
+        contact = float(row.get("contact_fraction", 1.0))
+        true_m = float(row["path_true_m"])
+        median = float(np.median(groups[row.get("group", "")]))
+        if contact < MIN_CONTACT_FRACTION:
+            apart[run] = f"in contact {contact * 100:.0f} % of the phase"
+        elif median > 0 and not (1 / PATH_LENGTH_FACTOR <= true_m / median <= PATH_LENGTH_FACTOR):
+            apart[run] = f"true path {true_m:.2f} m vs median {median:.2f} m"
+    return apart
+
+
+def short_run(name):
+    """set1_line_0deg-seed105 -> set1 seed105"""
+    head, _, seed = name.partition("-")
+    return f"{head.split('_')[0]} {seed}" if seed else name
+
+
+def apart_label(apart):
+    """Legend text naming the set-apart runs."""
+    names = ", ".join(short_run(r) for r in sorted(apart))
+    return f"set apart ({len(apart)}): {names}"
+
+
+def resample_runs(run, s, values, grid):
+    """Each run's value at the grid points of its (non-decreasing) path parameter s: the first
+    sample at or after each grid point within the run's range, NaN beyond it.
+    Returns a (runs, len(grid)) array per name in `values` and the run names."""
+    names = list(dict.fromkeys(run))
+    run = np.asarray(run)
+    out = {key: np.full((len(names), len(grid)), np.nan) for key in values}
+    for k, name in enumerate(names):
+        sel = run == name
+        s_run = s[sel]
+        idx = np.searchsorted(s_run, grid, side="left")
+        ok = (idx < len(s_run)) & (grid <= s_run.max() + 1e-9)
+        for key, v in values.items():
+            out[key][k, ok] = v[sel][idx[ok]]
+    return out, names
+
+
+def run_percentiles(matrix, quantiles=(10, 25, 50, 75, 90), min_runs=None):
+    """Percentiles over runs (rows) per column where at least min_runs (MIN_RUNS) runs have a
+    value, NaN elsewhere; returns (dict q -> array, count per column)."""
+    min_runs = MIN_RUNS if min_runs is None else min_runs
+    count = np.sum(~np.isnan(matrix), axis=0)
+    stats = {q: np.full(matrix.shape[1], np.nan) for q in quantiles}
+    for c in np.nonzero(count >= min_runs)[0]:
+        column = matrix[~np.isnan(matrix[:, c]), c]
+        for q in quantiles:
+            stats[q][c] = np.percentile(column, q)
+    return stats, count
+
+
+def count_axis(ax, x, count, total, xlabel=None, step=True):
+    """A thin axis of the runs contributing per station, with the MIN_RUNS line."""
+    if step:
+        ax.step(x, count, where="mid", color="0.3", linewidth=1.0)
+    else:
+        ax.plot(x, count, ".", color="0.3", markersize=3)
+    ax.axhline(MIN_RUNS, color="r", linestyle=":", linewidth=0.8)
+    ax.set_ylim(0, max(total, MIN_RUNS) * 1.15 + 0.5)
+    ax.set_ylabel("runs", fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.grid(True, linewidth=0.3)
+    ax.text(0.99, 0.92, f"bands need >= {MIN_RUNS} runs (red)", transform=ax.transAxes,
+            ha="right", va="top", fontsize=7, color="r")
+    if xlabel:
+        ax.set_xlabel(xlabel)
 
 
 def percentile_bands(x, y, bin_width):
@@ -59,16 +157,17 @@ def percentile_bands(x, y, bin_width):
     return np.array(centres), {q: np.array(v) for q, v in stats.items()}
 
 
-def figure_args(doc, add_options=None):
+def figure_args(doc, add_options=None, argv=None):
     """The command line every plot takes: the data CSV, the output PNG and --title, plus the
-    script's own options (`add_options(parser)`); a wrong command line exits 2 with `doc`."""
+    script's own options (`add_options(parser)`); a wrong command line exits 2 with `doc`.
+    `argv` None: sys.argv (a script run alone); plot_report.py passes each figure's own."""
     parser = argparse.ArgumentParser(usage=doc)
     parser.add_argument("data")
     parser.add_argument("out")
     parser.add_argument("--title", default="")
     if add_options is not None:
         add_options(parser)
-    return parser.parse_args()
+    return parser.parse_args(argv)
 
 
 def load_or_placeholder(args, key, text):

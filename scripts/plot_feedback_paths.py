@@ -12,8 +12,8 @@ import sys
 from plot_common import figure_args, floats, load_or_placeholder, plt, save
 
 
-def main():
-    args = figure_args(__doc__, lambda p: p.add_argument("--runs", type=int, default=4))
+def main(argv=None):
+    args = figure_args(__doc__, lambda p: p.add_argument("--runs", type=int, default=4), argv)
     data = load_or_placeholder(args, "run", "no path flown")
     if data is None:
         return 0

@@ -20,8 +20,8 @@ def add_options(parser):
     parser.add_argument("--every-s", type=float, default=3.0)
 
 
-def main():
-    args = figure_args(__doc__, add_options)
+def main(argv=None):
+    args = figure_args(__doc__, add_options, argv)
     data = load_or_placeholder(args, "t_s", "no contact phase")
     if data is None:
         return 0

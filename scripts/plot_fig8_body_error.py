@@ -1,33 +1,77 @@
 #!/usr/bin/env python3
 """Paper Fig. 8: Cartesian error of the UAV body position in the wall frame, per component,
-against the true distance travelled: median (line), 25-75 % and 10-90 % bands over all runs.
+along the nominal (commanded) path's arc length: each run is sampled every 0.02 m of it, and the
+median (line), 25-75 % and 10-90 % bands are taken over the runs at each point, only where at
+least MIN_RUNS runs reach it (plot_common.py); the bottom axis counts them. Runs whose contact
+phase failed or whose true path length is an outlier (plot_common.set_apart) are drawn apart as
+thin grey lines, named in the legend. Beyond the last point of MIN_RUNS runs the remaining runs
+are drawn one by one (thin blue).
 
 usage: plot_fig8_body_error.py fig8_body_error.csv out.png
 """
 import sys
 
-from plot_common import figure_args, floats, load_or_placeholder, percentile_bands, plt, save
+import numpy as np
+
+from plot_common import (MIN_RUNS, apart_label, count_axis, figure_args, floats,
+                         load_or_placeholder, plt, read_runs, resample_runs, run_percentiles,
+                         save, set_apart)
+
+STEP_M = 0.02
 
 
-def main():
-    args = figure_args(__doc__)
+def main(argv=None):
+    args = figure_args(__doc__, argv=argv)
     data = load_or_placeholder(args, "run", "no contact phase")
     if data is None:
         return 0
-    s = floats(data["s_m"])
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
-    for ax, key, label in zip(axes, ("ex_m", "ey_m", "ez_m"), ("x", "y", "z")):
-        centres, q = percentile_bands(s, floats(data[key]), 0.05)
-        if len(centres):
-            ax.fill_between(centres, q[10], q[90], color="tab:blue", alpha=0.2, label="10-90 %")
-            ax.fill_between(centres, q[25], q[75], color="tab:blue", alpha=0.4, label="25-75 %")
-            ax.plot(centres, q[50], "k-", label="median")
+    run = np.array(data["run"])
+    nominal = "s_nominal_m" in data
+    s = floats(data["s_nominal_m" if nominal else "s_m"])
+    keys = ("ex_m", "ey_m", "ez_m")
+    values = {k: floats(data[k]) for k in keys}
+    apart = set_apart(read_runs(args.data))
+    pooled = ~np.isin(run, list(apart))
+    grid = np.arange(0.0, (s[pooled].max() if np.any(pooled) else 0.0) + STEP_M, STEP_M)
+    matrices, names = resample_runs(run[pooled], s[pooled], {k: v[pooled] for k, v in values.items()},
+                                    grid)
+    fig, axes = plt.subplots(4, 1, figsize=(8, 8.2), sharex=True,
+                             gridspec_kw={"height_ratios": [3, 3, 3, 1.2]})
+    for ax, key, label in zip(axes, keys, ("x", "y", "z")):
+        q, count = run_percentiles(matrices[key])
+        ax.fill_between(grid, q[10], q[90], color="tab:blue", alpha=0.2,
+                        label=f"10-90 % over the runs")
+        ax.fill_between(grid, q[25], q[75], color="tab:blue", alpha=0.4, label="25-75 %")
+        ax.plot(grid, q[50], "k-", label="median")
+        few = count < MIN_RUNS
+        if np.any(few & (count > 0)):
+            for k in range(len(names)):
+                y = np.where(few, matrices[key][k], np.nan)
+                ax.plot(grid, y, "-", color="tab:blue", linewidth=0.6)
+            ax.plot([], [], "-", color="tab:blue", linewidth=0.6,
+                    label=f"single runs where < {MIN_RUNS} reach")
+        for r in apart:
+            sel = run == r
+            ax.plot(s[sel], values[key][sel], "-", color="0.6", linewidth=0.6)
+        if apart:
+            ax.plot([], [], "-", color="0.6", linewidth=0.6, label=apart_label(apart))
         ax.axhline(0.0, color="k", linewidth=0.5)
         ax.set_ylabel(f"e_{label} [m]")
         ax.grid(True, linewidth=0.3)
-    axes[0].legend(fontsize=8, loc="upper left")
-    axes[0].set_title(f"body error p_SB,est - p_SB,true ({len(set(data['run']))} runs)")
-    axes[-1].set_xlabel("true distance travelled on the wall [m]")
+        # the axis follows the pooled runs; a set-apart run beyond it is clipped
+        lo = np.nanmin([np.nanmin(matrices[key]), 0.0]) if np.any(~np.isnan(matrices[key])) else -0.01
+        hi = np.nanmax([np.nanmax(matrices[key]), 0.0]) if np.any(~np.isnan(matrices[key])) else 0.01
+        pad = 0.1 * max(hi - lo, 1e-3)
+        ax.set_ylim(lo - pad, hi + pad)
+    _, count = run_percentiles(matrices["ex_m"])
+    count_axis(axes[3], grid, count, len(names),
+               xlabel="nominal arc length along the commanded path [m]" if nominal
+               else "true distance travelled on the wall [m]")
+    axes[0].legend(fontsize=7, loc="upper left")
+    axes[0].set_title(f"body error p_SB,est - p_SB,true: bands over {len(names)} runs "
+                      f"({len(apart)} set apart)")
+    if len(grid):
+        axes[3].set_xlim(0.0, grid[-1])
     save(fig, args.out)
     return 0
 

@@ -1,42 +1,88 @@
 #!/usr/bin/env python3
 """Paper Fig. 9: yaw of the UAV gamma_WB and of the wall gamma_WS (motion capture) and the
 revolute joint theta over time for one run, with t_c, the alignment time and the theta band.
+Marked on both time axes: the fault windows of the run (events.csv fault_start/fault_stop, shaded
+per fault type) and every failed rotary read (the encoder_read_failed column: red crosses on
+theta, red ticks along the bottom of the yaw axis), so the theta spikes they cause read as such.
 
 usage: plot_fig9_yaw.py fig9_yaw.csv out.png [--title T] [--t-contact S] [--t-aligned S]
-                        [--band-deg D]
+                        [--band-deg D] [--events events.csv]
 """
+import csv
+import os
+import re
 import sys
 
+import numpy as np
+
 from plot_common import figure_args, floats, grid_and_legend, load_or_placeholder, plt, save
+
+FAULT_COLOURS = {"encoder_read_failure": "tab:red", "slip": "tab:orange"}
 
 
 def add_options(parser):
     parser.add_argument("--t-contact", type=float, default=None)
     parser.add_argument("--t-aligned", type=float, default=None)
     parser.add_argument("--band-deg", type=float, default=None)
+    parser.add_argument("--events", default=None)
 
 
-def main():
-    args = figure_args(__doc__, add_options)
+def fault_windows(path, t_end):
+    """[(type, start, stop)] from an events.csv; a window still open at the end stops at t_end."""
+    if not path or not os.path.exists(path):
+        return []
+    open_windows, windows = {}, []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            match = re.match(r"faults\[(\d+)\] (\S+)", row.get("detail") or "")
+            if not match:
+                continue
+            key, kind = match.group(1), match.group(2)
+            if row["type"] == "fault_start":
+                open_windows[key] = (kind, float(row["t_s"]))
+            elif row["type"] == "fault_stop" and key in open_windows:
+                kind, start = open_windows.pop(key)
+                windows.append((kind, start, float(row["t_s"])))
+    windows += [(kind, start, t_end) for kind, start in open_windows.values()]
+    return sorted(windows, key=lambda w: w[1])
+
+
+def main(argv=None):
+    args = figure_args(__doc__, add_options, argv)
     data = load_or_placeholder(args, "t_s", "no data")
     if data is None:
         return 0
     t = floats(data["t_s"])
+    theta = floats(data["theta_deg"])
+    failed = np.array([v == "1" for v in data.get("encoder_read_failed", ["0"] * len(t))])
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     ax1.plot(t, floats(data["yaw_WB_deg"]), label="UAV yaw gamma_WB")
     ax1.plot(t, floats(data["yaw_WS_deg"]), "--", label="wall yaw gamma_WS")
     ax1.set_ylabel("yaw [deg]")
-    ax2.plot(t, floats(data["theta_deg"]), color="tab:green", label="revolute joint theta")
+    ax2.plot(t, theta, color="tab:green", label="revolute joint theta")
+    if np.any(failed):
+        ax2.plot(t[failed], theta[failed], "x", color="r", markersize=5,
+                 label=f"failed encoder read ({int(np.sum(failed))})")
+        ax1.plot(t[failed], np.zeros(int(np.sum(failed))), "|", color="r", markersize=8,
+                 transform=ax1.get_xaxis_transform(), label="failed encoder read")
     if args.band_deg is not None:
         for sign in (1, -1):
             ax2.axhline(sign * args.band_deg, color="r", linestyle=":", linewidth=0.8)
     ax2.set_ylabel("theta [deg]")
     ax2.set_xlabel("t [s]")
+    windows = [w for w in fault_windows(args.events, t[-1]) if w[2] >= t[0] and w[1] <= t[-1]]
     for ax in (ax1, ax2):
+        labelled = set()
+        for kind, start, stop in windows:
+            colour = FAULT_COLOURS.get(kind, "tab:purple")
+            ax.axvspan(max(start, t[0]), min(stop, t[-1]), color=colour, alpha=0.08,
+                       label=None if kind in labelled else f"{kind} window")
+            labelled.add(kind)
         for value, label, style in ((args.t_contact, "t_c", "k:"), (args.t_aligned, "aligned", "m:")):
             if value is not None:
                 ax.axvline(value, color=style[0], linestyle=":", linewidth=1.0, label=label)
-    grid_and_legend((ax1, ax2))
+        ax.set_xlim(t[0], t[-1])
+    grid_and_legend((ax1, ax2), loc="best")
     ax1.set_title(f"alignment: {args.title}")
     save(fig, args.out)
     return 0
