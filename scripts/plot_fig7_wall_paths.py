@@ -79,6 +79,7 @@ def main(argv=None):
             beyond = np.array([counts[stations.index(s)] < MIN_RUNS for s in station[sel]])
             if np.any(beyond):
                 ax.plot(ex[sel][beyond], ez[sel][beyond], ".", color="tab:blue", markersize=2)
+                ax.plot(tx[sel][beyond], tz[sel][beyond], ".", color="k", markersize=1.5)
         for r in apart:
             sel = in_group & (run == r)
             if np.any(sel):
@@ -89,7 +90,7 @@ def main(argv=None):
         ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:red", alpha=0.35, label="25-75 %"))
         ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:green", alpha=0.35, label="10-90 %"))
         if any(np.array(counts) < MIN_RUNS):
-            ax.plot([], [], ".", color="tab:blue", label=f"estimates at stations of < {MIN_RUNS} runs")
+            ax.plot([], [], ".", color="tab:blue", label=f"single runs at stations of < {MIN_RUNS} runs (estimate blue, truth black)")
         in_this = [r for r in apart if r in group_runs]
         if in_this:
             ax.plot([], [], "-", color="0.55", linewidth=0.8,

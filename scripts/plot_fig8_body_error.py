@@ -40,7 +40,7 @@ def main(argv=None):
     for ax, key, label in zip(axes, keys, ("x", "y", "z")):
         q, count = run_percentiles(matrices[key])
         ax.fill_between(grid, q[10], q[90], color="tab:blue", alpha=0.2,
-                        label=f"10-90 % over the runs")
+                        label=f"10-90 % over the {len(names)} pooled runs")
         ax.fill_between(grid, q[25], q[75], color="tab:blue", alpha=0.4, label="25-75 %")
         ax.plot(grid, q[50], "k-", label="median")
         few = count < MIN_RUNS

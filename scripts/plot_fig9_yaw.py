@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Paper Fig. 9: yaw of the UAV gamma_WB and of the wall gamma_WS (motion capture) and the
 revolute joint theta over time for one run, with t_c, the alignment time and the theta band.
-Marked on both time axes: the fault windows of the run (events.csv fault_start/fault_stop, shaded
-per fault type) and every failed rotary read (the encoder_read_failed column: red crosses on
+Marked on both time axes: the fault windows of the run (events.csv fault_start/fault_stop: one
+bar per fault along the top of the axis, coloured by type, so a whole-flight window does not hide
+the others) and every failed rotary read (the encoder_read_failed column: red crosses on
 theta, red ticks along the bottom of the yaw axis), so the theta spikes they cause read as such.
 
 usage: plot_fig9_yaw.py fig9_yaw.csv out.png [--title T] [--t-contact S] [--t-aligned S]
@@ -28,7 +29,8 @@ def add_options(parser):
 
 
 def fault_windows(path, t_end):
-    """[(type, start, stop)] from an events.csv; a window still open at the end stops at t_end."""
+    """[(index, type, start, stop)] from an events.csv; a window still open at the end stops at
+    t_end."""
     if not path or not os.path.exists(path):
         return []
     open_windows, windows = {}, []
@@ -42,9 +44,9 @@ def fault_windows(path, t_end):
                 open_windows[key] = (kind, float(row["t_s"]))
             elif row["type"] == "fault_stop" and key in open_windows:
                 kind, start = open_windows.pop(key)
-                windows.append((kind, start, float(row["t_s"])))
-    windows += [(kind, start, t_end) for kind, start in open_windows.values()]
-    return sorted(windows, key=lambda w: w[1])
+                windows.append((int(key), kind, start, float(row["t_s"])))
+    windows += [(int(key), kind, start, t_end) for key, (kind, start) in open_windows.items()]
+    return sorted(windows)
 
 
 def main(argv=None):
@@ -70,13 +72,19 @@ def main(argv=None):
             ax2.axhline(sign * args.band_deg, color="r", linestyle=":", linewidth=0.8)
     ax2.set_ylabel("theta [deg]")
     ax2.set_xlabel("t [s]")
-    windows = [w for w in fault_windows(args.events, t[-1]) if w[2] >= t[0] and w[1] <= t[-1]]
+    windows = [w for w in fault_windows(args.events, t[-1]) if w[3] >= t[0] and w[2] <= t[-1]]
+    rows = sorted({w[0] for w in windows})
     for ax in (ax1, ax2):
+        if rows:  # room above the data for the bars
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, hi + (hi - lo) * 0.035 * (len(rows) + 1) / (1 - 0.035 * (len(rows) + 1)))
         labelled = set()
-        for kind, start, stop in windows:
+        for index, kind, start, stop in windows:
             colour = FAULT_COLOURS.get(kind, "tab:purple")
-            ax.axvspan(max(start, t[0]), min(stop, t[-1]), color=colour, alpha=0.08,
-                       label=None if kind in labelled else f"{kind} window")
+            y = 0.985 - 0.03 * rows.index(index)
+            ax.plot([max(start, t[0]), min(stop, t[-1])], [y, y], "-", color=colour, linewidth=3,
+                    alpha=0.7, solid_capstyle="butt", transform=ax.get_xaxis_transform(),
+                    label=None if kind in labelled else f"{kind} window (faults[i], top bars)")
             labelled.add(kind)
         for value, label, style in ((args.t_contact, "t_c", "k:"), (args.t_aligned, "aligned", "m:")):
             if value is not None:
