@@ -41,8 +41,10 @@ def main(argv=None):
         ax.plot(x[-1], y[-1], "x", color=colour)
     if None not in (args.wall_x, args.wall_y, args.wall_yaw_deg):
         direction = np.array([np.cos(np.radians(args.wall_yaw_deg)), np.sin(np.radians(args.wall_yaw_deg))])
-        span = max(np.ptp(tx), np.ptp(ty), 0.5)
-        ends = np.array([args.wall_x, args.wall_y]) + np.outer([-span, span], direction)
+        # the stretch of the wall the flight covers (the body's path projected on it), +-0.2 m
+        along = (tx - args.wall_x) * direction[0] + (ty - args.wall_y) * direction[1]
+        ends = np.array([args.wall_x, args.wall_y]) + np.outer(
+            [min(along.min(), 0.0) - 0.2, max(along.max(), 0.0) + 0.2], direction)
         ax.plot(ends[:, 0], ends[:, 1], color="tab:brown", linewidth=3, alpha=0.6, label="wall")
     ax.set_xlabel("x_W [m]")
     ax.set_ylabel("y_W [m]")

@@ -64,6 +64,14 @@ def main(argv=None):
         pad = 0.1 * max(hi - lo, 1e-3)
         ax.set_ylim(lo - pad, hi + pad)
     _, count = run_percentiles(matrices["ex_m"])
+    # where runs end (a shorter path shape), the pool changes: marked on every axis
+    for c in np.nonzero(np.diff(count) != 0)[0]:
+        if count[c + 1] == 0 or abs(int(count[c + 1]) - int(count[c])) < 2:
+            continue
+        for ax in axes:
+            ax.axvline(grid[c + 1], color="0.4", linestyle="--", linewidth=0.7)
+        axes[3].annotate(f"{count[c]} -> {count[c + 1]} runs", (grid[c + 1], count[c + 1]),
+                         xytext=(3, 4), textcoords="offset points", fontsize=7)
     count_axis(axes[3], grid, count, len(names),
                xlabel="nominal arc length along the commanded path [m]" if nominal
                else "true distance travelled on the wall [m]")

@@ -57,7 +57,7 @@ def main(argv=None):
     t = floats(data["t_s"])
     theta = floats(data["theta_deg"])
     failed = np.array([v == "1" for v in data.get("encoder_read_failed", ["0"] * len(t))])
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     ax1.plot(t, floats(data["yaw_WB_deg"]), label="UAV yaw gamma_WB")
     ax1.plot(t, floats(data["yaw_WS_deg"]), "--", label="wall yaw gamma_WS")
     ax1.set_ylabel("yaw [deg]")
@@ -84,13 +84,14 @@ def main(argv=None):
             y = 0.985 - 0.03 * rows.index(index)
             ax.plot([max(start, t[0]), min(stop, t[-1])], [y, y], "-", color=colour, linewidth=3,
                     alpha=0.7, solid_capstyle="butt", transform=ax.get_xaxis_transform(),
-                    label=None if kind in labelled else f"{kind} window (faults[i], top bars)")
+                    label=None if kind in labelled else f"{kind} window (bars)")
             labelled.add(kind)
         for value, label, style in ((args.t_contact, "t_c", "k:"), (args.t_aligned, "aligned", "m:")):
             if value is not None:
                 ax.axvline(value, color=style[0], linestyle=":", linewidth=1.0, label=label)
         ax.set_xlim(t[0], t[-1])
-    grid_and_legend((ax1, ax2), loc="best")
+    ax2.plot([], [], "r:", linewidth=0.8, label="theta band")
+    grid_and_legend((ax1, ax2), loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax1.set_title(f"alignment: {args.title}")
     save(fig, args.out)
     return 0

@@ -85,4 +85,34 @@ bool PlotRunner::Run(const std::string& script, const std::vector<std::string>& 
   return true;
 }
 
+bool PlotRunner::RunAll(const std::vector<std::vector<std::string>>& commands) {
+  if (commands.empty()) return true;
+  if (!Available()) return false;
+  std::error_code error;
+  const fs::path all = fs::path(scripts_dir_) / "plot_report.py";
+  if (!fs::exists(all, error)) {  // an older scripts folder: one interpreter per figure
+    std::string failed;
+    for (const std::vector<std::string>& command : commands) {
+      if (!Run(command[0], {command.begin() + 1, command.end()})) {
+        failed += (failed.empty() ? "" : "; ") + error_;
+      }
+    }
+    error_ = failed;
+    return failed.empty();
+  }
+  // plot_report.py --figure SCRIPT ARGS... --figure SCRIPT ARGS...
+  std::vector<std::string> argv = {python_, all.string()};
+  for (const std::vector<std::string>& command : commands) {
+    argv.push_back("--figure");
+    argv.insert(argv.end(), command.begin(), command.end());
+  }
+  const int status = RunProcess(argv, false);
+  if (status != 0) {
+    error_ = "plot_report.py failed (exit status " + std::to_string(status) +
+             "; the figures it names on stderr are missing)";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace tacsim::app

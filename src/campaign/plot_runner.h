@@ -23,6 +23,11 @@ class PlotRunner {
   /// Runs `python scripts_dir/script args...`; false (reason in error()) on failure.
   bool Run(const std::string& script, const std::vector<std::string>& args);
 
+  /// Runs every command {script, args...} in one interpreter (scripts_dir/plot_report.py), else,
+  /// for a scripts folder without it, one interpreter per command; false (reason in error())
+  /// when any failed.
+  bool RunAll(const std::vector<std::vector<std::string>>& commands);
+
   const std::string& python() const { return python_; }
   const std::string& scripts_dir() const { return scripts_dir_; }
 

@@ -1,5 +1,6 @@
 #include "campaign/report_writer.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
@@ -191,6 +192,21 @@ bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& score
   return true;
 }
 
+// the Fig 9 marks of a failed rotary read: raw 0 reads theta = -zero * resolution, the zero
+// taken at take-off on the ground (the hinge's rest-angle jitter and the read noise move it)
+metrics::EncoderFailureMark EncoderFailures(const Scenario& scenario) {
+  metrics::EncoderFailureMark mark;
+  for (size_t i = 0; i < scenario.faults.size() && i < 32; ++i) {
+    if (scenario.faults[i].type == "encoder_read_failure") mark.fault_mask |= 1u << i;
+  }
+  const sensors::EncoderParams& encoder = scenario.sensors.encoders;
+  const double resolution = 2.0 * kPi / std::max(1, encoder.rotary_counts_per_rev);
+  mark.theta_rad = WrapAngle(-encoder.rotary_zero_offset_counts * resolution);
+  mark.tolerance_rad = scenario.randomize.hinge_rest_deg * kDegToRad +
+                       (4.0 * encoder.rotary_noise_counts + 2.0) * resolution;
+  return mark;
+}
+
 // the plot data, and the PNGs when asked; returns the PNG folder, empty when none were drawn
 std::string WriteFigures(const ReportRequest& request, const fs::path& out,
                          const std::vector<metrics::ReportRun>& runs,
@@ -239,13 +255,16 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
   WriteFileAtomic(jobs[1].data, metrics::Fig7StationsCsv(figure_runs));
   WriteFileAtomic(jobs[2].data, metrics::Fig8BodyErrorCsv(figure_runs));
   WriteFileAtomic(jobs[3].data, metrics::FeedbackPathsCsv(figure_runs));
+  // the runs of Figs 7 and 8 (path lengths, contact), read beside their data by the scripts
+  WriteFileAtomic((data / "figure_runs.csv").string(), metrics::FigureRunsCsv(figure_runs));
   if (!scored.empty()) {
     const ScoredRun& run = scored[chosen];
     const std::string label = runs[run.report_index].dir;
     Job fig9{"plot_fig9_yaw.py", (data / "fig9_yaw.csv").string(), "fig9_yaw.png", {}};
     Job fig10{
         "plot_fig10_top_view.py", (data / "fig10_top_view.csv").string(), "fig10_top_view.png", {}};
-    WriteFileAtomic(fig9.data, metrics::Fig9YawCsv(run.loaded.rows, run.loaded.phase));
+    WriteFileAtomic(fig9.data, metrics::Fig9YawCsv(run.loaded.rows, run.loaded.phase, 5.0,
+                                                    EncoderFailures(run.loaded.scenario)));
     WriteFileAtomic(fig10.data, metrics::Fig10TopViewCsv(run.samples));
     fig9.extra = {"--title", label, "--t-contact", Str(1e-6 * run.loaded.phase.t_contact_us)};
     if (run.loaded.phase.t_aligned_us >= 0) {
@@ -254,6 +273,11 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
     }
     fig9.extra.push_back("--band-deg");
     fig9.extra.push_back(Str(run.loaded.scenario.mission.align_band_deg));
+    const fs::path events = fs::path(run.loaded.dir) / "events.csv";
+    if (fs::exists(events, error)) {  // the fault windows, marked on the time axes
+      fig9.extra.push_back("--events");
+      fig9.extra.push_back(events.string());
+    }
     fig10.extra = {"--title",        label,
                    "--wall-x",       Str(run.samples.frame.p_WS.x()),
                    "--wall-y",       Str(run.samples.frame.p_WS.y()),
@@ -269,11 +293,14 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
     return {};
   }
   const fs::path png = out / "plots";
+  std::vector<std::vector<std::string>> commands;
   for (const Job& job : jobs) {
-    std::vector<std::string> args = {job.data, (png / job.png).string()};
-    args.insert(args.end(), job.extra.begin(), job.extra.end());
-    if (!plots.Run(job.script, args)) warnings << who << ": warning: " << plots.error() << "\n";
+    std::vector<std::string> command = {job.script, job.data, (png / job.png).string()};
+    command.insert(command.end(), job.extra.begin(), job.extra.end());
+    commands.push_back(std::move(command));
   }
+  // every figure in one interpreter (plot_report.py), else one per script
+  if (!plots.RunAll(commands)) warnings << who << ": warning: " << plots.error() << "\n";
   return png.string();
 }
 
