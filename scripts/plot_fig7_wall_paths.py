@@ -85,10 +85,12 @@ def main(argv=None):
             if np.any(sel):
                 ax.plot(ex[sel], ez[sel], "-", color="0.55", linewidth=0.8)
                 ax.plot(tx[sel], tz[sel], ":", color="0.55", linewidth=0.8)
-        ax.plot(mean_x, mean_z, "k-", linewidth=1.5, label=f"ground truth (mean of the pooled runs)")
-        ax.plot([], [], "b+", label="median estimate")
-        ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:red", alpha=0.35, label="25-75 %"))
-        ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:green", alpha=0.35, label="10-90 %"))
+        if drawn:
+            ax.plot(mean_x, mean_z, "k-", linewidth=1.5, label="ground truth (mean of the pooled runs)")
+        if drawn:
+            ax.plot([], [], "b+", label="median estimate")
+            ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:red", alpha=0.35, label="25-75 %"))
+            ax.add_patch(Ellipse((0, 0), 0, 0, color="tab:green", alpha=0.35, label="10-90 %"))
         if any(np.array(counts) < MIN_RUNS):
             ax.plot([], [], ".", color="tab:blue", label=f"single runs at stations of < {MIN_RUNS} runs (estimate blue, truth black)")
         in_this = [r for r in apart if r in group_runs]

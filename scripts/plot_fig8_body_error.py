@@ -39,10 +39,11 @@ def main(argv=None):
                              gridspec_kw={"height_ratios": [3, 3, 3, 1.2]})
     for ax, key, label in zip(axes, keys, ("x", "y", "z")):
         q, count = run_percentiles(matrices[key])
-        ax.fill_between(grid, q[10], q[90], color="tab:blue", alpha=0.2,
-                        label=f"10-90 % over the {len(names)} pooled runs")
-        ax.fill_between(grid, q[25], q[75], color="tab:blue", alpha=0.4, label="25-75 %")
-        ax.plot(grid, q[50], "k-", label="median")
+        if np.any(count >= MIN_RUNS):
+            ax.fill_between(grid, q[10], q[90], color="tab:blue", alpha=0.2,
+                            label=f"10-90 % over the runs at each point (count below)")
+            ax.fill_between(grid, q[25], q[75], color="tab:blue", alpha=0.4, label="25-75 %")
+            ax.plot(grid, q[50], "k-", label="median")
         few = count < MIN_RUNS
         if np.any(few & (count > 0)):
             for k in range(len(names)):
@@ -76,8 +77,10 @@ def main(argv=None):
                xlabel="nominal arc length along the commanded path [m]" if nominal
                else "true distance travelled on the wall [m]")
     axes[0].legend(fontsize=7, loc="upper left")
-    axes[0].set_title(f"body error p_SB,est - p_SB,true: bands over {len(names)} runs "
-                      f"({len(apart)} set apart)")
+    pooled_text = (f"bands pool up to {int(count.max())} runs" if np.any(count >= MIN_RUNS)
+                   else f"no bands: {len(names)} runs, fewer than {MIN_RUNS}")
+    axes[0].set_title(f"body error p_SB,est - p_SB,true: {pooled_text} ({len(apart)} set apart)",
+                      fontsize=11)
     if len(grid):
         axes[3].set_xlim(0.0, grid[-1])
     save(fig, args.out)
