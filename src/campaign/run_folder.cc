@@ -97,7 +97,8 @@ metrics::PhaseTimes PhaseOf(const sim::RunResult& result) {
 metrics::RunMetrics ScoreRun(const sim::RunResult& result, const Scenario& scenario) {
   metrics::RunMetrics m = metrics::ComputeRunMetrics(
       result.log, PhaseOf(result), scenario.estimator.geometry, metrics::MetricsConfig{});
-  if (scenario.estimator.fusion == "dual_ball") {
+  if (ValueOf(estimator::kFusionModes, scenario.estimator.fusion) ==
+      estimator::FusionMode::kDualBall) {
     m.has_slip_detection = true;
     m.slip_detection = metrics::ScoreSlipDetection(result.log, PhaseOf(result));
   }

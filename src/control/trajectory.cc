@@ -45,26 +45,10 @@ double SineArcLength(double amplitude, double wavelength, double length) {
 }  // namespace
 
 std::optional<TrajectoryType> ParseTrajectoryType(const std::string& name) {
-  if (name == "line") return TrajectoryType::kLine;
-  if (name == "sine") return TrajectoryType::kSine;
-  if (name == "circle") return TrajectoryType::kCircle;
-  if (name == "rectangle") return TrajectoryType::kRectangle;
-  return std::nullopt;
+  return ValueOf(kTrajectoryTypes, name);
 }
 
-const char* ToString(TrajectoryType type) {
-  switch (type) {
-    case TrajectoryType::kLine:
-      return "line";
-    case TrajectoryType::kSine:
-      return "sine";
-    case TrajectoryType::kCircle:
-      return "circle";
-    case TrajectoryType::kRectangle:
-      return "rectangle";
-  }
-  return "?";
-}
+const char* ToString(TrajectoryType type) { return NameOf(kTrajectoryTypes, type); }
 
 WallTrajectory::WallTrajectory(const TrajectoryParams& params) {
   const std::string error = CheckTrajectoryParams(params);

@@ -4,16 +4,27 @@
 // at t = 0 and holds its end point once finished.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 
 #include "control/mission_params.h"
+#include "core/named_values.h"
 
 namespace tacsim::control {
 
 enum class TrajectoryType { kLine, kSine, kCircle, kRectangle };
 
-/// "line" | "sine" | "circle" | "rectangle"; nullopt for anything else.
+/// `mission.trajectory.type` names (the shapes are described at WallTrajectory).
+inline constexpr std::array<NamedValue<TrajectoryType>, 4> kTrajectoryTypes = {{
+    {TrajectoryType::kLine, "line", "straight at direction_deg"},
+    {TrajectoryType::kSine, "sine", "sine wave along +x_S"},
+    {TrajectoryType::kCircle, "circle", "one turn from the top of the circle"},
+    {TrajectoryType::kRectangle, "rectangle", "length_m by height_m, corners 1-2-3-4"},
+}};
+static_assert(RowsAreIndexed(kTrajectoryTypes), "kTrajectoryTypes: one row per TrajectoryType");
+
+/// A name of kTrajectoryTypes; nullopt for anything else.
 std::optional<TrajectoryType> ParseTrajectoryType(const std::string& name);
 const char* ToString(TrajectoryType type);
 

@@ -1,12 +1,42 @@
 #pragma once
 // Tactile odometry parameters (the scenario's `estimator:` section).
 
+#include <array>
 #include <string>
 
 #include "core/kinematics.h"
+#include "core/named_values.h"
 #include "estimator/tactile_inertial_params.h"
 
 namespace tacsim::estimator {
+
+// Name tables (core/named_values.h) of the enum-like strings below: the scenario validation,
+// `tacsim keys` and the code that interprets the strings read these rows. The docs are those
+// `tacsim keys` shows after each name.
+
+/// `estimator.tilt_source`: the attitude of phi and theta_IMU in eq 1.
+enum class TiltSourceMode { kEeImu, kBodyImu };
+inline constexpr std::array<NamedValue<TiltSourceMode>, 2> kTiltSources = {{
+    {TiltSourceMode::kEeImu, "ee_imu", "paper"},
+    {TiltSourceMode::kBodyImu, "body_imu", ""},
+}};
+static_assert(RowsAreIndexed(kTiltSources), "kTiltSources: one row per TiltSourceMode");
+
+/// `estimator.attitude_pairing`: the EE attitude paired with a trackball increment in eqs 3-4.
+enum class AttitudePairing { kHeld, kWindowMean };
+inline constexpr std::array<NamedValue<AttitudePairing>, 2> kAttitudePairings = {{
+    {AttitudePairing::kHeld, "held", "paper, the latest sample"},
+    {AttitudePairing::kWindowMean, "window_mean", "the mean since the previous trackball sample"},
+}};
+static_assert(RowsAreIndexed(kAttitudePairings), "kAttitudePairings: one row per AttitudePairing");
+
+/// `estimator.fusion`: the odometry source.
+enum class FusionMode { kNone, kDualBall };
+inline constexpr std::array<NamedValue<FusionMode>, 2> kFusionModes = {{
+    {FusionMode::kNone, "none", "paper, X19 only"},
+    {FusionMode::kDualBall, "dual_ball", "X19 and X13 with slip detection"},
+}};
+static_assert(RowsAreIndexed(kFusionModes), "kFusionModes: one row per FusionMode");
 
 struct EstimatorParams {
   double k_scale = 1.0;         ///< k = k_scale * pi * D / N (paper calibrated 1.04)
@@ -72,17 +102,18 @@ struct EstimatorParams {
              "median)");
     a->Visit("ik_use_tilt", &ik_use_tilt,
              "eq 5 rotates the arm by the full R_SB of eq 1 (true, paper) or by Rz(-theta) only");
-    a->Visit("tilt_source", &tilt_source,
-             "attitude source of phi and theta_IMU in eq 1: ee_imu (paper) | body_imu");
+    static const std::string kTiltSourceDoc =
+        "attitude source of phi and theta_IMU in eq 1: " + JoinNamesWithDocs(kTiltSources);
+    static const std::string kAttitudePairingDoc =
+        "EE attitude paired with a trackball increment in eqs 3-4: " +
+        JoinNamesWithDocs(kAttitudePairings);
+    static const std::string kFusionDoc = "odometry source: " + JoinNamesWithDocs(kFusionModes);
+    a->Visit("tilt_source", &tilt_source, kTiltSourceDoc.c_str());
     a->Visit("tilt_compensation", &tilt_compensation,
              "project the ball travel onto the wall plane with the EE IMU roll and pitch (true) "
              "or take the sensor axes as the wall's (false, paper)");
-    a->Visit("attitude_pairing", &attitude_pairing,
-             "EE attitude paired with a trackball increment in eqs 3-4: held (paper, the latest "
-             "sample) | window_mean (the mean since the previous trackball sample)");
-    a->Visit("fusion", &fusion,
-             "odometry source: none (paper, X19 only) | dual_ball (X19 and X13 with slip "
-             "detection)");
+    a->Visit("attitude_pairing", &attitude_pairing, kAttitudePairingDoc.c_str());
+    a->Visit("fusion", &fusion, kFusionDoc.c_str());
     a->Visit("second_ball_diameter_m", &second_ball_diameter_m,
              "X13 diameter assumed onboard [m] (unset: sensors.trackball.second_ball_diameter_m)");
     a->Visit("second_counts_per_rev", &second_counts_per_rev,

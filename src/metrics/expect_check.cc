@@ -211,9 +211,7 @@ bool IsKnownExpectMetric(const std::string& metric) {
 }
 
 const std::vector<std::string>& MissionOutcomeNames() {
-  static const std::vector<std::string> kNames = {"completed",        "approach_timeout",
-                                                  "align_timeout",    "recovery_failed",
-                                                  "duration_elapsed", "sim_failed"};
+  static const std::vector<std::string> kNames = NamesOf(kMissionOutcomes);
   return kNames;
 }
 

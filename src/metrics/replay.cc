@@ -20,15 +20,18 @@ std::vector<LogRow> ReplayEstimator(const std::vector<LogRow>& rows,
                                     const std::vector<ContactTransition>& transitions,
                                     std::string* warning) {
   estimator::EstimatorParams effective = params;
-  if (effective.tilt_source == "body_imu") {
-    effective.tilt_source = "ee_imu";
+  using estimator::kTiltSources;
+  if (ValueOf(kTiltSources, effective.tilt_source) == estimator::TiltSourceMode::kBodyImu) {
+    effective.tilt_source = NameOf(kTiltSources, estimator::TiltSourceMode::kEeImu);
     if (warning != nullptr) {
       *warning =
           "estimator.tilt_source is body_imu but log.csv holds no body attitude: eq 1 uses the EE "
           "attitude in this replay, so p_SB differs from the flown estimate";
     }
   }
-  if (effective.attitude_pairing == "window_mean" && warning != nullptr) {
+  if (ValueOf(estimator::kAttitudePairings, effective.attitude_pairing) ==
+          estimator::AttitudePairing::kWindowMean &&
+      warning != nullptr) {
     if (!warning->empty()) *warning += "; ";
     *warning +=
         "estimator.attitude_pairing is window_mean but log.csv holds one EE attitude per "

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "control/named_choices.h"
 #include "control/trajectory.h"
 
 namespace tacsim {
@@ -27,15 +29,16 @@ void CheckRange(const std::string& key, double value, const Range& range, const 
 void CheckTrajectory(const control::TrajectoryParams& t, const OperatingEnvelope& e,
                      std::vector<std::string>* out) {
   const std::string key = "mission.trajectory.";
-  if (t.type == "line") {
+  const std::optional<control::TrajectoryType> type = control::ParseTrajectoryType(t.type);
+  if (type == control::TrajectoryType::kLine) {
     CheckRange(key + "length_m", t.length_m, e.line_length_m, "line", out);
-  } else if (t.type == "sine") {
+  } else if (type == control::TrajectoryType::kSine) {
     CheckRange(key + "length_m", t.length_m, e.sine_length_m, "sine", out);
     CheckRange(key + "amplitude_m", t.amplitude_m, e.sine_amplitude_m, "sine", out);
     CheckRange(key + "wavelength_m", t.wavelength_m, e.sine_wavelength_m, "sine", out);
-  } else if (t.type == "circle") {
+  } else if (type == control::TrajectoryType::kCircle) {
     CheckRange(key + "radius_m", t.radius_m, e.circle_radius_m, "circle", out);
-  } else if (t.type == "rectangle") {
+  } else if (type == control::TrajectoryType::kRectangle) {
     CheckRange(key + "length_m", t.length_m, e.rectangle_length_m, "rectangle", out);
     CheckRange(key + "height_m", t.height_m, e.rectangle_height_m, "rectangle", out);
   }
@@ -93,7 +96,9 @@ double EstimateAlignment_s(const Scenario& s) {
   if (!m.alignment || !(m.align_rate_dps > 0.0)) return 0.0;
   // a nominal approach heading flies the take-off jitter out before the wall
   const double heading_jitter_deg =
-      m.approach_heading == "takeoff" ? std::abs(s.randomize.initial_yaw_deg) : 0.0;
+      control::ParseApproachHeading(m.approach_heading) == control::ApproachHeading::kTakeoff
+          ? std::abs(s.randomize.initial_yaw_deg)
+          : 0.0;
   const double misalignment_deg = std::abs(WallYawRelativeToTakeoff_deg(s)) +
                                   std::abs(s.randomize.wall_yaw_deg) + heading_jitter_deg;
   return std::max(0.0, misalignment_deg - m.align_gate_deg) / m.align_rate_dps;

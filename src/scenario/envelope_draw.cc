@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/trajectory.h"
 #include "core/rng.h"
 #include "scenario/envelope.h"
 #include "scenario/yaml_format.h"
@@ -23,8 +24,10 @@ double DrawLog(RandomStream* rng, const Range& range) {
 }
 
 void DrawTrajectory(RandomStream* rng, const OperatingEnvelope& e, control::TrajectoryParams* t) {
-  static const char* const kTypes[] = {"line", "sine", "circle", "rectangle"};
-  t->type = kTypes[static_cast<int>(rng->Uniform(0.0, 4.0)) % 4];
+  constexpr int kTypeCount = static_cast<int>(control::kTrajectoryTypes.size());
+  const control::TrajectoryType type =
+      control::kTrajectoryTypes[static_cast<int>(rng->Uniform(0.0, kTypeCount)) % kTypeCount].value;
+  t->type = control::ToString(type);
   t->speed_mps = DrawLog(rng, e.speed_mps);
   // every size is drawn, so a draw's other values do not depend on its type
   const double line_length = Draw(rng, e.line_length_m);
@@ -35,14 +38,14 @@ void DrawTrajectory(RandomStream* rng, const OperatingEnvelope& e, control::Traj
   const double radius = Draw(rng, e.circle_radius_m);
   const double rect_length = Draw(rng, e.rectangle_length_m);
   const double rect_height = Draw(rng, e.rectangle_height_m);
-  if (t->type == "line") {
+  if (type == control::TrajectoryType::kLine) {
     t->length_m = line_length;
     t->direction_deg = std::round(direction);
-  } else if (t->type == "sine") {
+  } else if (type == control::TrajectoryType::kSine) {
     t->length_m = sine_length;
     t->amplitude_m = amplitude;
     t->wavelength_m = wavelength;
-  } else if (t->type == "circle") {
+  } else if (type == control::TrajectoryType::kCircle) {
     t->radius_m = radius;
   } else {
     t->length_m = rect_length;

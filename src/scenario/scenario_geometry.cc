@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "control/trajectory.h"
 #include "core/rotation.h"
 
 namespace tacsim {
@@ -47,19 +49,20 @@ double ContactOffsetAlongWall_m(const Scenario& scenario) {
 PathExtent TrajectoryExtent(const control::TrajectoryParams& trajectory) {
   PathExtent extent;
   const double length_m = trajectory.length_m;
-  if (trajectory.type == "line") {
+  const std::optional<control::TrajectoryType> type = control::ParseTrajectoryType(trajectory.type);
+  if (type == control::TrajectoryType::kLine) {
     const double direction_rad = trajectory.direction_deg * kDegToRad;
     const double x_end = length_m * std::cos(direction_rad);
     const double z_end = length_m * std::sin(direction_rad);
     extent = {std::min(0.0, x_end), std::max(0.0, x_end), std::min(0.0, z_end),
               std::max(0.0, z_end)};
-  } else if (trajectory.type == "sine") {
+  } else if (type == control::TrajectoryType::kSine) {
     const double amplitude_m = std::abs(trajectory.amplitude_m);
     extent = {std::min(0.0, length_m), std::max(0.0, length_m), -amplitude_m, amplitude_m};
-  } else if (trajectory.type == "circle") {
+  } else if (type == control::TrajectoryType::kCircle) {
     const double radius_m = std::abs(trajectory.radius_m);
     extent = {-radius_m, radius_m, -2.0 * radius_m, 0.0};
-  } else if (trajectory.type == "rectangle") {
+  } else if (type == control::TrajectoryType::kRectangle) {
     extent = {std::min(0.0, length_m), std::max(0.0, length_m), std::min(0.0, trajectory.height_m),
               std::max(0.0, trajectory.height_m)};
   }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "control/trajectory.h"
 #include "core/time.h"
 #include "metrics/batch_expect_check.h"
 #include "metrics/expect_check.h"
@@ -97,15 +99,20 @@ class Checker {
     }
   }
 
-  // a string that must be one of `valid`
-  void OneOf(const std::string& key_path, const std::string& value, const char* what,
-             const std::vector<std::string>& valid) {
+  // a string that must be a name of `choice`'s table (key_path: where it is, e.g. faults[2].type)
+  void OneOf(const std::string& key_path, const std::string& value, const ChoiceKey& choice) {
+    const std::vector<std::string>& valid = choice.names;
     if (std::find(valid.begin(), valid.end(), value) != valid.end()) return;
-    std::string message =
-        "unknown " + std::string(what) + " '" + value + "'; valid values: " + JoinWords(valid);
+    std::string message = "unknown " + std::string(choice.what) + " '" + value +
+                          "'; valid values: " + JoinWords(valid);
     const std::string suggestion = ClosestMatch(value, valid);
     if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
     Error(key_path, std::move(message));
+  }
+
+  // a key of ChoiceKeys() at its own path
+  void OneOf(const char* key_path, const std::string& value) {
+    OneOf(key_path, value, ChoiceKeyOf(key_path));
   }
 
  private:
@@ -139,7 +146,7 @@ void CheckTopLevel(const Scenario& s, Checker* c) {
   }
   c->Positive("duration_s", s.duration_s);
   if (s.trials < 1) c->Error("trials", "must be >= 1, got " + std::to_string(s.trials));
-  if (!s.paper_set.empty()) c->OneOf("paper_set", s.paper_set, "paper set", PaperSets());
+  if (!s.paper_set.empty()) c->OneOf("paper_set", s.paper_set);
 }
 
 // returns whether the physics rate is usable for the divisibility checks
@@ -185,8 +192,7 @@ void CheckVehicle(const Scenario& s, Checker* c) {
   c->Positive("vehicle.rotor_max_thrust_n", v.rotor_max_thrust_n);
   c->Positive("end_effector.spring_stiffness_npm", s.end_effector.spring_stiffness_npm);
   c->Positive("end_effector.stroke_m", s.end_effector.stroke_m);
-  c->OneOf("end_effector.ball_bearing_model", s.end_effector.ball_bearing_model, "bearing model",
-           BearingModels());
+  c->OneOf("end_effector.ball_bearing_model", s.end_effector.ball_bearing_model);
   c->Positive("end_effector.ball_bearing_smoothing_radps",
               s.end_effector.ball_bearing_smoothing_radps);
 }
@@ -229,9 +235,9 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   }
   c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
   c->Positive("estimator.counts_per_rev", e.counts_per_rev);
-  c->OneOf("estimator.fusion", e.fusion, "fusion mode", FusionModes());
-  c->OneOf("estimator.attitude_pairing", e.attitude_pairing, "attitude pairing",
-           AttitudePairings());
+  c->OneOf("estimator.tilt_source", e.tilt_source);
+  c->OneOf("estimator.fusion", e.fusion);
+  c->OneOf("estimator.attitude_pairing", e.attitude_pairing);
   const estimator::TactileInertialParams& in = e.inertial;
   c->NonNegative("estimator.inertial.accel_noise_mps2_per_sqrthz", in.accel_noise_mps2_per_sqrthz);
   c->NonNegative("estimator.inertial.accel_bias_walk_mps3_per_sqrthz",
@@ -258,7 +264,8 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
 
 void CheckMission(const Scenario& s, Checker* c) {
   const control::MissionParams& m = s.mission;
-  c->OneOf("mission.feedback", m.feedback, "feedback mode", FeedbackModes());
+  c->OneOf("mission.feedback", m.feedback);
+  c->OneOf("mission.approach_heading", m.approach_heading);
   c->Positive("mission.takeoff_altitude_m", m.takeoff_altitude_m);
   c->Positive("mission.approach_speed_mps", m.approach_speed_mps);
   if (s.end_effector.stroke_m > 0.0 &&
@@ -269,17 +276,21 @@ void CheckMission(const Scenario& s, Checker* c) {
   }
 
   const control::TrajectoryParams& t = m.trajectory;
-  c->OneOf("mission.trajectory.type", t.type, "trajectory type", TrajectoryTypes());
+  c->OneOf("mission.trajectory.type", t.type);
+  const std::optional<control::TrajectoryType> type = control::ParseTrajectoryType(t.type);
   c->Positive("mission.trajectory.speed_mps", t.speed_mps);
-  if (t.type == "line" || t.type == "sine" || t.type == "rectangle") {
+  if (type == control::TrajectoryType::kLine || type == control::TrajectoryType::kSine ||
+      type == control::TrajectoryType::kRectangle) {
     c->Positive("mission.trajectory.length_m", t.length_m);
   }
-  if (t.type == "sine") {
+  if (type == control::TrajectoryType::kSine) {
     c->NonNegative("mission.trajectory.amplitude_m", t.amplitude_m);
     c->Positive("mission.trajectory.wavelength_m", t.wavelength_m);
   }
-  if (t.type == "circle") c->Positive("mission.trajectory.radius_m", t.radius_m);
-  if (t.type == "rectangle") c->Positive("mission.trajectory.height_m", t.height_m);
+  if (type == control::TrajectoryType::kCircle)
+    c->Positive("mission.trajectory.radius_m", t.radius_m);
+  if (type == control::TrajectoryType::kRectangle)
+    c->Positive("mission.trajectory.height_m", t.height_m);
 
   const control::FlightControlParams& f = s.flight_control;
   if (!(f.max_tilt_deg > 0.0 && f.max_tilt_deg < 90.0)) {
@@ -302,14 +313,15 @@ void CheckFaults(const Scenario& s, Checker* c) {
   for (size_t i = 0; i < s.faults.size(); ++i) {
     const faults::FaultSpec& f = s.faults[i];
     const std::string prefix = "faults[" + std::to_string(i) + "]";
+    const ChoiceKey& types = ChoiceKeyOf("faults[].type");
     if (f.type.empty()) {
       c->ErrorNear(prefix + ".type", prefix,
-                   "missing fault type; valid values: " + JoinWords(FaultTypes()));
+                   "missing fault type; valid values: " + JoinWords(types.names));
     } else {
-      c->OneOf(prefix + ".type", f.type, "fault type", FaultTypes());
+      c->OneOf(prefix + ".type", f.type, types);
     }
-    c->OneOf(prefix + ".anchor", f.anchor, "fault anchor", FaultAnchors());
-    c->OneOf(prefix + ".ball", f.ball, "fault ball", FaultBalls());
+    c->OneOf(prefix + ".anchor", f.anchor, ChoiceKeyOf("faults[].anchor"));
+    c->OneOf(prefix + ".ball", f.ball, ChoiceKeyOf("faults[].ball"));
     c->NonNegative(prefix + ".start_s", f.start_s);
     if (f.end_s >= 0.0 && f.start_s >= 0.0 && !(f.end_s > f.start_s)) {
       c->Error({prefix + ".end_s", prefix + ".start_s", prefix},
@@ -393,10 +405,12 @@ void CheckExpect(const Scenario& s, Checker* c) {
 }
 
 // the trajectory key that sets the path's extent (where a path that leaves the wall is shown)
-std::string TrajectorySizeKey(const std::string& type, bool leaves_vertically) {
-  if (type == "circle") return "mission.trajectory.radius_m";
-  if (type == "sine" && leaves_vertically) return "mission.trajectory.amplitude_m";
-  if (type == "rectangle" && leaves_vertically) return "mission.trajectory.height_m";
+std::string TrajectorySizeKey(control::TrajectoryType type, bool leaves_vertically) {
+  if (type == control::TrajectoryType::kCircle) return "mission.trajectory.radius_m";
+  if (type == control::TrajectoryType::kSine && leaves_vertically)
+    return "mission.trajectory.amplitude_m";
+  if (type == control::TrajectoryType::kRectangle && leaves_vertically)
+    return "mission.trajectory.height_m";
   return "mission.trajectory.length_m";
 }
 
@@ -439,8 +453,8 @@ void CheckWorldSetup(const Scenario& s, Checker* c) {
   }
 
   const control::TrajectoryParams& t = s.mission.trajectory;
-  const auto& types = TrajectoryTypes();
-  if (std::find(types.begin(), types.end(), t.type) == types.end()) return;
+  const std::optional<control::TrajectoryType> type = control::ParseTrajectoryType(t.type);
+  if (!type) return;
   const PathExtent path = TrajectoryExtent(t);
   const double x_min = contact_x_m + path.x_min_m;
   const double x_max = contact_x_m + path.x_max_m;
@@ -449,7 +463,7 @@ void CheckWorldSetup(const Scenario& s, Checker* c) {
   if (x_min < -half_width_m - kSlack_m || x_max > half_width_m + kSlack_m || z_min < -kSlack_m ||
       z_max > wall.height_m + kSlack_m) {
     const bool leaves_vertically = z_min < 0.0 || z_max > wall.height_m;
-    const std::string size_key = TrajectorySizeKey(t.type, leaves_vertically);
+    const std::string size_key = TrajectorySizeKey(*type, leaves_vertically);
     c->Error({size_key, "mission.trajectory.type", "mission.trajectory", "wall.width_m",
               "wall.height_m", "mission.takeoff_altitude_m"},
              "the " + t.type + " path leaves the wall: starting at the contact point (x " +

@@ -11,5 +11,6 @@ tacsim_add_test(NAME scenario_unit_tests
     hardware_mirror_test.cc
     envelope_test.cc
     sweep_test.cc
+    named_values_test.cc
   LIBS tacsim_scenario
   LABELS unit)
