@@ -48,27 +48,33 @@ class ContactDetector {
   /// One planner tick at t_us with the latest samples. Returns the edge that happened, if any.
   ContactEvent Update(int64_t t_us, const JointSample& joint, const TrackballSample& trackball);
 
-  ContactPhase phase() const { return phase_; }
-  bool in_contact() const { return phase_ == ContactPhase::kInContact; }
+  ContactPhase phase() const { return s_.phase; }
+  bool in_contact() const { return s_.phase == ContactPhase::kInContact; }
   /// The paper's contact condition at the last Update.
-  bool condition() const { return condition_; }
+  bool condition() const { return s_.condition; }
   /// Trackball displacement since Reset at the last Update [m].
-  double trackball_displacement_m() const { return trackball_displacement_m_; }
+  double trackball_displacement_m() const { return s_.trackball_displacement_m; }
 
  private:
+  /// Everything Reset clears; Reset assigns State{} and then the trackball origin.
+  struct State {
+    ContactPhase phase = ContactPhase::kSearching;
+    int64_t counts_x0 = 0;
+    int64_t counts_z0 = 0;
+    int64_t last_counts_x = 0;
+    int64_t last_counts_z = 0;
+    bool condition = false;
+    double trackball_displacement_m = 0.0;
+    int64_t condition_since_us = -1;  ///< start of the current true streak, -1 = none
+    int64_t last_evidence_us = 0;     ///< last tick with |d| or trackball motion
+  };
+
+  // configuration and the hold times derived from it [us]
   ContactDetectorParams params_;
   int64_t hold_us_ = 0;
   int64_t lost_us_ = 0;
   int64_t regain_hold_us_ = 0;
-  ContactPhase phase_ = ContactPhase::kSearching;
-  int64_t counts_x0_ = 0;
-  int64_t counts_z0_ = 0;
-  int64_t last_counts_x_ = 0;
-  int64_t last_counts_z_ = 0;
-  bool condition_ = false;
-  double trackball_displacement_m_ = 0.0;
-  int64_t condition_since_us_ = -1;  ///< start of the current true streak, -1 = none
-  int64_t last_evidence_us_ = 0;     ///< last tick with |d| or trackball motion
+  State s_;
 };
 
 }  // namespace tacsim::control

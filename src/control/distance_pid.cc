@@ -19,46 +19,37 @@ DistancePidParams DistancePidParams::FromMission(const MissionParams& mission) {
   return p;
 }
 
-void DistancePid::Reset() {
-  d_m_ = 0.0;
-  have_sample_ = false;
-  last_t_us_ = 0;
-  velocity_mps_[0] = velocity_mps_[1] = 0.0;
-  velocity_count_ = 0;
-  integral_ms_ = 0.0;
-  error_m_ = 0.0;
-  offset_m_ = 0.0;
-}
+void DistancePid::Reset() { s_ = State{}; }
 
 void DistancePid::ObserveJoint(const JointSample& joint) {
-  d_m_ = joint.d_m;
-  if (have_sample_ && joint.t_us == last_t_us_) return;
-  have_sample_ = true;
-  last_t_us_ = joint.t_us;
-  velocity_mps_[1] = velocity_mps_[0];
-  velocity_mps_[0] = joint.d_vel_mps;
-  velocity_count_ = std::min(velocity_count_ + 1, 2);
+  s_.d_m = joint.d_m;
+  if (s_.have_sample && joint.t_us == s_.last_t_us) return;
+  s_.have_sample = true;
+  s_.last_t_us = joint.t_us;
+  s_.velocity_mps[1] = s_.velocity_mps[0];
+  s_.velocity_mps[0] = joint.d_vel_mps;
+  s_.velocity_count = std::min(s_.velocity_count + 1, 2);
 }
 
 double DistancePid::mean_velocity_mps() const {
-  if (velocity_count_ == 0) return 0.0;
-  if (velocity_count_ == 1) return velocity_mps_[0];
-  return 0.5 * (velocity_mps_[0] + velocity_mps_[1]);
+  if (s_.velocity_count == 0) return 0.0;
+  if (s_.velocity_count == 1) return s_.velocity_mps[0];
+  return 0.5 * (s_.velocity_mps[0] + s_.velocity_mps[1]);
 }
 
 double DistancePid::Update() {
-  error_m_ = d_m_ - params_.d_setpoint_m;
-  integral_ms_ += error_m_ * params_.period_s;
+  s_.error_m = s_.d_m - params_.d_setpoint_m;
+  s_.integral_ms += s_.error_m * params_.period_s;
   if (params_.ki > 0.0) {
     const double bound = params_.integral_limit_m / params_.ki;
-    integral_ms_ = std::clamp(integral_ms_, -bound, bound);
+    s_.integral_ms = std::clamp(s_.integral_ms, -bound, bound);
   }
-  const double proportional_integral = params_.kp * error_m_ + params_.ki * integral_ms_;
+  const double proportional_integral = params_.kp * s_.error_m + params_.ki * s_.integral_ms;
   double sign = params_.compat_sign ? 1.0 : -1.0;
   if (core::TestDefectActive(core::TestDefect::kDistancePidSign)) sign = -sign;
   const double u = sign * proportional_integral - params_.kd * mean_velocity_mps();
-  offset_m_ = std::clamp(u, -params_.output_limit_m, params_.output_limit_m);
-  return offset_m_;
+  s_.offset_m = std::clamp(u, -params_.output_limit_m, params_.output_limit_m);
+  return s_.offset_m;
 }
 
 }  // namespace tacsim::control

@@ -46,23 +46,28 @@ class DistancePid {
   double Update();
 
   /// Offset along +y_S from the last Update [m] (held between updates).
-  double offset_m() const { return offset_m_; }
-  double error_m() const { return error_m_; }
+  double offset_m() const { return s_.offset_m; }
+  double error_m() const { return s_.error_m; }
   /// Ki * I [m] (within +-integral_limit_m).
-  double integral_term_m() const { return params_.ki * integral_ms_; }
+  double integral_term_m() const { return params_.ki * s_.integral_ms; }
   /// Mean of the last two joint-velocity samples [m/s].
   double mean_velocity_mps() const;
 
  private:
+  /// Everything Reset clears; Reset assigns State{}.
+  struct State {
+    double d_m = 0.0;
+    bool have_sample = false;
+    int64_t last_t_us = 0;
+    double velocity_mps[2] = {0.0, 0.0};  ///< newest first
+    int velocity_count = 0;
+    double integral_ms = 0.0;  ///< integral of e [m s]
+    double error_m = 0.0;
+    double offset_m = 0.0;
+  };
+
   DistancePidParams params_;
-  double d_m_ = 0.0;
-  bool have_sample_ = false;
-  int64_t last_t_us_ = 0;
-  double velocity_mps_[2] = {0.0, 0.0};  ///< newest first
-  int velocity_count_ = 0;
-  double integral_ms_ = 0.0;  ///< integral of e [m s]
-  double error_m_ = 0.0;
-  double offset_m_ = 0.0;
+  State s_;
 };
 
 }  // namespace tacsim::control

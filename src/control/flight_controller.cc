@@ -35,15 +35,7 @@ FlightController::FlightController(const FlightControlParams& params, const Airf
       airframe_(airframe),
       mixer_(airframe.rotors, airframe.torque_coeff_m, airframe.max_thrust_n) {}
 
-void FlightController::Reset() {
-  velocity_integral_.setZero();
-  rate_integral_.setZero();
-  previous_rate_error_.setZero();
-  rate_setpoint_B_.setZero();
-  torque_B_.setZero();
-  attitude_setpoint_ = AttitudeSetpoint();
-  has_attitude_setpoint_ = false;
-}
+void FlightController::Reset() { s_ = State{}; }
 
 void FlightController::UpdatePosition(const VehicleState& state, const PositionSetpoint& setpoint,
                                       double dt_s) {
@@ -57,9 +49,9 @@ void FlightController::UpdatePosition(const VehicleState& state, const PositionS
   v_sp_W.z() = std::clamp(v_sp_W.z(), -params_.max_speed_z_mps, params_.max_speed_z_mps);
 
   const Eigen::Vector3d v_error_W = v_sp_W - state.v_WB_W;
-  velocity_integral_ =
-      Clamp(velocity_integral_ + vel_i.cwiseProduct(v_error_W) * dt_s, params_.vel_i_limit_mps2);
-  const Eigen::Vector3d a_sp_W = vel_p.cwiseProduct(v_error_W) + velocity_integral_;
+  s_.velocity_integral =
+      Clamp(s_.velocity_integral + vel_i.cwiseProduct(v_error_W) * dt_s, params_.vel_i_limit_mps2);
+  const Eigen::Vector3d a_sp_W = vel_p.cwiseProduct(v_error_W) + s_.velocity_integral;
 
   // thrust vector with a tilt limit: keep the vertical part, shorten the horizontal part
   Eigen::Vector3d f_W = airframe_.mass_kg * (a_sp_W + Eigen::Vector3d(0, 0, kGravity_mps2));
@@ -68,22 +60,22 @@ void FlightController::UpdatePosition(const VehicleState& state, const PositionS
   const double horizontal = f_W.head<2>().norm();
   if (horizontal > max_horizontal) f_W.head<2>() *= max_horizontal / horizontal;
 
-  attitude_setpoint_.q_WB = AttitudeFromThrustAndYaw(f_W, setpoint.yaw_rad);
+  s_.attitude_setpoint.q_WB = AttitudeFromThrustAndYaw(f_W, setpoint.yaw_rad);
   // collective along the current body z (PX4): no extra thrust while the attitude catches up
   const Eigen::Vector3d z_B_W = state.q_WB * Eigen::Vector3d::UnitZ();
-  attitude_setpoint_.thrust_n = std::max(0.0, f_W.dot(z_B_W));
-  has_attitude_setpoint_ = true;
+  s_.attitude_setpoint.thrust_n = std::max(0.0, f_W.dot(z_B_W));
+  s_.has_attitude_setpoint = true;
 }
 
 RotorCommand FlightController::UpdateAttitude(const VehicleState& state, double dt_s) {
-  if (!has_attitude_setpoint_) return Idle();
+  if (!s_.has_attitude_setpoint) return Idle();
   const Eigen::Vector3d att_p = ToVector(params_.att_p);
   const Eigen::Vector3d rate_p = ToVector(params_.rate_p);
   const Eigen::Vector3d rate_i = ToVector(params_.rate_i);
   const Eigen::Vector3d rate_d = ToVector(params_.rate_d);
 
   // attitude error in B (shortest rotation) -> rate setpoint
-  Eigen::Quaterniond q_error = state.q_WB.conjugate() * attitude_setpoint_.q_WB;
+  Eigen::Quaterniond q_error = state.q_WB.conjugate() * s_.attitude_setpoint.q_WB;
   if (q_error.w() < 0) q_error.coeffs() *= -1.0;
   Eigen::Vector3d rate_sp_B = 2.0 * att_p.cwiseProduct(q_error.vec());
   const double max_rp = params_.max_rate_rp_dps * kDegToRad;
@@ -91,18 +83,18 @@ RotorCommand FlightController::UpdateAttitude(const VehicleState& state, double 
   rate_sp_B.x() = std::clamp(rate_sp_B.x(), -max_rp, max_rp);
   rate_sp_B.y() = std::clamp(rate_sp_B.y(), -max_rp, max_rp);
   rate_sp_B.z() = std::clamp(rate_sp_B.z(), -max_yaw, max_yaw);
-  rate_setpoint_B_ = rate_sp_B;
+  s_.rate_setpoint_B = rate_sp_B;
 
   // rate PID as angular acceleration, times the inertia, plus gyroscopic compensation
   const Eigen::Vector3d rate_error = rate_sp_B - state.w_WB_B;
-  const Eigen::Vector3d rate_derivative = (rate_error - previous_rate_error_) / dt_s;
-  previous_rate_error_ = rate_error;
-  rate_integral_ = Clamp(rate_integral_ + rate_i.cwiseProduct(rate_error) * dt_s, 5.0);
+  const Eigen::Vector3d rate_derivative = (rate_error - s_.previous_rate_error) / dt_s;
+  s_.previous_rate_error = rate_error;
+  s_.rate_integral = Clamp(s_.rate_integral + rate_i.cwiseProduct(rate_error) * dt_s, 5.0);
   const Eigen::Vector3d alpha_B =
-      rate_p.cwiseProduct(rate_error) + rate_integral_ + rate_d.cwiseProduct(rate_derivative);
+      rate_p.cwiseProduct(rate_error) + s_.rate_integral + rate_d.cwiseProduct(rate_derivative);
   const Eigen::Matrix3d& J = airframe_.inertia_B_kgm2;
-  torque_B_ = J * alpha_B + state.w_WB_B.cross(J * state.w_WB_B);
-  return mixer_.Mix(attitude_setpoint_.thrust_n, torque_B_);
+  s_.torque_B = J * alpha_B + state.w_WB_B.cross(J * state.w_WB_B);
+  return mixer_.Mix(s_.attitude_setpoint.thrust_n, s_.torque_B);
 }
 
 RotorCommand FlightController::Idle() {

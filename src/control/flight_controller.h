@@ -34,22 +34,26 @@ class FlightController {
   /// Motors off (on the ground after landing): integrators reset.
   RotorCommand Idle();
 
-  const AttitudeSetpoint& attitude_setpoint() const { return attitude_setpoint_; }
-  const Eigen::Vector3d& rate_setpoint_B() const { return rate_setpoint_B_; }
-  const Eigen::Vector3d& torque_B() const { return torque_B_; }
-  const Eigen::Vector3d& velocity_integral() const { return velocity_integral_; }
+  const AttitudeSetpoint& attitude_setpoint() const { return s_.attitude_setpoint; }
+  const Eigen::Vector3d& rate_setpoint_B() const { return s_.rate_setpoint_B; }
+  const Eigen::Vector3d& torque_B() const { return s_.torque_B; }
+  const Eigen::Vector3d& velocity_integral() const { return s_.velocity_integral; }
 
  private:
   FlightControlParams params_;
   AirframeModel airframe_;
   Mixer mixer_;
-  AttitudeSetpoint attitude_setpoint_;
-  Eigen::Vector3d velocity_integral_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rate_integral_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d previous_rate_error_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rate_setpoint_B_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d torque_B_ = Eigen::Vector3d::Zero();
-  bool has_attitude_setpoint_ = false;
+  /// Everything Reset clears; Reset assigns State{}.
+  struct State {
+    AttitudeSetpoint attitude_setpoint;
+    Eigen::Vector3d velocity_integral = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rate_integral = Eigen::Vector3d::Zero();
+    Eigen::Vector3d previous_rate_error = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rate_setpoint_B = Eigen::Vector3d::Zero();
+    Eigen::Vector3d torque_B = Eigen::Vector3d::Zero();
+    bool has_attitude_setpoint = false;
+  };
+  State s_;
 };
 
 /// Attitude whose z axis is `z_W` and whose x axis heads `yaw_rad` (projected).

@@ -56,78 +56,42 @@ Mission::Mission(const MissionParams& params, const EeGeometry& geometry)
       pid_(DistancePidParams::FromMission(params)) {}
 
 void Mission::Reset(const MissionSetup& setup, const MissionInputs& initial) {
-  armed_ = true;
-  stepped_ = false;
-  tilt_initialized_ = false;
-  tilt_rv_.setZero();
-  last_t_us_ = initial.t_us;
-  p_WB_start_ = initial.body.p_W;
-  approach_yaw_rad_ = setup.approach_yaw_rad.value_or(YawOf(BodyRotation(initial.body)));
-  p_WB_hover_ = p_WB_start_ + Eigen::Vector3d(0.0, 0.0, params_.takeoff_altitude_m);
-  p_WB_approach_target_ =
-      BodyFromTcp(geometry_, setup.p_WO_approach_target, Rz(approach_yaw_rad_), 0.0, 0.0);
-
-  state_ = MissionState::kIdle;
-  abort_reason_ = MissionOutcome::kInProgress;
-  resume_state_ = MissionState::kAlign;
-  state_entry_us_ = initial.t_us;
-  gamma_des_rad_ = approach_yaw_rad_;
-  yaw_rate_ff_radps_ = 0.0;
-  SetFreeSetpoint(p_WB_start_, Eigen::Vector3d::Zero());
-  p_SO_des_.setZero();
-  normal_offset_m_ = 0.0;
-
-  wall_ = WallFrameEstimate{};
-  wall_valid_ = false;
-  t_contact_us_ = -1;
-  t_aligned_us_ = -1;
-  gate_open_ = false;
-  delay_start_us_ = 0;
-  align_start_us_ = 0;
-  trajectory_paused_us_ = 0;
-  follow_run_start_us_ = 0;
-  trajectory_time_us_ = 0;
-  t_finished_us_ = -1;
-  normal_bias_m_ = 0.0;
-  reapproach_offset_m_ = 0.0;
-  reapproach_start_m_ = 0.0;
-  move_start_W_ = p_WB_start_;
-  turn_phase_ = TurnPhase::kNone;
-  turn_phase_start_us_ = 0;
-  p_WE_pivot_.setZero();
-  p_WB_line_.setZero();
-  turn_direction_ = 0.0;
-  turn_start_gamma_rad_ = 0.0;
-  lateral_push_sum_m_ = 0.0;
-  lateral_push_samples_ = 0;
-  release_ticks_ = 0;
-  trigger_ticks_ = 0;
-  reapproach_settled_ = false;
-  settle_ticks_ = 0;
-  p_WB_previous_ = p_WB_start_;
-  depart_direction_W_ = Rz(approach_yaw_rad_) * Eigen::Vector3d::UnitY();
+  // everything back to its default first, then what this setup and the initial sample define
+  s_ = State{};
+  s_.armed = true;
+  s_.last_t_us = initial.t_us;
+  s_.p_WB_start = initial.body.p_W;
+  s_.approach_yaw_rad = setup.approach_yaw_rad.value_or(YawOf(BodyRotation(initial.body)));
+  s_.p_WB_hover = s_.p_WB_start + Eigen::Vector3d(0.0, 0.0, params_.takeoff_altitude_m);
+  s_.p_WB_approach_target =
+      BodyFromTcp(geometry_, setup.p_WO_approach_target, Rz(s_.approach_yaw_rad), 0.0, 0.0);
+  s_.state_entry_us = initial.t_us;
+  s_.gamma_des_rad = s_.approach_yaw_rad;
+  SetFreeSetpoint(s_.p_WB_start, Eigen::Vector3d::Zero());
+  s_.move_start_W = s_.p_WB_start;
+  s_.p_WB_previous = s_.p_WB_start;
+  s_.depart_direction_W = Rz(s_.approach_yaw_rad) * Eigen::Vector3d::UnitY();
 
   detector_.Reset(initial.trackball);
-  aligner_.Reset(approach_yaw_rad_);
+  aligner_.Reset(s_.approach_yaw_rad);
   pid_.Reset();
-  output_ = MissionOutput{};
   FillOutput(initial.t_us);
 }
 
 MissionOutput Mission::Step(const MissionInputs& in) {
-  if (!armed_) throw std::logic_error("Mission::Step called before Mission::Reset");
-  if (stepped_ && in.t_us <= last_t_us_) {
+  if (!s_.armed) throw std::logic_error("Mission::Step called before Mission::Reset");
+  if (s_.stepped && in.t_us <= s_.last_t_us) {
     throw std::invalid_argument("Mission::Step: t_us must increase");
   }
-  stepped_ = true;
-  last_t_us_ = in.t_us;
-  output_.events.Clear();
-  v_WB_ff_mps_.setZero();
-  yaw_rate_ff_radps_ = 0.0;
+  s_.stepped = true;
+  s_.last_t_us = in.t_us;
+  s_.output.events.Clear();
+  s_.v_WB_ff_mps.setZero();
+  s_.yaw_rate_ff_radps = 0.0;
   pid_.ObserveJoint(in.joint);
   ObserveTilt(in.body);
 
-  switch (state_) {
+  switch (s_.state) {
     case MissionState::kIdle:
       Transition(MissionState::kTakeoff, in.t_us);
       TickTakeoff(in);
@@ -162,48 +126,48 @@ MissionOutput Mission::Step(const MissionInputs& in) {
       break;
   }
   FillOutput(in.t_us);
-  return output_;
+  return s_.output;
 }
 
 MissionOutcome Mission::outcome() const {
-  if (abort_reason_ != MissionOutcome::kInProgress) return abort_reason_;
+  if (s_.abort_reason != MissionOutcome::kInProgress) return s_.abort_reason;
   return done() ? MissionOutcome::kCompleted : MissionOutcome::kInProgress;
 }
 
 bool Mission::ContactStartedThisTick() const {
-  return output_.events.Contains(MissionEventType::kContactDetected);
+  return s_.output.events.Contains(MissionEventType::kContactDetected);
 }
 
 void Mission::Transition(MissionState to, int64_t t_us) {
   MissionEvent event;
   event.t_us = t_us;
   event.type = MissionEventType::kStateChanged;
-  event.from = state_;
+  event.from = s_.state;
   event.to = to;
-  output_.events.Push(event);
-  state_ = to;
-  state_entry_us_ = t_us;
+  s_.output.events.Push(event);
+  s_.state = to;
+  s_.state_entry_us = t_us;
 }
 
 void Mission::Emit(MissionEventType type, int64_t t_us) {
   MissionEvent event;
   event.t_us = t_us;
   event.type = type;
-  event.from = state_;
-  event.to = state_;
-  output_.events.Push(event);
+  event.from = s_.state;
+  event.to = s_.state;
+  s_.output.events.Push(event);
 }
 
 // --- free flight -------------------------------------------------------------------------------
 
 void Mission::TickTakeoff(const MissionInputs& in) {
-  const double elapsed_s = ToSeconds(in.t_us - state_entry_us_);
+  const double elapsed_s = ToSeconds(in.t_us - s_.state_entry_us);
   const double climb_s = params_.takeoff_altitude_m / params_.takeoff_speed_mps;
   const double climb_m =
       std::min(params_.takeoff_altitude_m, params_.takeoff_speed_mps * elapsed_s);
   const Eigen::Vector3d v_ff(0.0, 0.0, elapsed_s < climb_s ? params_.takeoff_speed_mps : 0.0);
-  gamma_des_rad_ = approach_yaw_rad_;
-  SetFreeSetpoint(p_WB_start_ + Eigen::Vector3d(0.0, 0.0, climb_m), v_ff);
+  s_.gamma_des_rad = s_.approach_yaw_rad;
+  SetFreeSetpoint(s_.p_WB_start + Eigen::Vector3d(0.0, 0.0, climb_m), v_ff);
   if (elapsed_s >= climb_s + params_.takeoff_hover_s) {
     Transition(MissionState::kApproach, in.t_us);
     // the driver's setZero: trackball displacement counts from the start of the approach
@@ -212,12 +176,12 @@ void Mission::TickTakeoff(const MissionInputs& in) {
 }
 
 void Mission::TickApproach(const MissionInputs& in) {
-  if (turn_phase_ != TurnPhase::kNone) {
+  if (s_.turn_phase != TurnPhase::kNone) {
     TickApproachTurn(in);
     return;
   }
-  const double elapsed_s = ToSeconds(in.t_us - state_entry_us_);
-  const Eigen::Vector3d delta = p_WB_approach_target_ - p_WB_hover_;
+  const double elapsed_s = ToSeconds(in.t_us - s_.state_entry_us);
+  const Eigen::Vector3d delta = s_.p_WB_approach_target - s_.p_WB_hover;
   const double distance_m = delta.norm();
   const Eigen::Vector3d direction =
       distance_m > 1e-9 ? Eigen::Vector3d(delta / distance_m) : Eigen::Vector3d::Zero();
@@ -231,10 +195,10 @@ void Mission::TickApproach(const MissionInputs& in) {
       in_fast ? params_.approach_speed_mps * elapsed_s
               : std::min(distance_m, distance_m - final_m +
                                          params_.approach_final_speed_mps * (elapsed_s - fast_s));
-  gamma_des_rad_ = approach_yaw_rad_;
-  SetFreeSetpoint(p_WB_hover_ + s_m * direction, elapsed_s < ramp_s
-                                                     ? Eigen::Vector3d(speed_mps * direction)
-                                                     : Eigen::Vector3d::Zero());
+  s_.gamma_des_rad = s_.approach_yaw_rad;
+  SetFreeSetpoint(s_.p_WB_hover + s_m * direction, elapsed_s < ramp_s
+                                                       ? Eigen::Vector3d(speed_mps * direction)
+                                                       : Eigen::Vector3d::Zero());
 
   if (detector_.Update(in.t_us, in.joint, in.trackball) == ContactEvent::kStableContact) {
     EnterContact(in);
@@ -244,111 +208,114 @@ void Mission::TickApproach(const MissionInputs& in) {
   // angle, where pressing on would bring a rotor to it
   const bool turned = params_.approach_turn_deg > 0.0 && std::isfinite(in.joint.theta_rad) &&
                       std::abs(in.joint.theta_rad) > params_.approach_turn_deg * kDegToRad;
-  trigger_ticks_ = turned ? trigger_ticks_ + 1 : 0;
-  if (trigger_ticks_ * period_s_ >= kApproachTurnTriggerS) {
+  s_.trigger_ticks = turned ? s_.trigger_ticks + 1 : 0;
+  if (s_.trigger_ticks * period_s_ >= kApproachTurnTriggerS) {
     StartApproachTurn(in);
     return;
   }
   if (elapsed_s > ramp_s + params_.approach_timeout_s) {
     // back along the line of sight: +y_B at the approach yaw
     Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
-          Rz(approach_yaw_rad_) * Eigen::Vector3d::UnitY());
+          Rz(s_.approach_yaw_rad) * Eigen::Vector3d::UnitY());
   }
 }
 
 void Mission::StartApproachTurn(const MissionInputs& in) {
   Emit(MissionEventType::kApproachTurn, in.t_us);
-  trigger_ticks_ = 0;
-  turn_phase_ = TurnPhase::kProbe;
-  turn_phase_start_us_ = in.t_us;
-  lateral_push_sum_m_ = 0.0;
-  lateral_push_samples_ = 0;
-  p_WB_line_ = p_WB_des_;
+  s_.trigger_ticks = 0;
+  s_.turn_phase = TurnPhase::kProbe;
+  s_.turn_phase_start_us = in.t_us;
+  s_.lateral_push_sum_m = 0.0;
+  s_.lateral_push_samples = 0;
+  s_.p_WB_line = s_.p_WB_des;
   // stop where the vehicle is: the setpoint ran ahead of it into the wall
   SetFreeSetpoint(in.body.p_W, Eigen::Vector3d::Zero());
 }
 
 void Mission::TickApproachTurn(const MissionInputs& in) {
   const Eigen::Matrix3d R_WB = BodyRotation(in.body);
-  if (turn_phase_ == TurnPhase::kProbe) {
+  if (s_.turn_phase == TurnPhase::kProbe) {
     // the wall pushes the body along its outward normal: the sideways part (x_B) shows which
     // way the wall is turned, whatever the passive plate did when it met the wall at a large
     // angle (above ~26 deg the first ball's force swings it the wrong way, to its stop)
     // (measured from the approach line: the first push happened before the stop)
-    lateral_push_sum_m_ += (Rz(approach_yaw_rad_).transpose() * (in.body.p_W - p_WB_line_)).x();
-    ++lateral_push_samples_;
-    SetFreeSetpoint(p_WB_des_, Eigen::Vector3d::Zero());
-    if (in.t_us - turn_phase_start_us_ < ToMicros(params_.approach_turn_probe_s)) return;
-    const double push_m = lateral_push_sum_m_ / std::max(1, lateral_push_samples_);
+    s_.lateral_push_sum_m +=
+        (Rz(s_.approach_yaw_rad).transpose() * (in.body.p_W - s_.p_WB_line)).x();
+    ++s_.lateral_push_samples;
+    SetFreeSetpoint(s_.p_WB_des, Eigen::Vector3d::Zero());
+    if (in.t_us - s_.turn_phase_start_us < ToMicros(params_.approach_turn_probe_s)) return;
+    const double push_m = s_.lateral_push_sum_m / std::max(1, s_.lateral_push_samples);
     // a push along +x_B comes from a wall whose normal leans to +x_B: turn clockwise to face it
-    turn_direction_ = std::abs(push_m) > params_.approach_turn_push_m
-                          ? (push_m > 0.0 ? -1.0 : 1.0)
-                          : (in.joint.theta_rad > 0.0 ? 1.0 : -1.0);
-    turn_phase_ = TurnPhase::kTurn;
-    turn_phase_start_us_ = in.t_us;
-    turn_start_gamma_rad_ = gamma_des_rad_;
-    release_ticks_ = 0;
-    p_WE_pivot_ = in.body.p_W + R_WB * PivotInBody(geometry_, in.joint.d_m);
+    s_.turn_direction = std::abs(push_m) > params_.approach_turn_push_m
+                            ? (push_m > 0.0 ? -1.0 : 1.0)
+                            : (in.joint.theta_rad > 0.0 ? 1.0 : -1.0);
+    s_.turn_phase = TurnPhase::kTurn;
+    s_.turn_phase_start_us = in.t_us;
+    s_.turn_start_gamma_rad = s_.gamma_des_rad;
+    s_.release_ticks = 0;
+    s_.p_WE_pivot = in.body.p_W + R_WB * PivotInBody(geometry_, in.joint.d_m);
     return;
   }
   // pivot the body about E, which keeps the plate where it touches the wall
-  const double step_rad = turn_direction_ * params_.approach_turn_rate_dps * kDegToRad * period_s_;
-  gamma_des_rad_ += step_rad;
-  const Eigen::Vector3d p_WB_des = p_WE_pivot_ - Rz(gamma_des_rad_) * PivotInBody(geometry_, 0.0);
+  const double step_rad =
+      s_.turn_direction * params_.approach_turn_rate_dps * kDegToRad * period_s_;
+  s_.gamma_des_rad += step_rad;
+  const Eigen::Vector3d p_WB_des =
+      s_.p_WE_pivot - Rz(s_.gamma_des_rad) * PivotInBody(geometry_, 0.0);
   SetFreeSetpoint(p_WB_des, Eigen::Vector3d::Zero());
-  yaw_rate_ff_radps_ = step_rad / period_s_;
-  v_WB_ff_mps_ = yaw_rate_ff_radps_ * Eigen::Vector3d::UnitZ().cross(p_WB_des - p_WE_pivot_);
+  s_.yaw_rate_ff_radps = step_rad / period_s_;
+  s_.v_WB_ff_mps = s_.yaw_rate_ff_radps * Eigen::Vector3d::UnitZ().cross(p_WB_des - s_.p_WE_pivot);
   // release once the plate lies flat on a wall nearly ahead for a while (a plate swinging
   // through zero from its wrong-way stop passes faster)
   const bool small = std::abs(in.joint.theta_rad) < params_.approach_turn_release_deg * kDegToRad;
-  release_ticks_ = small ? release_ticks_ + 1 : 0;
-  if (release_ticks_ * period_s_ >= 0.5) {
+  s_.release_ticks = small ? s_.release_ticks + 1 : 0;
+  if (s_.release_ticks * period_s_ >= 0.5) {
     RestartApproach(in);
     return;
   }
-  if (std::abs(gamma_des_rad_ - turn_start_gamma_rad_) >
+  if (std::abs(s_.gamma_des_rad - s_.turn_start_gamma_rad) >
       params_.approach_turn_max_deg * kDegToRad) {
     Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
-          Rz(gamma_des_rad_) * Eigen::Vector3d::UnitY());
+          Rz(s_.gamma_des_rad) * Eigen::Vector3d::UnitY());
   }
 }
 
 void Mission::RestartApproach(const MissionInputs& in) {
-  turn_phase_ = TurnPhase::kNone;
-  yaw_rate_ff_radps_ = 0.0;
-  v_WB_ff_mps_.setZero();
-  approach_yaw_rad_ = gamma_des_rad_;
+  s_.turn_phase = TurnPhase::kNone;
+  s_.yaw_rate_ff_radps = 0.0;
+  s_.v_WB_ff_mps.setZero();
+  s_.approach_yaw_rad = s_.gamma_des_rad;
   // the new line of sight from the plate that touches the wall: approach_depth_m behind it
-  const Eigen::Matrix3d R_W_des = Rz(gamma_des_rad_);
+  const Eigen::Matrix3d R_W_des = Rz(s_.gamma_des_rad);
   const Eigen::Vector3d p_WO_touch =
-      p_WE_pivot_ + R_W_des * (TcpInBody(geometry_, 0.0, 0.0) - PivotInBody(geometry_, 0.0));
+      s_.p_WE_pivot + R_W_des * (TcpInBody(geometry_, 0.0, 0.0) - PivotInBody(geometry_, 0.0));
   const Eigen::Vector3d u_W = R_W_des * -Eigen::Vector3d::UnitY();
-  p_WB_hover_ = p_WB_des_;
-  p_WB_approach_target_ =
+  s_.p_WB_hover = s_.p_WB_des;
+  s_.p_WB_approach_target =
       BodyFromTcp(geometry_, p_WO_touch + params_.approach_depth_m * u_W, R_W_des, 0.0, 0.0);
-  state_entry_us_ = in.t_us;
+  s_.state_entry_us = in.t_us;
   // the driver's setZero again: the turn rolled the ball
   detector_.Reset(in.trackball);
 }
 
 void Mission::TickDepart(const MissionInputs& in) {
-  const double elapsed_s = ToSeconds(in.t_us - state_entry_us_);
+  const double elapsed_s = ToSeconds(in.t_us - s_.state_entry_us);
   const double ramp_s = params_.depart_distance_m / params_.depart_speed_mps;
   const double s_m = std::min(params_.depart_distance_m, params_.depart_speed_mps * elapsed_s);
-  SetFreeSetpoint(move_start_W_ + s_m * depart_direction_W_,
+  SetFreeSetpoint(s_.move_start_W + s_m * s_.depart_direction_W,
                   elapsed_s < ramp_s
-                      ? Eigen::Vector3d(params_.depart_speed_mps * depart_direction_W_)
+                      ? Eigen::Vector3d(params_.depart_speed_mps * s_.depart_direction_W)
                       : Eigen::Vector3d::Zero());
   if (elapsed_s >= ramp_s + params_.depart_hold_s) EnterLand(in.t_us);
 }
 
 void Mission::TickLand(const MissionInputs& in) {
-  const double elapsed_s = ToSeconds(in.t_us - state_entry_us_);
-  const double ground_z = p_WB_start_.z();
-  const double height_m = std::max(0.0, move_start_W_.z() - ground_z);
+  const double elapsed_s = ToSeconds(in.t_us - s_.state_entry_us);
+  const double ground_z = s_.p_WB_start.z();
+  const double height_m = std::max(0.0, s_.move_start_W.z() - ground_z);
   const double ramp_s = height_m / params_.land_speed_mps;
   const double drop_m = std::min(height_m, params_.land_speed_mps * elapsed_s);
-  SetFreeSetpoint(move_start_W_ - Eigen::Vector3d(0.0, 0.0, drop_m),
+  SetFreeSetpoint(s_.move_start_W - Eigen::Vector3d(0.0, 0.0, drop_m),
                   elapsed_s < ramp_s ? Eigen::Vector3d(0.0, 0.0, -params_.land_speed_mps)
                                      : Eigen::Vector3d::Zero());
   if (elapsed_s >= ramp_s + params_.land_settle_s) Transition(MissionState::kDone, in.t_us);
@@ -356,54 +323,54 @@ void Mission::TickLand(const MissionInputs& in) {
 
 void Mission::EnterDepart(int64_t t_us, const Eigen::Vector3d& direction_W) {
   Transition(MissionState::kDepart, t_us);
-  move_start_W_ = p_WB_des_;
-  depart_direction_W_ = Horizontal(direction_W, Rz(gamma_des_rad_) * Eigen::Vector3d::UnitY());
-  v_WB_ff_mps_.setZero();
-  yaw_rate_ff_radps_ = 0.0;
+  s_.move_start_W = s_.p_WB_des;
+  s_.depart_direction_W = Horizontal(direction_W, Rz(s_.gamma_des_rad) * Eigen::Vector3d::UnitY());
+  s_.v_WB_ff_mps.setZero();
+  s_.yaw_rate_ff_radps = 0.0;
 }
 
 void Mission::Abort(MissionEventType event, MissionOutcome outcome, int64_t t_us,
                     const Eigen::Vector3d& direction_W) {
   Emit(event, t_us);
-  if (abort_reason_ == MissionOutcome::kInProgress) abort_reason_ = outcome;
+  if (s_.abort_reason == MissionOutcome::kInProgress) s_.abort_reason = outcome;
   EnterDepart(t_us, direction_W);
 }
 
 void Mission::EnterLand(int64_t t_us) {
   Transition(MissionState::kLand, t_us);
-  move_start_W_ = p_WB_des_;
+  s_.move_start_W = s_.p_WB_des;
 }
 
 // --- contact -----------------------------------------------------------------------------------
 
 void Mission::EnterContact(const MissionInputs& in) {
   const Eigen::Matrix3d R_WB = BodyRotation(in.body);
-  t_contact_us_ = in.t_us;
-  wall_ = EstimateWallFrame(geometry_, in.body.p_W, R_WB, in.joint.d_m, in.joint.theta_rad);
-  wall_valid_ = true;
+  s_.t_contact_us = in.t_us;
+  s_.wall = EstimateWallFrame(geometry_, in.body.p_W, R_WB, in.joint.d_m, in.joint.theta_rad);
+  s_.wall_valid = true;
   Emit(MissionEventType::kContactDetected, in.t_us);
   Transition(MissionState::kContact, in.t_us);
 
   // gamma_des(t_c): paper = mocap yaw, unwrapped next to the approach yaw so it stays continuous
   const bool from_mocap = params_.alignment && !params_.align_initial_yaw_compat;
-  gamma_des_rad_ = from_mocap ? approach_yaw_rad_ + WrapAngle(YawOf(R_WB) - approach_yaw_rad_)
-                              : approach_yaw_rad_;
-  aligner_.Reset(gamma_des_rad_);
+  s_.gamma_des_rad = from_mocap ? s_.approach_yaw_rad + WrapAngle(YawOf(R_WB) - s_.approach_yaw_rad)
+                                : s_.approach_yaw_rad;
+  aligner_.Reset(s_.gamma_des_rad);
   pid_.Reset();
   pid_.ObserveJoint(in.joint);
-  gate_open_ = false;
-  align_start_us_ = in.t_us;
-  normal_bias_m_ = 0.0;
-  trajectory_paused_us_ = 0;
-  trajectory_time_us_ = 0;
-  t_finished_us_ = -1;
-  SetContactSetpoint(trajectory_.Sample(0.0), normal_bias_m_, 0.0);
+  s_.gate_open = false;
+  s_.align_start_us = in.t_us;
+  s_.normal_bias_m = 0.0;
+  s_.trajectory_paused_us = 0;
+  s_.trajectory_time_us = 0;
+  s_.t_finished_us = -1;
+  SetContactSetpoint(trajectory_.Sample(0.0), s_.normal_bias_m, 0.0);
 }
 
 void Mission::OpenGate(int64_t t_us) {
-  gate_open_ = true;
-  if (t_aligned_us_ < 0) t_aligned_us_ = t_us;
-  delay_start_us_ = t_us;
+  s_.gate_open = true;
+  if (s_.t_aligned_us < 0) s_.t_aligned_us = t_us;
+  s_.delay_start_us = t_us;
   Emit(MissionEventType::kAligned, t_us);
 }
 
@@ -417,30 +384,30 @@ void Mission::TickAlign(const MissionInputs& in) {
   if (params_.alignment) {
     aligner_.Step(theta_rad);
     increment_rad = aligner_.last_increment_rad();
-    gamma_des_rad_ = aligner_.gamma_des_rad();
+    s_.gamma_des_rad = aligner_.gamma_des_rad();
   }
-  if (!gate_open_ &&
+  if (!s_.gate_open &&
       (!params_.alignment || std::abs(theta_rad) < params_.align_gate_deg * kDegToRad)) {
     OpenGate(in.t_us);
   }
-  if (gate_open_ && params_.distance_control) pid_.Update();
+  if (s_.gate_open && params_.distance_control) pid_.Update();
 
-  if (gate_open_ && in.t_us - delay_start_us_ >= ToMicros(params_.trajectory_delay_s)) {
+  if (s_.gate_open && in.t_us - s_.delay_start_us >= ToMicros(params_.trajectory_delay_s)) {
     EnterFollow(in.t_us);
-  } else if (!gate_open_ && in.t_us - align_start_us_ > ToMicros(params_.align_timeout_s)) {
-    SetContactSetpoint(trajectory_.Sample(0.0), normal_bias_m_ + PidOffset(), 0.0);
+  } else if (!s_.gate_open && in.t_us - s_.align_start_us > ToMicros(params_.align_timeout_s)) {
+    SetContactSetpoint(trajectory_.Sample(0.0), s_.normal_bias_m + PidOffset(), 0.0);
     Abort(MissionEventType::kAlignTimeout, MissionOutcome::kAlignTimeout, in.t_us,
-          wall_.R_WS * Eigen::Vector3d::UnitY());
+          s_.wall.R_WS * Eigen::Vector3d::UnitY());
     return;
   }
-  trajectory_time_us_ = TrajectoryTimeUs(in.t_us);
-  SetContactSetpoint(trajectory_.Sample(ToSeconds(trajectory_time_us_)),
-                     normal_bias_m_ + PidOffset(), increment_rad);
+  s_.trajectory_time_us = TrajectoryTimeUs(in.t_us);
+  SetContactSetpoint(trajectory_.Sample(ToSeconds(s_.trajectory_time_us)),
+                     s_.normal_bias_m + PidOffset(), increment_rad);
 }
 
 void Mission::EnterFollow(int64_t t_us) {
   Transition(MissionState::kFollow, t_us);
-  follow_run_start_us_ = t_us;
+  s_.follow_run_start_us = t_us;
   // FOLLOW is entered from ALIGN once; after a loss it resumes through TickLostContact
   Emit(MissionEventType::kTrajectoryStarted, t_us);
 }
@@ -454,130 +421,131 @@ void Mission::TickFollow(const MissionInputs& in) {
   if (params_.alignment) {
     aligner_.Step(in.joint.theta_rad);
     increment_rad = aligner_.last_increment_rad();
-    gamma_des_rad_ = aligner_.gamma_des_rad();
+    s_.gamma_des_rad = aligner_.gamma_des_rad();
   }
   if (params_.distance_control) pid_.Update();
-  trajectory_time_us_ = TrajectoryTimeUs(in.t_us);
-  const TrajectorySample sample = trajectory_.Sample(ToSeconds(trajectory_time_us_));
-  SetContactSetpoint(sample, normal_bias_m_ + PidOffset(), increment_rad);
+  s_.trajectory_time_us = TrajectoryTimeUs(in.t_us);
+  const TrajectorySample sample = trajectory_.Sample(ToSeconds(s_.trajectory_time_us));
+  SetContactSetpoint(sample, s_.normal_bias_m + PidOffset(), increment_rad);
   if (!sample.finished) return;
-  if (t_finished_us_ < 0) {
-    t_finished_us_ = in.t_us;
+  if (s_.t_finished_us < 0) {
+    s_.t_finished_us = in.t_us;
     Emit(MissionEventType::kTrajectoryFinished, in.t_us);
   }
   // stay pressed at the end point so the vehicle catches up before it backs off
-  if (in.t_us - t_finished_us_ >= ToMicros(params_.trajectory_end_hold_s)) {
-    EnterDepart(in.t_us, wall_.R_WS * Eigen::Vector3d::UnitY());
+  if (in.t_us - s_.t_finished_us >= ToMicros(params_.trajectory_end_hold_s)) {
+    EnterDepart(in.t_us, s_.wall.R_WS * Eigen::Vector3d::UnitY());
   }
 }
 
 void Mission::EnterLostContact(const MissionInputs& in, MissionState from) {
   Emit(MissionEventType::kContactLost, in.t_us);
   Transition(MissionState::kLostContact, in.t_us);
-  resume_state_ = from;
+  s_.resume_state = from;
   // freeze the path at the last commanded point
-  trajectory_paused_us_ = trajectory_time_us_;
+  s_.trajectory_paused_us = s_.trajectory_time_us;
   pid_.Reset();
   pid_.ObserveJoint(in.joint);
-  TrajectorySample held = trajectory_.Sample(ToSeconds(trajectory_time_us_));
+  TrajectorySample held = trajectory_.Sample(ToSeconds(s_.trajectory_time_us));
   held.v_SO_mps.setZero();
   // the wall was at the setpoint's offset; the re-approach starts where the TCP is now (a push
   // may have moved it far off), at least reapproach_backoff_m in front of that, so the position
   // loop never flies the vehicle back into the wall at full speed
-  reapproach_start_m_ = normal_offset_m_;
-  reapproach_settled_ = false;
-  settle_ticks_ = 0;
+  s_.reapproach_start_m = s_.normal_offset_m;
+  s_.reapproach_settled = false;
+  s_.settle_ticks = 0;
   // theta = 0 when the body yaw equals the wall frame's (R_WO = R_WB Rz(theta))
-  reapproach_yaw_target_rad_ = params_.reapproach_face_wall && params_.alignment
-                                   ? gamma_des_rad_ + WrapAngle(wall_.yaw_WS_rad - gamma_des_rad_)
-                                   : gamma_des_rad_;
-  p_WB_previous_ = in.body.p_W;
+  s_.reapproach_yaw_target_rad =
+      params_.reapproach_face_wall && params_.alignment
+          ? s_.gamma_des_rad + WrapAngle(s_.wall.yaw_WS_rad - s_.gamma_des_rad)
+          : s_.gamma_des_rad;
+  s_.p_WB_previous = in.body.p_W;
   const double tcp_offset_m = TcpOffsetFromHeld(in, held);
-  reapproach_offset_m_ =
+  s_.reapproach_offset_m =
       std::isfinite(tcp_offset_m)
-          ? std::max(tcp_offset_m, reapproach_start_m_ + params_.reapproach_backoff_m)
-          : reapproach_start_m_ + params_.reapproach_backoff_m;
-  SetContactSetpoint(held, reapproach_offset_m_, 0.0);
+          ? std::max(tcp_offset_m, s_.reapproach_start_m + params_.reapproach_backoff_m)
+          : s_.reapproach_start_m + params_.reapproach_backoff_m;
+  SetContactSetpoint(held, s_.reapproach_offset_m, 0.0);
 }
 
 double Mission::TcpOffsetFromHeld(const MissionInputs& in, const TrajectorySample& held) const {
   const Eigen::Matrix3d R_WB = BodyRotation(in.body);
   const Eigen::Vector3d p_WO_now =
       in.body.p_W + R_WB * TcpInBody(geometry_, in.joint.d_m, in.joint.theta_rad);
-  const Eigen::Vector3d p_WO_held = wall_.p_WO_c + wall_.R_WS * held.p_SO_m;
-  return (wall_.R_WS.transpose() * (p_WO_now - p_WO_held)).y();
+  const Eigen::Vector3d p_WO_held = s_.wall.p_WO_c + s_.wall.R_WS * held.p_SO_m;
+  return (s_.wall.R_WS.transpose() * (p_WO_now - p_WO_held)).y();
 }
 
 void Mission::TickLostContact(const MissionInputs& in) {
-  TrajectorySample held = trajectory_.Sample(ToSeconds(trajectory_time_us_));
+  TrajectorySample held = trajectory_.Sample(ToSeconds(s_.trajectory_time_us));
   held.v_SO_mps.setZero();
   if (detector_.Update(in.t_us, in.joint, in.trackball) == ContactEvent::kContactRegained) {
     Emit(MissionEventType::kContactRegained, in.t_us);
     // the wall is where the TCP touches it now (the setpoint ran ahead of the body while the
     // spring took up the contact): that depth is kept for the rest of the path
     const double touch_offset_m = TcpOffsetFromHeld(in, held);
-    normal_bias_m_ = std::isfinite(touch_offset_m) ? touch_offset_m : reapproach_offset_m_;
-    aligner_.Reset(gamma_des_rad_);  // the yaw law goes on from the heading that faced the wall
-    Transition(resume_state_, in.t_us);
-    if (resume_state_ == MissionState::kFollow) {
-      follow_run_start_us_ = in.t_us;
+    s_.normal_bias_m = std::isfinite(touch_offset_m) ? touch_offset_m : s_.reapproach_offset_m;
+    aligner_.Reset(s_.gamma_des_rad);  // the yaw law goes on from the heading that faced the wall
+    Transition(s_.resume_state, in.t_us);
+    if (s_.resume_state == MissionState::kFollow) {
+      s_.follow_run_start_us = in.t_us;
     } else {
-      align_start_us_ = in.t_us;
-      delay_start_us_ = in.t_us;
+      s_.align_start_us = in.t_us;
+      s_.delay_start_us = in.t_us;
     }
-    SetContactSetpoint(held, normal_bias_m_, 0.0);
+    SetContactSetpoint(held, s_.normal_bias_m, 0.0);
     return;
   }
   // a push stores its force in the position loop's integrator; when it ends the vehicle shoots
   // back past its setpoint: close in only once it has settled where it is held
-  if (!reapproach_settled_) {
+  if (!s_.reapproach_settled) {
     // turn toward the wall while holding, pivoting about the TCP (no contact: nothing to push)
     const double max_step_rad = params_.approach_turn_rate_dps * kDegToRad * period_s_;
     const double step_rad =
-        std::clamp(reapproach_yaw_target_rad_ - gamma_des_rad_, -max_step_rad, max_step_rad);
-    gamma_des_rad_ += step_rad;
-    const double speed_mps = (in.body.p_W - p_WB_previous_).norm() / period_s_;
-    const bool facing = std::abs(reapproach_yaw_target_rad_ - gamma_des_rad_) < 1e-9;
-    settle_ticks_ = speed_mps < kSettledSpeedMps && facing ? settle_ticks_ + 1 : 0;
-    p_WB_previous_ = in.body.p_W;
-    reapproach_settled_ = settle_ticks_ * period_s_ >= kSettledHoldS;
-    SetContactSetpoint(held, reapproach_offset_m_, step_rad);
+        std::clamp(s_.reapproach_yaw_target_rad - s_.gamma_des_rad, -max_step_rad, max_step_rad);
+    s_.gamma_des_rad += step_rad;
+    const double speed_mps = (in.body.p_W - s_.p_WB_previous).norm() / period_s_;
+    const bool facing = std::abs(s_.reapproach_yaw_target_rad - s_.gamma_des_rad) < 1e-9;
+    s_.settle_ticks = speed_mps < kSettledSpeedMps && facing ? s_.settle_ticks + 1 : 0;
+    s_.p_WB_previous = in.body.p_W;
+    s_.reapproach_settled = s_.settle_ticks * period_s_ >= kSettledHoldS;
+    SetContactSetpoint(held, s_.reapproach_offset_m, step_rad);
     return;
   }
   // fast while farther than the back-off from the last contact, then at the re-approach speed
-  const bool far = reapproach_offset_m_ > reapproach_start_m_ + params_.reapproach_backoff_m;
+  const bool far = s_.reapproach_offset_m > s_.reapproach_start_m + params_.reapproach_backoff_m;
   const double speed_mps = far ? params_.reapproach_fast_mps : params_.reapproach_speed_mps;
-  reapproach_offset_m_ -= speed_mps * period_s_;
-  if (reapproach_start_m_ - reapproach_offset_m_ > params_.reapproach_max_m) {
+  s_.reapproach_offset_m -= speed_mps * period_s_;
+  if (s_.reapproach_start_m - s_.reapproach_offset_m > params_.reapproach_max_m) {
     Abort(MissionEventType::kRecoveryFailed, MissionOutcome::kRecoveryFailed, in.t_us,
-          wall_.R_WS * Eigen::Vector3d::UnitY());
+          s_.wall.R_WS * Eigen::Vector3d::UnitY());
     return;
   }
-  SetContactSetpoint(held, reapproach_offset_m_, 0.0);
-  v_WB_ff_mps_ = -speed_mps * (wall_.R_WS * Eigen::Vector3d::UnitY());
+  SetContactSetpoint(held, s_.reapproach_offset_m, 0.0);
+  s_.v_WB_ff_mps = -speed_mps * (s_.wall.R_WS * Eigen::Vector3d::UnitY());
 }
 
 int64_t Mission::TrajectoryTimeUs(int64_t t_us) const {
-  if (state_ != MissionState::kFollow) return trajectory_paused_us_;
-  return trajectory_paused_us_ + (t_us - follow_run_start_us_);
+  if (s_.state != MissionState::kFollow) return s_.trajectory_paused_us;
+  return s_.trajectory_paused_us + (t_us - s_.follow_run_start_us);
 }
 
 double Mission::PidOffset() const { return params_.distance_control ? pid_.offset_m() : 0.0; }
 
 void Mission::SetContactSetpoint(const TrajectorySample& sample, double normal_offset_m,
                                  double yaw_increment_rad) {
-  normal_offset_m_ = normal_offset_m;
-  p_SO_des_ = sample.p_SO_m;
+  s_.normal_offset_m = normal_offset_m;
+  s_.p_SO_des = sample.p_SO_m;
   const Eigen::Vector3d p_SO_cmd = sample.p_SO_m + Eigen::Vector3d(0.0, normal_offset_m, 0.0);
-  p_WO_des_ = wall_.p_WO_c + wall_.R_WS * p_SO_cmd;
+  s_.p_WO_des = s_.wall.p_WO_c + s_.wall.R_WS * p_SO_cmd;
   // IK with theta_des = 0 and d = d_des: the body pivots about the TCP as gamma_des changes
-  p_WB_des_ = BodyFromTcp(geometry_, p_WO_des_, DesiredAttitude(), params_.d_setpoint_m, 0.0);
-  yaw_rate_ff_radps_ = yaw_increment_rad / period_s_;
+  s_.p_WB_des = BodyFromTcp(geometry_, s_.p_WO_des, DesiredAttitude(), params_.d_setpoint_m, 0.0);
+  s_.yaw_rate_ff_radps = yaw_increment_rad / period_s_;
   // the path's velocity is fed forward only while it runs (ALIGN holds the start point)
   const Eigen::Vector3d v_SO_ff =
-      state_ == MissionState::kFollow ? sample.v_SO_mps : Eigen::Vector3d::Zero();
-  v_WB_ff_mps_ = wall_.R_WS * v_SO_ff +
-                 yaw_rate_ff_radps_ * Eigen::Vector3d::UnitZ().cross(p_WB_des_ - p_WO_des_);
+      s_.state == MissionState::kFollow ? sample.v_SO_mps : Eigen::Vector3d::Zero();
+  s_.v_WB_ff_mps = s_.wall.R_WS * v_SO_ff +
+                   s_.yaw_rate_ff_radps * Eigen::Vector3d::UnitZ().cross(s_.p_WB_des - s_.p_WO_des);
 }
 
 void Mission::ObserveTilt(const MocapSample& body) {
@@ -585,50 +553,51 @@ void Mission::ObserveTilt(const MocapSample& body) {
   const Eigen::Matrix3d R_WB = body.q_W.toRotationMatrix();
   const Eigen::AngleAxisd tilt(Rz(-YawOf(R_WB)) * R_WB);
   const Eigen::Vector3d tilt_rv = tilt.angle() * tilt.axis();
-  if (!tilt_initialized_) {
-    tilt_rv_ = tilt_rv;
-    tilt_initialized_ = true;
+  if (!s_.tilt_initialized) {
+    s_.tilt_rv = tilt_rv;
+    s_.tilt_initialized = true;
     return;
   }
   const double alpha = 1.0 - std::exp(-period_s_ / std::max(params_.ik_tilt_filter_s, 1e-6));
-  tilt_rv_ += alpha * (tilt_rv - tilt_rv_);
+  s_.tilt_rv += alpha * (tilt_rv - s_.tilt_rv);
 }
 
 Eigen::Matrix3d Mission::DesiredAttitude() const {
-  if (!params_.ik_use_tilt || tilt_rv_.norm() < 1e-12) return Rz(gamma_des_rad_);
-  return Rz(gamma_des_rad_) * Eigen::AngleAxisd(tilt_rv_.norm(), tilt_rv_.normalized()).matrix();
+  if (!params_.ik_use_tilt || s_.tilt_rv.norm() < 1e-12) return Rz(s_.gamma_des_rad);
+  return Rz(s_.gamma_des_rad) *
+         Eigen::AngleAxisd(s_.tilt_rv.norm(), s_.tilt_rv.normalized()).matrix();
 }
 
 void Mission::SetFreeSetpoint(const Eigen::Vector3d& p_WB_des, const Eigen::Vector3d& v_WB_ff_mps) {
-  p_WB_des_ = p_WB_des;
-  v_WB_ff_mps_ = v_WB_ff_mps;
-  p_WO_des_ = p_WB_des + Rz(gamma_des_rad_) * TcpInBody(geometry_, 0.0, 0.0);
+  s_.p_WB_des = p_WB_des;
+  s_.v_WB_ff_mps = v_WB_ff_mps;
+  s_.p_WO_des = p_WB_des + Rz(s_.gamma_des_rad) * TcpInBody(geometry_, 0.0, 0.0);
 }
 
 void Mission::FillOutput(int64_t t_us) {
-  MissionOutput& out = output_;
+  MissionOutput& out = s_.output;
   out.t_us = t_us;
-  out.state = state_;
-  out.p_WB_des = p_WB_des_;
-  out.yaw_des_rad = WrapAngle(gamma_des_rad_);
-  out.v_WB_ff_mps = v_WB_ff_mps_;
-  out.yaw_rate_ff_radps = yaw_rate_ff_radps_;
-  out.in_contact = state_ == MissionState::kContact || state_ == MissionState::kAlign ||
-                   state_ == MissionState::kFollow;
-  out.aligned = gate_open_;
-  out.trajectory_active = state_ == MissionState::kFollow;
+  out.state = s_.state;
+  out.p_WB_des = s_.p_WB_des;
+  out.yaw_des_rad = WrapAngle(s_.gamma_des_rad);
+  out.v_WB_ff_mps = s_.v_WB_ff_mps;
+  out.yaw_rate_ff_radps = s_.yaw_rate_ff_radps;
+  out.in_contact = s_.state == MissionState::kContact || s_.state == MissionState::kAlign ||
+                   s_.state == MissionState::kFollow;
+  out.aligned = s_.gate_open;
+  out.trajectory_active = s_.state == MissionState::kFollow;
   out.odometry_valid = out.in_contact;
-  out.wall_frame_valid = wall_valid_;
-  out.t_contact_us = t_contact_us_;
-  out.t_aligned_us = t_aligned_us_;
-  out.R_WS = wall_.R_WS;
-  out.p_WO_c = wall_.p_WO_c;
-  out.yaw_WS_rad = wall_.yaw_WS_rad;
-  out.trajectory_time_s = ToSeconds(trajectory_time_us_);
-  out.p_SO_des = p_SO_des_;
-  out.p_WO_des = p_WO_des_;
+  out.wall_frame_valid = s_.wall_valid;
+  out.t_contact_us = s_.t_contact_us;
+  out.t_aligned_us = s_.t_aligned_us;
+  out.R_WS = s_.wall.R_WS;
+  out.p_WO_c = s_.wall.p_WO_c;
+  out.yaw_WS_rad = s_.wall.yaw_WS_rad;
+  out.trajectory_time_s = ToSeconds(s_.trajectory_time_us);
+  out.p_SO_des = s_.p_SO_des;
+  out.p_WO_des = s_.p_WO_des;
   out.pid_offset_m = PidOffset();
-  out.normal_offset_m = normal_offset_m_;
+  out.normal_offset_m = s_.normal_offset_m;
 }
 
 // --- setup helper ------------------------------------------------------------------------------

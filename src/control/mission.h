@@ -54,9 +54,9 @@ class Mission {
   /// Reset and std::invalid_argument when t_us does not increase.
   MissionOutput Step(const MissionInputs& inputs);
 
-  const MissionOutput& last_output() const { return output_; }
-  MissionState state() const { return state_; }
-  bool done() const { return state_ == MissionState::kDone; }
+  const MissionOutput& last_output() const { return s_.output; }
+  MissionState state() const { return s_.state; }
+  bool done() const { return s_.state == MissionState::kDone; }
   /// kCompleted once landed after the whole path; an abort's reason from the moment it happens
   /// (the vehicle still departs and lands); kInProgress otherwise.
   MissionOutcome outcome() const;
@@ -110,7 +110,7 @@ class Mission {
   Eigen::Matrix3d DesiredAttitude() const;
   void FillOutput(int64_t t_us);
 
-  // configuration
+  // configuration (and the laws' objects, whose state their own Reset clears)
   MissionParams params_;
   EeGeometry geometry_;
   double period_s_ = 0.05;
@@ -119,74 +119,80 @@ class Mission {
   YawAligner aligner_;
   DistancePid pid_;
 
-  // set by Reset
-  bool armed_ = false;
-  bool stepped_ = false;
-  int64_t last_t_us_ = 0;
-  Eigen::Vector3d p_WB_start_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_WB_hover_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_WB_approach_target_ = Eigen::Vector3d::Zero();
-  double approach_yaw_rad_ = 0.0;
-
-  // the approach turn
   enum class TurnPhase { kNone, kProbe, kTurn };
-  TurnPhase turn_phase_ = TurnPhase::kNone;
-  int64_t turn_phase_start_us_ = 0;
-  Eigen::Vector3d p_WE_pivot_ = Eigen::Vector3d::Zero();  ///< E held during the turn
-  Eigen::Vector3d p_WB_line_ = Eigen::Vector3d::Zero();   ///< a point of the approach line
-  double turn_direction_ = 0.0;                           ///< +1 CCW, -1 CW
-  double turn_start_gamma_rad_ = 0.0;
-  double lateral_push_sum_m_ = 0.0;  ///< sum of the sideways deflection over the probe
-  int lateral_push_samples_ = 0;
-  int release_ticks_ = 0;
-  int trigger_ticks_ = 0;  ///< consecutive ticks with |theta| above approach_turn_deg
 
-  // re-approach: hold until the vehicle has settled (a push's integrator kick is over)
-  bool reapproach_settled_ = false;
-  int settle_ticks_ = 0;
-  double reapproach_yaw_target_rad_ = 0.0;  ///< yaw facing the latched wall frame, unwrapped
-  Eigen::Vector3d p_WB_previous_ = Eigen::Vector3d::Zero();
+  /// Everything a mission changes while it runs. Reset assigns State{} and then the values that
+  /// depend on the setup, so a second mission starts with nothing left of the first.
+  struct State {
+    // set by Reset
+    bool armed = false;
+    bool stepped = false;
+    int64_t last_t_us = 0;
+    Eigen::Vector3d p_WB_start = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_WB_hover = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_WB_approach_target = Eigen::Vector3d::Zero();
+    double approach_yaw_rad = 0.0;
 
-  // filtered body tilt for the contact IK
-  Eigen::Vector3d tilt_rv_ = Eigen::Vector3d::Zero();
-  bool tilt_initialized_ = false;
+    // the approach turn
+    TurnPhase turn_phase = TurnPhase::kNone;
+    int64_t turn_phase_start_us = 0;
+    Eigen::Vector3d p_WE_pivot = Eigen::Vector3d::Zero();  ///< E held during the turn
+    Eigen::Vector3d p_WB_line = Eigen::Vector3d::Zero();   ///< a point of the approach line
+    double turn_direction = 0.0;                           ///< +1 CCW, -1 CW
+    double turn_start_gamma_rad = 0.0;
+    double lateral_push_sum_m = 0.0;  ///< sum of the sideways deflection over the probe
+    int lateral_push_samples = 0;
+    int release_ticks = 0;
+    int trigger_ticks = 0;  ///< consecutive ticks with |theta| above approach_turn_deg
 
-  // state machine
-  MissionState state_ = MissionState::kIdle;
-  MissionOutcome abort_reason_ = MissionOutcome::kInProgress;  ///< latched by the first abort
-  MissionState resume_state_ = MissionState::kAlign;
-  int64_t state_entry_us_ = 0;
+    // re-approach: hold until the vehicle has settled (a push's integrator kick is over)
+    bool reapproach_settled = false;
+    int settle_ticks = 0;
+    double reapproach_yaw_target_rad = 0.0;  ///< yaw facing the latched wall frame, unwrapped
+    Eigen::Vector3d p_WB_previous = Eigen::Vector3d::Zero();
 
-  // setpoint
-  Eigen::Vector3d p_WB_des_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_WB_ff_mps_ = Eigen::Vector3d::Zero();
-  double gamma_des_rad_ = 0.0;  ///< continuous (unwrapped) body yaw setpoint
-  double yaw_rate_ff_radps_ = 0.0;
-  Eigen::Vector3d p_WO_des_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_SO_des_ = Eigen::Vector3d::Zero();
-  double normal_offset_m_ = 0.0;
+    // filtered body tilt for the contact IK
+    Eigen::Vector3d tilt_rv = Eigen::Vector3d::Zero();
+    bool tilt_initialized = false;
 
-  // contact phase
-  WallFrameEstimate wall_;
-  bool wall_valid_ = false;
-  int64_t t_contact_us_ = -1;
-  int64_t t_aligned_us_ = -1;
-  bool gate_open_ = false;
-  int64_t delay_start_us_ = 0;        ///< trajectory_delay_s counts from here (gate or regain)
-  int64_t align_start_us_ = 0;        ///< align_timeout_s counts from here
-  int64_t trajectory_paused_us_ = 0;  ///< path time accumulated before the current FOLLOW run
-  int64_t follow_run_start_us_ = 0;   ///< start of the current FOLLOW run
-  int64_t trajectory_time_us_ = 0;    ///< path time of the last commanded point
-  int64_t t_finished_us_ = -1;        ///< first tick at the path end, -1 before
-  double normal_bias_m_ = 0.0;        ///< offset along +y_S kept from re-approaches
-  double reapproach_offset_m_ = 0.0;
-  double reapproach_start_m_ = 0.0;
+    // state machine
+    MissionState state = MissionState::kIdle;
+    MissionOutcome abort_reason = MissionOutcome::kInProgress;  ///< latched by the first abort
+    MissionState resume_state = MissionState::kAlign;
+    int64_t state_entry_us = 0;
 
-  // departure and landing
-  Eigen::Vector3d move_start_W_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d depart_direction_W_ = Eigen::Vector3d::UnitY();
+    // setpoint
+    Eigen::Vector3d p_WB_des = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_WB_ff_mps = Eigen::Vector3d::Zero();
+    double gamma_des_rad = 0.0;  ///< continuous (unwrapped) body yaw setpoint
+    double yaw_rate_ff_radps = 0.0;
+    Eigen::Vector3d p_WO_des = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_SO_des = Eigen::Vector3d::Zero();
+    double normal_offset_m = 0.0;
 
-  MissionOutput output_;
+    // contact phase
+    WallFrameEstimate wall;
+    bool wall_valid = false;
+    int64_t t_contact_us = -1;
+    int64_t t_aligned_us = -1;
+    bool gate_open = false;
+    int64_t delay_start_us = 0;        ///< trajectory_delay_s counts from here (gate or regain)
+    int64_t align_start_us = 0;        ///< align_timeout_s counts from here
+    int64_t trajectory_paused_us = 0;  ///< path time accumulated before the current FOLLOW run
+    int64_t follow_run_start_us = 0;   ///< start of the current FOLLOW run
+    int64_t trajectory_time_us = 0;    ///< path time of the last commanded point
+    int64_t t_finished_us = -1;        ///< first tick at the path end, -1 before
+    double normal_bias_m = 0.0;        ///< offset along +y_S kept from re-approaches
+    double reapproach_offset_m = 0.0;
+    double reapproach_start_m = 0.0;
+
+    // departure and landing
+    Eigen::Vector3d move_start_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d depart_direction_W = Eigen::Vector3d::UnitY();
+
+    MissionOutput output;
+  };
+  State s_;
 };
 
 /// A MissionSetup for an expected (nominal) wall: the TCP target lies approach_depth_m behind the

@@ -7,8 +7,8 @@
 namespace tacsim::control {
 
 void YawAligner::Reset(double gamma_des_rad) {
-  gamma_des_rad_ = gamma_des_rad;
-  last_increment_rad_ = 0.0;
+  s_ = State{};
+  s_.gamma_des_rad = gamma_des_rad;
 }
 
 double YawAligner::Increment(double theta_rad) const {
@@ -20,9 +20,9 @@ double YawAligner::Increment(double theta_rad) const {
 }
 
 double YawAligner::Step(double theta_rad) {
-  last_increment_rad_ = Increment(theta_rad);
-  gamma_des_rad_ += last_increment_rad_;
-  return gamma_des_rad_;
+  s_.last_increment_rad = Increment(theta_rad);
+  s_.gamma_des_rad += s_.last_increment_rad;
+  return s_.gamma_des_rad;
 }
 
 }  // namespace tacsim::control

@@ -32,14 +32,19 @@ class YawAligner {
   double Step(double theta_rad);
 
   /// Desired body yaw [rad], continuous (not wrapped); R_WB_des = Rz(gamma_des) (eq 13).
-  double gamma_des_rad() const { return gamma_des_rad_; }
+  double gamma_des_rad() const { return s_.gamma_des_rad; }
   /// Increment of the last Step [rad].
-  double last_increment_rad() const { return last_increment_rad_; }
+  double last_increment_rad() const { return s_.last_increment_rad; }
 
  private:
+  /// Everything Reset clears; Reset assigns State{} and then gamma_des(t_c).
+  struct State {
+    double gamma_des_rad = 0.0;
+    double last_increment_rad = 0.0;
+  };
+
   YawAlignerParams params_;
-  double gamma_des_rad_ = 0.0;
-  double last_increment_rad_ = 0.0;
+  State s_;
 };
 
 }  // namespace tacsim::control

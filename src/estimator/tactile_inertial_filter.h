@@ -88,7 +88,7 @@ class TactileInertialFilter {
   /// Starts at t_c from the body state and the attitude filter's sample of that time.
   void Start(const WallFrameInW& wall, const InitialBodyState& body,
              const AttitudeSample& body_attitude);
-  bool started() const { return started_; }
+  bool started() const { return s_.started; }
 
   /// Prediction to imu.t_us with the body IMU's specific force and the attitude filter's
   /// orientation of the same sample. Ignored before Start and for a time that does not advance.
@@ -98,11 +98,11 @@ class TactileInertialFilter {
   /// After a contact loss: the odometry kept its estimate while the body moved unseen, so the
   /// next wall fix is re-anchored to the state predicted (on the IMU) for its time, and the
   /// later ones carry the same offset: the odometry counts as a relative sensor from there on.
-  void RebaseWallFixes() { rebase_wall_fixes_ = true; }
+  void RebaseWallFixes() { s_.rebase_wall_fixes = true; }
   /// A joint sample in contact (TCP on the wall): corrects y_S and the heading.
   void OnJointsInContact(const JointSample& joints);
 
-  const InertialEstimate& estimate() const { return estimate_; }
+  const InertialEstimate& estimate() const { return s_.estimate; }
   /// Microseconds since the last position fix at t_us (-1 before the first one).
   int64_t FixAgeMicros(int64_t t_us) const;
 
@@ -124,22 +124,28 @@ class TactileInertialFilter {
 
   TactileInertialParams params_;
   EeGeometry geometry_;
-  bool started_ = false;
-  WallFrameInW wall_;
-  Eigen::Matrix3d R_WS_ = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d x_[3];  ///< per axis of S: position, velocity, bias
-  Eigen::Matrix3d P_[3];
-  Eigen::Quaterniond q_WI_ = Eigen::Quaterniond::Identity();
-  double psi_offset_rad_ = 0.0;
-  int64_t t_us_ = 0;
-  int64_t t_last_yaw_fix_us_ = -1;
-  bool rebase_wall_fixes_ = false;
-  Eigen::Vector2d wall_fix_offset_xz_ = Eigen::Vector2d::Zero();
-  Eigen::Vector3d gyro_radps_ = Eigen::Vector3d::Zero();
-  std::array<HistoryEntry, kHistoryCapacity> history_;
-  int history_size_ = 0;
-  int history_head_ = 0;  ///< index of the newest entry
-  InertialEstimate estimate_;
+  /// Everything Reset clears; Reset assigns State{} (Start then sets the initial state).
+  struct State {
+    bool started = false;
+    WallFrameInW wall;
+    Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d x[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                            Eigen::Vector3d::Zero()};  ///< per axis of S: position, velocity, bias
+    Eigen::Matrix3d P[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(),
+                            Eigen::Matrix3d::Zero()};
+    Eigen::Quaterniond q_WI = Eigen::Quaterniond::Identity();
+    double psi_offset_rad = 0.0;
+    int64_t t_us = 0;
+    int64_t t_last_yaw_fix_us = -1;
+    bool rebase_wall_fixes = false;
+    Eigen::Vector2d wall_fix_offset_xz = Eigen::Vector2d::Zero();
+    Eigen::Vector3d gyro_radps = Eigen::Vector3d::Zero();
+    std::array<HistoryEntry, kHistoryCapacity> history;
+    int history_size = 0;
+    int history_head = 0;  ///< index of the newest entry
+    InertialEstimate estimate;
+  };
+  State s_;
 };
 
 }  // namespace tacsim::estimator

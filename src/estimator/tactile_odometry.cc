@@ -96,139 +96,107 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
 }
 
 void TactileOdometry::Reset() noexcept {
-  phase_ = ContactPhase::kBeforeContact;
-  t_contact_us_ = -1;
-  segment_start_us_ = 0;
-  stop_us_ = 0;
-  flush_pending_ = false;
-  contact_losses_ = 0;
-  joints_ = JointSample{};
-  ee_attitude_ = AttitudeSample{};
-  body_attitude_ = AttitudeSample{};
-  joint_samples_ = 0;
-  ee_attitude_samples_ = 0;
-  body_attitude_samples_ = 0;
-  has_prev_counts_ = false;
-  prev_counts_x_ = 0;
-  prev_counts_z_ = 0;
-  has_prev_x13_counts_ = false;
-  prev_x13_counts_x_ = 0;
-  prev_x13_counts_z_ = 0;
-  x13_pending_ = false;
-  pending_x13_m_x_ = 0;
-  pending_x13_m_z_ = 0;
-  prev_heading_rad_ = 0.0;
-  ClearAttitudeWindow();
-  p_SO_.setZero();
-  path_length_m_ = 0.0;
-  samples_integrated_ = 0;
-  samples_dropped_ = 0;
-  output_ = EstimatorOutput{};
+  s_ = State{};
   StartSegment();
 }
 
 void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
-  joints_ = sample;
-  ++joint_samples_;
+  s_.joints = sample;
+  ++s_.joint_samples;
 }
 
 void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
-  ee_attitude_ = sample;
-  ++ee_attitude_samples_;
+  s_.ee_attitude = sample;
+  ++s_.ee_attitude_samples;
   if (window_mean_pairing_) {
     // phi summed relative to the window's first sample, so a heading near +-180 deg averages
-    if (window_attitudes_ == 0) window_phi_ref_rad_ = ee_attitude_.phi_rad;
-    window_phi_sum_rad_ += WrapAngle(ee_attitude_.phi_rad - window_phi_ref_rad_);
-    window_theta_sum_rad_ += ee_attitude_.theta_rad;
-    ++window_attitudes_;
+    if (s_.window.count == 0) s_.window.phi_ref_rad = s_.ee_attitude.phi_rad;
+    s_.window.phi_sum_rad += WrapAngle(s_.ee_attitude.phi_rad - s_.window.phi_ref_rad);
+    s_.window.theta_sum_rad += s_.ee_attitude.theta_rad;
+    ++s_.window.count;
   }
 }
 
-void TactileOdometry::ClearAttitudeWindow() {
-  window_attitudes_ = 0;
-  window_phi_ref_rad_ = 0.0;
-  window_phi_sum_rad_ = 0.0;
-  window_theta_sum_rad_ = 0.0;
-}
+void TactileOdometry::ClearAttitudeWindow() { s_.window = AttitudeWindow{}; }
 
 void TactileOdometry::PairedAttitude(double* heading_rad, double* pitch_rad) const {
-  if (!window_mean_pairing_ || window_attitudes_ == 0) {
+  if (!window_mean_pairing_ || s_.window.count == 0) {
     // paper (or no EE attitude arrived since the previous trackball sample): the held sample
     *heading_rad = HeadingRad();
-    *pitch_rad = ee_attitude_.theta_rad;
+    *pitch_rad = s_.ee_attitude.theta_rad;
     return;
   }
-  const double n = static_cast<double>(window_attitudes_);
-  *heading_rad = WrapAngle(window_phi_ref_rad_ + window_phi_sum_rad_ / n) + phi_offset_rad_;
-  *pitch_rad = window_theta_sum_rad_ / n;
+  const double n = static_cast<double>(s_.window.count);
+  *heading_rad = WrapAngle(s_.window.phi_ref_rad + s_.window.phi_sum_rad / n) + phi_offset_rad_;
+  *pitch_rad = s_.window.theta_sum_rad / n;
 }
 
 void TactileOdometry::OnBodyAttitude(const AttitudeSample& sample) noexcept {
-  body_attitude_ = sample;
-  ++body_attitude_samples_;
+  s_.body_attitude = sample;
+  ++s_.body_attitude_samples;
 }
 
 void TactileOdometry::StartContact(int64_t t_us) noexcept {
-  if (phase_ == ContactPhase::kInContact) return;
-  if (phase_ == ContactPhase::kBeforeContact) {
-    t_contact_us_ = t_us;
-  } else if (flush_pending_) {
+  if (s_.phase == ContactPhase::kInContact) return;
+  if (s_.phase == ContactPhase::kBeforeContact) {
+    s_.t_contact_us = t_us;
+  } else if (s_.flush_pending) {
     // lost and regained between two trackball samples
     Flush();
   }
-  phase_ = ContactPhase::kInContact;
-  segment_start_us_ = t_us;
+  s_.phase = ContactPhase::kInContact;
+  s_.segment_start_us = t_us;
   StartSegment();
 }
 
 void TactileOdometry::StopContact(int64_t t_us) noexcept {
-  if (phase_ != ContactPhase::kInContact) return;
-  phase_ = ContactPhase::kContactLost;
-  stop_us_ = t_us;
-  flush_pending_ = true;
-  ++contact_losses_;
+  if (s_.phase != ContactPhase::kInContact) return;
+  s_.phase = ContactPhase::kContactLost;
+  s_.stop_us = t_us;
+  s_.flush_pending = true;
+  ++s_.contact_losses;
 }
 
-double TactileOdometry::HeadingRad() const { return ee_attitude_.phi_rad + phi_offset_rad_; }
+double TactileOdometry::HeadingRad() const { return s_.ee_attitude.phi_rad + phi_offset_rad_; }
 
 void TactileOdometry::StartSegment() {
   // the filters start from a ball at rest under the current heading
   const int window =
       core::TestDefectActive(core::TestDefect::kMedianWindowIgnored) ? 1 : params_.median_window;
-  median_x_.Reset(window, 0);
-  median_z_.Reset(window, 0);
-  median_fused_x_.Reset(window, 0.0);
-  median_fused_z_.Reset(window, 0.0);
-  heading_history_rad_.fill(HeadingRad());
-  pitch_history_rad_.fill(ee_attitude_.theta_rad);
-  heading_next_ = 0;
-  flush_pending_ = false;
+  s_.median_x.Reset(window, 0);
+  s_.median_z.Reset(window, 0);
+  s_.median_fused_x.Reset(window, 0.0);
+  s_.median_fused_z.Reset(window, 0.0);
+  s_.heading_history_rad.fill(HeadingRad());
+  s_.pitch_history_rad.fill(s_.ee_attitude.theta_rad);
+  s_.heading_next = 0;
+  s_.flush_pending = false;
 }
 
 void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad, double pitch_rad) {
   if (fusion_ == Fusion::kDualBall) {
-    IntegrateWith(&median_fused_x_, &median_fused_z_, static_cast<double>(m_x),
+    IntegrateWith(&s_.median_fused_x, &s_.median_fused_z, static_cast<double>(m_x),
                   static_cast<double>(m_z), heading_rad, pitch_rad);
   } else {
-    IntegrateWith(&median_x_, &median_z_, m_x, m_z, heading_rad, pitch_rad);
+    IntegrateWith(&s_.median_x, &s_.median_z, m_x, m_z, heading_rad, pitch_rad);
   }
 }
 
 void TactileOdometry::IntegrateDual(int64_t m_x, int64_t m_z, double heading_rad,
                                     double pitch_rad) {
-  if (!x13_pending_) {
+  if (!s_.x13_pending) {
     // no X13 sample came with this one (OnTrackball called directly): the X19 alone
     Integrate(m_x, m_z, heading_rad, pitch_rad);
     return;
   }
   // the plate's rotation about the pivot over the window: held heading now minus then
-  const SlipDecision decision = DetectSlip(slip_params_, m_x, m_z, pending_x13_m_x_,
-                                           pending_x13_m_z_, HeadingRad() - prev_heading_rad_);
-  call_slip_ = decision.flag;
-  call_slip_tolerance_m_ = decision.tolerance_m;
+  const SlipDecision decision = DetectSlip(slip_params_, m_x, m_z, s_.pending_x13_m_x,
+                                           s_.pending_x13_m_z, HeadingRad() - s_.prev_heading_rad);
+  s_.call.slip = decision.flag;
+  s_.call.slip_tolerance_m = decision.tolerance_m;
   if (decision.flag == SlipFlag::kX19) {
     // the X13 travel moved to O, in X19 counts so the median and its spike gate work as usual
-    IntegrateWith(&median_fused_x_, &median_fused_z_, decision.fused_O_m.x() / k_m_per_count_,
+    IntegrateWith(&s_.median_fused_x, &s_.median_fused_z, decision.fused_O_m.x() / k_m_per_count_,
                   decision.fused_O_m.y() / k_m_per_count_, heading_rad, pitch_rad);
   } else {
     Integrate(m_x, m_z, heading_rad, pitch_rad);
@@ -245,29 +213,29 @@ void TactileOdometry::IntegrateWith(MedianFilter<T>* median_x, MedianFilter<T>* 
   // the median output is the increment of the sample `delay` steps back: use its heading
   const int window = median_x->window();
   const int delay = median_x->delay_samples();
-  heading_history_rad_[heading_next_] = heading_rad;
-  pitch_history_rad_[heading_next_] = pitch_rad;
-  const int paired = (heading_next_ - delay + window) % window;
-  const double paired_heading_rad = heading_history_rad_[paired];
-  heading_next_ = (heading_next_ + 1) % window;
+  s_.heading_history_rad[s_.heading_next] = heading_rad;
+  s_.pitch_history_rad[s_.heading_next] = pitch_rad;
+  const int paired = (s_.heading_next - delay + window) % window;
+  const double paired_heading_rad = s_.heading_history_rad[paired];
+  s_.heading_next = (s_.heading_next + 1) % window;
 
   // eqs 2-4
   const Eigen::Vector3d dp_OO(k_m_per_count_ * static_cast<double>(f_x), 0.0,
                               k_m_per_count_ * static_cast<double>(f_z));
   const Eigen::Vector3d dp_SO =
-      params_.tilt_compensation ? TravelInS(dp_OO, paired_heading_rad, pitch_history_rad_[paired])
+      params_.tilt_compensation ? TravelInS(dp_OO, paired_heading_rad, s_.pitch_history_rad[paired])
                                 : Eigen::Vector3d(Ry(paired_heading_rad) * dp_OO);
-  p_SO_ += dp_SO;
-  path_length_m_ += dp_SO.norm();
-  call_dp_SO_ += dp_SO;
+  s_.p_SO += dp_SO;
+  s_.path_length_m += dp_SO.norm();
+  s_.call.dp_SO += dp_SO;
   if constexpr (std::is_integral_v<T>) {
-    call_m_x_ += f_x;
-    call_m_z_ += f_z;
+    s_.call.m_x += f_x;
+    s_.call.m_z += f_z;
   } else {
-    call_m_x_ += std::llround(f_x);
-    call_m_z_ += std::llround(f_z);
+    s_.call.m_x += std::llround(f_x);
+    s_.call.m_z += std::llround(f_z);
   }
-  call_heading_rad_ = paired_heading_rad;
+  s_.call.heading_rad = paired_heading_rad;
 }
 
 Eigen::Vector3d TactileOdometry::TravelInS(const Eigen::Vector3d& dp_OO, double heading_rad,
@@ -297,105 +265,104 @@ T TactileOdometry::Gate(T median, T centre) const {
 
 void TactileOdometry::Flush() {
   const double heading_rad = HeadingRad();
-  for (int i = 0; i < median_x_.delay_samples(); ++i) {
-    Integrate(0, 0, heading_rad, ee_attitude_.theta_rad);
+  for (int i = 0; i < s_.median_x.delay_samples(); ++i) {
+    Integrate(0, 0, heading_rad, s_.ee_attitude.theta_rad);
   }
-  flush_pending_ = false;
+  s_.flush_pending = false;
 }
 
 bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput* out) noexcept {
-  call_m_x_ = 0;
-  call_m_z_ = 0;
-  call_dp_SO_.setZero();
-  call_heading_rad_ = HeadingRad();
-  call_slip_ = SlipFlag::kNone;
-  call_slip_tolerance_m_ = 0.0;
+  s_.call = CallAccumulators{};
+  s_.call.heading_rad = HeadingRad();
 
   // eq 2: increments from the cumulative counts; the first sample ever is only a baseline
-  const bool first_sample = !has_prev_counts_;
-  int64_t m_raw_x = first_sample ? 0 : sample.counts_x - prev_counts_x_;
-  int64_t m_raw_z = first_sample ? 0 : sample.counts_z - prev_counts_z_;
+  const bool first_sample = !s_.has_prev_counts;
+  int64_t m_raw_x = first_sample ? 0 : sample.counts_x - s_.prev_counts_x;
+  int64_t m_raw_z = first_sample ? 0 : sample.counts_z - s_.prev_counts_z;
   if (core::TestDefectActive(core::TestDefect::kTrackballAxesSwapped)) std::swap(m_raw_x, m_raw_z);
-  prev_counts_x_ = sample.counts_x;
-  prev_counts_z_ = sample.counts_z;
-  has_prev_counts_ = true;
+  s_.prev_counts_x = sample.counts_x;
+  s_.prev_counts_z = sample.counts_z;
+  s_.has_prev_counts = true;
 
-  const bool after_start = sample.t_us > segment_start_us_;
-  const bool before_stop = phase_ == ContactPhase::kInContact || sample.t_us <= stop_us_;
+  const bool after_start = sample.t_us > s_.segment_start_us;
+  const bool before_stop = s_.phase == ContactPhase::kInContact || sample.t_us <= s_.stop_us;
   const bool integrate =
-      phase_ != ContactPhase::kBeforeContact && after_start && before_stop && !first_sample;
-  if (phase_ == ContactPhase::kContactLost && flush_pending_ && sample.t_us > stop_us_) Flush();
+      s_.phase != ContactPhase::kBeforeContact && after_start && before_stop && !first_sample;
+  if (s_.phase == ContactPhase::kContactLost && s_.flush_pending && sample.t_us > s_.stop_us)
+    Flush();
   if (integrate) {
     double heading_rad = 0.0, pitch_rad = 0.0;
     PairedAttitude(&heading_rad, &pitch_rad);
-    if (core::TestDefectActive(core::TestDefect::kStalePhiSample)) heading_rad = prev_heading_rad_;
+    if (core::TestDefectActive(core::TestDefect::kStalePhiSample))
+      heading_rad = s_.prev_heading_rad;
     if (fusion_ == Fusion::kDualBall) {
       IntegrateDual(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     } else {
       Integrate(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     }
-    ++samples_integrated_;
+    ++s_.samples_integrated;
   } else {
-    ++samples_dropped_;
+    ++s_.samples_dropped;
   }
 
   // eq 1 from the held joints and attitude
-  const AttitudeSample& tilt = tilt_source_ == TiltSource::kBodyImu ? body_attitude_ : ee_attitude_;
-  const double theta_rad = joints_.theta_rad;
+  const AttitudeSample& tilt =
+      tilt_source_ == TiltSource::kBodyImu ? s_.body_attitude : s_.ee_attitude;
+  const double theta_rad = s_.joints.theta_rad;
   const Eigen::Matrix3d R_SB = Rz(-theta_rad) * Ry(tilt.phi_rad) * Rx(tilt.theta_rad);
   // eqs 5-7
   const bool use_tilt =
       params_.ik_use_tilt && !core::TestDefectActive(core::TestDefect::kIkTiltDropped);
   const Eigen::Matrix3d R_SB_arm = use_tilt ? R_SB : Rz(-theta_rad);
   const Eigen::Vector3d p_SB =
-      BodyFromTcp(params_.geometry, p_SO_, R_SB_arm, joints_.d_m, theta_rad);
+      BodyFromTcp(params_.geometry, s_.p_SO, R_SB_arm, s_.joints.d_m, theta_rad);
 
-  const bool in_contact_at_t = phase_ != ContactPhase::kBeforeContact &&
-                               sample.t_us >= t_contact_us_ && sample.t_us >= segment_start_us_ &&
-                               before_stop;
-  const bool inputs_ok = ee_attitude_samples_ > 0 && joint_samples_ > 0 &&
-                         (tilt_source_ == TiltSource::kEeImu || body_attitude_samples_ > 0);
+  const bool in_contact_at_t = s_.phase != ContactPhase::kBeforeContact &&
+                               sample.t_us >= s_.t_contact_us &&
+                               sample.t_us >= s_.segment_start_us && before_stop;
+  const bool inputs_ok = s_.ee_attitude_samples > 0 && s_.joint_samples > 0 &&
+                         (tilt_source_ == TiltSource::kEeImu || s_.body_attitude_samples > 0);
 
-  EstimatorOutput& o = output_;
+  EstimatorOutput& o = s_.output;
   o.t_us = sample.t_us;
   o.valid = in_contact_at_t && inputs_ok;
   if (in_contact_at_t) {
     o.phase = ContactPhase::kInContact;
-  } else if (phase_ == ContactPhase::kBeforeContact || sample.t_us < t_contact_us_) {
+  } else if (s_.phase == ContactPhase::kBeforeContact || sample.t_us < s_.t_contact_us) {
     o.phase = ContactPhase::kBeforeContact;
   } else {
     o.phase = ContactPhase::kContactLost;
   }
-  o.t_contact_us = t_contact_us_;
-  o.p_SO = p_SO_;
+  o.t_contact_us = s_.t_contact_us;
+  o.p_SO = s_.p_SO;
   o.R_SB = R_SB;
   o.yaw_SB_rad = WrapAngle(-theta_rad);
   o.p_SB = p_SB;
-  o.heading_rad = call_heading_rad_;
+  o.heading_rad = s_.call.heading_rad;
   o.tilt_phi_rad = tilt.phi_rad;
   o.tilt_theta_rad = tilt.theta_rad;
-  o.d_m = joints_.d_m;
+  o.d_m = s_.joints.d_m;
   o.theta_rad = theta_rad;
   o.m_raw_x = m_raw_x;
   o.m_raw_z = m_raw_z;
-  o.m_x = call_m_x_;
-  o.m_z = call_m_z_;
-  o.dp_SO = call_dp_SO_;
-  o.path_length_m = path_length_m_;
-  o.slip = call_slip_;
-  o.m_raw_x13_x = x13_pending_ ? pending_x13_m_x_ : 0;
-  o.m_raw_x13_z = x13_pending_ ? pending_x13_m_z_ : 0;
-  o.slip_tolerance_m = call_slip_tolerance_m_;
-  o.trackball_samples_integrated = samples_integrated_;
-  o.trackball_samples_dropped = samples_dropped_;
-  o.joint_samples = joint_samples_;
-  o.ee_attitude_samples = ee_attitude_samples_;
-  o.body_attitude_samples = body_attitude_samples_;
-  o.contact_losses = contact_losses_;
-  o.joint_age_us = joint_samples_ > 0 ? sample.t_us - joints_.t_us : -1;
-  o.attitude_age_us = ee_attitude_samples_ > 0 ? sample.t_us - ee_attitude_.t_us : -1;
-  x13_pending_ = false;
-  prev_heading_rad_ = HeadingRad();
+  o.m_x = s_.call.m_x;
+  o.m_z = s_.call.m_z;
+  o.dp_SO = s_.call.dp_SO;
+  o.path_length_m = s_.path_length_m;
+  o.slip = s_.call.slip;
+  o.m_raw_x13_x = s_.x13_pending ? s_.pending_x13_m_x : 0;
+  o.m_raw_x13_z = s_.x13_pending ? s_.pending_x13_m_z : 0;
+  o.slip_tolerance_m = s_.call.slip_tolerance_m;
+  o.trackball_samples_integrated = s_.samples_integrated;
+  o.trackball_samples_dropped = s_.samples_dropped;
+  o.joint_samples = s_.joint_samples;
+  o.ee_attitude_samples = s_.ee_attitude_samples;
+  o.body_attitude_samples = s_.body_attitude_samples;
+  o.contact_losses = s_.contact_losses;
+  o.joint_age_us = s_.joint_samples > 0 ? sample.t_us - s_.joints.t_us : -1;
+  o.attitude_age_us = s_.ee_attitude_samples > 0 ? sample.t_us - s_.ee_attitude.t_us : -1;
+  s_.x13_pending = false;
+  s_.prev_heading_rad = HeadingRad();
   ClearAttitudeWindow();
   if (out != nullptr) *out = o;
   return o.valid;
@@ -405,13 +372,13 @@ bool TactileOdometry::OnTrackballs(const TrackballSample& x19, const TrackballSa
                                    EstimatorOutput* out) noexcept {
   if (fusion_ == Fusion::kNone) return OnTrackball(x19, out);
   // the X13 increment, baselined on its own first sample like the X19's
-  const bool first_sample = !has_prev_x13_counts_;
-  pending_x13_m_x_ = first_sample ? 0 : x13.counts_x - prev_x13_counts_x_;
-  pending_x13_m_z_ = first_sample ? 0 : x13.counts_z - prev_x13_counts_z_;
-  prev_x13_counts_x_ = x13.counts_x;
-  prev_x13_counts_z_ = x13.counts_z;
-  has_prev_x13_counts_ = true;
-  x13_pending_ = true;
+  const bool first_sample = !s_.has_prev_x13_counts;
+  s_.pending_x13_m_x = first_sample ? 0 : x13.counts_x - s_.prev_x13_counts_x;
+  s_.pending_x13_m_z = first_sample ? 0 : x13.counts_z - s_.prev_x13_counts_z;
+  s_.prev_x13_counts_x = x13.counts_x;
+  s_.prev_x13_counts_z = x13.counts_z;
+  s_.has_prev_x13_counts = true;
+  s_.x13_pending = true;
   return OnTrackball(x19, out);
 }
 

@@ -77,10 +77,10 @@ class TactileOdometry {
                     EstimatorOutput* out) noexcept;
 
   /// The latest output (default-constructed before the first trackball sample).
-  const EstimatorOutput& output() const { return output_; }
-  ContactPhase phase() const { return phase_; }
+  const EstimatorOutput& output() const { return s_.output; }
+  ContactPhase phase() const { return s_.phase; }
   /// Latched t_c [us], or -1 before the first contact.
-  int64_t t_contact_us() const { return t_contact_us_; }
+  int64_t t_contact_us() const { return s_.t_contact_us; }
   /// Trackball constant k = k_scale * pi * D / N [m/count].
   double k_m_per_count() const { return k_m_per_count_; }
   const EstimatorParams& params() const { return params_; }
@@ -113,6 +113,74 @@ class TactileOdometry {
   Eigen::Vector3d TravelInS(const Eigen::Vector3d& dp_OO, double heading_rad,
                             double pitch_rad) const;
 
+  /// EE attitude samples since the previous trackball sample (attitude_pairing window_mean).
+  struct AttitudeWindow {
+    int count = 0;
+    double phi_ref_rad = 0.0;  ///< the window's first phi (the sum is relative to it)
+    double phi_sum_rad = 0.0;
+    double theta_sum_rad = 0.0;
+  };
+  /// What one OnTrackball call integrated; cleared at the start of every call.
+  struct CallAccumulators {
+    int64_t m_x = 0;
+    int64_t m_z = 0;
+    double heading_rad = 0.0;
+    Eigen::Vector3d dp_SO = Eigen::Vector3d::Zero();
+    SlipFlag slip = SlipFlag::kNone;
+    double slip_tolerance_m = 0.0;
+  };
+  /// Everything Reset clears: Reset assigns State{} and restarts the segment (no heap: the
+  /// median filters and histories are fixed arrays).
+  struct State {
+    // contact state
+    ContactPhase phase = ContactPhase::kBeforeContact;
+    int64_t t_contact_us = -1;
+    int64_t segment_start_us = 0;  ///< samples stamped at or before it only set the baseline
+    int64_t stop_us = 0;           ///< samples stamped after it are dropped while kContactLost
+    bool flush_pending = false;
+    int contact_losses = 0;
+
+    // held inputs
+    JointSample joints;
+    AttitudeSample ee_attitude;
+    AttitudeSample body_attitude;
+    int64_t joint_samples = 0;
+    int64_t ee_attitude_samples = 0;
+    int64_t body_attitude_samples = 0;
+
+    // attitude_pairing window_mean: EE attitude samples since the previous trackball sample
+    AttitudeWindow window;
+
+    // trackball
+    bool has_prev_counts = false;
+    int64_t prev_counts_x = 0;
+    int64_t prev_counts_z = 0;
+    MedianFilter<int64_t> median_x;
+    MedianFilter<int64_t> median_z;
+    std::array<double, kMaxMedianWindow> heading_history_rad{};
+    std::array<double, kMaxMedianWindow> pitch_history_rad{};  ///< theta_IMU, paired like heading
+    // second ball (dual_ball): increments in X19 counts pass through their own double medians
+    bool has_prev_x13_counts = false;
+    int64_t prev_x13_counts_x = 0;
+    int64_t prev_x13_counts_z = 0;
+    bool x13_pending = false;  ///< OnTrackballs handed an X13 increment for this call
+    int64_t pending_x13_m_x = 0;
+    int64_t pending_x13_m_z = 0;
+    double prev_heading_rad = 0.0;  ///< heading held at the previous trackball sample
+    MedianFilter<double> median_fused_x;
+    MedianFilter<double> median_fused_z;
+    int heading_next = 0;
+
+    // estimate and per-call accumulators
+    Eigen::Vector3d p_SO = Eigen::Vector3d::Zero();
+    double path_length_m = 0.0;
+    int64_t samples_integrated = 0;
+    int64_t samples_dropped = 0;
+    CallAccumulators call;
+    EstimatorOutput output;
+  };
+
+  // configuration and the constants derived from it
   EstimatorParams params_;
   double k_m_per_count_ = 0.0;
   double phi_offset_rad_ = 0.0;
@@ -120,61 +188,7 @@ class TactileOdometry {
   Fusion fusion_ = Fusion::kNone;
   bool window_mean_pairing_ = false;
   SlipDetectorParams slip_params_;
-
-  // contact state
-  ContactPhase phase_ = ContactPhase::kBeforeContact;
-  int64_t t_contact_us_ = -1;
-  int64_t segment_start_us_ = 0;  ///< samples stamped at or before it only set the baseline
-  int64_t stop_us_ = 0;           ///< samples stamped after it are dropped while kContactLost
-  bool flush_pending_ = false;
-  int contact_losses_ = 0;
-
-  // held inputs
-  JointSample joints_;
-  AttitudeSample ee_attitude_;
-  AttitudeSample body_attitude_;
-  int64_t joint_samples_ = 0;
-  int64_t ee_attitude_samples_ = 0;
-  int64_t body_attitude_samples_ = 0;
-
-  // attitude_pairing window_mean: EE attitude samples since the previous trackball sample
-  int window_attitudes_ = 0;
-  double window_phi_ref_rad_ = 0.0;  ///< the window's first phi (the sum is relative to it)
-  double window_phi_sum_rad_ = 0.0;
-  double window_theta_sum_rad_ = 0.0;
-
-  // trackball
-  bool has_prev_counts_ = false;
-  int64_t prev_counts_x_ = 0;
-  int64_t prev_counts_z_ = 0;
-  MedianFilter<int64_t> median_x_;
-  MedianFilter<int64_t> median_z_;
-  std::array<double, kMaxMedianWindow> heading_history_rad_{};
-  std::array<double, kMaxMedianWindow> pitch_history_rad_{};  ///< theta_IMU, paired like heading
-  // second ball (dual_ball): increments in X19 counts pass through their own double medians
-  bool has_prev_x13_counts_ = false;
-  int64_t prev_x13_counts_x_ = 0;
-  int64_t prev_x13_counts_z_ = 0;
-  bool x13_pending_ = false;  ///< OnTrackballs handed an X13 increment for this call
-  int64_t pending_x13_m_x_ = 0;
-  int64_t pending_x13_m_z_ = 0;
-  double prev_heading_rad_ = 0.0;  ///< heading held at the previous trackball sample
-  MedianFilter<double> median_fused_x_;
-  MedianFilter<double> median_fused_z_;
-  int heading_next_ = 0;
-
-  // estimate and per-call accumulators
-  Eigen::Vector3d p_SO_ = Eigen::Vector3d::Zero();
-  double path_length_m_ = 0.0;
-  int64_t samples_integrated_ = 0;
-  int64_t samples_dropped_ = 0;
-  int64_t call_m_x_ = 0;
-  int64_t call_m_z_ = 0;
-  double call_heading_rad_ = 0.0;
-  Eigen::Vector3d call_dp_SO_ = Eigen::Vector3d::Zero();
-  SlipFlag call_slip_ = SlipFlag::kNone;
-  double call_slip_tolerance_m_ = 0.0;
-  EstimatorOutput output_;
+  State s_;
 };
 
 }  // namespace tacsim::estimator
