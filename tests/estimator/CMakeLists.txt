@@ -13,5 +13,6 @@ tacsim_add_test(NAME estimator_unit_tests
     tilt_compensation_test.cc
     tactile_inertial_filter_test.cc
     attitude_pairing_test.cc
+    reset_test.cc
   LIBS tacsim_estimator
   LABELS unit)
