@@ -29,14 +29,13 @@ const Eigen::Vector3d kStart(0.0, 0.0, 0.16);
 const Eigen::Vector2d kWallPoint(0.0, 2.0);
 
 struct Recorded {
-  std::vector<MissionInputs> inputs; ///< inputs[0] is the Reset sample
+  std::vector<MissionInputs> inputs;  ///< inputs[0] is the Reset sample
   std::vector<MissionOutput> outputs;
   MissionOutcome outcome = MissionOutcome::kInProgress;
 
   int FirstEvent(MissionEventType type) const {
     for (size_t i = 0; i < outputs.size(); ++i) {
-      if (outputs[i].events.Contains(type))
-        return static_cast<int>(i);
+      if (outputs[i].events.Contains(type)) return static_cast<int>(i);
     }
     return -1;
   }
@@ -52,32 +51,28 @@ MissionParams LineParams() {
 }
 
 FakeWorld MakeWorld(double wall_yaw_deg) {
-  return FakeWorld(EeGeometry{}, wall_yaw_deg * kDegToRad, kWallPoint, kStart,
-                   kPi);
+  return FakeWorld(EeGeometry{}, wall_yaw_deg * kDegToRad, kWallPoint, kStart, kPi);
 }
 
-MissionSetup ApproachSetup(const MissionParams &params) {
+MissionSetup ApproachSetup(const MissionParams& params) {
   return MakeApproachSetup(params, EeGeometry{}, kStart, kPi, kWallPoint, 0.0);
 }
 
 // Closed loop against the fake world. `tamper` may change the sensed inputs
 // (inputs[k+1] is the k-th Step's); `stop` ends the flight early after a Step.
-Recorded Fly(Mission *mission, const MissionParams &params, FakeWorld *world,
-             const std::function<void(MissionInputs *)> &tamper = nullptr,
-             const std::function<bool(const MissionOutput &)> &stop = nullptr) {
+Recorded Fly(Mission* mission, const MissionParams& params, FakeWorld* world,
+             const std::function<void(MissionInputs*)>& tamper = nullptr,
+             const std::function<bool(const MissionOutput&)>& stop = nullptr) {
   Recorded r;
   r.inputs.push_back(world->Sense(0));
   mission->Reset(ApproachSetup(params), r.inputs[0]);
-  for (int64_t t = kTickUs; t <= 300'000'000 && !mission->done();
-       t += kTickUs) {
+  for (int64_t t = kTickUs; t <= 300'000'000 && !mission->done(); t += kTickUs) {
     MissionInputs in = world->Sense(t);
-    if (tamper)
-      tamper(&in);
+    if (tamper) tamper(&in);
     r.inputs.push_back(in);
     r.outputs.push_back(mission->Step(in));
     world->Apply(r.outputs.back());
-    if (stop && stop(r.outputs.back()))
-      break;
+    if (stop && stop(r.outputs.back())) break;
   }
   r.outcome = mission->outcome();
   return r;
@@ -86,19 +81,17 @@ Recorded Fly(Mission *mission, const MissionParams &params, FakeWorld *world,
 // The wall steps back `depth_m` from `after_us` after the first FOLLOW tick for
 // `for_us`: a contact loss during the path. Fly's `stop` must be
 // Watch(follow_start_us) (or call it).
-void AddRecess(FakeWorld *world, const int64_t *follow_start_us,
-               int64_t after_us, int64_t for_us, double depth_m) {
+void AddRecess(FakeWorld* world, const int64_t* follow_start_us, int64_t after_us, int64_t for_us,
+               double depth_m) {
   world->recess = [follow_start_us, after_us, for_us, depth_m](int64_t t_us) {
-    const int64_t since_us =
-        *follow_start_us < 0 ? -1 : t_us - *follow_start_us;
+    const int64_t since_us = *follow_start_us < 0 ? -1 : t_us - *follow_start_us;
     return since_us > after_us && since_us < after_us + for_us ? depth_m : 0.0;
   };
 }
 
 // Latches the time of the first FOLLOW tick; never stops the flight.
-bool Watch(const MissionOutput &out, int64_t *follow_start_us) {
-  if (*follow_start_us < 0 && out.state == MissionState::kFollow)
-    *follow_start_us = out.t_us;
+bool Watch(const MissionOutput& out, int64_t* follow_start_us) {
+  if (*follow_start_us < 0 && out.state == MissionState::kFollow) *follow_start_us = out.t_us;
   return false;
 }
 
@@ -113,15 +106,14 @@ MissionParams PidParams() {
 
 // Distance control on a lagging vehicle over a 5 mm bump, the wall stepping
 // back 10 cm for 2 s 2 s into FOLLOW.
-Recorded FlyPidLoss(Mission *mission, const MissionParams &params) {
+Recorded FlyPidLoss(Mission* mission, const MissionParams& params) {
   FakeWorld world = MakeWorld(0.0);
   world.lag = 0.05;
   world.profile = [](double along_m) { return along_m > 0.05 ? 0.005 : 0.0; };
   int64_t follow_start_us = -1;
   AddRecess(&world, &follow_start_us, 2'000'000, 2'000'000, 0.1);
-  return Fly(mission, params, &world, nullptr, [&](const MissionOutput &out) {
-    return Watch(out, &follow_start_us);
-  });
+  return Fly(mission, params, &world, nullptr,
+             [&](const MissionOutput& out) { return Watch(out, &follow_start_us); });
 }
 
 TEST(MissionResetTest, LostContactEntryClearsTheDistancePid) {
@@ -132,23 +124,20 @@ TEST(MissionResetTest, LostContactEntryClearsTheDistancePid) {
   const int regained = r.FirstEvent(MissionEventType::kContactRegained);
   ASSERT_GT(lost, 0) << "no contact loss";
   ASSERT_GT(regained, lost) << "no regain";
-  ASSERT_EQ(r.outputs[lost - 1].state, MissionState::kFollow)
-      << "state before the loss";
+  ASSERT_EQ(r.outputs[lost - 1].state, MissionState::kFollow) << "state before the loss";
   ASSERT_GT(std::abs(r.outputs[lost - 1].pid_offset_m), 1e-4)
       << "PID offset before the loss [m]: the test needs a PID with state to "
          "clear";
   ASSERT_LT(regained + 1, static_cast<int>(r.outputs.size()));
   for (int i = lost; i <= regained; ++i) {
     EXPECT_EQ(r.outputs[i].pid_offset_m, 0.0)
-        << "PID offset [m] in LOST_CONTACT, " << i - lost
-        << " ticks after the loss";
+        << "PID offset [m] in LOST_CONTACT, " << i - lost << " ticks after the loss";
   }
   // the first PID update after the regain is a fresh PID's on the joint samples
   // since the loss: nothing of the integral or the velocity history from before
   // the loss
   DistancePid fresh(DistancePidParams::FromMission(params));
-  for (int i = lost; i <= regained + 1; ++i)
-    fresh.ObserveJoint(r.inputs[i + 1].joint);
+  for (int i = lost; i <= regained + 1; ++i) fresh.ObserveJoint(r.inputs[i + 1].joint);
   const double expected_m = fresh.Update();
   ASSERT_EQ(r.outputs[regained + 1].state, MissionState::kFollow);
   EXPECT_EQ(r.outputs[regained + 1].pid_offset_m, expected_m)
@@ -157,44 +146,36 @@ TEST(MissionResetTest, LostContactEntryClearsTheDistancePid) {
       << expected_m << ")";
 }
 
-TEST(MissionResetTest,
-     TrajectoryClockHoldsThroughLostContactAndResumesFromTheHeldTime) {
+TEST(MissionResetTest, TrajectoryClockHoldsThroughLostContactAndResumesFromTheHeldTime) {
   const MissionParams params = LineParams();
   FakeWorld world = MakeWorld(0.0);
   int64_t follow_start_us = -1;
   AddRecess(&world, &follow_start_us, 2'000'000, 1'500'000, 0.05);
   Mission mission(params, EeGeometry{});
-  const Recorded r =
-      Fly(&mission, params, &world, nullptr, [&](const MissionOutput &out) {
-        return Watch(out, &follow_start_us);
-      });
+  const Recorded r = Fly(&mission, params, &world, nullptr,
+                         [&](const MissionOutput& out) { return Watch(out, &follow_start_us); });
   ASSERT_EQ(r.outcome, MissionOutcome::kCompleted) << "mission outcome";
-  ASSERT_GT(r.FirstEvent(MissionEventType::kContactLost), 0)
-      << "no contact loss";
-  double follow_s =
-      0.0; // FOLLOW time after its first tick, paused outside FOLLOW
+  ASSERT_GT(r.FirstEvent(MissionEventType::kContactLost), 0) << "no contact loss";
+  double follow_s = 0.0;  // FOLLOW time after its first tick, paused outside FOLLOW
   for (size_t i = 1; i < r.outputs.size(); ++i) {
-    const MissionOutput &out = r.outputs[i];
-    const bool running = out.state == MissionState::kFollow &&
-                         r.outputs[i - 1].state == MissionState::kFollow;
-    if (running)
-      follow_s += 0.05;
-    if (out.state == MissionState::kDepart)
-      break;
+    const MissionOutput& out = r.outputs[i];
+    const bool running =
+        out.state == MissionState::kFollow && r.outputs[i - 1].state == MissionState::kFollow;
+    if (running) follow_s += 0.05;
+    if (out.state == MissionState::kDepart) break;
     EXPECT_NEAR(out.trajectory_time_s, follow_s, 1e-9)
-        << "trajectory time [s] at t = " << 1e-6 * static_cast<double>(out.t_us)
-        << " s (" << ToString(out.state) << ")";
+        << "trajectory time [s] at t = " << 1e-6 * static_cast<double>(out.t_us) << " s ("
+        << ToString(out.state) << ")";
   }
 }
 
 TEST(MissionResetTest, RegainRestartsTheYawLawFromTheReapproachHeading) {
   MissionParams params = LineParams();
-  params.align_gate_deg = 1.0; // the loss comes during the alignment
+  params.align_gate_deg = 1.0;  // the loss comes during the alignment
   FakeWorld world = MakeWorld(12.0);
   int64_t first_touch_us = -1;
   world.recess = [&world, &first_touch_us](int64_t t_us) {
-    if (first_touch_us < 0 && world.touching())
-      first_touch_us = t_us;
+    if (first_touch_us < 0 && world.touching()) first_touch_us = t_us;
     const int64_t since_us = first_touch_us < 0 ? -1 : t_us - first_touch_us;
     // the first stable contact comes 3 s after the first touch
     return since_us > 3'500'000 && since_us < 5'000'000 ? 0.05 : 0.0;
@@ -215,14 +196,11 @@ TEST(MissionResetTest, RegainRestartsTheYawLawFromTheReapproachHeading) {
   // loss
   const double max_step_rad = params.align_rate_dps * kDegToRad * 0.05;
   for (size_t i = regained + 1; i < r.outputs.size(); ++i) {
-    const MissionOutput &out = r.outputs[i];
-    if (out.state != MissionState::kAlign && out.state != MissionState::kFollow)
-      break;
-    const double step_rad =
-        WrapAngle(out.yaw_des_rad - r.outputs[i - 1].yaw_des_rad);
+    const MissionOutput& out = r.outputs[i];
+    if (out.state != MissionState::kAlign && out.state != MissionState::kFollow) break;
+    const double step_rad = WrapAngle(out.yaw_des_rad - r.outputs[i - 1].yaw_des_rad);
     EXPECT_LE(std::abs(step_rad), max_step_rad + 1e-12)
-        << "yaw setpoint step [rad] " << i - regained
-        << " ticks after the regain";
+        << "yaw setpoint step [rad] " << i - regained << " ticks after the regain";
   }
 }
 
@@ -232,9 +210,8 @@ TEST(MissionResetTest, ApproachStartZeroesTheTrackballForTheContactCondition) {
   Mission mission(params, EeGeometry{});
   // the ball rolled 0.14 m (1000 counts) during the take-off, after the mission
   // was armed
-  const Recorded r = Fly(&mission, params, &world, [](MissionInputs *in) {
-    in->trackball.counts_x += 1000;
-  });
+  const Recorded r =
+      Fly(&mission, params, &world, [](MissionInputs* in) { in->trackball.counts_x += 1000; });
   const int contact = r.FirstEvent(MissionEventType::kContactDetected);
   ASSERT_GT(contact, 0) << "no stable contact";
   EXPECT_LT(r.inputs[contact + 1].joint.d_m, -params.contact_d_threshold_m)
@@ -260,18 +237,16 @@ TEST(MissionResetTest, ApproachTurnRestartsTheContactHoldTimer) {
       break;
     }
   }
-  ASSERT_GT(restart, turn)
-      << "no turning tick between the turn event and the contact";
-  const double held_s = 1e-6 * static_cast<double>(r.outputs[contact].t_us -
-                                                   r.outputs[restart].t_us);
+  ASSERT_GT(restart, turn) << "no turning tick between the turn event and the contact";
+  const double held_s =
+      1e-6 * static_cast<double>(r.outputs[contact].t_us - r.outputs[restart].t_us);
   EXPECT_GT(held_s, params.contact_hold_s)
       << "time [s] from the approach restart to the stable contact (the hold "
          "timer must restart)";
 }
 
 // Every field of two mission outputs, bit for bit.
-void ExpectSameOutput(const MissionOutput &a, const MissionOutput &b,
-                      int tick) {
+void ExpectSameOutput(const MissionOutput& a, const MissionOutput& b, int tick) {
   SCOPED_TRACE("tick " + std::to_string(tick));
   EXPECT_EQ(a.t_us, b.t_us) << "t_us";
   EXPECT_EQ(a.state, b.state) << "state";
@@ -309,10 +284,8 @@ TEST(MissionResetTest, ResetArmsASecondMissionWithNothingLeftOfTheFirst) {
   // control on
   Mission fresh(params, EeGeometry{});
   const Recorded reference = FlyPidLoss(&fresh, params);
-  ASSERT_EQ(reference.outcome, MissionOutcome::kCompleted)
-      << "reference mission outcome";
-  ASSERT_GT(reference.FirstEvent(MissionEventType::kContactLost), 0)
-      << "reference: no loss";
+  ASSERT_EQ(reference.outcome, MissionOutcome::kCompleted) << "reference mission outcome";
+  ASSERT_GT(reference.FirstEvent(MissionEventType::kContactLost), 0) << "reference: no loss";
 
   // the reused mission first flies against a 30 deg wall (approach turn), loses
   // contact in FOLLOW, regains it and is stopped 2 s later, its PID, yaw law
@@ -324,23 +297,16 @@ TEST(MissionResetTest, ResetArmsASecondMissionWithNothingLeftOfTheFirst) {
   AddRecess(&world, &follow_start_us, 1'000'000, 2'000'000, 0.1);
   bool regained = false;
   int follow_ticks = 0;
-  const Recorded first =
-      Fly(&reused, params, &world, nullptr, [&](const MissionOutput &out) {
-        Watch(out, &follow_start_us);
-        regained =
-            regained || out.events.Contains(MissionEventType::kContactRegained);
-        if (regained && out.state == MissionState::kFollow)
-          ++follow_ticks;
-        return follow_ticks > 40;
-      });
-  ASSERT_EQ(reused.state(), MissionState::kFollow)
-      << "first mission's last state";
-  ASSERT_GT(first.FirstEvent(MissionEventType::kApproachTurn), 0)
-      << "first mission: no turn";
-  ASSERT_GT(first.FirstEvent(MissionEventType::kContactRegained), 0)
-      << "first mission: no regain";
-  ASSERT_NE(reused.last_output().pid_offset_m, 0.0)
-      << "first mission's last PID offset [m]";
+  const Recorded first = Fly(&reused, params, &world, nullptr, [&](const MissionOutput& out) {
+    Watch(out, &follow_start_us);
+    regained = regained || out.events.Contains(MissionEventType::kContactRegained);
+    if (regained && out.state == MissionState::kFollow) ++follow_ticks;
+    return follow_ticks > 40;
+  });
+  ASSERT_EQ(reused.state(), MissionState::kFollow) << "first mission's last state";
+  ASSERT_GT(first.FirstEvent(MissionEventType::kApproachTurn), 0) << "first mission: no turn";
+  ASSERT_GT(first.FirstEvent(MissionEventType::kContactRegained), 0) << "first mission: no regain";
+  ASSERT_NE(reused.last_output().pid_offset_m, 0.0) << "first mission's last PID offset [m]";
 
   // the same inputs as the fresh mission's, open loop: the outputs must match
   // bit for bit
@@ -348,11 +314,9 @@ TEST(MissionResetTest, ResetArmsASecondMissionWithNothingLeftOfTheFirst) {
   for (size_t i = 0; i < reference.outputs.size(); ++i) {
     const MissionOutput out = reused.Step(reference.inputs[i + 1]);
     ExpectSameOutput(out, reference.outputs[i], static_cast<int>(i));
-    if (::testing::Test::HasFailure())
-      break;
+    if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_EQ(reused.outcome(), reference.outcome)
-      << "outcome of the second mission";
+  EXPECT_EQ(reused.outcome(), reference.outcome) << "outcome of the second mission";
 }
 
 TEST(MissionResetTest, ResetOutputMatchesAFreshMissionsResetOutput) {
@@ -360,16 +324,14 @@ TEST(MissionResetTest, ResetOutputMatchesAFreshMissionsResetOutput) {
   Mission fresh(params, EeGeometry{});
   Mission reused(params, EeGeometry{});
   FakeWorld world = MakeWorld(0.0);
-  Fly(&reused, params, &world); // a whole mission first
+  Fly(&reused, params, &world);  // a whole mission first
   FakeWorld world2 = MakeWorld(0.0);
   const MissionInputs initial = world2.Sense(0);
   fresh.Reset(ApproachSetup(params), initial);
   reused.Reset(ApproachSetup(params), initial);
   ExpectSameOutput(reused.last_output(), fresh.last_output(), -1);
-  EXPECT_EQ(reused.outcome(), MissionOutcome::kInProgress)
-      << "outcome after Reset";
-  EXPECT_FALSE(reused.ContactStartedThisTick())
-      << "contact started after Reset";
+  EXPECT_EQ(reused.outcome(), MissionOutcome::kInProgress) << "outcome after Reset";
+  EXPECT_FALSE(reused.ContactStartedThisTick()) << "contact started after Reset";
 }
 
 // --- the components' Reset against a fresh object
@@ -403,8 +365,7 @@ TEST(ComponentResetTest, DistancePidResetEqualsAFreshPid) {
   DistancePid fresh(params);
   EXPECT_EQ(used.offset_m(), fresh.offset_m()) << "PID offset after Reset [m]";
   EXPECT_EQ(used.error_m(), fresh.error_m()) << "PID error after Reset [m]";
-  EXPECT_EQ(used.integral_term_m(), fresh.integral_term_m())
-      << "PID integral term after Reset [m]";
+  EXPECT_EQ(used.integral_term_m(), fresh.integral_term_m()) << "PID integral term after Reset [m]";
   EXPECT_EQ(used.mean_velocity_mps(), fresh.mean_velocity_mps())
       << "PID mean velocity after Reset [m/s]";
   // the sample time of the last observation is forgotten too: the same t_us
@@ -413,8 +374,7 @@ TEST(ComponentResetTest, DistancePidResetEqualsAFreshPid) {
     const JointSample j = Joint(39 * kTickUs, -0.004, 0.02 * i);
     used.ObserveJoint(j);
     fresh.ObserveJoint(j);
-    EXPECT_EQ(used.Update(), fresh.Update())
-        << "PID offset [m], update " << i << " after Reset";
+    EXPECT_EQ(used.Update(), fresh.Update()) << "PID offset [m], update " << i << " after Reset";
     EXPECT_EQ(used.mean_velocity_mps(), fresh.mean_velocity_mps())
         << "PID mean velocity [m/s], update " << i << " after Reset";
   }
@@ -427,49 +387,40 @@ TEST(ComponentResetTest, ContactDetectorResetEqualsAFreshDetector) {
   used.Reset(Ball(0, 0, 0));
   int64_t t = 0;
   // stable contact, loss, then half a regain streak
-  for (int i = 0; i < 70; ++i, t += kTickUs)
-    used.Update(t, Joint(t, -0.002), Ball(t, 10 * i, 0));
+  for (int i = 0; i < 70; ++i, t += kTickUs) used.Update(t, Joint(t, -0.002), Ball(t, 10 * i, 0));
   ASSERT_TRUE(used.in_contact()) << "detector in contact";
-  for (int i = 0; i < 12; ++i, t += kTickUs)
-    used.Update(t, Joint(t, 0.0), Ball(t, 700, 0));
-  ASSERT_EQ(used.phase(), ContactPhase::kLost)
-      << "detector phase after the loss";
-  for (int i = 0; i < 3; ++i, t += kTickUs)
-    used.Update(t, Joint(t, -0.002), Ball(t, 700, 0));
+  for (int i = 0; i < 12; ++i, t += kTickUs) used.Update(t, Joint(t, 0.0), Ball(t, 700, 0));
+  ASSERT_EQ(used.phase(), ContactPhase::kLost) << "detector phase after the loss";
+  for (int i = 0; i < 3; ++i, t += kTickUs) used.Update(t, Joint(t, -0.002), Ball(t, 700, 0));
   const TrackballSample origin = Ball(t, 700, 0);
   used.Reset(origin);
   ContactDetector fresh(params);
   fresh.Reset(origin);
   EXPECT_EQ(used.phase(), fresh.phase()) << "detector phase after Reset";
-  EXPECT_EQ(used.condition(), fresh.condition())
-      << "contact condition after Reset";
+  EXPECT_EQ(used.condition(), fresh.condition()) << "contact condition after Reset";
   EXPECT_EQ(used.trackball_displacement_m(), fresh.trackball_displacement_m())
       << "trackball displacement after Reset [m]";
   for (int i = 0; i < 120; ++i, t += kTickUs) {
     const JointSample j = Joint(t, i < 20 ? 0.0 : -0.002);
     const TrackballSample b = Ball(t, 700 + (i > 90 ? 5 * i : 0), 0);
-    EXPECT_EQ(used.Update(t, j, b), fresh.Update(t, j, b))
-        << "contact event, tick " << i;
+    EXPECT_EQ(used.Update(t, j, b), fresh.Update(t, j, b)) << "contact event, tick " << i;
     EXPECT_EQ(used.phase(), fresh.phase()) << "detector phase, tick " << i;
     EXPECT_EQ(used.trackball_displacement_m(), fresh.trackball_displacement_m())
         << "trackball displacement [m], tick " << i;
   }
 }
 
-TEST(ComponentResetTest,
-     ContactDetectorRegainHoldCountsFromTheFirstPressedTickAfterTheLoss) {
+TEST(ComponentResetTest, ContactDetectorRegainHoldCountsFromTheFirstPressedTickAfterTheLoss) {
   ContactDetectorParams params;
   ContactDetector detector(params);
   detector.Reset(Ball(0, 0, 0));
   int64_t t = 0;
-  for (int i = 0; i < 70; ++i, t += kTickUs)
-    detector.Update(t, Joint(t, -0.002), Ball(t, 0, 0));
+  for (int i = 0; i < 70; ++i, t += kTickUs) detector.Update(t, Joint(t, -0.002), Ball(t, 0, 0));
   ASSERT_TRUE(detector.in_contact());
   // released: lost once lost_s passed without evidence
   int64_t lost_us = -1;
   for (int i = 0; i < 20 && lost_us < 0; ++i, t += kTickUs) {
-    if (detector.Update(t, Joint(t, 0.0), Ball(t, 0, 0)) ==
-        ContactEvent::kContactLost) {
+    if (detector.Update(t, Joint(t, 0.0), Ball(t, 0, 0)) == ContactEvent::kContactLost) {
       lost_us = t;
     }
   }
@@ -478,17 +429,14 @@ TEST(ComponentResetTest,
   const int64_t pressed_us = t;
   int64_t regained_us = -1;
   for (int i = 0; i < 40 && regained_us < 0; ++i, t += kTickUs) {
-    if (detector.Update(t, Joint(t, -0.002), Ball(t, 0, 0)) ==
-        ContactEvent::kContactRegained) {
+    if (detector.Update(t, Joint(t, -0.002), Ball(t, 0, 0)) == ContactEvent::kContactRegained) {
       regained_us = t;
     }
   }
   ASSERT_GE(regained_us, 0) << "no regain";
-  EXPECT_GT(regained_us - pressed_us,
-            static_cast<int64_t>(params.regain_hold_s * 1e6))
+  EXPECT_GT(regained_us - pressed_us, static_cast<int64_t>(params.regain_hold_s * 1e6))
       << "regain hold [us] after the first pressed tick";
-  EXPECT_LE(regained_us - pressed_us,
-            static_cast<int64_t>(params.regain_hold_s * 1e6) + kTickUs)
+  EXPECT_LE(regained_us - pressed_us, static_cast<int64_t>(params.regain_hold_s * 1e6) + kTickUs)
       << "regain hold [us] after the first pressed tick";
 }
 
@@ -496,17 +444,15 @@ TEST(ComponentResetTest, YawAlignerResetEqualsAFreshAlignerStartedThere) {
   const YawAlignerParams params;
   YawAligner used(params);
   used.Reset(0.3);
-  for (int i = 0; i < 30; ++i)
-    used.Step(0.1);
+  for (int i = 0; i < 30; ++i) used.Step(0.1);
   ASSERT_NE(used.last_increment_rad(), 0.0);
   used.Reset(-1.2);
   YawAligner fresh(params);
   fresh.Reset(-1.2);
-  EXPECT_EQ(used.gamma_des_rad(), fresh.gamma_des_rad())
-      << "gamma_des after Reset [rad]";
+  EXPECT_EQ(used.gamma_des_rad(), fresh.gamma_des_rad()) << "gamma_des after Reset [rad]";
   EXPECT_EQ(used.last_increment_rad(), fresh.last_increment_rad())
       << "last yaw increment after Reset [rad]";
 }
 
-} // namespace
-} // namespace tacsim::control
+}  // namespace
+}  // namespace tacsim::control
