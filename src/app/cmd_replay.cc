@@ -73,179 +73,232 @@ std::string SynthesizedEvents(const metrics::PhaseTimes& phase,
   return out.str();
 }
 
-int Replay(const ReplayOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path log_dir = fs::path(options.log_path).parent_path();
+// what the replay reads: the scenario, the sensor log and the flight's phases
+struct ReplayInput {
   Scenario scenario;
   std::vector<metrics::LogRow> rows;
   std::vector<metrics::ContactTransition> transitions;
   metrics::PhaseTimes phase;
-  std::string layout, events_used, events_text;
+  std::string layout;       ///< tacsim_log | flight_csv
+  std::string events_used;  ///< the events.csv read, empty when none
+  std::string events_text;  ///< its text, copied to the output folder
+};
+
+// runs `read`, reporting any failure as bad input (exit status 2)
+template <typename F>
+auto AsInputError(F read) -> decltype(read()) {
   try {
-    if (!options.scenario_path.empty()) {
-      try {
-        scenario = LoadScenarioFile(options.scenario_path, options.overrides);
-      } catch (const std::exception& e) {
-        throw InputError(e.what());
-      }
-    } else {
-      scenario =
-          LoadRunScenario(log_dir.empty() ? "." : log_dir.string(), options.overrides, "replay");
-    }
-    std::vector<std::string> header;
-    try {
-      header = metrics::ReadCsvHeader(options.log_path);
-    } catch (const std::exception& e) {
-      throw InputError(e.what());
-    }
-    if (metrics::IsLogHeader(header)) {
-      layout = "tacsim_log";
-      try {
-        rows = metrics::ReadLogCsv(options.log_path);
-      } catch (const std::exception& e) {
-        throw InputError(e.what());
-      }
-      std::string events_path = options.events_path;
-      if (events_path.empty() && !options.no_events) {
-        const fs::path beside = log_dir / "events.csv";
-        std::error_code error;
-        if (fs::exists(beside, error)) events_path = beside.string();
-      }
-      if (!events_path.empty()) {
-        std::vector<metrics::EventRecord> events;
-        try {
-          events = metrics::ReadEventsCsv(events_path);
-        } catch (const std::exception& e) {
-          throw InputError(e.what());
-        }
-        phase = metrics::PhaseTimesFromEvents(events);
-        transitions = metrics::TransitionsFromEvents(events);
-        events_used = events_path;
-        events_text = ReadText(events_path);
-      } else {
-        phase = metrics::PhaseTimesFromLog(rows);
-        transitions = metrics::TransitionsFromLog(rows);
-      }
-    } else if (metrics::IsFlightCsvHeader(header)) {
-      layout = "flight_csv";
-      metrics::FlightCsvOptions flight;
-      flight.trackball_m_per_count = 3.14159265358979323846 * scenario.estimator.ball_diameter_m /
-                                     scenario.estimator.counts_per_rev;
-      flight.t_contact_s = options.t_contact_s;
-      flight.t_end_s = options.t_end_s;
-      flight.wall_yaw_offset_deg = options.wall_yaw_offset_deg;
-      flight.geometry = scenario.estimator.geometry;
-      try {
-        flight.axis_map = metrics::ParseTrackballAxisMap(options.tb_map);
-        rows = metrics::ReadFlightCsv(options.log_path, flight);
-      } catch (const std::exception& e) {
-        throw InputError(e.what());
-      }
-      phase = metrics::PhaseTimesFromLog(rows);
-      transitions = metrics::TransitionsFromLog(rows);
-    } else {
-      throw InputError(options.log_path +
-                       ":1: unknown log layout: neither a tacsim log.csv header nor the "
-                       "real-flight layout (needs t_s and joint_theta_code_rad, docs/metrics.md)");
-    }
-    if (options.t_contact_s >= 0.0) phase.t_contact_us = std::llround(options.t_contact_s * 1e6);
-    if (options.t_end_s >= 0.0) phase.t_end_us = std::llround(options.t_end_s * 1e6);
-    if (phase.t_contact_us < 0) {
-      throw InputError(options.log_path +
-                       ": no contact in the log (in_contact never 1); give "
-                       "--t-contact");
-    }
-    PrepareRunFolder(options.out_dir, options.force);
+    return read();
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
+  }
+}
+
+// --scenario FILE, else the scenario.yaml beside the log
+Scenario LoadReplayScenario(const ReplayOptions& options, const fs::path& log_dir) {
+  if (!options.scenario_path.empty()) {
+    return AsInputError([&] { return LoadScenarioFile(options.scenario_path, options.overrides); });
+  }
+  return LoadRunScenario(log_dir.empty() ? "." : log_dir.string(), options.overrides, "replay");
+}
+
+// a tacsim log.csv, with the phases from --events FILE, else the events.csv beside it, else the log
+void ReadTacsimLog(const ReplayOptions& options, const fs::path& log_dir, ReplayInput* in) {
+  in->layout = "tacsim_log";
+  in->rows = AsInputError([&] { return metrics::ReadLogCsv(options.log_path); });
+  std::string events_path = options.events_path;
+  if (events_path.empty() && !options.no_events) {
+    const fs::path beside = log_dir / "events.csv";
+    std::error_code error;
+    if (fs::exists(beside, error)) events_path = beside.string();
+  }
+  if (!events_path.empty()) {
+    const std::vector<metrics::EventRecord> events =
+        AsInputError([&] { return metrics::ReadEventsCsv(events_path); });
+    in->phase = metrics::PhaseTimesFromEvents(events);
+    in->transitions = metrics::TransitionsFromEvents(events);
+    in->events_used = events_path;
+    in->events_text = ReadText(events_path);
+  } else {
+    in->phase = metrics::PhaseTimesFromLog(in->rows);
+    in->transitions = metrics::TransitionsFromLog(in->rows);
+  }
+}
+
+// the real-flight CSV layout of docs/metrics.md
+void ReadFlightLog(const ReplayOptions& options, ReplayInput* in) {
+  in->layout = "flight_csv";
+  const estimator::EstimatorParams& est = in->scenario.estimator;
+  metrics::FlightCsvOptions flight;
+  flight.trackball_m_per_count = 3.14159265358979323846 * est.ball_diameter_m / est.counts_per_rev;
+  flight.t_contact_s = options.t_contact_s;
+  flight.t_end_s = options.t_end_s;
+  flight.wall_yaw_offset_deg = options.wall_yaw_offset_deg;
+  flight.geometry = est.geometry;
+  in->rows = AsInputError([&] {
+    flight.axis_map = metrics::ParseTrackballAxisMap(options.tb_map);
+    return metrics::ReadFlightCsv(options.log_path, flight);
+  });
+  in->phase = metrics::PhaseTimesFromLog(in->rows);
+  in->transitions = metrics::TransitionsFromLog(in->rows);
+}
+
+// reads everything the replay needs and prepares the output folder; throws on bad input
+ReplayInput LoadReplayInput(const ReplayOptions& options) {
+  const fs::path log_dir = fs::path(options.log_path).parent_path();
+  ReplayInput in;
+  in.scenario = LoadReplayScenario(options, log_dir);
+  const std::vector<std::string> header =
+      AsInputError([&] { return metrics::ReadCsvHeader(options.log_path); });
+  if (metrics::IsLogHeader(header)) {
+    ReadTacsimLog(options, log_dir, &in);
+  } else if (metrics::IsFlightCsvHeader(header)) {
+    ReadFlightLog(options, &in);
+  } else {
+    throw InputError(options.log_path +
+                     ":1: unknown log layout: neither a tacsim log.csv header nor the "
+                     "real-flight layout (needs t_s and joint_theta_code_rad, docs/metrics.md)");
+  }
+  if (options.t_contact_s >= 0.0) in.phase.t_contact_us = std::llround(options.t_contact_s * 1e6);
+  if (options.t_end_s >= 0.0) in.phase.t_end_us = std::llround(options.t_end_s * 1e6);
+  if (in.phase.t_contact_us < 0) {
+    throw InputError(options.log_path +
+                     ": no contact in the log (in_contact never 1); give "
+                     "--t-contact");
+  }
+  PrepareRunFolder(options.out_dir, options.force);
+  return in;
+}
+
+// the estimate replayed from the log, and how it compares with the logged one
+struct ReplayResult {
+  std::vector<metrics::LogRow> replayed;
+  int differing = -1;  ///< rows whose estimate differs from the logged one; -1 = no logged one
+  size_t first_difference = 0;
+  metrics::RunMetrics metrics;
+};
+
+// metrics.json of the replay folder
+nlohmann::ordered_json ReplayMetricsJson(const ReplayOptions& options, const ReplayInput& in,
+                                         const ReplayResult& result,
+                                         const metrics::MetricsConfig& config, double wall_time_s) {
+  const std::vector<metrics::LogRow>& replayed = result.replayed;
+  const estimator::EstimatorParams& est = in.scenario.estimator;
+  const int differing = result.differing;
+  nlohmann::ordered_json j;
+  const double duration_s =
+      replayed.empty() ? 0.0 : 1e-6 * static_cast<double>(replayed.back().t_us);
+  j["name"] = in.scenario.name;
+  j["seed"] = in.scenario.seed;
+  j["status"] = "ok";
+  j["failure"] = nullptr;
+  j["sim_time_s"] = duration_s;
+  j["wall_time_s"] = wall_time_s;
+  j["realtime_factor"] = wall_time_s > 0 ? duration_s / wall_time_s : 0.0;
+  j["replay"] = {{"source_log", options.log_path},
+                 {"layout", in.layout},
+                 {"events", in.events_used.empty() ? nlohmann::ordered_json(nullptr)
+                                                   : nlohmann::ordered_json(in.events_used)},
+                 {"rows", replayed.size()},
+                 {"estimate_identical", differing < 0 ? nlohmann::ordered_json(nullptr)
+                                                      : nlohmann::ordered_json(differing == 0)},
+                 {"rows_differing", differing < 0 ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(differing)},
+                 {"k_scale", est.k_scale},
+                 {"phi_offset_deg", est.phi_offset_deg},
+                 {"median_window", est.median_window},
+                 {"fusion", est.fusion}};
+  metrics::AppendRunMetricsJson(result.metrics, config, &j);
+  if (in.layout == "tacsim_log") {  // only tacsim's own logs hold the simulation's truth
+    metrics::MetricsConfig physical = config;
+    physical.truth = metrics::TruthSource::kPhysical;
+    metrics::AppendPhysicalTruthJson(
+        metrics::ComputeRunMetrics(replayed, in.phase, est.geometry, physical), &j);
+  }
+  return j;
+}
+
+// log.csv, scenario.yaml, events.csv, the TUM tracks and metrics.json; throws on a write error
+void WriteReplayFolder(const ReplayOptions& options, const ReplayInput& in,
+                       const ReplayResult& result, const metrics::MetricsConfig& config,
+                       double wall_time_s) {
+  const fs::path folder(options.out_dir);
+  {
+    const std::string log_out = (folder / "log.csv").string();
+    metrics::WriteLogCsv(result.replayed, log_out + ".tmp");
+    fs::rename(log_out + ".tmp", log_out);
+  }
+  WriteFileAtomic((folder / "scenario.yaml").string(), ScenarioToYaml(in.scenario));
+  WriteFileAtomic(
+      (folder / "events.csv").string(),
+      in.events_text.empty() ? SynthesizedEvents(in.phase, in.transitions) : in.events_text);
+  for (const metrics::TumTrack track : metrics::kTumTracks) {
+    WriteFileAtomic(
+        (folder / metrics::TumFileName(track)).string(),
+        metrics::TumText(result.replayed, in.phase, in.scenario.estimator.geometry, track));
+  }
+  WriteFileAtomic((folder / "metrics.json").string(),
+                  ReplayMetricsJson(options, in, result, config, wall_time_s).dump(2) + "\n");
+}
+
+void PrintReplaySummary(const ReplayOptions& options, const ReplayInput& in,
+                        const ReplayResult& result) {
+  const metrics::RunMetrics& m = result.metrics;
+  std::cout << "tacsim replay: " << options.log_path << " (" << in.layout << ", "
+            << result.replayed.size() << " rows)";
+  if (result.differing == 0) {
+    std::cout << ": estimate reproduced bit-for-bit";
+  } else if (result.differing > 0) {
+    std::cout << ": estimate differs from the logged one in " << result.differing
+              << " rows (first at t = "
+              << 1e-6 * static_cast<double>(in.rows[result.first_difference].t_us) << " s)";
+  }
+  std::cout << "\n  coverage " << m.coverage_pct << " %, yaw error mean " << m.yaw_error_deg.mean
+            << " deg, path " << m.path_length_true_m << " m true / " << m.path_length_odom_m
+            << " m odometry\n  results: " << options.out_dir << "\n";
+}
+
+int Replay(const ReplayOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ReplayInput in;
+  try {
+    in = LoadReplayInput(options);
   } catch (const std::exception& e) {
     return FailWith("tacsim replay", e);
   }
 
   std::string warning;
-  std::vector<metrics::LogRow> replayed;
+  ReplayResult result;
   try {
-    replayed = metrics::ReplayEstimator(rows, scenario.estimator, transitions, &warning);
+    result.replayed =
+        metrics::ReplayEstimator(in.rows, in.scenario.estimator, in.transitions, &warning);
   } catch (const std::exception& e) {
     std::cerr << "tacsim replay: " << e.what() << "\n";
     return 2;
   }
   if (!warning.empty()) std::cerr << "tacsim replay: warning: " << warning << "\n";
-  size_t first_difference = 0;
-  const int differing = layout == "tacsim_log"
-                            ? metrics::CountEstimateDifferences(rows, replayed, &first_difference)
-                            : -1;
+  if (in.layout == "tacsim_log") {
+    result.differing =
+        metrics::CountEstimateDifferences(in.rows, result.replayed, &result.first_difference);
+  }
   const metrics::MetricsConfig config;
-  metrics::RunMetrics m =
-      metrics::ComputeRunMetrics(replayed, phase, scenario.estimator.geometry, config);
-  if (scenario.estimator.fusion == "dual_ball") {
-    m.has_slip_detection = true;
-    m.slip_detection = metrics::ScoreSlipDetection(replayed, phase);
+  result.metrics =
+      metrics::ComputeRunMetrics(result.replayed, in.phase, in.scenario.estimator.geometry, config);
+  if (in.scenario.estimator.fusion == "dual_ball") {
+    result.metrics.has_slip_detection = true;
+    result.metrics.slip_detection = metrics::ScoreSlipDetection(result.replayed, in.phase);
   }
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   try {
-    const fs::path folder(options.out_dir);
-    {
-      const std::string log_out = (folder / "log.csv").string();
-      metrics::WriteLogCsv(replayed, log_out + ".tmp");
-      fs::rename(log_out + ".tmp", log_out);
-    }
-    WriteFileAtomic((folder / "scenario.yaml").string(), ScenarioToYaml(scenario));
-    WriteFileAtomic((folder / "events.csv").string(),
-                    events_text.empty() ? SynthesizedEvents(phase, transitions) : events_text);
-    for (const metrics::TumTrack track : metrics::kTumTracks) {
-      WriteFileAtomic((folder / metrics::TumFileName(track)).string(),
-                      metrics::TumText(replayed, phase, scenario.estimator.geometry, track));
-    }
-    nlohmann::ordered_json j;
-    const double duration_s =
-        replayed.empty() ? 0.0 : 1e-6 * static_cast<double>(replayed.back().t_us);
-    j["name"] = scenario.name;
-    j["seed"] = scenario.seed;
-    j["status"] = "ok";
-    j["failure"] = nullptr;
-    j["sim_time_s"] = duration_s;
-    j["wall_time_s"] = wall_time_s;
-    j["realtime_factor"] = wall_time_s > 0 ? duration_s / wall_time_s : 0.0;
-    j["replay"] = {{"source_log", options.log_path},
-                   {"layout", layout},
-                   {"events", events_used.empty() ? nlohmann::ordered_json(nullptr)
-                                                  : nlohmann::ordered_json(events_used)},
-                   {"rows", replayed.size()},
-                   {"estimate_identical", differing < 0 ? nlohmann::ordered_json(nullptr)
-                                                        : nlohmann::ordered_json(differing == 0)},
-                   {"rows_differing", differing < 0 ? nlohmann::ordered_json(nullptr)
-                                                    : nlohmann::ordered_json(differing)},
-                   {"k_scale", scenario.estimator.k_scale},
-                   {"phi_offset_deg", scenario.estimator.phi_offset_deg},
-                   {"median_window", scenario.estimator.median_window},
-                   {"fusion", scenario.estimator.fusion}};
-    metrics::AppendRunMetricsJson(m, config, &j);
-    if (layout == "tacsim_log") {  // only tacsim's own logs hold the simulation's truth
-      metrics::MetricsConfig physical = config;
-      physical.truth = metrics::TruthSource::kPhysical;
-      metrics::AppendPhysicalTruthJson(
-          metrics::ComputeRunMetrics(replayed, phase, scenario.estimator.geometry, physical), &j);
-    }
-    WriteFileAtomic((folder / "metrics.json").string(), j.dump(2) + "\n");
+    WriteReplayFolder(options, in, result, config, wall_time_s);
   } catch (const std::exception& e) {
     std::cerr << "tacsim replay: cannot write results: " << e.what() << "\n";
     return 1;
   }
-
-  std::cout << "tacsim replay: " << options.log_path << " (" << layout << ", " << replayed.size()
-            << " rows)";
-  if (differing == 0) {
-    std::cout << ": estimate reproduced bit-for-bit";
-  } else if (differing > 0) {
-    std::cout << ": estimate differs from the logged one in " << differing
-              << " rows (first at t = " << 1e-6 * static_cast<double>(rows[first_difference].t_us)
-              << " s)";
-  }
-  std::cout << "\n  coverage " << m.coverage_pct << " %, yaw error mean " << m.yaw_error_deg.mean
-            << " deg, path " << m.path_length_true_m << " m true / " << m.path_length_odom_m
-            << " m odometry\n  results: " << options.out_dir << "\n";
-  if (options.check_identical && differing != 0) {
+  PrintReplaySummary(options, in, result);
+  if (options.check_identical && result.differing != 0) {
     std::cerr << "tacsim replay: --check-identical: the replayed estimate is not the logged one\n";
     return 1;
   }
