@@ -60,6 +60,185 @@ FailureStamp StampOf(const fs::path& run_dir) {
   return stamp;
 }
 
+// the runs to (re)run; a complete one is kept (resume) and read back as a skipped outcome
+std::vector<size_t> RunsToDo(const std::vector<PlannedRun>& runs, const std::string& out,
+                             ExecuteResult* result, std::vector<FailureStamp>* stamps) {
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const fs::path run_dir = fs::path(out) / runs[i].dir;
+    if (RunComplete(run_dir.string())) {
+      result->outcomes[i] = ReadCompleteRun(run_dir.string());
+      result->outcomes[i].skipped = true;
+      continue;
+    }
+    (*stamps)[i] = StampOf(run_dir);
+    todo.push_back(i);
+  }
+  return todo;
+}
+
+// `tacsim run` of one planned run: the batch's --set overrides first, then the run's own
+std::vector<std::string> RunCommandLine(const std::string& exe, const PlannedRun& run,
+                                        const fs::path& run_dir,
+                                        const std::vector<std::string>& overrides) {
+  std::vector<std::string> argv = {exe,
+                                   "run",
+                                   run.scenario_file,
+                                   "--seed",
+                                   std::to_string(run.seed),
+                                   "--out",
+                                   run_dir.string(),
+                                   "--force"};
+  for (const std::vector<std::string>* sets : {&overrides, &run.overrides}) {
+    for (const std::string& set : *sets) {
+      argv.push_back("--set");
+      argv.push_back(set);
+    }
+  }
+  return argv;
+}
+
+// Hands the pending runs to the pool one by one, each claimed first, and records their outcomes:
+// a run another runner holds is left to it and looked at again until it finishes there.
+class RunScheduler {
+ public:
+  RunScheduler(const std::vector<PlannedRun>& runs, const std::vector<std::string>& overrides,
+               const std::string& out, const ExecuteOptions& options, const std::string& exe,
+               const ClaimFolder& claims, const std::vector<FailureStamp>& stamps,
+               const std::vector<size_t>& todo, Progress* progress, ExecuteResult* result)
+      : runs_(runs),
+        overrides_(overrides),
+        out_(out),
+        options_(options),
+        exe_(exe),
+        claims_(claims),
+        stamps_(stamps),
+        progress_(progress),
+        result_(result),
+        pending_(todo.begin(), todo.end()) {}
+
+  // the pool's `next`: the next run claimed and its command, or wait, or done
+  PoolNext Next(ChildCommand* command, size_t* id) {
+    if (pending_.empty()) return PoolNext::kDone;
+    // runs held by another runner are looked at again a few times a second, not every poll
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_scan_ < std::chrono::milliseconds(200)) return PoolNext::kWait;
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      const size_t i = *it;
+      if (DoneByOther(i)) {
+        it = pending_.erase(it);
+        continue;
+      }
+      RunClaim claim = Claim(i);
+      if (!claim.held()) {
+        ++it;
+        continue;
+      }
+      // finished by another runner between the look above and the claim
+      if (DoneByOther(i)) {
+        it = pending_.erase(it);
+        continue;
+      }
+      Start(i, std::move(claim), command);
+      pending_.erase(it);
+      *id = i;
+      return PoolNext::kStart;
+    }
+    last_scan_ = now;
+    return pending_.empty() ? PoolNext::kDone : PoolNext::kWait;
+  }
+
+  // the pool's `on_done`
+  void Finish(size_t i, const ChildResult& child) {
+    result_->outcomes[i] =
+        FinishRun(runs_[i], (fs::path(out_) / runs_[i].dir).string(), log_paths_[i], child);
+    held_.erase(i);  // released once the run's folder holds its outcome
+    ++result_->started;
+    result_->runs_cpu_s += child.cpu_time_s;
+    progress_->Finished(result_->outcomes[i]);
+  }
+
+ private:
+  void FinishedElsewhere(size_t i, RunOutcome outcome) {
+    outcome.elsewhere = true;
+    result_->outcomes[i] = std::move(outcome);
+    ++result_->by_other;
+    progress_->FinishedElsewhere(result_->outcomes[i]);
+  }
+
+  // a run another runner finished: its metrics.json, or a run_failure.json written meanwhile
+  bool DoneByOther(size_t i) {
+    const fs::path run_dir = fs::path(out_) / runs_[i].dir;
+    if (RunComplete(run_dir.string())) {
+      FinishedElsewhere(i, ReadCompleteRun(run_dir.string()));
+      return true;
+    }
+    if (const FailureStamp now = StampOf(run_dir); now.exists && !(now == stamps_[i])) {
+      if (std::optional<RunOutcome> failure = ReadFailureRecord(run_dir.string())) {
+        failure->dir = runs_[i].dir;
+        FinishedElsewhere(i, std::move(*failure));
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // run i's claim, not held when another runner holds it (noted once per runner)
+  RunClaim Claim(size_t i) {
+    ClaimFolder::Attempt attempt;
+    if (std::optional<ClaimHolder> holder = claims_.LiveHolder(runs_[i].dir)) {
+      attempt.holder = *holder;
+    } else {
+      attempt = claims_.TryClaim(runs_[i].dir);
+    }
+    if (!attempt.claim.held()) {
+      const std::string who = attempt.holder.Describe();
+      const std::string key = std::to_string(attempt.holder.pid) + "@" + attempt.holder.host;
+      if (holders_seen_.insert(key).second && !options_.quiet) {
+        progress_->Note("another runner (" + who + ") is running " + runs_[i].dir +
+                        "; its runs are left to it");
+      }
+      return std::move(attempt.claim);
+    }
+    if (attempt.took_over && !options_.quiet) {
+      progress_->Note("taking over " + runs_[i].dir + " from a runner that is gone (" +
+                      attempt.stale.Describe() + ")");
+    }
+    return std::move(attempt.claim);
+  }
+
+  // clears run i's folder and fills its command; the claim is held until the run finishes
+  void Start(size_t i, RunClaim claim, ChildCommand* command) {
+    const fs::path run_dir = fs::path(out_) / runs_[i].dir;
+    std::error_code error;
+    fs::remove(run_dir / "run_failure.json", error);
+    fs::create_directories(run_dir, error);
+    if (error) throw OutputError(run_dir.string() + ": cannot create: " + error.message());
+    command->argv = RunCommandLine(exe_, runs_[i], run_dir, overrides_);
+    command->log_path = (run_dir / "run.log").string();
+    // the child keeps the claim's lock held while it lives (also when this process is killed)
+    command->inherit_fd = claim.fd();
+    log_paths_[i] = command->log_path;
+    held_[i] = std::move(claim);
+  }
+
+  const std::vector<PlannedRun>& runs_;
+  const std::vector<std::string>& overrides_;
+  const std::string& out_;
+  const ExecuteOptions& options_;
+  const std::string& exe_;
+  const ClaimFolder& claims_;
+  const std::vector<FailureStamp>& stamps_;
+  Progress* progress_;
+  ExecuteResult* result_;
+  std::list<size_t> pending_;        // neither run nor seen finished yet
+  std::map<size_t, RunClaim> held_;  // claims of the runs running now
+  std::map<size_t, std::string> log_paths_;
+  std::set<std::string> holders_seen_;
+  std::chrono::steady_clock::time_point last_scan_ =
+      std::chrono::steady_clock::now() - std::chrono::seconds(1);
+};
+
 }  // namespace
 
 ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
@@ -71,18 +250,8 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   // complete runs are kept (resume); the others are (re)run from scratch, each claimed first so
   // that another runner on the same folder never runs it too (campaign/run_claim.h)
   const ClaimFolder claims(out);
-  std::vector<size_t> todo;
   std::vector<FailureStamp> stamps(runs.size());
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const fs::path run_dir = fs::path(out) / runs[i].dir;
-    if (RunComplete(run_dir.string())) {
-      result.outcomes[i] = ReadCompleteRun(run_dir.string());
-      result.outcomes[i].skipped = true;
-      continue;
-    }
-    stamps[i] = StampOf(run_dir);
-    todo.push_back(i);
-  }
+  const std::vector<size_t> todo = RunsToDo(runs, out, &result, &stamps);
   result.skipped = runs.size() - todo.size();
   if (!options.quiet) {
     std::cerr << options.who << ": " << runs.size() << " runs" << shard_note << " in " << out
@@ -93,111 +262,14 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   const auto start = std::chrono::steady_clock::now();
   Progress progress(static_cast<int>(todo.size()), options.jobs, options.quiet, &std::cerr,
                     options.who);
-  std::list<size_t> pending(todo.begin(), todo.end());  // neither run nor seen finished yet
-  std::map<size_t, RunClaim> held;                      // claims of the runs running now
-  std::map<size_t, std::string> log_paths;
-  std::set<std::string> holders_seen;
-  auto last_scan = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  const auto finished_elsewhere = [&](size_t i, RunOutcome outcome) {
-    outcome.elsewhere = true;
-    result.outcomes[i] = std::move(outcome);
-    ++result.by_other;
-    progress.FinishedElsewhere(result.outcomes[i]);
-  };
-  // a run another runner finished: its metrics.json, or a run_failure.json written meanwhile
-  const auto done_by_other = [&](size_t i) {
-    const fs::path run_dir = fs::path(out) / runs[i].dir;
-    if (RunComplete(run_dir.string())) {
-      finished_elsewhere(i, ReadCompleteRun(run_dir.string()));
-      return true;
-    }
-    if (const FailureStamp now = StampOf(run_dir); now.exists && !(now == stamps[i])) {
-      if (std::optional<RunOutcome> failure = ReadFailureRecord(run_dir.string())) {
-        failure->dir = runs[i].dir;
-        finished_elsewhere(i, std::move(*failure));
-        return true;
-      }
-    }
-    return false;
-  };
-  const auto next = [&](ChildCommand* command, size_t* id) {
-    if (pending.empty()) return PoolNext::kDone;
-    // runs held by another runner are looked at again a few times a second, not every poll
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_scan < std::chrono::milliseconds(200)) return PoolNext::kWait;
-    for (auto it = pending.begin(); it != pending.end();) {
-      const size_t i = *it;
-      if (done_by_other(i)) {
-        it = pending.erase(it);
-        continue;
-      }
-      ClaimFolder::Attempt attempt;
-      if (std::optional<ClaimHolder> holder = claims.LiveHolder(runs[i].dir)) {
-        attempt.holder = *holder;
-      } else {
-        attempt = claims.TryClaim(runs[i].dir);
-      }
-      if (!attempt.claim.held()) {
-        const std::string who = attempt.holder.Describe();
-        const std::string key = std::to_string(attempt.holder.pid) + "@" + attempt.holder.host;
-        if (holders_seen.insert(key).second && !options.quiet) {
-          progress.Note("another runner (" + who + ") is running " + runs[i].dir +
-                        "; its runs are left to it");
-        }
-        ++it;
-        continue;
-      }
-      if (attempt.took_over && !options.quiet) {
-        progress.Note("taking over " + runs[i].dir + " from a runner that is gone (" +
-                      attempt.stale.Describe() + ")");
-      }
-      // finished by another runner between the look above and the claim
-      if (done_by_other(i)) {
-        it = pending.erase(it);
-        continue;
-      }
-      const fs::path run_dir = fs::path(out) / runs[i].dir;
-      std::error_code error;
-      fs::remove(run_dir / "run_failure.json", error);
-      fs::create_directories(run_dir, error);
-      if (error) throw OutputError(run_dir.string() + ": cannot create: " + error.message());
-      command->argv = {exe,
-                       "run",
-                       runs[i].scenario_file,
-                       "--seed",
-                       std::to_string(runs[i].seed),
-                       "--out",
-                       run_dir.string(),
-                       "--force"};
-      for (const std::vector<std::string>* sets : {&overrides, &runs[i].overrides}) {
-        for (const std::string& set : *sets) {
-          command->argv.push_back("--set");
-          command->argv.push_back(set);
-        }
-      }
-      command->log_path = (run_dir / "run.log").string();
-      // the child keeps the claim's lock held while it lives (also when this process is killed)
-      command->inherit_fd = attempt.claim.fd();
-      log_paths[i] = command->log_path;
-      held[i] = std::move(attempt.claim);
-      pending.erase(it);
-      *id = i;
-      return PoolNext::kStart;
-    }
-    last_scan = now;
-    return pending.empty() ? PoolNext::kDone : PoolNext::kWait;
-  };
+  RunScheduler scheduler(runs, overrides, out, options, exe, claims, stamps, todo, &progress,
+                         &result);
   try {
     result.finished = RunDynamicPool(
-        options.jobs, next, [&](size_t i) { progress.Started(runs[i].dir); },
-        [&](size_t i, const ChildResult& child) {
-          result.outcomes[i] =
-              FinishRun(runs[i], (fs::path(out) / runs[i].dir).string(), log_paths[i], child);
-          held.erase(i);  // released once the run's folder holds its outcome
-          ++result.started;
-          result.runs_cpu_s += child.cpu_time_s;
-          progress.Finished(result.outcomes[i]);
-        });
+        options.jobs,
+        [&](ChildCommand* command, size_t* id) { return scheduler.Next(command, id); },
+        [&](size_t i) { progress.Started(runs[i].dir); },
+        [&](size_t i, const ChildResult& child) { scheduler.Finish(i, child); });
   } catch (...) {
     progress.Close();
     throw;
