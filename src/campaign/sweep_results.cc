@@ -119,6 +119,138 @@ void MeanStd(const std::vector<double>& v, std::string* mean, std::string* std_d
   *std_dev = Num(std::sqrt(sq / (v.size() - 1)));
 }
 
+// the ok runs' metrics, the outcomes and the failures of each sweep point
+std::map<int, PointStats> GatherPointStats(const std::string& dir, const BatchManifest& manifest,
+                                           const std::vector<RunOutcome>& outcomes) {
+  std::map<std::string, int> point_of;
+  for (const PlannedRun& run : manifest.plan.runs) point_of[run.dir] = run.point;
+  std::map<int, PointStats> stats;
+  const std::vector<MetricColumn>& columns = MetricColumns();
+  for (const RunOutcome& o : outcomes) {
+    const auto it = point_of.find(o.dir);
+    if (it == point_of.end() || it->second < 0) continue;
+    PointStats& s = stats[it->second];
+    ++s.runs;
+    if (o.status == "missing") {
+      ++s.missing;
+      s.failures.push_back(o.dir + ": " + o.reason);
+      continue;
+    }
+    if (!o.ok) {
+      ++s.failed;
+      s.failures.push_back(o.dir + ": " + o.reason);
+      ++s.failure_kinds[FailureKind(o.reason)];
+      continue;
+    }
+    ++s.ok;
+    // a folder from before mission_outcome counts as completed, as in the batch table
+    ++s.outcomes[o.mission_outcome.empty() ? "completed" : o.mission_outcome];
+    const nlohmann::json j = LoadMetricsJson((fs::path(dir) / o.dir).string());
+    for (size_t c = 0; c < columns.size(); ++c) {
+      if (const std::optional<double> value = Lookup(j, columns[c].path)) {
+        s.values[c].push_back(*value);
+      }
+    }
+  }
+  return stats;
+}
+
+std::string CsvHeader(const SweepManifest& sweep) {
+  std::string csv = "point";
+  for (const std::string& axis : sweep.axes) csv += "," + Field(axis);
+  csv += ",runs,ok,failed,missing";
+  for (const std::string& name : metrics::MissionOutcomeNames()) csv += "," + name;
+  csv += ",failure,completed_pct";
+  for (const MetricColumn& c : MetricColumns()) csv += "," + c.name + "_mean," + c.name + "_std";
+  csv += "\n";
+  return csv;
+}
+
+std::string MarkdownHeader(const SweepManifest& sweep) {
+  std::string md = "# Sweep " + sweep.name + "\n\n" + sweep.design + " design over " +
+                   std::to_string(sweep.axes.size()) + " axes, " +
+                   std::to_string(sweep.points.size()) + " points (`" + sweep.file +
+                   "`).\n\n| point |";
+  for (const std::string& axis : sweep.axes) md += " " + axis + " |";
+  md +=
+      " runs | ok | completed | not completed | coverage % | yaw error mean deg | on-track p50 "
+      "% (0.1 m) |\n|---|";
+  for (size_t a = 0; a < sweep.axes.size(); ++a) md += "---|";
+  md += "---|---|---|---|---|---|---|\n";
+  return md;
+}
+
+// a point's sweep.csv row
+std::string CsvRow(int point, const std::vector<std::string>& values, const SweepManifest& sweep,
+                   const PointStats& s) {
+  std::string csv = std::to_string(point);
+  for (size_t a = 0; a < sweep.axes.size(); ++a) {
+    csv += "," + Field(a < values.size() ? values[a] : "");
+  }
+  csv += "," + std::to_string(s.runs) + "," + std::to_string(s.ok) + "," +
+         std::to_string(s.failed) + "," + std::to_string(s.missing);
+  for (const std::string& name : metrics::MissionOutcomeNames()) {
+    const auto it = s.outcomes.find(name);
+    csv += "," + std::to_string(it == s.outcomes.end() ? 0 : it->second);
+  }
+  csv += "," + Field(MainFailure(s.failure_kinds));
+  csv += "," + (s.runs > 0 ? Num(100.0 * s.Completed() / s.runs) : std::string());
+  for (size_t c = 0; c < MetricColumns().size(); ++c) {
+    std::string mean, std_dev;
+    MeanStd(s.values[c], &mean, &std_dev);
+    csv += "," + mean + "," + std_dev;
+  }
+  csv += "\n";
+  return csv;
+}
+
+// "2 crashed, 1 failed (reason), 1 missing": the point's runs that did not complete, "" if none
+std::string NotCompletedText(const PointStats& s) {
+  std::string not_completed;
+  for (const std::string& name : metrics::MissionOutcomeNames()) {
+    const auto it = s.outcomes.find(name);
+    const int count = it == s.outcomes.end() ? 0 : it->second;
+    if (name != "completed" && count > 0) {
+      not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+    }
+  }
+  if (s.failed > 0) {
+    not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.failed) + " failed (" +
+                     MainFailure(s.failure_kinds) + ")";
+  }
+  if (s.missing > 0) {
+    not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.missing) + " missing";
+  }
+  return not_completed;
+}
+
+// "mean ± std" of metric column c with 3 significant digits (sweep.csv keeps 6), "-" when none
+std::string MeanStdText(const PointStats& s, size_t c) {
+  std::string mean, std_dev;
+  MeanStd(s.values[c], &mean, &std_dev);
+  if (mean.empty()) return std::string("-");
+  const auto short_text = [](const std::string& t) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3g", std::stod(t));
+    return std::string(text);
+  };
+  return std_dev.empty() ? short_text(mean) : short_text(mean) + " ± " + short_text(std_dev);
+}
+
+// a point's row of the sweep.md table
+std::string MarkdownRow(int point, const std::vector<std::string>& values,
+                        const SweepManifest& sweep, const PointStats& s) {
+  const std::string not_completed = NotCompletedText(s);
+  std::string md = "| " + std::to_string(point) + " |";
+  for (size_t a = 0; a < sweep.axes.size(); ++a) {
+    md += " " + (a < values.size() ? values[a] : std::string()) + " |";
+  }
+  md += " " + std::to_string(s.runs) + " | " + std::to_string(s.ok) + " | " +
+        std::to_string(s.Completed()) + " | " + (not_completed.empty() ? "-" : not_completed) +
+        " | " + MeanStdText(s, 0) + " | " + MeanStdText(s, 1) + " | " + MeanStdText(s, 8) + " |\n";
+  return md;
+}
+
 }  // namespace
 
 const std::vector<std::string>& SweepMetricNames() {
@@ -162,125 +294,28 @@ SweepTables BuildSweepTables(const std::string& dir, const BatchManifest& manife
                              const std::vector<RunOutcome>& outcomes) {
   if (!manifest.sweep) throw InputError(dir + ": not a sweep folder (batch.json has no sweep)");
   const SweepManifest& sweep = *manifest.sweep;
-  std::map<std::string, int> point_of;
-  for (const PlannedRun& run : manifest.plan.runs) point_of[run.dir] = run.point;
-  std::map<int, PointStats> stats;
-  const std::vector<MetricColumn>& columns = MetricColumns();
-  for (const RunOutcome& o : outcomes) {
-    const auto it = point_of.find(o.dir);
-    if (it == point_of.end() || it->second < 0) continue;
-    PointStats& s = stats[it->second];
-    ++s.runs;
-    if (o.status == "missing") {
-      ++s.missing;
-      s.failures.push_back(o.dir + ": " + o.reason);
-      continue;
-    }
-    if (!o.ok) {
-      ++s.failed;
-      s.failures.push_back(o.dir + ": " + o.reason);
-      ++s.failure_kinds[FailureKind(o.reason)];
-      continue;
-    }
-    ++s.ok;
-    // a folder from before mission_outcome counts as completed, as in the batch table
-    ++s.outcomes[o.mission_outcome.empty() ? "completed" : o.mission_outcome];
-    const nlohmann::json j = LoadMetricsJson((fs::path(dir) / o.dir).string());
-    for (size_t c = 0; c < columns.size(); ++c) {
-      if (const std::optional<double> value = Lookup(j, columns[c].path)) {
-        s.values[c].push_back(*value);
-      }
-    }
-  }
-
-  const std::vector<std::string>& outcome_names = metrics::MissionOutcomeNames();
+  const std::map<int, PointStats> stats = GatherPointStats(dir, manifest, outcomes);
   SweepTables tables;
-  std::string& csv = tables.csv;
-  csv = "point";
-  for (const std::string& axis : sweep.axes) csv += "," + Field(axis);
-  csv += ",runs,ok,failed,missing";
-  for (const std::string& name : outcome_names) csv += "," + name;
-  csv += ",failure,completed_pct";
-  for (const MetricColumn& c : columns) csv += "," + c.name + "_mean," + c.name + "_std";
-  csv += "\n";
-
-  std::string& md = tables.markdown;
-  md = "# Sweep " + sweep.name + "\n\n" + sweep.design + " design over " +
-       std::to_string(sweep.axes.size()) + " axes, " + std::to_string(sweep.points.size()) +
-       " points (`" + sweep.file + "`).\n\n| point |";
-  for (const std::string& axis : sweep.axes) md += " " + axis + " |";
-  md +=
-      " runs | ok | completed | not completed | coverage % | yaw error mean deg | on-track p50 "
-      "% (0.1 m) |\n|---|";
-  for (size_t a = 0; a < sweep.axes.size(); ++a) md += "---|";
-  md += "---|---|---|---|---|---|---|\n";
+  tables.csv = CsvHeader(sweep);
+  tables.markdown = MarkdownHeader(sweep);
   std::string failures;
-  const auto mean_std_text = [&](const PointStats& s, size_t c) {
-    std::string mean, std_dev;
-    MeanStd(s.values[c], &mean, &std_dev);
-    if (mean.empty()) return std::string("-");
-    // 3 significant digits in the table; sweep.csv keeps 6
-    const auto short_text = [](const std::string& t) {
-      char text[32];
-      std::snprintf(text, sizeof(text), "%.3g", std::stod(t));
-      return std::string(text);
-    };
-    return std_dev.empty() ? short_text(mean) : short_text(mean) + " ± " + short_text(std_dev);
-  };
   for (const auto& [point, s] : stats) {
     ++tables.points;
-    const int completed = s.Completed();
-    if (completed < s.runs) ++tables.incomplete_points;
-    csv += std::to_string(point);
+    if (s.Completed() < s.runs) ++tables.incomplete_points;
     const std::vector<std::string>& values = point < static_cast<int>(sweep.points.size())
                                                  ? sweep.points[point]
                                                  : std::vector<std::string>{};
-    for (size_t a = 0; a < sweep.axes.size(); ++a) {
-      csv += "," + Field(a < values.size() ? values[a] : "");
-    }
-    csv += "," + std::to_string(s.runs) + "," + std::to_string(s.ok) + "," +
-           std::to_string(s.failed) + "," + std::to_string(s.missing);
-    std::string not_completed;
-    for (const std::string& name : outcome_names) {
-      const auto it = s.outcomes.find(name);
-      const int count = it == s.outcomes.end() ? 0 : it->second;
-      csv += "," + std::to_string(count);
-      if (name != "completed" && count > 0) {
-        not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-      }
-    }
-    csv += "," + Field(MainFailure(s.failure_kinds));
-    if (s.failed > 0) {
-      not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.failed) +
-                       " failed (" + MainFailure(s.failure_kinds) + ")";
-    }
-    if (s.missing > 0) {
-      not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(s.missing) + " missing";
-    }
-    csv += "," + (s.runs > 0 ? Num(100.0 * completed / s.runs) : std::string());
-    for (size_t c = 0; c < columns.size(); ++c) {
-      std::string mean, std_dev;
-      MeanStd(s.values[c], &mean, &std_dev);
-      csv += "," + mean + "," + std_dev;
-    }
-    csv += "\n";
-
-    md += "| " + std::to_string(point) + " |";
-    for (size_t a = 0; a < sweep.axes.size(); ++a) {
-      md += " " + (a < values.size() ? values[a] : std::string()) + " |";
-    }
-    md += " " + std::to_string(s.runs) + " | " + std::to_string(s.ok) + " | " +
-          std::to_string(completed) + " | " + (not_completed.empty() ? "-" : not_completed) +
-          " | " + mean_std_text(s, 0) + " | " + mean_std_text(s, 1) + " | " + mean_std_text(s, 8) +
-          " |\n";
+    tables.csv += CsvRow(point, values, sweep, s);
+    tables.markdown += MarkdownRow(point, values, sweep, s);
     for (const std::string& f : s.failures) failures += "- " + f + "\n";
   }
-  md += "\n" + std::to_string(tables.points) + " points, " +
-        std::to_string(tables.incomplete_points) +
-        " with a failed run or a mission that did not complete. Mean ± std over each point's ok "
-        "runs; the track-error columns of sweep.csv are the mean and std of each run's own "
-        "percentile.\n";
-  if (!failures.empty()) md += "\n## Failed runs\n\n" + failures;
+  tables.markdown +=
+      "\n" + std::to_string(tables.points) + " points, " +
+      std::to_string(tables.incomplete_points) +
+      " with a failed run or a mission that did not complete. Mean ± std over each point's ok "
+      "runs; the track-error columns of sweep.csv are the mean and std of each run's own "
+      "percentile.\n";
+  if (!failures.empty()) tables.markdown += "\n## Failed runs\n\n" + failures;
   return tables;
 }
 
