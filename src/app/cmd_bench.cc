@@ -70,16 +70,127 @@ int64_t TimeSteps(sim::Simulation* simulation, int64_t steps, LoopTime* time) {
   return done;
 }
 
+Scenario LoadBenchScenario(const BenchOptions& options) {
+  return options.scenario_path.empty()
+             ? LoadScenarioString(
+                   "name: bench\nduration_s: 600\n"
+                   "mission: {trajectory: {type: line, length_m: 4.0, speed_mps: 0.1}}\n"
+                   "wall: {width_m: 12}\n",
+                   "bench", options.overrides)
+             : LoadScenarioFile(options.scenario_path, options.overrides);
+}
+
+// the bare loops' commands, recorded untimed from another copy of the same run (the runs are
+// deterministic: it flies the very stretch the timed loop flies), so its bookkeeping is never
+// billed to either loop
+void RecordBareCommands(const Scenario& scenario, int64_t steps, sim::BareStepTimer* bare,
+                        sim::BareStepTimer* reference) {
+  sim::Simulation recording(scenario);
+  FlyToFollow(&recording);
+  for (int64_t i = 0; i < steps && recording.Step(); ++i) {
+    bare->Record(recording.plant().world());
+    reference->Record(recording.plant().world());
+  }
+}
+
+// up to `steps` more replayed bare steps, timed into *time; returns the steps replayed
+int64_t TimeReplay(sim::BareStepTimer* timer, int64_t steps, LoopTime* time) {
+  const double cpu_start_s = ThreadCpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  const int64_t done = timer->ReplayNext(steps);
+  time->wall_s += Seconds(start);
+  time->cpu_s += ThreadCpuSeconds() - cpu_start_s;
+  time->steps += done;
+  return done;
+}
+
+struct BenchLoops {
+  sim::Simulation* full;      ///< the full SIL loop
+  sim::Simulation* unlogged;  ///< the same with logging off
+  sim::BareStepTimer* bare;
+  sim::BareStepTimer* reference;  ///< the bare loop on the reference variant
+};
+
+struct BenchTimes {
+  LoopTime full, no_log, bare, reference;
+};
+
+// the full loop, the unlogged loop and the bare loop in turns, each going first in one turn of
+// three, so a disturbance from other processes falls on all of them alike
+BenchTimes TimeLoopsInTurns(const BenchLoops& loops, int64_t steps) {
+  BenchTimes t;
+  // the reference replay follows every bare one, so both see the same disturbances
+  const auto time_bare = [&](int64_t chunk) {
+    const int64_t done = TimeReplay(loops.bare, chunk, &t.bare);
+    TimeReplay(loops.reference, done, &t.reference);
+    return done;
+  };
+  for (int64_t turn = 0; t.full.steps < steps; ++turn) {
+    const int64_t chunk = std::min(kChunkSteps, steps - t.full.steps);
+    int64_t done = 0;
+    if (turn % 3 == 0) {
+      done = TimeSteps(loops.full, chunk, &t.full);
+      TimeSteps(loops.unlogged, done, &t.no_log);
+      time_bare(done);
+    } else if (turn % 3 == 1) {
+      done = TimeSteps(loops.full, TimeSteps(loops.unlogged, chunk, &t.no_log), &t.full);
+      time_bare(done);
+    } else {
+      done = TimeSteps(loops.full, TimeSteps(loops.unlogged, time_bare(chunk), &t.no_log), &t.full);
+    }
+    if (done < chunk) break;  // the run (or the recording) ended
+  }
+  return t;
+}
+
+// the figures bench prints, from the loops' times
+nlohmann::ordered_json BenchJson(const BenchTimes& t, int physics_rate_hz, double peak_rss_mb,
+                                 bool in_contact) {
+  const LoopTime& full = t.full;
+  const LoopTime& bare = t.bare;
+  const double steps_per_s = full.steps / full.wall_s;
+  const double bare_steps_per_s = bare.steps / bare.wall_s;
+  const double dt_s = 1.0 / physics_rate_hz;
+  nlohmann::ordered_json j;
+  j["steps"] = full.steps;
+  j["physics_rate_hz"] = physics_rate_hz;
+  j["steps_per_s"] = steps_per_s;
+  j["bare_steps_per_s"] = bare_steps_per_s;
+  // full/bare speed from CPU time per step: the wall clock also counts the time other processes
+  // hold the core
+  j["ratio"] = (bare.cpu_s / bare.steps) / (full.cpu_s / full.steps);
+  j["ratio_wall"] = steps_per_s / bare_steps_per_s;
+  j["reference_bare_steps_per_s"] = t.reference.steps / t.reference.wall_s;
+  // the flight model's step time over the reference's (CPU time): 1 = no collision work wasted
+  j["model_cost_vs_reference"] =
+      (bare.cpu_s / bare.steps) / (t.reference.cpu_s / t.reference.steps);
+  j["steps_per_s_no_log"] = t.no_log.steps / t.no_log.wall_s;
+  // extra CPU time per step of the logged loop over the unlogged one
+  j["logging_cost_pct"] =
+      100.0 * ((full.cpu_s / full.steps) / (t.no_log.cpu_s / t.no_log.steps) - 1.0);
+  j["realtime_factor"] = steps_per_s * dt_s;
+  j["bare_realtime_factor"] = bare_steps_per_s * dt_s;
+  j["peak_rss_mb"] = peak_rss_mb;
+  j["in_contact_at_end"] = in_contact;
+  return j;
+}
+
+void PrintBenchText(const nlohmann::ordered_json& j) {
+  const auto num = [&](const char* key) { return j[key].get<double>(); };
+  std::cout << "full SIL loop: " << num("steps_per_s") << " steps/s (" << num("realtime_factor")
+            << "x real time)\nbare mj_step: " << num("bare_steps_per_s") << " steps/s\nratio "
+            << num("ratio") << " (CPU time per step; wall clock " << num("ratio_wall")
+            << ")\nreference model (only balls and legs collide): "
+            << num("reference_bare_steps_per_s") << " steps/s; the flight model's step costs "
+            << num("model_cost_vs_reference") << "x the reference's\npeak RSS "
+            << num("peak_rss_mb") << " MB\nlogging off: " << num("steps_per_s_no_log")
+            << " steps/s (logging costs " << num("logging_cost_pct") << " %)\n";
+}
+
 int RunBench(const BenchOptions& options) {
   Scenario scenario;
   try {
-    scenario = options.scenario_path.empty()
-                   ? LoadScenarioString(
-                         "name: bench\nduration_s: 600\n"
-                         "mission: {trajectory: {type: line, length_m: 4.0, speed_mps: 0.1}}\n"
-                         "wall: {width_m: 12}\n",
-                         "bench", options.overrides)
-                   : LoadScenarioFile(options.scenario_path, options.overrides);
+    scenario = LoadBenchScenario(options);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -93,100 +204,23 @@ int RunBench(const BenchOptions& options) {
     return 1;
   }
   unlogged->set_logging(false);
-  // the bare loop's commands, recorded untimed from a third copy of the same run (the runs are
-  // deterministic: it flies the very stretch the timed loop flies), so its bookkeeping is never
-  // billed to either loop
   sim::BareStepTimer bare(simulation.plant().world(), options.steps);
   // the same replay on the reference variant: only the balls and the legs can collide
   sim::BareStepTimer reference(simulation.plant().world(), options.steps,
                                sim::BareStepTimer::Collisions::kReference);
-  {
-    sim::Simulation recording(scenario);
-    FlyToFollow(&recording);
-    for (int64_t i = 0; i < options.steps && recording.Step(); ++i) {
-      bare.Record(recording.plant().world());
-      reference.Record(recording.plant().world());
-    }
-  }
-  // the full loop, the unlogged loop and the bare loop in turns, each going first in one turn of
-  // three, so a disturbance from other processes falls on all of them alike
-  LoopTime full, no_log, bare_time, reference_time;
-  const auto time_replay = [](sim::BareStepTimer* timer, int64_t steps, LoopTime* time) {
-    const double cpu_start_s = ThreadCpuSeconds();
-    const auto start = std::chrono::steady_clock::now();
-    const int64_t done = timer->ReplayNext(steps);
-    time->wall_s += Seconds(start);
-    time->cpu_s += ThreadCpuSeconds() - cpu_start_s;
-    time->steps += done;
-    return done;
-  };
-  // the reference replay follows every bare one, so both see the same disturbances
-  const auto time_bare = [&](int64_t steps) {
-    const int64_t done = time_replay(&bare, steps, &bare_time);
-    time_replay(&reference, done, &reference_time);
-    return done;
-  };
-  for (int64_t turn = 0; full.steps < options.steps; ++turn) {
-    const int64_t chunk = std::min(kChunkSteps, options.steps - full.steps);
-    int64_t done = 0;
-    if (turn % 3 == 0) {
-      done = TimeSteps(&simulation, chunk, &full);
-      TimeSteps(unlogged.get(), done, &no_log);
-      time_bare(done);
-    } else if (turn % 3 == 1) {
-      done = TimeSteps(&simulation, TimeSteps(unlogged.get(), chunk, &no_log), &full);
-      time_bare(done);
-    } else {
-      done = TimeSteps(&simulation, TimeSteps(unlogged.get(), time_bare(chunk), &no_log), &full);
-    }
-    if (done < chunk) break;  // the run (or the recording) ended
-  }
-  const int64_t full_steps = full.steps;
+  RecordBareCommands(scenario, options.steps, &bare, &reference);
+  const BenchTimes times =
+      TimeLoopsInTurns({&simulation, unlogged.get(), &bare, &reference}, options.steps);
   unlogged.reset();
   const bool in_contact = simulation.plant().truth().ball[0].in_contact;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const double steps_per_s = full_steps / full.wall_s;
-  const double bare_steps_per_s = bare_time.steps / bare_time.wall_s;
-  // full/bare speed from CPU time per step: the wall clock also counts the time other processes
-  // hold the core
-  const double ratio = (bare_time.cpu_s / bare_time.steps) / (full.cpu_s / full.steps);
-  const double ratio_wall = steps_per_s / bare_steps_per_s;
-  const double unlogged_steps_per_s = no_log.steps / no_log.wall_s;
-  const double reference_bare_steps_per_s = reference_time.steps / reference_time.wall_s;
-  // the flight model's step time over the reference's (CPU time): 1 = no collision work wasted
-  const double model_cost_vs_reference =
-      (bare_time.cpu_s / bare_time.steps) / (reference_time.cpu_s / reference_time.steps);
-  // extra CPU time per step of the logged loop over the unlogged one
-  const double logging_cost_pct =
-      100.0 * ((full.cpu_s / full.steps) / (no_log.cpu_s / no_log.steps) - 1.0);
-  const double dt_s = 1.0 / scenario.physics.rate_hz;
-  nlohmann::ordered_json j;
-  j["steps"] = full_steps;
-  j["physics_rate_hz"] = scenario.physics.rate_hz;
-  j["steps_per_s"] = steps_per_s;
-  j["bare_steps_per_s"] = bare_steps_per_s;
-  j["ratio"] = ratio;
-  j["ratio_wall"] = ratio_wall;
-  j["reference_bare_steps_per_s"] = reference_bare_steps_per_s;
-  j["model_cost_vs_reference"] = model_cost_vs_reference;
-  j["steps_per_s_no_log"] = unlogged_steps_per_s;
-  j["logging_cost_pct"] = logging_cost_pct;
-  j["realtime_factor"] = steps_per_s * dt_s;
-  j["bare_realtime_factor"] = bare_steps_per_s * dt_s;
-  j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
-  j["in_contact_at_end"] = in_contact;
+  const nlohmann::ordered_json j =
+      BenchJson(times, scenario.physics.rate_hz, usage.ru_maxrss / 1024.0, in_contact);
   if (options.json) {
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "full SIL loop: " << steps_per_s << " steps/s (" << steps_per_s * dt_s
-              << "x real time)\nbare mj_step: " << bare_steps_per_s << " steps/s\nratio " << ratio
-              << " (CPU time per step; wall clock " << ratio_wall
-              << ")\nreference model (only balls and legs collide): " << reference_bare_steps_per_s
-              << " steps/s; the flight model's step costs " << model_cost_vs_reference
-              << "x the reference's\npeak RSS " << usage.ru_maxrss / 1024.0
-              << " MB\nlogging off: " << unlogged_steps_per_s << " steps/s (logging costs "
-              << logging_cost_pct << " %)\n";
+    PrintBenchText(j);
   }
   return 0;
 }
