@@ -141,11 +141,17 @@ std::vector<LogRow> ReadFlightCsv(const std::string& path, const FlightCsvOption
   return ParseFlightCsv(in, path, options);
 }
 
-std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
-                                   const FlightCsvOptions& options) {
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
-  const Table table(path, Split(line));
+namespace {
+
+// which optional columns a flight log has
+struct FlightColumns {
+  bool metres = false;       ///< trackball as cumulative metres, else as counts
+  bool has_contact = false;  ///< an in_contact column, else the contact comes from the options
+};
+
+// the required columns are there and the trackball and contact columns are unambiguous
+FlightColumns CheckFlightColumns(const Table& table, const std::string& path,
+                                 const FlightCsvOptions& options) {
   for (const char* name : {"t_s",      "joint_d_m", "joint_theta_code_rad",
                            "imu_qw",   "imu_qx",    "imu_qy",
                            "imu_qz",   "body_x_m",  "body_y_m",
@@ -155,21 +161,100 @@ std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
                            "wall_qx",  "wall_qy",   "wall_qz"}) {
     table.Require(name);
   }
-  const bool metres = table.Has("tb_mouse_x_m") && table.Has("tb_mouse_y_m");
+  FlightColumns columns;
+  columns.metres = table.Has("tb_mouse_x_m") && table.Has("tb_mouse_y_m");
   const bool counts = table.Has("tb_mouse_x_counts") && table.Has("tb_mouse_y_counts");
-  if (metres == counts) {
+  if (columns.metres == counts) {
     throw std::runtime_error(path +
                              ":1: give the trackball as tb_mouse_x_m,tb_mouse_y_m (cumulative "
                              "metres) or tb_mouse_x_counts,tb_mouse_y_counts, not both or neither");
   }
-  const bool has_contact = table.Has("in_contact");
-  if (!has_contact && options.t_contact_s < 0.0) {
+  columns.has_contact = table.Has("in_contact");
+  if (!columns.has_contact && options.t_contact_s < 0.0) {
     throw std::runtime_error(path +
                              ":1: no in_contact column: give the contact time (--t-contact)");
   }
   if (!(options.trackball_m_per_count > 0.0)) {
     throw std::invalid_argument("trackball metres per count must be > 0");
   }
+  return columns;
+}
+
+// trackball: cumulative mouse axes -> O axes
+void ReadTrackball(const Table& table, const std::vector<std::string>& f, int line_number,
+                   bool metres, const FlightCsvOptions& options, LogRow* row) {
+  int64_t mouse[2];
+  if (metres) {
+    mouse[0] =
+        table.Integer(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count,
+                      "tb_mouse_x_m", line_number);
+    mouse[1] =
+        table.Integer(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count,
+                      "tb_mouse_y_m", line_number);
+  } else {
+    mouse[0] = table.Integer(table.Get(f, "tb_mouse_x_counts", line_number), "tb_mouse_x_counts",
+                             line_number);
+    mouse[1] = table.Integer(table.Get(f, "tb_mouse_y_counts", line_number), "tb_mouse_y_counts",
+                             line_number);
+  }
+  const TrackballAxisMap& map = options.axis_map;
+  row->tb_t_us = row->t_us;
+  row->tb_counts_x = map.x_sign * mouse[map.x_source];
+  row->tb_counts_z = map.z_sign * mouse[map.z_source];
+}
+
+// the joints and the EE IMU
+void ReadJointsAndImu(const Table& table, const std::vector<std::string>& f, int line_number,
+                      const std::string& path, LogRow* row) {
+  // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
+  row->joint_t_us =
+      table.Has("joint_t_s")
+          ? table.Integer(table.Get(f, "joint_t_s", line_number) * 1e6, "joint_t_s", line_number)
+          : row->t_us;
+  row->joint_d_m = table.Get(f, "joint_d_m", line_number);
+  row->joint_theta_rad = -table.Get(f, "joint_theta_code_rad", line_number);
+  // EE IMU: gravity-referenced angles of the quaternion, as the simulated EE attitude
+  row->imu_t_us = table.Has("imu_t_s") ? table.Integer(table.Get(f, "imu_t_s", line_number) * 1e6,
+                                                       "imu_t_s", line_number)
+                                       : row->t_us;
+  const sensors::GravityAngles angles =
+      sensors::GravityAnglesOf(Quaternion(table, f, "imu_", line_number, path));
+  row->phi_imu_rad = angles.phi_rad;
+  row->theta_imu_rad = angles.theta_rad;
+}
+
+// motion capture (also the "truth" columns: a real flight has no other)
+void ReadMocap(const Table& table, const std::vector<std::string>& f, int line_number,
+               const std::string& path, const FlightCsvOptions& options,
+               const Eigen::Matrix3d& R_wall_offset, LogRow* row) {
+  row->mocap_p_WB = {table.Get(f, "body_x_m", line_number), table.Get(f, "body_y_m", line_number),
+                     table.Get(f, "body_z_m", line_number)};
+  row->mocap_q_WB = Quaternion(table, f, "body_", line_number, path);
+  row->mocap_p_W_wall = {table.Get(f, "wall_x_m", line_number),
+                         table.Get(f, "wall_y_m", line_number),
+                         table.Get(f, "wall_z_m", line_number)};
+  row->mocap_q_W_wall = Eigen::Quaterniond(
+      Quaternion(table, f, "wall_", line_number, path).toRotationMatrix() * R_wall_offset);
+  row->p_WB = row->mocap_p_WB;
+  row->p_WO =
+      ForwardKinematics(options.geometry, row->mocap_p_WB, row->mocap_q_WB.toRotationMatrix(),
+                        row->joint_d_m, row->joint_theta_rad)
+          .p_WO;
+  row->q_WB = row->mocap_q_WB;
+  row->d_m = row->joint_d_m;
+  row->theta_rad = row->joint_theta_rad;
+  row->p_W_wall = row->mocap_p_W_wall;
+  row->yaw_W_wall_rad = YawOf(row->mocap_q_W_wall.toRotationMatrix());
+}
+
+}  // namespace
+
+std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
+                                   const FlightCsvOptions& options) {
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
+  const Table table(path, Split(line));
+  const FlightColumns columns = CheckFlightColumns(table, path, options);
   const Eigen::Matrix3d R_wall_offset = Rz(options.wall_yaw_offset_deg * kDegToRad);
 
   std::vector<LogRow> rows;
@@ -185,60 +270,10 @@ std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": t_s goes backwards");
     }
     previous_t_us = row.t_us;
-    // trackball: cumulative mouse axes -> O axes
-    int64_t mouse[2];
-    if (metres) {
-      mouse[0] =
-          table.Integer(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count,
-                        "tb_mouse_x_m", line_number);
-      mouse[1] =
-          table.Integer(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count,
-                        "tb_mouse_y_m", line_number);
-    } else {
-      mouse[0] = table.Integer(table.Get(f, "tb_mouse_x_counts", line_number), "tb_mouse_x_counts",
-                               line_number);
-      mouse[1] = table.Integer(table.Get(f, "tb_mouse_y_counts", line_number), "tb_mouse_y_counts",
-                               line_number);
-    }
-    const TrackballAxisMap& map = options.axis_map;
-    row.tb_t_us = row.t_us;
-    row.tb_counts_x = map.x_sign * mouse[map.x_source];
-    row.tb_counts_z = map.z_sign * mouse[map.z_source];
-    // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
-    row.joint_t_us =
-        table.Has("joint_t_s")
-            ? table.Integer(table.Get(f, "joint_t_s", line_number) * 1e6, "joint_t_s", line_number)
-            : row.t_us;
-    row.joint_d_m = table.Get(f, "joint_d_m", line_number);
-    row.joint_theta_rad = -table.Get(f, "joint_theta_code_rad", line_number);
-    // EE IMU: gravity-referenced angles of the quaternion, as the simulated EE attitude
-    row.imu_t_us = table.Has("imu_t_s") ? table.Integer(table.Get(f, "imu_t_s", line_number) * 1e6,
-                                                        "imu_t_s", line_number)
-                                        : row.t_us;
-    const sensors::GravityAngles angles =
-        sensors::GravityAnglesOf(Quaternion(table, f, "imu_", line_number, path));
-    row.phi_imu_rad = angles.phi_rad;
-    row.theta_imu_rad = angles.theta_rad;
-    // motion capture (also the "truth" columns: a real flight has no other)
-    row.mocap_p_WB = {table.Get(f, "body_x_m", line_number), table.Get(f, "body_y_m", line_number),
-                      table.Get(f, "body_z_m", line_number)};
-    row.mocap_q_WB = Quaternion(table, f, "body_", line_number, path);
-    row.mocap_p_W_wall = {table.Get(f, "wall_x_m", line_number),
-                          table.Get(f, "wall_y_m", line_number),
-                          table.Get(f, "wall_z_m", line_number)};
-    row.mocap_q_W_wall = Eigen::Quaterniond(
-        Quaternion(table, f, "wall_", line_number, path).toRotationMatrix() * R_wall_offset);
-    row.p_WB = row.mocap_p_WB;
-    row.p_WO =
-        ForwardKinematics(options.geometry, row.mocap_p_WB, row.mocap_q_WB.toRotationMatrix(),
-                          row.joint_d_m, row.joint_theta_rad)
-            .p_WO;
-    row.q_WB = row.mocap_q_WB;
-    row.d_m = row.joint_d_m;
-    row.theta_rad = row.joint_theta_rad;
-    row.p_W_wall = row.mocap_p_W_wall;
-    row.yaw_W_wall_rad = YawOf(row.mocap_q_W_wall.toRotationMatrix());
-    if (has_contact) {
+    ReadTrackball(table, f, line_number, columns.metres, options, &row);
+    ReadJointsAndImu(table, f, line_number, path, &row);
+    ReadMocap(table, f, line_number, path, options, R_wall_offset, &row);
+    if (columns.has_contact) {
       row.in_contact = table.Get(f, "in_contact", line_number) != 0.0;
     } else {
       // compare in whole microseconds, as the phase does
