@@ -11,8 +11,8 @@
 #include "control/mission_params.h"
 #include "estimator/estimator_params.h"
 #include "faults/fault_spec.h"
+#include "scenario/model_params.h"
 #include "sensors/sensor_params.h"
-#include "sim/model_params.h"
 
 namespace tacsim {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/kinematics.h"
-#include "sim/model_params.h"
+#include "scenario/model_params.h"
 
 namespace tacsim::sim {
 

@@ -16,8 +16,8 @@
 #include "core/kinematics.h"
 #include "core/rotation.h"
 #include "faults/fault_injector.h"
+#include "scenario/model_params.h"
 #include "sim/fault_physics.h"
-#include "sim/model_params.h"
 #include "sim/vehicle_plant.h"
 
 namespace tacsim::sim::testing {

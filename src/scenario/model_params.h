@@ -1,6 +1,8 @@
 #pragma once
 // Physical parameters of the simulated vehicle, end-effector, wall and physics (the `vehicle:`,
-// `end_effector:`, `wall:` and `physics:` sections of a scenario).
+// `end_effector:`, `wall:` and `physics:` sections of a scenario). Plain data in the scenario's
+// header-only types (tacsim_scenario_types), so that the scenario never includes src/sim; the
+// namespace names the layer that builds the model from them (sim/model_builder.h).
 
 #include <array>
 #include <string>
