@@ -16,3 +16,19 @@ add_test(NAME build_isolation.onboard_libraries
           "-DSTACK_LINKS=${_stack_links}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isolation.cmake)
 set_tests_properties(build_isolation.onboard_libraries PROPERTIES LABELS unit TIMEOUT 120)
+
+# The include graph follows the layer table of check_layers.py (lowest first: core; estimator,
+# control; onboard; sensors, faults, metrics; scenario; sim; render; campaign; app): a folder of
+# src/ includes its own layer and lower ones only. The fixture holds one back-arrow, which the
+# check must name by file and line.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME build_isolation.include_layers
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME build_isolation.include_layers_finds_back_arrow
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/layer_fixture)
+set_tests_properties(build_isolation.include_layers_finds_back_arrow PROPERTIES
+  PASS_REGULAR_EXPRESSION "layer_fixture/scenario/back_arrow\\.h:4: error: scenario .*includes sim/")
+
+set_tests_properties(build_isolation.include_layers build_isolation.include_layers_finds_back_arrow
+  PROPERTIES LABELS unit TIMEOUT 60)
