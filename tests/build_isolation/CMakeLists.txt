@@ -30,5 +30,23 @@ add_test(NAME build_isolation.include_layers_finds_back_arrow
 set_tests_properties(build_isolation.include_layers_finds_back_arrow PROPERTIES
   PASS_REGULAR_EXPRESSION "layer_fixture/scenario/back_arrow\\.h:4: error: scenario .*includes sim/")
 
+# No function of src/ is longer than 100 lines (scripts/long-functions; clang-tidy's
+# readability-function-size with LineThreshold 100 agrees). A file that still has a longer one may
+# be allow-listed below as src/FOLDER/FILE (none is today); the check fails once an allowed file
+# fits, so the list only shrinks.
+set(_long_function_allow)
+set(_allow_args)
+foreach(_file IN LISTS _long_function_allow)
+  list(APPEND _allow_args --allow ${_file})
+endforeach()
+add_test(NAME build_isolation.function_length
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long-functions --max 100
+          ${_allow_args} ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME build_isolation.function_length_finds_long_function
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/long-functions --max 100
+          ${CMAKE_CURRENT_SOURCE_DIR}/long_function_fixture/long.cc)
+set_tests_properties(build_isolation.function_length_finds_long_function PROPERTIES
+  PASS_REGULAR_EXPRESSION "long\\.cc:2: error: LongFunction is 101 lines, more than 100")
 set_tests_properties(build_isolation.include_layers build_isolation.include_layers_finds_back_arrow
+  build_isolation.function_length build_isolation.function_length_finds_long_function
   PROPERTIES LABELS unit TIMEOUT 60)
