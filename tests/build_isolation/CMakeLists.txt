@@ -30,8 +30,9 @@ add_test(NAME build_isolation.include_layers_finds_back_arrow
 set_tests_properties(build_isolation.include_layers_finds_back_arrow PROPERTIES
   PASS_REGULAR_EXPRESSION "layer_fixture/scenario/back_arrow\\.h:4: error: scenario .*includes sim/")
 
-# No function of src/ is longer than 100 lines (scripts/long-functions; clang-tidy's
-# readability-function-size with LineThreshold 100 agrees). A file that still has a longer one may
+# No function of src/ is longer than 100 lines, braces included (scripts/long-functions; clang-tidy's
+# readability-function-size does not count the closing brace's line, so it agrees at LineThreshold
+# 99). A file that still has a longer one may
 # be allow-listed below as src/FOLDER/FILE (none is today); the check fails once an allowed file
 # fits, so the list only shrinks.
 set(_long_function_allow)
