@@ -1,7 +1,7 @@
 # Google Benchmark targets (Debian libbenchmark-dev), one binary per component, each linking only
 # its component's library. Every binary is also a ctest (label unit) with a tiny
 # --benchmark_min_time, so the benchmarks cannot rot; the figures come from running the binaries
-# (README "Performance"). Synthetic inputs reuse the header-only helpers of tests/.
+# (docs/results/performance.md). Synthetic inputs reuse the header-only helpers of tests/.
 function(tacsim_add_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS;INCLUDES" ${ARGN})
   add_executable(${name} ${B_SOURCES})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# How the cost grows (README "Performance"), as two Markdown tables of min-max over REPEATS runs:
+# How the cost grows (docs/results/performance.md), as two Markdown tables of min-max over REPEATS runs:
 # - with the path length: `tacsim run` of a line of 0.5, 1, 2 and 4 m (quick_line.yaml): the wall
 #   time of the simulation loop (metrics.json) and of the metrics on that run's log.csv
 #   (tacsim_bench_metrics BM_RunMetricsOfLog);

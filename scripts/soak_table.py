@@ -1,6 +1,6 @@
 """Success table of an envelope soak batch (scripts/soak): per draw kind (nominal, contact_loss)
 the runs, completed missions, coverage >= 90 %, each other outcome with its runs; with check=1 the
-exit status says whether the README's targets hold."""
+exit status says whether the envelope targets (docs/results/envelope.md) hold."""
 import json
 import os
 import sys

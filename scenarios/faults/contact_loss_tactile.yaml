@@ -5,7 +5,7 @@
 # stays: the fed body position ends 95 mm off the truth (the odometry alone 148 mm: it missed
 # the sideways motion during the loss; the filter re-anchors it to the IMU at the re-contact).
 # With hold_s shorter than the re-approach (6 s here) the run fails with "position feedback
-# lost: no tactile fix" (README "Contact-based flight control").
+# lost: no tactile fix" (docs/results/contact-based-flight.md).
 name: fault_contact_loss_tactile
 seed: 1
 duration_s: 60

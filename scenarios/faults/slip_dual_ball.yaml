@@ -3,7 +3,7 @@
 # second ball (X13) keeps rolling; the slip detector compares the two every trackball sample and
 # the odometry takes the X13's increment where the X19 read clearly less. The paper estimator on
 # the same flight reads 0.40 m of the 0.60 m path (on-track p50 at 0.1 m +45 %); this one reads
-# the whole path (README "Dual-ball odometry", measured).
+# the whole path (docs/results/dual-ball-and-tilt.md, measured).
 name: fault_slip_dual_ball
 seed: 1
 duration_s: 60

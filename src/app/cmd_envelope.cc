@@ -1,6 +1,6 @@
 // tacsim envelope --count N [--seed S] [--fault none|contact_loss] [--first I] --out DIR
-// Writes N random valid scenarios drawn from the declared operating envelope (README "Operating
-// envelope") as DIR/<name>.yaml, ready for `tacsim batch DIR`.
+// Writes N random valid scenarios drawn from the declared operating envelope
+// (docs/results/envelope.md) as DIR/<name>.yaml, ready for `tacsim batch DIR`.
 #include <filesystem>
 #include <iostream>
 

@@ -1,4 +1,4 @@
-// tacsim: the command line (design.md "Command line").
+// tacsim: the command line (docs/architecture.md, "Layers").
 #include <CLI/CLI.hpp>
 #include <iostream>
 

@@ -1,5 +1,5 @@
 #pragma once
-// One mapping from a command's failure to its exit status (README "Exit status"), shared by the
+// One mapping from a command's failure to its exit status (README, "Exit status"), shared by the
 // subcommands instead of a ladder of catch blocks in each.
 
 #include <exception>

@@ -1,6 +1,6 @@
 #pragma once
-// The run folder of design.md: scenario.yaml, model.xml, log.csv, events.csv, metrics.json and
-// the TUM trajectories. Every file is written to a temporary name and renamed, and metrics.json
+// The run folder (docs/run-folder.md): scenario.yaml, model.xml, log.csv, events.csv, metrics.json
+// and the TUM trajectories. Every file is written to a temporary name and renamed, and metrics.json
 // comes last, so a folder with metrics.json is a complete run and an interrupted one never looks
 // complete.
 

@@ -1,6 +1,6 @@
 #pragma once
-// Contact detection (paper P:121, system-spec 5.3) plus the contact-loss and regain logic that the
-// authors' planner lacks (system-spec 10 item 11).
+// Contact detection (paper section IV-A) plus the contact-loss and regain logic that the
+// authors' planner lacks.
 //
 // - first stable contact: (|d| > epsilon_JS OR trackball displacement since Reset > epsilon_TB)
 //   held continuously for more than t_e; a false tick re-arms the timer. The trackball term is

@@ -1,5 +1,5 @@
 #pragma once
-// Distance control on the linear compliance (paper IV-B, system-spec 5.5 and 10 item 8).
+// Distance control on the linear compliance (paper section IV-B).
 //
 // e = d - d_des (d <= 0 in compression, d_des = -3 mm), v = mean of the last two joint-velocity
 // samples, I = integral of e dt (T_s per Update), and the offset u along +y_S (out of the wall):

@@ -1,5 +1,5 @@
 #pragma once
-// The wall-following mission planner (paper section IV, system-spec section 5 with the
+// The wall-following mission planner (paper section IV, the authors' planner with the
 // resolutions of section 10): a state machine run at planner_rate_hz that turns mocap, joint and
 // trackball samples into body position and yaw setpoints.
 //
@@ -61,7 +61,7 @@ class Mission {
   /// (the vehicle still departs and lands); kInProgress otherwise.
   MissionOutcome outcome() const;
   /// True when the last Step detected the first stable contact (t_c = last_output().t_us): the
-  /// moment to start the odometry (system-spec 10 item 5).
+  /// moment to start the odometry (paper section III: the odometry integrates from t_c).
   bool ContactStartedThisTick() const;
 
   const MissionParams& params() const { return params_; }

@@ -1,7 +1,7 @@
 #pragma once
 // Wall-following mission parameters (the scenario's `mission:` section). Defaults are the paper's
-// and the authors' planner values (system-spec section 5); fields the authors did not have
-// (take-off, contact loss, departure, landing) are ours (system-spec section 10).
+// and the authors' planner values (the authors' planner); fields the authors did not have
+// (take-off, contact loss, departure, landing) are ours.
 
 #include <string>
 
@@ -76,8 +76,9 @@ struct MissionParams {
   double align_timeout_s = 60.0;  ///< |theta| above the gate this long after contact: abort [s]
   double trajectory_end_hold_s = 1.0;  ///< in contact at the path end before departing [s]
   double d_setpoint_m = -0.003;
-  double pid_kp = 7.5;  // new_alignment branch (flown, system-spec 0); HEAD: 8.5
-  double pid_kd = 0.1;  // HEAD: 2.0 limit-cycles in this plant (README)
+  double pid_kp = 7.5;  // the authors' new_alignment branch, flown in the paper;
+                        // HEAD: 8.5
+  double pid_kd = 0.1;  // HEAD: 2.0 limit-cycles in this plant (docs/wall-following.md)
   double pid_ki = 0.3;
   double pid_integral_limit_m = 0.05;  ///< anti-windup clamp on Ki * integral [m]
   double pid_output_limit_m = 0.10;
@@ -98,7 +99,7 @@ struct MissionParams {
   /// before closing in again, turn (pivoting about the TCP) to face the wall frame estimated at
   /// the first contact: a re-contact at an angle pushes the body's yaw away from the wall
   bool reapproach_face_wall = true;
-  /// Position feedback of the flight controller (issue 19): "mocap" (paper: motion capture
+  /// Position feedback of the flight controller: "mocap" (paper: motion capture
   /// throughout) or "tactile" (motion capture until the first stable contact, then the
   /// tactile-inertial estimator, src/estimator/tactile_inertial_filter.h, to the landing).
   std::string feedback = "mocap";

@@ -1,5 +1,5 @@
 #pragma once
-// The two-point yaw controller of the alignment (paper eqs 11-13, system-spec 5.4).
+// The two-point yaw controller of the alignment (paper eqs 11-13).
 //
 // gamma_des(t_i) = gamma_des(t_{i-1}) + delta, with
 //   delta = 0                                  if |theta| < band

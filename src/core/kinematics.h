@@ -8,7 +8,7 @@
 
 namespace tacsim {
 
-/// Fixed translations of the end-effector (paper eq 15, system-spec section 4).
+/// Fixed translations of the end-effector (paper eq 15; the authors' CAD values).
 struct EeGeometry {
   Eigen::Vector3d p_BE0_m{0.0, -0.429, -0.067};         ///< body -> pivot at d = 0, in B
   Eigen::Vector3d p_EO_m{-0.02044, -0.0423, -0.01688};  ///< pivot -> sensing-ball tip, in E

@@ -54,23 +54,24 @@ struct EstimatorParams {
   /// IMU pitch and roll; false = the yaw Rz(-theta) only (arm assumed level in S).
   bool ik_use_tilt = true;
   /// Source of phi_IMU and theta_IMU in eq 1: "ee_imu" (paper: the plate IMU, same as eq 4) or
-  /// "body_imu" (flight-controller attitude, system-spec section 10 item 15). Eq 4 always uses the
+  /// "body_imu" (flight-controller attitude, an option of ours). Eq 4 always uses the
   /// EE IMU.
   std::string tilt_source = "ee_imu";
-  /// Eqs 3-4 with the plate's tilt (issue 18): false (paper) = the sensor axes lie in the wall
+  /// Eqs 3-4 with the plate's tilt: false (paper) = the sensor axes lie in the wall
   /// plane, p_SO += Ry(phi) k m; true = the ball's rolling axis is solved in the wall plane from
   /// the EE IMU's roll phi and pitch theta (pushing pitches the plate a few degrees, and the
   /// sensor sees only cos(theta) of the rolling about the wall's vertical).
   bool tilt_compensation = false;
-  /// Which EE attitude eqs 3-4 pair with a trackball increment (issue 18): "held" (paper) = the
+  /// Which EE attitude eqs 3-4 pair with a trackball increment: "held" (paper) = the
   /// latest sample at the trackball sample's time, the end of the 50 ms the increment rolled over;
   /// "window_mean" = the mean of the EE attitude samples received since the previous trackball
   /// sample (phi and theta_IMU), i.e. the attitude at the middle of the increment. The vehicle
   /// rolls about the wall normal in step with the 20 Hz planner, so the end-of-window heading is
   /// biased against the travel (measured: 0.5-0.7 mm per metre of vertical drift on the paper
-  /// sets with noise-free sensors, README "Tilt compensation"). Eq 1 keeps the held attitude.
+  /// sets with noise-free sensors, docs/results/dual-ball-and-tilt.md). Eq 1 keeps the held
+  /// attitude.
   std::string attitude_pairing = "held";
-  /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (issue 18: X19 and X13
+  /// Odometry source: "none" (paper: the X19 alone) or "dual_ball" (X19 and X13
   /// compared every trackball sample, the fused increment from the ball that did not slip;
   /// src/estimator/slip_detector.h).
   std::string fusion = "none";
@@ -82,9 +83,10 @@ struct EstimatorParams {
   double slip_margin_counts = 3.0;  ///< detector: absolute tolerance [counts of the coarser ball]
   double slip_ratio = 0.02;         ///< detector: relative tolerance (share of the longer travel)
   /// detector: travel-noise tolerance [m/sqrt(m)]; 0.003 = 1.5 sigma of the paper sets' noise
-  /// (0.004 = 2 sigma missed slides of 0.75-0.9 mm: recall 0.907 on scenarios/dual_ball, README)
+  /// (0.004 = 2 sigma missed slides of 0.75-0.9 mm: recall 0.907 on scenarios/dual_ball,
+  /// docs/results/dual-ball-and-tilt.md)
   double slip_noise_m_per_sqrtm = 0.003;
-  /// The tactile-inertial estimator of mission.feedback: tactile (issue 19).
+  /// The tactile-inertial estimator of mission.feedback: tactile.
   TactileInertialParams inertial;
   EeGeometry geometry;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Dual-ball slip detection (issue 18): both trackballs sit on one rigid plate, so their
+// Dual-ball slip detection: both trackballs sit on one rigid plate, so their
 // increments of one trackball sample must describe one plate motion. A slipping ball turns less
 // than the wall moves under it, so slip only ever SHORTENS a ball's travel: the ball whose travel,
 // moved to the TCP O, is clearly shorter than the other's is the suspect.
@@ -22,7 +22,7 @@ struct SlipDetectorParams {
   int x13_sign_x = 1;              ///< X13 count axis sign against x_O (mounting)
   int x13_sign_z = 1;              ///< X13 count axis sign against z_O
   /// X13 contact point minus the X19 contact point (= O) along x_O [m]; the balls sit on the
-  /// plate's x axis (system-spec 4: X13 mirrored about the pivot, so -2 p_EO.x).
+  /// plate's x axis (the X13 sits mirrored about the pivot axis, so -2 p_EO.x).
   double x13_offset_x_m = -0.04;
   double margin_counts = 3.0;  ///< absolute tolerance in counts of the coarser ball
   double ratio = 0.02;         ///< relative tolerance: share of the longer travel

@@ -1,5 +1,5 @@
 #pragma once
-// Tactile-inertial state estimator (issue 19, the paper's future work "contact-based flight
+// Tactile-inertial state estimator (the paper's future work "contact-based flight
 // control"): the body position and velocity the flight controller needs, from the first stable
 // contact on, without motion capture.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // Tuning of the tactile-inertial state estimator (the scenario's `estimator.inertial:` section),
-// used with mission.feedback: tactile (issue 19). Defaults and their reasons: README
-// "Contact-based flight control".
+// used with mission.feedback: tactile. Defaults and their reasons:
+// docs/results/contact-based-flight.md "Contact-based flight control".
 
 namespace tacsim::estimator {
 
@@ -24,11 +24,12 @@ struct TactileInertialParams {
   /// Time constant of the heading correction toward yaw_WS - theta [s]
   double yaw_time_constant_s = 1.0;
   /// A joint sample whose heading disagrees with the estimate by more than this is not used (a
-  /// failed servo read jumps theta by 14.6 deg, system-spec 2.2) [deg]
+  /// failed servo read jumps theta by 14.6 deg, the authors' joint-encoder firmware) [deg]
   double joint_gate_deg = 5.0;
   /// Longest time without a tactile fix while the mission is at the wall (contact, alignment,
   /// path, lost contact): beyond it the position feedback is lost and the run fails. 10 s covers
-  /// a re-approach after a push-off (measured: 7.8 s blind on scenarios/faults/contact_loss_tactile) [s]
+  /// a re-approach after a push-off (measured: 7.8 s blind on
+  /// scenarios/faults/contact_loss_tactile) [s]
   double hold_s = 10.0;
 
   template <typename A>

@@ -8,9 +8,9 @@ namespace tacsim::metrics {
 namespace {
 
 // The measured theta of row i, median of rows i-1..i+1: a rotary read failure (raw 0 -> +14.59
-// deg, system-spec 2.2) is one 25 Hz sample, so it lands in one 20 Hz row at most, and without
-// this the truth's TCP would jump by centimetres and back (a false path length of several cm per
-// failure, and windows counted as not functional).
+// deg, the authors' joint-encoder firmware) is one 25 Hz sample, so it lands in one 20 Hz row at
+// most, and without this the truth's TCP would jump by centimetres and back (a false path length of
+// several cm per failure, and windows counted as not functional).
 double TruthThetaRad(const std::vector<LogRow>& rows, size_t i) {
   if (i == 0 || i + 1 >= rows.size()) return rows[i].joint_theta_rad;
   double a = rows[i - 1].joint_theta_rad, b = rows[i].joint_theta_rad,

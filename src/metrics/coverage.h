@@ -1,7 +1,7 @@
 #pragma once
 // Coverage: the share of the true TCP path of the contact phase travelled with functional
 // odometry (paper Table II "percentage of traveled distance with functional odometry"; the paper
-// does not define "functional", system-spec 7.5 and 10 item 12).
+// does not define "functional").
 
 #include <Eigen/Core>
 #include <vector>

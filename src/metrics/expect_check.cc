@@ -34,7 +34,7 @@ constexpr ScalarMetric kScalars[] = {
     {"slip_precision", "slip_detection", "precision"},
     {"slip_recall", "slip_detection", "recall"},
     {"slip_flagged_per_100", "slip_detection", "flagged_per_100"},
-    // every run (issue 19): the path flown against the commanded one, the fed position's error
+    // every run: the path flown against the commanded one, the fed position's error
     {"tcp_tracking_rms_m", "feedback", "tcp_tracking_rms_m"},
     {"tcp_tracking_max_m", "feedback", "tcp_tracking_max_m"},
     {"feedback_body_error_final_m", "feedback", "body_error_final_m"},

@@ -1,6 +1,6 @@
 #pragma once
 // How well the vehicle flew the commanded wall path, and how good the position it was fed was
-// (issue 19: the same scores for mission.feedback mocap and tactile, side by side).
+// (the same scores for mission.feedback mocap and tactile, side by side).
 
 #include "metrics/phase_samples.h"
 

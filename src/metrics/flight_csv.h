@@ -1,9 +1,9 @@
 #pragma once
 // The real-flight CSV layout (docs/metrics.md "Real-flight CSV"): one row per trackball message
 // with the latest value of every other topic, in the authors' units and sign conventions. The
-// reader converts it into log rows in the paper convention (the compatibility adapter of
-// system-spec section 1 lives here and nowhere else), so `tacsim replay` scores a real flight with
-// the same estimator and metrics as a simulated one.
+// reader converts it into log rows in the paper convention (the adapter from the authors'
+// conventions lives here and nowhere else), so `tacsim replay` scores a real flight with the same
+// estimator and metrics as a simulated one.
 
 #include <iosfwd>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// metrics.json (design.md "Run folder"): the metric keys of one run. The run folder and the
+// metrics.json (docs/run-folder.md): the metric keys of one run. The run folder and the
 // replay add their own header keys (name, seed, status, ...) before these.
 
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The batch report (design.md "Run folder", paper Table II): per scenario N, yaw error
+// The batch report (docs/run-folder.md, paper Table II): per scenario N, yaw error
 // mean/min/max/std across runs of the per-run means, mean coverage, and the on/off-track
 // percentiles per segment length pooled over the runs (as flown and calibrated), beside the
 // paper's values where the scenario reproduces a paper set.

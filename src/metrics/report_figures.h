@@ -29,9 +29,9 @@ std::string Fig6SegmentsCsv(const std::vector<ReportRun>& runs);
 std::vector<double> NominalArcLength(const PhaseSamples& samples);
 
 /// Fig 7: each run re-parametrised by the nominal (commanded) arc length, stations every
-/// `station_m` along the nominal path (and one at its end), so the same station is the same point of the path in
-/// every run (linear interpolation between samples, same instant for truth and estimate), with
-/// the true distance travelled and the commanded point there:
+/// `station_m` along the nominal path (and one at its end), so the same station is the same point
+/// of the path in every run (linear interpolation between samples, same instant for truth and
+/// estimate), with the true distance travelled and the commanded point there:
 /// group,run,station_m,true_x_m,true_z_m,est_x_m,est_z_m,true_s_m,des_x_m,des_z_m
 std::string Fig7StationsCsv(const std::vector<FigureRun>& runs, double station_m = 0.1);
 
@@ -66,7 +66,7 @@ std::string Fig9YawCsv(const std::vector<LogRow>& rows, const PhaseTimes& phase,
 /// (p_SB,est mapped to W through the true wall frame): t_s,true_x_m,true_y_m,est_x_m,est_y_m
 std::string Fig10TopViewCsv(const PhaseSamples& samples);
 
-/// Issue 19: the wall-plane path of each run over the rows that fly it (FOLLOW): the true TCP in
+/// The wall-plane path of each run over the rows that fly it (FOLLOW): the true TCP in
 /// the true S, the odometry's p_SO and the commanded p_SO_des, with the feedback the controller
 /// flew on: run,feedback,true_x_m,true_z_m,est_x_m,est_z_m,des_x_m,des_z_m
 std::string FeedbackPathsCsv(const std::vector<FigureRun>& runs);

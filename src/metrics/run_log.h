@@ -49,12 +49,12 @@ struct LogRow {
   double pid_offset_m = 0.0;
   bool in_contact = false, aligned = false, trajectory_active = false;
   uint32_t fault_flags = 0;  ///< bit i: fault i of the scenario active
-  // dual-ball slip (issue 18): appended columns, so older logs (without them) still read
+  // dual-ball slip: appended columns, so older logs (without them) still read
   /// truth: contact-point slip distance of each ball ([0] X19, [1] X13) summed over the physics
   /// ticks since the previous row [m]
   double true_slip_m[2] = {0, 0};
   int est_slip = 0;  ///< estimator's slip flag: 0 none, 1 X19 suspected, 2 X13 suspected
-  // contact-based flight control (issue 19): appended columns
+  // contact-based flight control: appended columns
   /// body position the flight controller was fed (mocap filter or tactile-inertial estimate),
   /// in the wall frame S the mission latched at t_c (zero before t_c) [m]
   Eigen::Vector3d p_SB_feedback = Eigen::Vector3d::Zero();

@@ -1,5 +1,5 @@
 #pragma once
-// Per-run scores on a run log (paper section VI, system-spec section 7): path lengths, on-track
+// Per-run scores on a run log (paper section VI): path lengths, on-track
 // and off-track errors per segment length, yaw error, coverage (and its sensitivity), final TCP
 // error and body error in the wall frame.
 
@@ -18,7 +18,7 @@
 
 namespace tacsim::metrics {
 
-/// The metric choices system-spec 10 item 13 asks to record; metrics.json writes them out.
+/// The metric choices a reader needs to compare runs; metrics.json writes them out.
 struct MetricsConfig {
   /// segment lengths l of the on/off-track errors [m]
   std::vector<double> segment_lengths_m{0.05, 0.1, 0.2, 0.25, 0.3, 0.5, 0.75, 1.0};
@@ -61,7 +61,7 @@ struct RunMetrics {
   /// ran with fusion = dual_ball, so the paper runs' metrics.json keep their keys
   bool has_slip_detection = false;
   SlipDetectionScore slip_detection;
-  FeedbackScore feedback;  ///< path tracking and the fed position's error (issue 19)
+  FeedbackScore feedback;  ///< path tracking and the fed position's error
 };
 
 /// The segments of every length, in the order of `lengths_m`, each marked functional when all

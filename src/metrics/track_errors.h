@@ -1,5 +1,5 @@
 #pragma once
-// On-track and off-track errors (paper eqs 18-20, system-spec 7.2-7.4) over consecutive segments
+// On-track and off-track errors (paper eqs 18-20) over consecutive segments
 // of constant ground-truth path length in the wall plane.
 
 #include <Eigen/Core>

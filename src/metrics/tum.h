@@ -1,6 +1,6 @@
 #pragma once
 // TUM trajectory files (t x y z qx qy qz qw, for evo) of the TCP and the body in S over the
-// scored phase [t_c, end of the path), true and estimated (design.md "Run folder"); the TCP
+// scored phase [t_c, end of the path), true and estimated (docs/run-folder.md); the TCP
 // tracks also from t_c to the end of the run (departure and landing) under *_to_end.tum.
 
 #include <string>

@@ -2,7 +2,7 @@
 # pipe) and PNG (libpng) output. The only code that touches GL; src/sim stays GL-free.
 #
 # OSMesa and EGL are loaded at run time (dlopen), never linked, and libGL is never linked either
-# (mujoco-2.2.2-notes P5): MuJoCo's GL loader picks the platform library loaded in the process,
+# (measured with MuJoCo 2.2.2): MuJoCo's GL loader picks the platform library loaded in the process,
 # and with two of them loaded mjr_makeContext fails. Only their headers are needed here.
 tacsim_library(tacsim_render tacsim_sim mujoco::mujoco)
 target_link_libraries(tacsim_render PRIVATE glfw PNG::PNG ${CMAKE_DL_LIBS})

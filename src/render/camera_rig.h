@@ -1,6 +1,6 @@
 #pragma once
 // Camera framings of a run (side, top, follow, free), as MuJoCo free-camera parameters, and the
-// rule that no camera ever sits behind the wall (mujoco-2.2.2-notes P11). Eigen only: no GL, no
+// rule that no camera ever sits behind the wall. Eigen only: no GL, no
 // MuJoCo, so the framing is unit-tested without a context.
 
 #include <Eigen/Core>

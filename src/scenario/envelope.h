@@ -1,5 +1,5 @@
 #pragma once
-// The declared operating envelope (README "Operating envelope"): the ranges of the world and the
+// The declared operating envelope (docs/results/envelope.md): the ranges of the world and the
 // mission inside which the wall follower is measured to complete (scripts/soak, ctest -L soak).
 // A scenario outside it still runs; EnvelopeWarnings names each key and the limit it leaves.
 // EstimateMissionDuration_s tells how long a nominal mission of a scenario takes, so a
@@ -21,7 +21,7 @@ struct Range {
 /// The envelope's limits. Sizes are the path's own keys, per trajectory type.
 struct OperatingEnvelope {
   /// wall.yaw_deg relative to the approach heading; beyond ~33 deg a rotor disk reaches the wall
-  /// before the balls can hold it off (README "Operating envelope")
+  /// before the balls can hold it off (docs/results/envelope.md)
   Range wall_yaw_rel_deg{-25.0, 25.0};
   Range initial_yaw_jitter_deg{0.0, 20.0};  ///< randomize.initial_yaw_deg on top of it
   Range speed_mps{0.03, 0.5};               ///< mission.trajectory.speed_mps

@@ -1,6 +1,6 @@
 #pragma once
-// The scenario: one YAML file, every key with a documented default except `name` (design.md,
-// "Scenario file"). Plain data; src/scenario/scenario_io reads and writes it.
+// The scenario: one YAML file, every key with a documented default except `name`
+// (docs/scenarios.md, "Scenario file"). Plain data; src/scenario/scenario_io reads and writes it.
 
 #include <map>
 #include <optional>

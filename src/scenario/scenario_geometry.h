@@ -1,5 +1,5 @@
 #pragma once
-// Plain geometry of a scenario's world setup (design.md, "World setup"), used by the semantic
+// Plain geometry of a scenario's world setup (docs/scenarios.md), used by the semantic
 // checks: the wall plane, the take-off clearance, the contact point and the path's extent on the
 // wall. Assumptions: the wall plate is centred horizontally on wall.position_m and stands on the
 // ground (z in [0, wall.height_m]); the UAV meets the wall where its end-effector axis at take-off

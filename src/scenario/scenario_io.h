@@ -1,6 +1,6 @@
 #pragma once
 // Public API of src/scenario: YAML scenario files <-> Scenario, with `--set` overrides and every
-// problem reported as `file:line:col: key.path: message` (design.md, "Scenario file" and
+// problem reported as `file:line:col: key.path: message` (docs/scenarios.md and
 // "Command line"). The only part of tacsim that touches yaml-cpp; this header does not expose it.
 
 #include <string>

@@ -21,8 +21,8 @@ struct GravityAngles {
 ///   phi = atan2(-f_x, f_z),  theta = atan2(f_y, hypot(f_x, f_z)).
 /// They are exact for R_WI = Rz(psi) Rx(theta) Ry(phi) with |theta| < 90 deg: phi is the innermost
 /// rotation, about the sensor's own y axis, over the full (-180, 180] deg range, and the heading
-/// psi never enters (no Euler-branch ambiguity, unlike the authors' eulerAngles(2,1,0), system-spec
-/// 1). For R_WI = Ry(phi) this returns phi; for R_WI = Rx(theta) it returns theta.
+/// psi never enters (no Euler-branch ambiguity, unlike the authors' eulerAngles(2,1,0) in the
+/// authors' code 1). For R_WI = Ry(phi) this returns phi; for R_WI = Rx(theta) it returns theta.
 GravityAngles GravityAnglesFromUp(const Eigen::Vector3d& up_I);
 
 /// GravityAnglesFromUp of q_WI's up direction R_WI^T e_z.

@@ -19,8 +19,9 @@ struct TrackballFaults {
 
 /// Per-tick Teensy joint-message fault input (only read at publish ticks).
 struct JointFaults {
-  /// The rotary read of this message fails and returns raw 0 (system-spec 2.2): with the firmware
-  /// zero 3930 that reads +14.59 deg, and the finite-difference velocity spikes accordingly.
+  /// The rotary read of this message fails and returns raw 0 (the authors' joint-encoder firmware):
+  /// with the firmware zero 3930 that reads +14.59 deg, and the finite-difference velocity spikes
+  /// accordingly.
   bool rotary_read_failure = false;
   /// The message is lost in transport. The Teensy still updated its velocity state.
   bool drop_sample = false;

@@ -1,6 +1,6 @@
 #pragma once
 // Sensor model parameters (the scenario's `sensors:` section). Defaults are the paper's and the
-// authors' hardware values (system-spec section 2).
+// authors' hardware values.
 
 namespace tacsim::sensors {
 

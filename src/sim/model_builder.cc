@@ -92,7 +92,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
   const double r1 = spec.second_ball_diameter_m / 2;
   const Eigen::Vector3d p_EO = spec.geometry.p_EO_m;
   // both ball tips lie in the plate's contact plane y = p_EO.y; the second ball mirrors the first
-  // about the pivot axis so that the two contacts bracket it (system-spec section 4)
+  // about the pivot axis so that the two contacts bracket it (the authors' CAD values)
   const Eigen::Vector3d ball0_center(p_EO.x(), p_EO.y() + r0, p_EO.z());
   const Eigen::Vector3d ball1_center(-p_EO.x(), p_EO.y() + r1, p_EO.z());
   const double ball0_mass = SphereMass(r0, ee.ball_density_kgpm3);

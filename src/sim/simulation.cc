@@ -284,7 +284,8 @@ bool Simulation::Step() {
   for (int i = 0; i < 2; ++i) slip_since_row_m_[i] += truth.ball[i].v_slip_W.norm() * physics_dt_s_;
 
   if (!stack_.mission_started()) {
-    // power-up: encoders zeroed at take-off, trackball driver reset (system-spec 2.1, 2.2)
+    // power-up: encoders zeroed at take-off, trackball driver reset (the authors' Teensy firmware
+    // and trackball driver)
     sensors_.ZeroRotary(truth);
     sensors_.ZeroTrackballs();
     stack_.Arm(control::MakeApproachSetup(

@@ -3,7 +3,7 @@
 // (onboard/flight_stack.h: tactile odometry, mission planner, flight controller) on one integer
 // tick clock, with the run's log.
 //
-// Order inside a tick (fixed; style-anchors 3.5):
+// Order inside a tick (fixed; docs/architecture.md, "One tick"):
 //   0. faults: schedule and draws of the tick; physics overrides (slip friction/damping,
 //      contact-loss push-off) written to the model before mj_step1 (sim/fault_physics.h)
 //   1. mj_step1: kinematics of the current state; ground truth of the tick

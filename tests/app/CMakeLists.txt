@@ -3,7 +3,7 @@ set(_tacsim $<TARGET_FILE:tacsim>)
 set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/out)
 
-# a short mission completes and writes the run folder of design.md
+# a short mission completes and writes the run folder contract (docs/run-folder.md)
 add_test(NAME app.run_writes_run_folder
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/run_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run_folder.cmake)
@@ -49,7 +49,7 @@ tacsim_add_test(NAME app_unit_tests
   LIBS tacsim_campaign
   LABELS unit)
 
-# `tacsim check` exit codes and messages (regression bands of issue 9)
+# `tacsim check` exit codes and messages (regression bands)
 add_test(NAME app.check_lists_failed_bands
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} -DSCENARIO=${_data}/short_line.yaml
           -DOUT=${_out}/check -P ${CMAKE_CURRENT_SOURCE_DIR}/check_check_command.cmake)

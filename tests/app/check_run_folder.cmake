@@ -1,4 +1,4 @@
-# runs `tacsim run` and checks the run folder contract (design.md "Run folder")
+# runs `tacsim run` and checks the run folder contract (docs/run-folder.md)
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${TACSIM} run ${SCENARIO} --out ${OUT} RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -1,4 +1,4 @@
-// The planner tick allocates nothing (design.md: "The hot loop allocates nothing after
+// The planner tick allocates nothing (docs/architecture.md: "The loop allocates nothing after
 // initialisation"). This file replaces the global operator new/delete of the test binary with
 // counting versions that forward to malloc/free.
 

@@ -12,7 +12,7 @@
 namespace tacsim {
 namespace {
 
-// paper eq 15 / system-spec section 4
+// paper eq 15 and the authors' CAD values
 constexpr double kBE0x = 0.0, kBE0y = -0.429, kBE0z = -0.067;
 constexpr double kEOx = -0.02044, kEOy = -0.0423, kEOz = -0.01688;
 
@@ -38,7 +38,7 @@ TEST(KinematicsTest, CompressionShortensTheArmAlongYb) {
 
 TEST(KinematicsTest, TcpInBodyNeutralAndQuarterTurn) {
   const EeGeometry g;
-  // theta = 0, d = 0: p_BE0 + p_EO = (-0.02044, -0.4713, -0.08388) (system-spec section 4)
+  // theta = 0, d = 0: p_BE0 + p_EO = (-0.02044, -0.4713, -0.08388) (the authors' CAD values)
   const Eigen::Vector3d p0 = TcpInBody(g, 0.0, 0.0);
   EXPECT_NEAR(p0.x(), -0.02044, 1e-12) << "p_BO.x neutral";
   EXPECT_NEAR(p0.y(), -0.4713, 1e-12) << "p_BO.y neutral";

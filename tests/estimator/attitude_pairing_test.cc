@@ -1,4 +1,4 @@
-// estimator.attitude_pairing (issue 18): which EE attitude eqs 3-4 pair with a trackball
+// estimator.attitude_pairing: which EE attitude eqs 3-4 pair with a trackball
 // increment. held (paper) = the latest sample; window_mean = the mean of the samples received
 // since the previous trackball sample. Hand-computed cases.
 

@@ -1,4 +1,4 @@
-// TactileOdometry with fusion = dual_ball (issue 18): the X13 replaces a slipping X19, the paper
+// TactileOdometry with fusion = dual_ball: the X13 replaces a slipping X19, the paper
 // mode ignores the X13 bit for bit, and the flag is reported per sample.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Dual-ball slip detector (issue 18) on hand-computed cases: both balls rolling, one ball slipping,
+// Dual-ball slip detector on hand-computed cases: both balls rolling, one ball slipping,
 // pure rotation about the pivot, and count quantisation near the threshold.
 
 #include "estimator/slip_detector.h"

@@ -1,4 +1,4 @@
-// estimator.tilt_compensation (issue 18): the plate pitched by theta_IMU sees only cos(theta) of
+// estimator.tilt_compensation: the plate pitched by theta_IMU sees only cos(theta) of
 // the rolling about the wall's vertical; the compensation solves the rolling in the wall plane.
 
 #include <gtest/gtest.h>

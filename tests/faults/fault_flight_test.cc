@@ -1,4 +1,4 @@
-// Integration: faults in closed-loop flights (issue 5). Each fault's measured effect matches its
+// Integration: faults in closed-loop flights. Each fault's measured effect matches its
 // parameter, faults are deterministic per seed, the errors degrade the documented way while the
 // mission completes and recovers, and fault windows reach events and log flags.
 #include <gtest/gtest.h>
@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(Severities, SlipSeverity, ::testing::Values(0.25, 0.5, 
                            return "pct" + std::to_string(std::lround(100 * info.param));
                          });
 
-// The user's case of issue 16 in closed loop: slip for the whole flight on a tilted wall at
+// A user's case in closed loop: slip for the whole flight on a tilted wall at
 // another speed loses its severity of the odometry distance over FOLLOW (the old damping table
 // lost 16 % for 0.3 on the +30 deg wall), and the second ball keeps its counts.
 struct FlightCase {
@@ -266,7 +266,7 @@ TEST(FaultFlight, SlipSeverityZeroIsNoFaultAndSlipIsDeterministicPerSeed) {
   }
 }
 
-// issue 18: with estimator.fusion = dual_ball the X13 stands in for a slipping X19 in closed loop
+// with estimator.fusion = dual_ball the X13 stands in for a slipping X19 in closed loop
 TEST(FaultFlight, DualBallRecoversTheSensingBallsSlip) {
   Scenario paper = Base();
   faults::FaultSpec slip = Fault("slip", kWindowStartS, kWindowEndS);
@@ -306,7 +306,7 @@ TEST(FaultFlight, DualBallNominalFlightIsThePapersOdometry) {
     flagged_x19 += dual_result.log[i].est_slip == 1 ? 1 : 0;
     differing += dual_result.log[i].p_SO_est != paper_result.log[i].p_SO_est ? 1 : 0;
   }
-  // issue 18 target: fewer than 1 flagged sample per 100 on a nominal flight (measured: 1 X13
+  // target: fewer than 1 flagged sample per 100 on a nominal flight (measured: 1 X13
   // flag in this flight); an X13 flag keeps the X19's increment, so the odometry is the paper's
   ASSERT_GT(valid, 100) << "rows with a valid estimate";
   EXPECT_LT(100.0 * flagged / valid, 1.0) << "flagged samples per 100 on a nominal flight";

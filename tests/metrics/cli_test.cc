@@ -97,7 +97,7 @@ TEST_F(CliTest, ReplayOfARunsOwnLogReproducesItsEstimateAndMetrics) {
   EXPECT_EQ(s1.str(), s2.str()) << "tcp_est.tum of the replay";
 }
 
-// issue 18: the dual-ball fusion replays from the logged X19 and X13 counts bit for bit
+// the dual-ball fusion replays from the logged X19 and X13 counts bit for bit
 TEST_F(CliTest, ReplayOfADualBallRunReproducesItsFusionAndSlipScore) {
   const std::string run = kOut + "/dual_ball";
   ASSERT_EQ(Tacsim("run " + std::string(TACSIM_SOURCE_DIR) +

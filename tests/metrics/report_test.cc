@@ -146,8 +146,8 @@ TEST(ReportTest, TotalRowPoolsEveryScenarioAndGetsThePaperTotalWithAllFiveSets) 
 }
 
 TEST(ReportTest, PaperTableIIMatchesThePaper) {
-  // Table II cross-check (system-spec 7.5): the N-weighted mean of the set means is 2.92 deg and
-  // of the set coverages 90.04 %
+  // Table II cross-check (the paper's Table II): the N-weighted mean of the set means is 2.92 deg
+  // and of the set coverages 90.04 %
   double yaw = 0.0, coverage = 0.0;
   int n = 0;
   for (const PaperSetRow& row : PaperTableII()) {

@@ -1,4 +1,4 @@
-// Slip-detection scoring (issue 18) on hand-made rows, and the log.csv slip columns: written,
+// Slip-detection scoring on hand-made rows, and the log.csv slip columns: written,
 // read back, and absent in logs written before them (read as zero).
 #include "metrics/slip_scoring.h"
 

@@ -1,4 +1,4 @@
-# The installable package (README "Install"): install into a temporary prefix, move it, fly a
+# The installable package (docs/install.md): install into a temporary prefix, move it, fly a
 # short scenario with the moved binary, and build an out-of-tree consumer of find_package(tacsim).
 # Not in a sanitizer build: its installed libraries need the sanitizer runtimes the plain consumer
 # does not link (the package is tested by the regular build, scripts/test).

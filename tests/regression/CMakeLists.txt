@@ -11,7 +11,7 @@ add_test(NAME regression.paper_sets_nominal_meet_bands
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim} "-DSCENARIOS=${_nominal}" -DOUT=${_out}/nominal
           -DEXPECT=pass -P ${_check})
 
-# contact-based flight control (issue 19): the nominal sets 2, 4 and 5 flown on the tactile
+# contact-based flight control: the nominal sets 2, 4 and 5 flown on the tactile
 # feedback with motion capture dropped from the first contact
 file(GLOB _tactile ${_scenarios}/tactile_set*.yaml)
 string(REPLACE ";" "," _tactile "${_tactile}")
@@ -67,7 +67,7 @@ add_test(NAME regression.paper_campaign_functional_calibration_and_coverage
 set_tests_properties(regression.paper_campaign_functional_calibration_and_coverage
   PROPERTIES LABELS regression TIMEOUT 600 PROCESSORS 2)
 
-# issue 18: on the X19-only slip flights the dual-ball fusion shrinks the calibrated on-track p90
+# on the X19-only slip flights the dual-ball fusion shrinks the calibrated on-track p90
 # (against the contact-point truth) at least 5x against the paper's estimator on the same seeds
 add_test(NAME regression.dual_ball_beats_the_paper_estimator_on_slip
   COMMAND ${CMAKE_COMMAND} -DTACSIM=${_tacsim}

@@ -1,11 +1,11 @@
-# Issue 18's targets on the X19-only slip flights of scenarios/dual_ball (12 flights), flown twice
+# The targets on the X19-only slip flights of scenarios/dual_ball (12 flights), flown twice
 # on the same seeds: the paper's estimator (fusion: none) and estimator.fusion=dual_ball, each
 # batch calibrated on itself and scored against the simulation's contact-point truth (summary.json
 # "calibrated_physical_truth"), with the report's default 3-sample median and with the flights'
 # own estimator (--median-window 1). At 0.1 m the dual-ball on-track p90 must be at least 5x
 # smaller than the paper's, its p50 within 1 point of it, its off-track p10/p90 no more than 0.5
 # point wider; the slip flag's pooled precision and recall at least 0.9. Measured 2026-12-20
-# (README "Dual-ball odometry"): p90 99.70 -> 3.78 % (window 3), 63.14 -> 1.03 % (window 1);
+# (docs/results/dual-ball-and-tilt.md): p90 99.70 -> 3.78 % (window 3), 63.14 -> 1.03 % (window 1);
 # precision 1.000, recall 0.965.
 file(REMOVE_RECURSE ${OUT})
 foreach(variant paper dual)

@@ -1,5 +1,5 @@
 // Unit: camera framings as MuJoCo free-camera parameters; no camera is ever behind the wall
-// (mujoco-2.2.2-notes P11), for any wall yaw and body position.
+//, for any wall yaw and body position.
 #include "render/camera_rig.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-// the wall of design.md "World setup": surface through (x, y), facing the UAV at yaw 0
+// the wall of the scenario (docs/scenarios.md): surface through (x, y), facing the UAV at yaw 0
 WallPlane MakeWall(double yaw_deg, double x = 0.0, double y = 2.0) {
   const double yaw = yaw_deg * kDegToRad;
   WallPlane wall;

@@ -1,5 +1,5 @@
-// Reading scenario files: the design.md example, defaults, and the file:line:col messages of
-// every reading error kind.
+// Reading scenario files: the documented example scenario, defaults, and the file:line:col messages
+// of every reading error kind.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

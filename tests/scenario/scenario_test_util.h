@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for the scenario tests: the design.md example, error capture, and an exact field-by-
-// field flattening (hex floats) for equality checks.
+// Helpers for the scenario tests: the documented example scenario, error capture, and an exact
+// field-by- field flattening (hex floats) for equality checks.
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@
 
 namespace tacsim::test {
 
-/// The scenario example of design.md ("Scenario file"), verbatim.
+/// The documented example scenario, verbatim.
 inline constexpr char kDesignExample[] = R"(name: set2_line_0deg            # required
 seed: 1                         # random seed of the run
 trials: 8                       # how many seeded runs a batch makes of this file (seed, seed+1, ...)

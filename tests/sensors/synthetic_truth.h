@@ -15,7 +15,7 @@ namespace tacsim::sensors::testing {
 constexpr int64_t kPhysicsRateHz = 1000;
 constexpr double kDt_s = 1e-3;
 
-/// Orientation of a plate lying on a wall of yaw `wall_yaw_rad` (the S frame of design.md is
+/// Orientation of a plate lying on a wall of yaw `wall_yaw_rad` (the wall frame S is
 /// Rz(pi + yaw) in W: y out of the wall, z up, x left), rotated in the wall plane by
 /// `roll_rad` about the wall normal.
 inline Eigen::Matrix3d PlateOnWall(double wall_yaw_rad, double roll_rad) {

@@ -17,7 +17,7 @@ tacsim_add_test(NAME sim_unit_tests
   SOURCES estimator_defects_test.cc
   LIBS tacsim_sim
   LABELS unit)
-# contact-based flight control (issue 19): the paper sets on the tactile feedback, mocap dropped
+# contact-based flight control: the paper sets on the tactile feedback, mocap dropped
 tacsim_add_test(NAME tactile_feedback_integration_tests
   SOURCES tactile_feedback_test.cc
   LIBS tacsim_sim tacsim_scenario

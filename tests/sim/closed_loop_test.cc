@@ -1,4 +1,4 @@
-// Integration: the onboard software flies whole missions in MuJoCo (issue 4): the paper's sets
+// Integration: the onboard software flies whole missions in MuJoCo: the paper's sets
 // complete in contact, alignment converges from large initial angles, the distance PID holds the
 // compression, every trajectory type is tracked, and the odometry follows the true TCP path.
 #include <gtest/gtest.h>
@@ -204,7 +204,7 @@ EndOfPath FlyToTheEnd(const Scenario& scenario, const std::string& what) {
   return end;
 }
 
-// issue 18: estimator.tilt_compensation projects the ball travel onto the wall plane with the EE
+// estimator.tilt_compensation projects the ball travel onto the wall plane with the EE
 // IMU's roll and pitch, and estimator.attitude_pairing: window_mean pairs each increment with the
 // attitude over its window (the vehicle rolls about the wall normal in step with the 20 Hz
 // planner, so the held end-of-window heading drifts the path vertically). Measured, end-of-path
@@ -317,7 +317,7 @@ struct ShapeCase {
 };
 
 // The bearing model across path shapes, wall angles and speeds (measured on the envelope soak,
-// README "Operating envelope"): with MuJoCo's per-axis frictionloss the ball's friction torque is
+// docs/results/envelope.md): with MuJoCo's per-axis frictionloss the ball's friction torque is
 // not opposite its rotation relative to the plate, so a path that keeps turning (the circle)
 // leaves the ball spinning about the wall normal, and the pitched plate's sensor reads that spin
 // as travel. The isotropic bearing (the default) leaves the paper's odometry within its
@@ -448,7 +448,7 @@ TEST_P(Tracking, EveryTrajectoryTypeIsTrackedOnTheWall) {
     worst = std::max(worst, error.norm());
   }
   const double rms = std::sqrt(squares / follow.size());
-  // documented bounds (README): 2 cm RMS, 5 cm worst case in the wall plane
+  // documented bounds (docs/wall-following.md): 2 cm RMS, 5 cm worst case in the wall plane
   EXPECT_LT(rms, 0.02) << GetParam() << ": RMS tracking error of the TCP in the wall plane [m]";
   EXPECT_LT(worst, 0.05) << GetParam() << ": worst tracking error of the TCP [m]";
 }

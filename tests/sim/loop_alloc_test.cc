@@ -1,4 +1,4 @@
-// The whole tick loop allocates nothing after initialisation (design.md, style-anchors 3.8;
+// The whole tick loop allocates nothing after initialisation (docs/architecture.md, "One tick";
 // drake's simulator_limit_malloc_test): 10 000 Simulation::Step calls in contact, with every
 // component on (sensors, estimator, planner, flight controller, faults with window transitions,
 // physics faults and logging), must not touch the heap.

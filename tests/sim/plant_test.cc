@@ -128,8 +128,8 @@ TEST(FlightControl, PositionStepsSettleWithBoundedOvershoot) {
   setpoint.p_WB = Eigen::Vector3d(0, 0, 1.5);
   setpoint.yaw_rad = kPi;
   ASSERT_TRUE(rig.Fly(setpoint, 8.0));
-  // documented bounds (README, flight controller): overshoot < 15 % of a 1 m step, settled to
-  // 2 cm within 6 s, for steps along x, y and z
+  // documented bounds (docs/simulation.md, flight controller): overshoot < 15 % of a 1 m step,
+  // settled to 2 cm within 6 s, for steps along x, y and z
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3d start = setpoint.p_WB;
     setpoint.p_WB[axis] += 1.0;

@@ -1,4 +1,4 @@
-// Integration (issue 19): contact-based flight control. The five paper sets' nominal regression
+// Integration: contact-based flight control. The five paper sets' nominal regression
 // flights flown twice, mission.feedback mocap and tactile (motion capture dropped from the first
 // contact on), scored by the metrics code against the truth.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 # Envelope soak (label soak): 40 nominal and 20 contact-loss draws from the declared operating
-# envelope (tacsim envelope) flown as one batch; scripts/soak --check fails unless the README's
+# envelope (tacsim envelope) flown as one batch; scripts/soak --check fails unless the envelope's
 # targets hold (nominal >= 98 % completed and >= 95 % with coverage >= 90 %, contact loss >= 95 %
 # completed, no failed run). About 1-2 min on 2 cores.
 add_test(NAME soak.envelope_draws_complete

@@ -1,7 +1,7 @@
 # Regression (nominal): the geometry, mission, randomization and sensor noise of
 # scenarios/paper/set4_line_-10deg.yaml without its faults, 2 trials, with the paper's calibration
 # (k = 1.04 k0 undoes the trackball's 1/1.04 scale factor; 3-sample median). Bands of
-# issue 9: on-track p10/p90 within +-5 %, off-track within +-2.5 %, coverage >= 90 %, at the
+# targets: on-track p10/p90 within +-5 %, off-track within +-2.5 %, coverage >= 90 %, at the
 # segment lengths 0.1-1 m (0.05 m segments are 10 log rows: quantisation and the median's lag
 # dominate them). The ground truth is exact here (no motion-capture noise): the bands test the
 # odometry, not the reference. With the campaign's 0.3 mm / 0.05 deg mocap noise the slow
@@ -15,7 +15,7 @@ wall: {yaw_deg: -10, position_m: [0.0, 2.0], friction: 0.8}
 # the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
 # zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
 # the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
-# contact over 1 m (README, "The paper campaign")
+# contact over 1 m (docs/results/paper-campaign.md)
 randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0, friction: 0.1, hinge_rest_deg: 1.0}
 mission:
   # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
@@ -27,7 +27,7 @@ mission:
   alignment: true
   distance_control: true
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
@@ -54,12 +54,12 @@ expect:
   physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
-# Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
+# Pooled bands, checked by `tacsim check` on the batch folder: the median on- and
 # off-track error at 0.1, 0.25 and 0.5 m over the segments of all trials, the mean coverage and
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# +-0.96 deg: the +-1 deg hinge rest jitter). docs/testing.md. Re-measured
 # 2026-12-20 on the isotropic bearing.
 expect_batch:
   coverage_pct: {min: 96.9}  # measured 99.0-100.0

@@ -1,7 +1,7 @@
 # Regression (nominal): the geometry, mission, randomization and sensor noise of
 # scenarios/paper/set5_sine_0deg.yaml without its faults, 2 trials, with the paper's calibration
 # (k = 1.04 k0 undoes the trackball's 1/1.04 scale factor; 3-sample median). Bands of
-# issue 9: on-track p10/p90 within +-5 %, off-track within +-2.5 %, coverage >= 90 %, at the
+# targets: on-track p10/p90 within +-5 %, off-track within +-2.5 %, coverage >= 90 %, at the
 # segment lengths 0.1-1 m (0.05 m segments are 10 log rows: quantisation and the median's lag
 # dominate them). The ground truth is exact here (no motion-capture noise): the bands test the
 # odometry, not the reference. With the campaign's 0.3 mm / 0.05 deg mocap noise the slow
@@ -15,7 +15,7 @@ wall: {yaw_deg: 0, position_m: [0.0, 2.0], friction: 0.8}
 # the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
 # zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
 # the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
-# contact over 1 m (README, "The paper campaign")
+# contact over 1 m (docs/results/paper-campaign.md)
 randomize: {wall_yaw_deg: 2.0, initial_yaw_deg: 4.0, friction: 0.1, hinge_rest_deg: 1.0}
 mission:
   # the approach flies wherever the vehicle stood (the heading jitter reaches the wall), as the
@@ -27,11 +27,11 @@ mission:
   alignment: false
   distance_control: false
   # without distance control only the setpoint depth behind the wall holds the contact (the
-  # authors' blind planners fly a fixed point behind the wall, system-spec 5.7): 5 cm keeps the
+  # authors' blind planners fly a fixed point behind the wall): 5 cm keeps the
   # spring compressed over the path despite the +-1 deg wall-frame error (2 cm loses it on some)
   approach_depth_m: 0.05
   trajectory: {type: sine, speed_mps: 0.1, length_m: 1.0, amplitude_m: 0.2, wavelength_m: 1.0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
@@ -81,12 +81,12 @@ expect:
   physical_truth.off_track_pct@0.3: {band: 5}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
-# Pooled bands (issue 21), checked by `tacsim check` on the batch folder: the median on- and
+# Pooled bands, checked by `tacsim check` on the batch folder: the median on- and
 # off-track error at 0.1, 0.25 and 0.5 m over the segments of all trials, the mean coverage and
 # the mean of the per-run yaw error means. Each bound is the range measured over 20 batches of
 # this file's trials (scripts/band-spread: the file's own seeds and seed bases 10100..11900)
 # widened by 0.4 point (coverage 2 points below the lowest; yaw +-2 deg, measured within
-# +-0.96 deg: the +-1 deg hinge rest jitter). README "Pooled batch bands". Re-measured
+# +-0.96 deg: the +-1 deg hinge rest jitter). docs/testing.md. Re-measured
 # 2026-12-20 on the isotropic bearing.
 expect_batch:
   coverage_pct: {min: 94.3}  # measured 96.4-100.0

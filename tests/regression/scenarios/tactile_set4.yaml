@@ -1,8 +1,8 @@
-# Regression (issue 19): paper set 4's nominal regression flight (paper_set4_nominal.yaml, the
+# Regression: paper set 4's nominal regression flight (paper_set4_nominal.yaml, the
 # same seeds) flown with mission.feedback: tactile, motion capture dropped from the first contact
 # on. Bands: the mission completes, the odometry scores as with the mocap feedback, the true TCP
 # follows the commanded wall path and the fed position's error at the path end stays small
-# (measured values beside each band; README "Contact-based flight control").
+# (measured values beside each band; docs/results/contact-based-flight.md).
 name: regression_set4_tactile
 seed: 401
 trials: 2
@@ -12,7 +12,7 @@ wall: {yaw_deg: -10, position_m: [0.0, 2.0], friction: 0.8}
 # the unsprung revolute joint rests at on the ground (a constant theta offset: the encoder is
 # zeroed at take-off). The rest angle is also an error of the wall frame fixed at contact, so
 # the path drifts off the wall by sin(offset) per metre: +-1 deg keeps the distance PID in
-# contact over 1 m (README, "The paper campaign")
+# contact over 1 m (docs/results/paper-campaign.md)
 randomize: {wall_yaw_deg: 1.0, initial_yaw_deg: 2.0, friction: 0.1, hinge_rest_deg: 1.0}
 mission:
   feedback: tactile
@@ -25,7 +25,7 @@ mission:
   alignment: true
   distance_control: true
   trajectory: {type: line, speed_mps: 0.1, length_m: 1.0, direction_deg: 0}
-# sensor models matching the paper's hardware (system-spec section 2); scale_factor 1/1.04 makes the
+# sensor models matching the paper's hardware (the authors' hardware: trackballs 20 Hz at 425 counts/rev, joint encoders 25 Hz, motion capture 120 Hz); scale_factor 1/1.04 makes the
 # raw odometry ~4 % short, which the calibration (k = 1.04 k0) recovers (P:202)
 sensors:
   trackball: {scale_factor: 0.9615, travel_noise_m_per_sqrtm: 0.002}
@@ -59,7 +59,7 @@ expect:
   physical_truth.off_track_pct: {band: 2.5, min_length_m: 0.1}
   physical_truth.yaw_error_deg_mean: {band: 2}
   physical_truth.yaw_error_deg_std: {max: 0.2}
-  # issue 19 targets: the true TCP on the commanded wall path within 2 cm RMS over the path
+  # targets: the true TCP on the commanded wall path within 2 cm RMS over the path
   # (measured 10.3-12.8 mm on seeds 401-404; 5.7-11.0 mm with the mocap feedback), and the
   # fed body position at the path end within 2 cm of the truth (measured 2.3-10.2 mm, 0.94-1.19
   # times the odometry's own error: the filter adds little)
