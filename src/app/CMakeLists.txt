@@ -1,6 +1,7 @@
 # the `tacsim` command line: one cmd_*.cc per subcommand on the campaign library (src/campaign)
 add_executable(tacsim
   band_line.cc
+  cmd_bag.cc
   cmd_batch.cc
   cmd_bench.cc
   cmd_calibrate.cc
@@ -20,7 +21,7 @@ add_executable(tacsim
   render_common.cc
   run_video.cc
   test_switches.cc)
-target_link_libraries(tacsim PRIVATE tacsim_campaign tacsim_sim tacsim_scenario tacsim_metrics
+target_link_libraries(tacsim PRIVATE tacsim_campaign tacsim_sim tacsim_scenario tacsim_metrics tacsim_rosbag
                       CLI11::CLI11)
 tacsim_target_warnings(tacsim)
 # render, view and run --video; without it those commands say "built without rendering", exit 3

@@ -19,6 +19,7 @@ void RegisterCommands(CLI::App* app) {
   RegisterCheckCommand(app);
   RegisterEnvelopeCommand(app);
   RegisterSweepCommand(app);
+  RegisterBagCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

@@ -27,5 +27,6 @@ void RegisterMergeCommand(CLI::App* app);
 void RegisterCheckCommand(CLI::App* app);
 void RegisterEnvelopeCommand(CLI::App* app);
 void RegisterSweepCommand(CLI::App* app);
+void RegisterBagCommand(CLI::App* app);
 
 }  // namespace tacsim::app
