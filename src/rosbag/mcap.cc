@@ -18,8 +18,12 @@ namespace {
 constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 constexpr std::uint8_t kOpHeader = 0x01, kOpFooter = 0x02, kOpSchema = 0x03, kOpChannel = 0x04,
                        kOpMessage = 0x05, kOpChunk = 0x06, kOpDataEnd = 0x0F;
-// a chunk may not claim more than this once decompressed (the reader holds one chunk at a time)
-constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 31;
+// a chunk may not claim more than this once decompressed (the reader holds one chunk at a time;
+// rosbag2 writes chunks of about a megabyte, larger only around one large message)
+constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 28;
+// nor more than its codec can expand its bytes to: an LZ4 sequence yields at most 255 bytes per
+// input byte, a zstd RLE block 128 KiB from 4 bytes (plus a frame header either way)
+constexpr std::uint64_t kMaxLz4Ratio = 256, kMaxZstdRatio = 32768, kFrameSlack = 64;
 
 // a bounded little-endian cursor over one record's content; `what` names the record for errors
 class Cursor {
@@ -209,6 +213,16 @@ class Reader {
                " bytes declares an uncompressed size of " + std::to_string(uncompressed_size));
       }
     } else if (compression == "zstd") {
+      if (uncompressed_size > records_size * kMaxZstdRatio + kFrameSlack) {
+        c.Fail("declares " + std::to_string(uncompressed_size) + " bytes from " +
+               std::to_string(records_size) + " zstd bytes, more than zstd can expand to");
+      }
+      const unsigned long long framed = ZSTD_getFrameContentSize(records, records_size);
+      if (framed == ZSTD_CONTENTSIZE_ERROR) c.Fail("zstd: not a zstd frame");
+      if (framed != ZSTD_CONTENTSIZE_UNKNOWN && framed != uncompressed_size) {
+        c.Fail("zstd frame holds " + std::to_string(framed) + " bytes, the chunk declares " +
+               std::to_string(uncompressed_size));
+      }
       owned.reset(new std::uint8_t[out_size > 0 ? out_size : 1]);
       const std::size_t got =
           ZSTD_decompress(owned.get(), out_size, records, static_cast<std::size_t>(records_size));
@@ -221,6 +235,10 @@ class Reader {
       }
       out = owned.get();
     } else if (compression == "lz4") {
+      if (uncompressed_size > records_size * kMaxLz4Ratio + kFrameSlack) {
+        c.Fail("declares " + std::to_string(uncompressed_size) + " bytes from " +
+               std::to_string(records_size) + " lz4 bytes, more than lz4 can expand to");
+      }
       owned.reset(new std::uint8_t[out_size > 0 ? out_size : 1]);
       Lz4(c, records, static_cast<std::size_t>(records_size), owned.get(), out_size);
       out = owned.get();

@@ -354,8 +354,9 @@ std::vector<std::uint8_t> Record(std::uint8_t op, const std::vector<std::uint8_t
   return r;
 }
 
-std::vector<std::uint8_t> McapWithChunk(const std::string& compression, bool with_crc,
-                                        int messages) {
+// claimed: the chunk's uncompressed size as written (0: the true one)
+std::vector<std::uint8_t> McapWithChunk(const std::string& compression, bool with_crc, int messages,
+                                        std::uint64_t claimed = 0) {
   std::vector<std::uint8_t> records, c;
   PutLe(c, 1, 2);
   PutStr(c, "std_msgs/msg/String");
@@ -395,7 +396,7 @@ std::vector<std::uint8_t> McapWithChunk(const std::string& compression, bool wit
   c.clear();
   PutLe(c, 1000, 8);
   PutLe(c, 1000 + static_cast<std::uint64_t>(messages), 8);
-  PutLe(c, records.size(), 8);
+  PutLe(c, claimed != 0 ? claimed : records.size(), 8);
   PutLe(c, with_crc ? Crc32(records.data(), records.size()) : 0, 4);
   PutStr(c, compression);
   PutLe(c, packed.size(), 8);
@@ -433,6 +434,21 @@ TEST(Mcap, ChunksOfEveryCompressionRead) {
       ASSERT_EQ(said.size(), 50u) << "'" << compression << "'";
       EXPECT_EQ(said[49], "Hello World: 49");
       EXPECT_EQ(times[0], 1000u);
+    }
+  }
+}
+
+// a chunk claiming far more than its codec can expand to is refused before any allocation
+TEST(Mcap, ChunkSizeClaimsAreBounded) {
+  for (const char* compression : {"", "zstd", "lz4"}) {
+    for (std::uint64_t claimed :
+         {std::uint64_t{1} << 27, std::uint64_t{1} << 40, ~std::uint64_t{0}}) {
+      const auto file = McapWithChunk(compression, false, 3, claimed);
+      EXPECT_THROW(ReadMcap(
+                       "claim.mcap", file.data(), file.size(), [](const McapChannel&) {},
+                       [](const McapMessage&) {}),
+                   BagError)
+          << "'" << compression << "' claiming " << claimed;
     }
   }
 }
