@@ -168,7 +168,8 @@ void RegisterBagCommand(CLI::App* app) {
       b.ForEachMessage([&](const rosbag::BagMessage& m) {
         if (m.topic->name != echo_topic) return true;
         seen = true;
-        std::cout << Seconds(m.log_time_ns) << " " << Echo(m) << "\n";
+        const std::string line = Echo(m);  // decoded first: a refusal prints no partial line
+        std::cout << Seconds(m.log_time_ns) << " " << line << "\n";
         return echo_limit == 0 || ++n < echo_limit;
       });
       if (!seen && b.FindTopic(echo_topic) == nullptr) {

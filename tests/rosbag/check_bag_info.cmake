@@ -65,5 +65,8 @@ expect_match("${out}" "^1585866235.112609068 Hello, world! 0\n[0-9.]+ Hello, wor
 expect_output("bag;info;${DATA}/mcap/wrong_rmw_test" 0)
 expect_match("${out}" "/test_topic +test_msgs/msg/BasicTypes +wrong_format +3" "bag info")
 expect_output("bag;echo;${DATA}/mcap/wrong_rmw_test;/test_topic" 2)
+if(NOT out STREQUAL "")
+  message(FATAL_ERROR "bag echo printed before refusing:\n${out}")
+endif()
 expect_match("${err}" "wrong_rmw_test_0.mcap: topic /test_topic: serialization format 'wrong_format', not cdr"
              "bag echo")
