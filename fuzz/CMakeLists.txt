@@ -16,4 +16,12 @@ tacsim_add_fuzzer(fuzz_scenario tacsim_scenario)
 # seeds: fuzz/corpus/log_csv
 tacsim_add_fuzzer(fuzz_log_csv tacsim_metrics)
 
-add_custom_target(fuzzers DEPENDS fuzz_scenario fuzz_log_csv)
+# rosbag2 MCAP files -> records, chunks (none/zstd/lz4) and messages: only BagError may come out
+# seeds: tests/data/rosbag2/mcap (ROS 2's own bags), dictionary fuzz/mcap.dict
+tacsim_add_fuzzer(fuzz_mcap tacsim_rosbag)
+
+# CDR payloads -> the flight message types of src/rosbag/messages.h: only CdrError may come out
+# seeds: fuzz/corpus/cdr (first byte: the type)
+tacsim_add_fuzzer(fuzz_cdr tacsim_rosbag)
+
+add_custom_target(fuzzers DEPENDS fuzz_scenario fuzz_log_csv fuzz_mcap fuzz_cdr)
