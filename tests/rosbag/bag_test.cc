@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <lz4frame.h>
+#include <unistd.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -35,7 +36,9 @@ std::vector<std::uint8_t> ReadBytes(const std::string& path) {
 
 // a fresh folder under the test's temporary directory
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("tacsim_rosbag_test_" + name);
+  // the process id too: two test trees (a plain and a sanitizer build) may run at once
+  const fs::path dir =
+      fs::temp_directory_path() / ("tacsim_rosbag_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
@@ -286,6 +289,7 @@ TEST(Bag, TruncatedCopiesAreRefused) {
       ExpectRefused(path);
     }
   }
+  fs::remove_all(dir);
 }
 
 TEST(Bag, FlippedCompressionIsRefused) {
@@ -298,6 +302,7 @@ TEST(Bag, FlippedCompressionIsRefused) {
   const std::string path = dir + "/flipped.mcap";
   WriteBytes(path, bytes.data(), bytes.size());
   ExpectRefused(path, "unsupported compression 'zstx'");
+  fs::remove_all(dir);
 }
 
 // every single flipped byte of a zstd-chunked MCAP file: read or refused, nothing else
@@ -336,6 +341,7 @@ TEST(Bag, BadMetadataAndFoldersAreRefused) {
   ExpectRefused(dir + "/missing", "no such file");
   std::ofstream(dir + "/text.txt") << "hello";
   ExpectRefused(dir + "/text.txt", "neither a rosbag2 bag folder");
+  fs::remove_all(dir);
 }
 
 // --- MCAP chunks with each compression, written here from the MCAP specification ------------
