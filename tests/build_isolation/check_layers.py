@@ -15,7 +15,7 @@ LAYERS = [
     ["core"],
     ["estimator", "control"],
     ["onboard"],  # the flight stack
-    ["sensors", "faults", "metrics"],
+    ["sensors", "faults", "metrics", "rosbag"],  # rosbag: reading rosbag2 bags
     ["scenario"],  # YAML, validation
     ["sim"],  # MuJoCo
     ["render"],
