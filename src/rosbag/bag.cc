@@ -106,64 +106,76 @@ Bag Bag::Open(const std::string& given) {
     bag.files_.push_back(path);
     return bag;
   }
-  const fs::path dir(path);
-  const fs::path metadata = dir / "metadata.yaml";
+  const fs::path metadata = fs::path(path) / "metadata.yaml";
   if (fs::exists(metadata, ec)) {
-    const std::string meta = metadata.string();
-    bag.has_metadata_ = true;
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(meta);
-    } catch (const YAML::Exception& e) {
-      throw BagError(meta + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
-    const YAML::Node info = root["rosbag2_bagfile_information"];
-    if (!info || !info.IsMap()) {
-      throw BagError(meta + ": no rosbag2_bagfile_information map (not a rosbag2 metadata file)");
-    }
-    try {
-      bag.storage_id_ = Scalar(info, "storage_identifier", meta);
-      if (bag.storage_id_ != "sqlite3" && bag.storage_id_ != "mcap") {
-        throw BagError(meta + ": unknown storage id '" + bag.storage_id_ +
-                       "' (supported: sqlite3, mcap)");
-      }
-      const std::string compression = Scalar(info, "compression_format", meta);
-      if (!compression.empty()) {
-        throw BagError(meta + ": compressed bag (compression_format '" + compression +
-                       "', compression_mode '" + Scalar(info, "compression_mode", meta) +
-                       "') is not supported; decompress it with ros2 bag convert");
-      }
-      const YAML::Node files = info["relative_file_paths"];
-      if (!files || !files.IsSequence() || files.size() == 0) {
-        throw BagError(meta + ": relative_file_paths lists no file");
-      }
-      for (const YAML::Node& f : files) {
-        const fs::path rel(f.as<std::string>());
-        fs::path full = dir / rel;
-        // older rosbag2 versions wrote the paths with the bag folder's name in front
-        if (!fs::exists(full, ec)) full = dir / rel.filename();
-        if (!fs::exists(full, ec)) {
-          throw BagError(meta + ": relative_file_paths lists " + rel.string() +
-                         ", which does not exist");
-        }
-        bag.files_.push_back(full.string());
-      }
-      const YAML::Node topics = info["topics_with_message_count"];
-      if (topics && topics.IsSequence()) {
-        for (const YAML::Node& t : topics) {
-          const YAML::Node m = t["topic_metadata"];
-          if (!m || !m.IsMap()) throw BagError(meta + ": a topic without topic_metadata");
-          TopicInfo* topic = bag.Intern(Scalar(m, "name", meta), Scalar(m, "type", meta),
-                                        Scalar(m, "serialization_format", meta));
-          if (t["message_count"]) topic->message_count = t["message_count"].as<std::uint64_t>();
-        }
-      }
-      if (info["message_count"]) bag.message_count_ = info["message_count"].as<std::uint64_t>();
-    } catch (const YAML::Exception& e) {
-      throw BagError(meta + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
-    return bag;
+    bag.ReadMetadata(path);
+  } else {
+    bag.ListStorageFiles(path);
   }
+  return bag;
+}
+
+void Bag::ReadMetadata(const std::string& path) {
+  const fs::path dir(path);
+  std::error_code ec;
+  const std::string meta = (dir / "metadata.yaml").string();
+  has_metadata_ = true;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(meta);
+  } catch (const YAML::Exception& e) {
+    throw BagError(meta + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  const YAML::Node info = root["rosbag2_bagfile_information"];
+  if (!info || !info.IsMap()) {
+    throw BagError(meta + ": no rosbag2_bagfile_information map (not a rosbag2 metadata file)");
+  }
+  try {
+    storage_id_ = Scalar(info, "storage_identifier", meta);
+    if (storage_id_ != "sqlite3" && storage_id_ != "mcap") {
+      throw BagError(meta + ": unknown storage id '" + storage_id_ +
+                     "' (supported: sqlite3, mcap)");
+    }
+    const std::string compression = Scalar(info, "compression_format", meta);
+    if (!compression.empty()) {
+      throw BagError(meta + ": compressed bag (compression_format '" + compression +
+                     "', compression_mode '" + Scalar(info, "compression_mode", meta) +
+                     "') is not supported; decompress it with ros2 bag convert");
+    }
+    const YAML::Node files = info["relative_file_paths"];
+    if (!files || !files.IsSequence() || files.size() == 0) {
+      throw BagError(meta + ": relative_file_paths lists no file");
+    }
+    for (const YAML::Node& f : files) {
+      const fs::path rel(f.as<std::string>());
+      fs::path full = dir / rel;
+      // older rosbag2 versions wrote the paths with the bag folder's name in front
+      if (!fs::exists(full, ec)) full = dir / rel.filename();
+      if (!fs::exists(full, ec)) {
+        throw BagError(meta + ": relative_file_paths lists " + rel.string() +
+                       ", which does not exist");
+      }
+      files_.push_back(full.string());
+    }
+    const YAML::Node topics = info["topics_with_message_count"];
+    if (topics && topics.IsSequence()) {
+      for (const YAML::Node& t : topics) {
+        const YAML::Node m = t["topic_metadata"];
+        if (!m || !m.IsMap()) throw BagError(meta + ": a topic without topic_metadata");
+        TopicInfo* topic = Intern(Scalar(m, "name", meta), Scalar(m, "type", meta),
+                                  Scalar(m, "serialization_format", meta));
+        if (t["message_count"]) topic->message_count = t["message_count"].as<std::uint64_t>();
+      }
+    }
+    if (info["message_count"]) message_count_ = info["message_count"].as<std::uint64_t>();
+  } catch (const YAML::Exception& e) {
+    throw BagError(meta + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+void Bag::ListStorageFiles(const std::string& path) {
+  const fs::path dir(path);
+  std::error_code ec;
   // no metadata.yaml: a split bag left unindexed; every storage file of the folder in name order
   std::vector<std::string> names;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
@@ -180,13 +192,12 @@ Bag Bag::Open(const std::string& given) {
   for (const std::string& n : names) {
     const std::string full = (dir / n).string();
     const std::string storage = StorageOfFile(full);
-    if (!bag.storage_id_.empty() && storage != bag.storage_id_) {
+    if (!storage_id_.empty() && storage != storage_id_) {
       throw BagError(path + ": holds both .db3 and .mcap files and no metadata.yaml to choose");
     }
-    bag.storage_id_ = storage;
-    bag.files_.push_back(full);
+    storage_id_ = storage;
+    files_.push_back(full);
   }
-  return bag;
 }
 
 void Bag::ForEachMessage(const std::function<bool(const BagMessage&)>& fn) {

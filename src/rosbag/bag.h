@@ -63,6 +63,10 @@ class Bag {
 
  private:
   TopicInfo* Intern(const std::string& name, const std::string& type, const std::string& format);
+  /// The storage, files and topics a bag folder's metadata.yaml names.
+  void ReadMetadata(const std::string& dir);
+  /// A folder without metadata.yaml: every storage file in natural name order.
+  void ListStorageFiles(const std::string& dir);
 
   std::string path_;
   std::string storage_id_;

@@ -26,14 +26,4 @@ estimator::EstimatorParams DefectiveEstimatorParams(const estimator::EstimatorPa
   return broken;
 }
 
-bool JointsDefective() { return core::TestDefectActive(core::TestDefect::kThetaSign); }
-
-JointSample DefectiveJoints(const JointSample& sample) {
-  if (!JointsDefective()) return sample;
-  JointSample flipped = sample;
-  flipped.theta_rad = -sample.theta_rad;
-  flipped.theta_vel_radps = -sample.theta_vel_radps;
-  return flipped;
-}
-
 }  // namespace tacsim::sim

@@ -82,7 +82,6 @@ Simulation::Simulation(const Scenario& scenario)
       plant_(MakePlant(scenario_)),
       sensors_(scenario_.sensors, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       stack_(MakeFlightStackConfig(scenario_, plant_)),
-      joints_defective_(JointsDefective()),
       faults_(scenario_.faults, scenario_.physics.rate_hz, static_cast<uint64_t>(scenario_.seed)),
       fault_physics_(&plant_.world()) {
   // only the IMUs read MuJoCo's sensors
@@ -130,13 +129,6 @@ void Simulation::FailFeedbackLoss(onboard::FeedbackLoss loss) {
                   scenario_.estimator.inertial.hold_s);
   }
   Fail(reason);
-}
-
-const SensorReadings& Simulation::OnboardReadings() {
-  if (!joints_defective_) return sensors_.latest();
-  defective_readings_ = sensors_.latest();
-  defective_readings_.joints = DefectiveJoints(defective_readings_.joints);
-  return defective_readings_;
 }
 
 bool Simulation::CheckEnvelope() {
@@ -296,7 +288,7 @@ bool Simulation::Step() {
   sensors_.Update(truth, tick_, faults_.sensor_faults());
   // what the vehicle receives of the motion capture (all of it unless a mocap_dropout holds it)
   const bool mocap_link_up = !faults_.sensor_faults().mocap_body.link_down;
-  const SensorReadings& onboard_readings = OnboardReadings();
+  const SensorReadings& onboard_readings = sensors_.latest();
   const onboard::FlightStackOutput& onboard =
       stack_.Step(tick_, onboard_readings, sensors_.updated(), mocap_link_up);
   if (flight_record_enabled_) RecordFlightTick(onboard_readings, mocap_link_up);

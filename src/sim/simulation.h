@@ -140,8 +140,6 @@ class Simulation {
   bool CheckEnvelope();
   /// Fails the run for a feedback loss the stack reported.
   void FailFeedbackLoss(onboard::FeedbackLoss loss);
-  /// The stack's inputs of this tick (the joint samples changed when a test defect says so).
-  const SensorReadings& OnboardReadings();
   /// Mission events, fault anchors and contact times of a planner tick.
   void OnPlannerStepped();
   /// Appends this tick to the flight record when something arrived or changed.
@@ -153,8 +151,6 @@ class Simulation {
   VehiclePlant plant_;
   sensors::SensorSuite sensors_;
   onboard::FlightStack stack_;
-  bool joints_defective_ = false;      ///< a test defect changes the joint samples the stack sees
-  SensorReadings defective_readings_;  ///< the stack's inputs when joints_defective_
   faults::FaultInjector faults_;
   FaultPhysics fault_physics_;
   Eigen::Vector3d n_W_away_ = Eigen::Vector3d::UnitY();  ///< true wall normal, away from the wall

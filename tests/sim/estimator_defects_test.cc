@@ -1,5 +1,5 @@
 // The mutation check's estimator-configuration defects live in the simulator, not in the
-// estimator: without TACSIM_TEST_DEFECT they hand the estimator exactly what it was given.
+// estimator: without TACSIM_TEST_DEFECT it hands the estimator exactly what it was given.
 // (Under scripts/mutation-check with one of them active this test fails too, as it should.)
 
 #include "sim/estimator_defects.h"
@@ -9,7 +9,7 @@
 namespace tacsim::sim {
 namespace {
 
-TEST(EstimatorDefects, WithoutADefectParamsAndJointsAreUnchanged) {
+TEST(EstimatorDefects, WithoutADefectParamsAreUnchanged) {
   estimator::EstimatorParams params;
   params.k_scale = 1.04;
   params.phi_offset_deg = 1.0;
@@ -17,11 +17,6 @@ TEST(EstimatorDefects, WithoutADefectParamsAndJointsAreUnchanged) {
   EXPECT_EQ(same.k_scale, params.k_scale) << "k_scale";
   EXPECT_EQ(same.phi_offset_deg, params.phi_offset_deg) << "phi_offset_deg";
   EXPECT_EQ(same.median_window, params.median_window) << "median_window";
-  JointSample joints;
-  joints.theta_rad = 0.3;
-  joints.theta_vel_radps = -0.1;
-  EXPECT_EQ(DefectiveJoints(joints).theta_rad, 0.3) << "theta_rad";
-  EXPECT_EQ(DefectiveJoints(joints).theta_vel_radps, -0.1) << "theta_vel_radps";
 }
 
 }  // namespace
