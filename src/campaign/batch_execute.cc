@@ -62,11 +62,13 @@ FailureStamp StampOf(const fs::path& run_dir) {
 
 // the runs to (re)run; a complete one is kept (resume) and read back as a skipped outcome
 std::vector<size_t> RunsToDo(const std::vector<PlannedRun>& runs, const std::string& out,
-                             ExecuteResult* result, std::vector<FailureStamp>* stamps) {
+                             const ClaimFolder& claims, ExecuteResult* result,
+                             std::vector<FailureStamp>* stamps) {
   std::vector<size_t> todo;
   for (size_t i = 0; i < runs.size(); ++i) {
     const fs::path run_dir = fs::path(out) / runs[i].dir;
     if (RunComplete(run_dir.string())) {
+      claims.RemoveStale(runs[i].dir);
       result->outcomes[i] = ReadCompleteRun(run_dir.string());
       result->outcomes[i].skipped = true;
       continue;
@@ -170,6 +172,7 @@ class RunScheduler {
   bool DoneByOther(size_t i) {
     const fs::path run_dir = fs::path(out_) / runs_[i].dir;
     if (RunComplete(run_dir.string())) {
+      claims_.RemoveStale(runs_[i].dir);
       FinishedElsewhere(i, ReadCompleteRun(run_dir.string()));
       return true;
     }
@@ -251,7 +254,7 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
   // that another runner on the same folder never runs it too (campaign/run_claim.h)
   const ClaimFolder claims(out);
   std::vector<FailureStamp> stamps(runs.size());
-  const std::vector<size_t> todo = RunsToDo(runs, out, &result, &stamps);
+  const std::vector<size_t> todo = RunsToDo(runs, out, claims, &result, &stamps);
   result.skipped = runs.size() - todo.size();
   if (!options.quiet) {
     std::cerr << options.who << ": " << runs.size() << " runs" << shard_note << " in " << out

@@ -202,6 +202,14 @@ std::optional<ClaimHolder> ClaimFolder::LiveHolder(const std::string& name) cons
   return holder;
 }
 
+void ClaimFolder::RemoveStale(const std::string& name) const {
+  const std::string path = PathOf(name);
+  const std::optional<ClaimHolder> holder = ReadClaim(path);
+  if (!holder || !ClaimStale(path, *holder)) return;
+  // taken over under the take-over lock like any stale claim, and removed as `leftover` goes
+  const Attempt leftover = TryClaim(name);
+}
+
 ClaimFolder::Attempt ClaimFolder::TryClaim(const std::string& name) const {
   const std::string path = PathOf(name);
   const ClaimHolder self = ThisProcess();

@@ -83,6 +83,10 @@ class ClaimFolder {
   /// claim is made).
   std::optional<ClaimHolder> LiveHolder(const std::string& name) const;
 
+  /// Removes run `name`'s claim when its holder is gone: a runner killed between writing a run's
+  /// outcome and removing its claim leaves one on a finished run (call for finished runs only).
+  void RemoveStale(const std::string& name) const;
+
   /// The path of run `name`'s claim.
   std::string PathOf(const std::string& name) const;
   const std::string& dir() const { return dir_; }

@@ -14,8 +14,14 @@ cleanup() { for p in $pids; do kill -9 "$p" 2>/dev/null; done; }
 trap cleanup EXIT
 complete() { ls "$1"/*/metrics.json 2>/dev/null | wc -l; }
 claims() { ls "$1/.claims" 2>/dev/null | grep -v '\.lock$' | wc -l; }
-# a claim file of pid $1 in folder $2 (a claim records {"pid":PID,...})
-holds() { grep -l "\"pid\":$1," "$2"/.claims/*-seed* 2>/dev/null | head -1; }
+# a claim file of pid $1 in folder $2 (a claim records {"pid":PID,...}) whose run is in flight: a
+# claim stays a moment after its run's metrics.json is written, and a runner killed then leaves
+# nothing to take over (seen under the sanitizers, whose runs start slower)
+holds() {
+  for claim in $(grep -l "\"pid\":$1," "$2"/.claims/*-seed* 2>/dev/null); do
+    [ -f "$2/$(basename "$claim")/metrics.json" ] || { echo "$claim"; return; }
+  done
+}
 # waits until runner $1 has finished a run (in folder $2) and holds the claim of the next
 wait_mid_batch() {
   i=0

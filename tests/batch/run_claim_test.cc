@@ -97,6 +97,22 @@ TEST_F(RunClaimTest, ClaimOfADeadPidOnThisHostIsTakenOver) {
   EXPECT_EQ(ReadClaim(claims.PathOf("set2-seed7"))->pid, getpid());
 }
 
+TEST_F(RunClaimTest, RemoveStaleRemovesADeadHoldersClaimAndKeepsALiveOne) {
+  const ClaimFolder claims(dir_.string());
+  ClaimHolder dead = ThisProcess();
+  dead.pid = DeadPid();
+  WriteClaim("finished-by-the-dead", dead);
+  claims.RemoveStale("finished-by-the-dead");
+  EXPECT_FALSE(fs::exists(claims.PathOf("finished-by-the-dead")))
+      << "a killed runner's claim on a finished run is left behind";
+  const ClaimFolder::Attempt live = claims.TryClaim("finishing-here");
+  ASSERT_TRUE(live.claim.held());
+  claims.RemoveStale("finishing-here");
+  EXPECT_TRUE(fs::exists(claims.PathOf("finishing-here"))) << "a live holder's claim was removed";
+  claims.RemoveStale("never-claimed");
+  EXPECT_FALSE(fs::exists(claims.PathOf("never-claimed")));
+}
+
 TEST_F(RunClaimTest, ReusedPidIsStale) {
   const ClaimFolder claims(dir_.string());
   ClaimHolder reused = ThisProcess();  // our pid, but another process's start time
