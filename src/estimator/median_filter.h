@@ -19,7 +19,9 @@ class MedianFilter {
   static_assert(kMaxWindow >= 1, "the window holds at least one sample");
 
  public:
-  explicit MedianFilter(int window = 1, T fill = T{}) { Reset(window, fill); }
+  // not explicit: a State struct holding one is value-initialised from {} (resets by value)
+  MedianFilter() { Reset(1, T{}); }
+  explicit MedianFilter(int window, T fill = T{}) { Reset(window, fill); }
 
   /// Sets the window (clamped to [1, kMaxWindow]) and fills the history with `fill`.
   void Reset(int window, T fill = T{}) {
