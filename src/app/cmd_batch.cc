@@ -90,13 +90,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     const FolderLock lock(out, ".results.lock");
     summary = WriteBatchSummary(out, outcomes, options.plots);
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    manifest.timing = TimingJson(executed, jobs, total_wall_s);
-    try {
-      WriteFileAtomic((fs::path(out) / "batch.json").string(),
-                      ManifestToJson(manifest).dump(2) + "\n");
-    } catch (const std::exception& e) {
-      std::cerr << "tacsim batch: " << e.what() << "\n";
-    }
+    WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim batch", &manifest);
   }
 
   const int failed = CountFailed(outcomes);

@@ -98,13 +98,7 @@ int Sweep(const SweepOptions& options) {
       return 1;
     }
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    manifest.timing = TimingJson(executed, jobs, total_wall_s);
-    try {
-      WriteFileAtomic((fs::path(out) / "batch.json").string(),
-                      ManifestToJson(manifest).dump(2) + "\n");
-    } catch (const std::exception& e) {
-      std::cerr << "tacsim sweep: " << e.what() << "\n";
-    }
+    WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim sweep", &manifest);
   }
   const int failed = CountFailed(executed.outcomes);
   if (!options.quiet) std::cout << OutcomeTable(executed.outcomes);

@@ -324,4 +324,15 @@ nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double 
           {"total_wall_s", total_wall_s}};
 }
 
+void WriteManifestWithTiming(const std::string& out, const ExecuteResult& result, int jobs,
+                             double total_wall_s, const char* who, BatchManifest* manifest) {
+  manifest->timing = TimingJson(result, jobs, total_wall_s);
+  try {
+    WriteFileAtomic((fs::path(out) / "batch.json").string(),
+                    ManifestToJson(*manifest).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+  }
+}
+
 }  // namespace tacsim::app

@@ -57,4 +57,9 @@ std::string ByOtherNote(const ExecuteResult& result);
 /// The batch.json timing object of an invocation.
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);
 
+/// Records the timing in `manifest` and rewrites `out`/batch.json; a write that fails is printed
+/// (prefixed by `who`) and does not fail the command: the run folders hold the results.
+void WriteManifestWithTiming(const std::string& out, const ExecuteResult& result, int jobs,
+                             double total_wall_s, const char* who, BatchManifest* manifest);
+
 }  // namespace tacsim::app
