@@ -66,15 +66,15 @@
       <geom class="visual" type="capsule" fromto="0 -0.06 -0.02 0 -0.06 {{arm_z}}" size="0.008" material="frame"/>
       <geom class="visual" type="capsule" fromto="0 -0.06 {{arm_z}} 0 {{arm_end_y}} {{arm_z}}" size="0.008" material="frame"/>
       <!-- collision: frame, rotor disks and landing gear (feet on the ground at start) -->
-      <geom class="vehicle_collision" type="box" size="0.09 0.09 0.03"/>
-      <geom class="vehicle_collision" type="cylinder" pos="{{r0x}} {{r0y}} 0.035" size="0.127 0.01"/>
-      <geom class="vehicle_collision" type="cylinder" pos="{{r1x}} {{r1y}} 0.035" size="0.127 0.01"/>
-      <geom class="vehicle_collision" type="cylinder" pos="{{r2x}} {{r2y}} 0.035" size="0.127 0.01"/>
-      <geom class="vehicle_collision" type="cylinder" pos="{{r3x}} {{r3y}} 0.035" size="0.127 0.01"/>
-      <geom class="vehicle_collision" type="capsule" fromto="0.12 0.12 -0.02 0.12 0.12 {{foot_z}}" size="0.008"/>
-      <geom class="vehicle_collision" type="capsule" fromto="-0.12 0.12 -0.02 -0.12 0.12 {{foot_z}}" size="0.008"/>
-      <geom class="vehicle_collision" type="capsule" fromto="0.12 -0.12 -0.02 0.12 -0.12 {{foot_z}}" size="0.008"/>
-      <geom class="vehicle_collision" type="capsule" fromto="-0.12 -0.12 -0.02 -0.12 -0.12 {{foot_z}}" size="0.008"/>
+      <geom class="vehicle_collision" type="box" size="{{frame_half}}"/>
+      <geom class="vehicle_collision" type="cylinder" pos="{{r0x}} {{r0y}} {{rotor_z}}" size="{{rotor_size}}"/>
+      <geom class="vehicle_collision" type="cylinder" pos="{{r1x}} {{r1y}} {{rotor_z}}" size="{{rotor_size}}"/>
+      <geom class="vehicle_collision" type="cylinder" pos="{{r2x}} {{r2y}} {{rotor_z}}" size="{{rotor_size}}"/>
+      <geom class="vehicle_collision" type="cylinder" pos="{{r3x}} {{r3y}} {{rotor_z}}" size="{{rotor_size}}"/>
+      <geom class="vehicle_collision" type="capsule" fromto="{{leg0}}" size="{{leg_radius}}"/>
+      <geom class="vehicle_collision" type="capsule" fromto="{{leg1}}" size="{{leg_radius}}"/>
+      <geom class="vehicle_collision" type="capsule" fromto="{{leg2}}" size="{{leg_radius}}"/>
+      <geom class="vehicle_collision" type="capsule" fromto="{{leg3}}" size="{{leg_radius}}"/>
       <site name="rotor0" pos="{{r0x}} {{r0y}} 0.035" size="0.005"/>
       <site name="rotor1" pos="{{r1x}} {{r1y}} 0.035" size="0.005"/>
       <site name="rotor2" pos="{{r2x}} {{r2y}} 0.035" size="0.005"/>

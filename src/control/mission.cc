@@ -4,11 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/turn_clearance.h"
 #include "core/rotation.h"
 
 namespace tacsim::control {
 namespace {
 
+// |theta| growth in the approach turn below this is the plate's jitter, not the turn [rad]
+constexpr double kTurnGrowthNoiseRad = 0.5 * 3.14159265358979323846 / 180.0;
 // |theta| above approach_turn_deg this long starts the approach turn [s]
 constexpr double kApproachTurnTriggerS = 0.25;
 // the re-approach closes in once the body moved less than this per planner tick ... [m/s]
@@ -46,9 +49,14 @@ Eigen::Vector3d Horizontal(const Eigen::Vector3d& v, const Eigen::Vector3d& fall
 
 }  // namespace
 
-Mission::Mission(const MissionParams& params, const EeGeometry& geometry)
+Mission::Mission(const MissionParams& params, const EeGeometry& geometry,
+                 const VehicleOutline& outline)
     : params_(Checked(params)),
       geometry_(geometry),
+      outline_(outline),
+      turn_max_rad_(params.approach_turn_max_deg > 0.0
+                        ? params.approach_turn_max_deg * kDegToRad
+                        : ClearanceLimitTheta(outline, geometry, 0.0, 0.0)),
       period_s_(1.0 / params.planner_rate_hz),
       trajectory_(params.trajectory),
       detector_(ContactDetectorParams::FromMission(params)),
@@ -252,10 +260,13 @@ void Mission::TickApproachTurn(const MissionInputs& in) {
     s_.turn_phase = TurnPhase::kTurn;
     s_.turn_phase_start_us = in.t_us;
     s_.turn_start_gamma_rad = s_.gamma_des_rad;
+    s_.turn_theta_ref_rad = in.joint.theta_rad;
+    s_.turn_reversals = 0;
     s_.release_ticks = 0;
     s_.p_WE_pivot = in.body.p_W + R_WB * PivotInBody(geometry_, in.joint.d_m);
     return;
   }
+  if (TurnGoesWrong(in)) return;
   // pivot the body about E, which keeps the plate where it touches the wall
   const double step_rad =
       s_.turn_direction * params_.approach_turn_rate_dps * kDegToRad * period_s_;
@@ -273,11 +284,46 @@ void Mission::TickApproachTurn(const MissionInputs& in) {
     RestartApproach(in);
     return;
   }
-  if (std::abs(s_.gamma_des_rad - s_.turn_start_gamma_rad) >
-      params_.approach_turn_max_deg * kDegToRad) {
+  if (std::abs(s_.gamma_des_rad - s_.turn_start_gamma_rad) > turn_max_rad_) {
     Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
           Rz(s_.gamma_des_rad) * Eigen::Vector3d::UnitY());
   }
+}
+
+bool Mission::TurnGoesWrong(const MissionInputs& in) {
+  const double theta_rad = in.joint.theta_rad;
+  // a plate lying flat on the wall reads the wall's angle, so a turn toward the wall makes
+  // |theta| shrink; the plate swinging through zero (off its wrong-way stop) starts a new
+  // reference, and a plate pinned at its stop does not move at all. Small angles say nothing
+  // (a plate that leaves the wall for a moment reads its rest angle, and the turn releases there)
+  if (!std::isfinite(theta_rad) ||
+      std::abs(theta_rad) < params_.approach_turn_release_deg * kDegToRad) {
+    return false;
+  }
+  const double ref_rad = s_.turn_theta_ref_rad;
+  if (theta_rad * ref_rad < 0.0 || std::abs(theta_rad) < std::abs(ref_rad)) {
+    s_.turn_theta_ref_rad = theta_rad;
+  }
+  const double growth_rad = std::abs(theta_rad) - std::abs(s_.turn_theta_ref_rad);
+  // a plate pinned at its stop only jitters: growth this small is not the turn's doing
+  const bool toward_limit = growth_rad > kTurnGrowthNoiseRad;
+  const bool too_close =
+      toward_limit && FlatPlateWallClearance(outline_, geometry_, in.joint.d_m, theta_rad) <
+                          params_.approach_turn_clearance_m;
+  const bool wrong_way = params_.approach_turn_reverse_deg > 0.0 &&
+                         growth_rad > params_.approach_turn_reverse_deg * kDegToRad;
+  if (!too_close && !wrong_way) return false;
+  if (!too_close && s_.turn_reversals == 0) {
+    Emit(MissionEventType::kApproachTurnReversed, in.t_us);
+    ++s_.turn_reversals;
+    s_.turn_direction = -s_.turn_direction;
+    s_.turn_theta_ref_rad = theta_rad;
+    return false;
+  }
+  // back along the line of sight at the current heading, away from the wall the plate is on
+  Abort(MissionEventType::kApproachTimeout, MissionOutcome::kApproachTimeout, in.t_us,
+        Rz(s_.gamma_des_rad) * Eigen::Vector3d::UnitY());
+  return true;
 }
 
 void Mission::RestartApproach(const MissionInputs& in) {

@@ -37,13 +37,17 @@
 #include "control/trajectory.h"
 #include "control/yaw_aligner.h"
 #include "core/kinematics.h"
+#include "core/vehicle_outline.h"
 
 namespace tacsim::control {
 
 class Mission {
  public:
   /// Throws std::invalid_argument with CheckMissionParams' message when params are invalid.
-  Mission(const MissionParams& params, const EeGeometry& geometry);
+  /// `outline` is the body's collision outline: the approach turn keeps its clearance from the
+  /// wall (approach_turn_clearance_m).
+  Mission(const MissionParams& params, const EeGeometry& geometry,
+          const VehicleOutline& outline = VehicleOutline{});
 
   /// Arms a new mission. The take-off point (and the landing height) is initial.body; all state,
   /// timers and estimates are cleared. The first Step emits IDLE -> TAKEOFF.
@@ -76,6 +80,9 @@ class Mission {
   /// The approach turn (approach_turn_deg): probe the wall's sideways push, then pivot about E.
   void StartApproachTurn(const MissionInputs& in);
   void TickApproachTurn(const MissionInputs& in);
+  /// Watches what the turn does to theta: reverses a turn that makes |theta| grow, gives up
+  /// before the outline's clearance runs out. True when the turn ended (aborted).
+  bool TurnGoesWrong(const MissionInputs& in);
   /// Continues the approach from the current setpoint along the line of sight at gamma_des.
   void RestartApproach(const MissionInputs& in);
   void TickAlign(const MissionInputs& in);
@@ -113,6 +120,8 @@ class Mission {
   // configuration (and the laws' objects, whose state their own Reset clears)
   MissionParams params_;
   EeGeometry geometry_;
+  VehicleOutline outline_;
+  double turn_max_rad_ = 0.0;  ///< approach_turn_max_deg, or the outline's rotor reach
   double period_s_ = 0.05;
   WallTrajectory trajectory_;
   ContactDetector detector_;
@@ -140,6 +149,8 @@ class Mission {
     Eigen::Vector3d p_WB_line = Eigen::Vector3d::Zero();   ///< a point of the approach line
     double turn_direction = 0.0;                           ///< +1 CCW, -1 CW
     double turn_start_gamma_rad = 0.0;
+    double turn_theta_ref_rad = 0.0;  ///< theta of smallest |theta| since the turn (re)started
+    int turn_reversals = 0;
     double lateral_push_sum_m = 0.0;  ///< sum of the sideways deflection over the probe
     int lateral_push_samples = 0;
     int release_ticks = 0;

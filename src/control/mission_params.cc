@@ -88,7 +88,9 @@ std::string CheckMissionParams(const MissionParams& p) {
   c.NonNegative("approach_turn_release_deg", p.approach_turn_release_deg);
   c.NonNegative("approach_turn_probe_s", p.approach_turn_probe_s);
   c.NonNegative("approach_turn_push_m", p.approach_turn_push_m);
-  c.Positive("approach_turn_max_deg", p.approach_turn_max_deg);
+  c.NonNegative("approach_turn_reverse_deg", p.approach_turn_reverse_deg);
+  c.NonNegative("approach_turn_clearance_m", p.approach_turn_clearance_m);
+  c.NonNegative("approach_turn_max_deg", p.approach_turn_max_deg);
   c.NonNegative("approach_timeout_s", p.approach_timeout_s);
   c.NonNegative("contact_d_threshold_m", p.contact_d_threshold_m);
   c.NonNegative("contact_tb_threshold_m", p.contact_tb_threshold_m);

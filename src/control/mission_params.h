@@ -55,7 +55,15 @@ struct MissionParams {
   /// lateral push-off of the body (along x_B) that decides the turn direction; below it the
   /// sign of theta decides [m]
   double approach_turn_push_m = 0.003;
-  double approach_turn_max_deg = 60.0;   ///< turn this far without release: approach_timeout
+  /// |theta| growing this far above its smallest value (same sign) since the turn began: the
+  /// turn goes the wrong way; it reverses once and gives up the second time (0 = never) [deg]
+  double approach_turn_reverse_deg = 3.0;
+  /// clearance kept between the vehicle's outline and the wall (turn_clearance.h): a turn that
+  /// makes |theta| grow past the angle of this clearance gives up [m]
+  double approach_turn_clearance_m = 0.03;
+  /// turn this far without release: approach_timeout; 0 = the outline's rotor reach (the
+  /// |theta| of zero clearance at d = 0: no wall turned farther can be the one touched)
+  double approach_turn_max_deg = 0.0;
   double approach_depth_m = 0.02;        ///< approach target behind the wall surface [m]
   double approach_timeout_s = 20.0;      ///< no stable contact this long after the ramp: abort [s]
   double contact_d_threshold_m = 0.001;  ///< epsilon_JS
@@ -137,8 +145,17 @@ struct MissionParams {
              "hold before the approach turn, reading the wall's sideways push [s]");
     a->Visit("approach_turn_push_m", &approach_turn_push_m,
              "sideways push-off of the body that sets the turn direction (else sign of theta) [m]");
+    a->Visit("approach_turn_reverse_deg", &approach_turn_reverse_deg,
+             "|theta| growing this far above its smallest value in the approach turn: the turn "
+             "goes the wrong way; reverse once, give up (approach_timeout) the second time; 0 = "
+             "never [deg]");
+    a->Visit("approach_turn_clearance_m", &approach_turn_clearance_m,
+             "clearance the approach turn keeps between the vehicle's outline (frame, rotor "
+             "disks, legs) and the wall the plate lies on: a turn that makes |theta| grow past "
+             "its angle gives up (approach_timeout) [m]");
     a->Visit("approach_turn_max_deg", &approach_turn_max_deg,
-             "approach turn without release beyond this: give up (approach_timeout) [deg]");
+             "approach turn without release beyond this: give up (approach_timeout); 0 = the "
+             "rotor reach (|theta| at which the outline touches the wall at d = 0) [deg]");
     a->Visit("approach_timeout_s", &approach_timeout_s,
              "abort (back off, land) when no stable contact this long after the approach ramp "
              "ends [s]");

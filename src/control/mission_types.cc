@@ -52,6 +52,8 @@ const char* ToString(MissionEventType type) {
       return "recovery_failed";
     case MissionEventType::kApproachTurn:
       return "approach_turn";
+    case MissionEventType::kApproachTurnReversed:
+      return "approach_turn_reversed";
   }
   return "?";
 }

@@ -28,17 +28,18 @@ enum class MissionState {
 const char* ToString(MissionState state);
 
 enum class MissionEventType {
-  kStateChanged,        ///< from -> to
-  kContactDetected,     ///< first stable contact (t_c); the wall frame is valid from now
-  kAligned,             ///< |theta| < align_gate_deg the first time (at contact if alignment off)
-  kTrajectoryStarted,   ///< trajectory time 0
-  kTrajectoryFinished,  ///< the path is complete
-  kContactLost,         ///< |d| small and no trackball motion for contact_lost_s
-  kContactRegained,     ///< |d| > epsilon_JS for contact_regain_hold_s after a loss
-  kApproachTimeout,     ///< no stable contact within approach_timeout_s after the ramp ended
-  kAlignTimeout,        ///< |theta| above the gate for align_timeout_s
-  kRecoveryFailed,      ///< re-approach of reapproach_max_m without regaining contact
-  kApproachTurn,        ///< |theta| above approach_turn_deg in the approach: probe and turn
+  kStateChanged,          ///< from -> to
+  kContactDetected,       ///< first stable contact (t_c); the wall frame is valid from now
+  kAligned,               ///< |theta| < align_gate_deg the first time (at contact if alignment off)
+  kTrajectoryStarted,     ///< trajectory time 0
+  kTrajectoryFinished,    ///< the path is complete
+  kContactLost,           ///< |d| small and no trackball motion for contact_lost_s
+  kContactRegained,       ///< |d| > epsilon_JS for contact_regain_hold_s after a loss
+  kApproachTimeout,       ///< no stable contact within approach_timeout_s after the ramp ended
+  kAlignTimeout,          ///< |theta| above the gate for align_timeout_s
+  kRecoveryFailed,        ///< re-approach of reapproach_max_m without regaining contact
+  kApproachTurn,          ///< |theta| above approach_turn_deg in the approach: probe and turn
+  kApproachTurnReversed,  ///< the approach turn made |theta| grow: it turns the other way
 };
 
 const char* ToString(MissionEventType type);

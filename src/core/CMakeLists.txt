@@ -1,5 +1,5 @@
 # tacsim_core: time, frames and rotations, RNG streams, sample structs, kinematics. Eigen only.
-add_library(tacsim_core kinematics.cc rotation.cc)
+add_library(tacsim_core kinematics.cc rotation.cc vehicle_outline.cc)
 # the mutation check's defect catalogue and its environment switch: test builds only (the option
 # TACSIM_TEST_DEFECTS, top-level CMakeLists.txt); the shipped library reads no environment
 if(TACSIM_TEST_DEFECTS)

@@ -166,6 +166,28 @@ struct AirframeFields {
   }
 };
 
+// the vehicle's collision outline (the approach turn's clearance limit)
+struct OutlineFields {
+  VehicleOutline* outline;
+
+  template <typename Visit>
+  void ForEach(Visit* visit) {
+    std::array<double, 3> half{outline->frame_half_m.x(), outline->frame_half_m.y(),
+                               outline->frame_half_m.z()};
+    if (visit->Field("outline.frame_half_m", &half)) {
+      outline->frame_half_m = Eigen::Vector3d(half[0], half[1], half[2]);
+    }
+    visit->Field("outline.rotor_arm_m", &outline->rotor_arm_m);
+    visit->Field("outline.rotor_z_m", &outline->rotor_z_m);
+    visit->Field("outline.rotor_radius_m", &outline->rotor_radius_m);
+    visit->Field("outline.rotor_half_thickness_m", &outline->rotor_half_thickness_m);
+    visit->Field("outline.leg_offset_m", &outline->leg_offset_m);
+    visit->Field("outline.leg_top_z_m", &outline->leg_top_z_m);
+    visit->Field("outline.leg_bottom_z_m", &outline->leg_bottom_z_m);
+    visit->Field("outline.leg_radius_m", &outline->leg_radius_m);
+  }
+};
+
 // one visitor for every field of the configuration, Serialize-listed or not
 template <typename OnField>
 void ForEachConfigField(FlightStackConfig* config, OnField* on_field) {
@@ -174,6 +196,7 @@ void ForEachConfigField(FlightStackConfig* config, OnField* on_field) {
   VisitFields("mission.", &config->mission, &leaf);
   VisitFields("flight_control.", &config->flight_control, &leaf);
   AirframeFields{&config->airframe, &config->loop_rate_hz}.ForEach(on_field);
+  OutlineFields{&config->outline}.ForEach(on_field);
 }
 
 struct ConfigWriter {

@@ -43,7 +43,7 @@ FlightStack::FlightStack(const FlightStackConfig& config)
     : config_(config),
       clock_(MakeClock(config.loop_rate_hz)),
       estimation_(config.estimator),
-      mission_(config.mission, config.estimator.geometry),
+      mission_(config.mission, config.estimator.geometry, config.outline),
       state_filter_(config.flight_control.velocity_filter_hz),
       tactile_filter_(config.estimator.inertial, config.estimator.geometry),
       flight_controller_(config.flight_control, config.airframe),

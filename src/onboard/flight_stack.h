@@ -26,6 +26,7 @@
 #include "control/state_filter.h"
 #include "core/samples.h"
 #include "core/time.h"
+#include "core/vehicle_outline.h"
 #include "estimator/estimator_params.h"
 #include "estimator/tactile_inertial_filter.h"
 #include "onboard/estimation_path.h"
@@ -38,6 +39,7 @@ struct FlightStackConfig {
   control::MissionParams mission;
   control::FlightControlParams flight_control;
   control::AirframeModel airframe;  ///< the airframe the controller was tuned for
+  VehicleOutline outline;           ///< the body's collision shapes: the approach turn's limit
   int64_t loop_rate_hz = 1000;      ///< how often Step is called; every rate must divide it
 };
 

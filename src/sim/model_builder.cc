@@ -9,6 +9,7 @@
 
 #include "core/airframe.h"
 #include "core/rotation.h"
+#include "core/vehicle_outline.h"
 #include "sim/share_dir.h"
 
 namespace tacsim::sim {
@@ -66,6 +67,23 @@ std::string FillTemplate(const std::string& text,
   return out;
 }
 
+// the vehicle's collision geoms: the outline the onboard approach turn measures too
+static void AppendOutlineValues(const VehicleOutline& outline,
+                                std::vector<std::pair<std::string, std::string>>* values) {
+  values->push_back({"frame_half", Vec(outline.frame_half_m)});
+  values->push_back({"rotor_z", Num(outline.rotor_z_m)});
+  values->push_back(
+      {"rotor_size", Num(outline.rotor_radius_m) + " " + Num(outline.rotor_half_thickness_m)});
+  values->push_back({"leg_radius", Num(outline.leg_radius_m)});
+  const double leg_signs[4][2] = {{+1, +1}, {-1, +1}, {+1, -1}, {-1, -1}};
+  for (int i = 0; i < 4; ++i) {
+    const double x_m = leg_signs[i][0] * outline.leg_offset_m;
+    const double y_m = leg_signs[i][1] * outline.leg_offset_m;
+    values->push_back({"leg" + std::to_string(i), Vec(x_m, y_m, outline.leg_top_z_m) + " " +
+                                                      Vec(x_m, y_m, outline.leg_bottom_z_m)});
+  }
+}
+
 std::string BuildModelXml(const ModelSpec& spec) {
   const VehicleParams& vehicle = spec.vehicle;
   const EndEffectorParams& ee = spec.end_effector;
@@ -106,7 +124,8 @@ std::string BuildModelXml(const ModelSpec& spec) {
 
   const auto rotors = XRotorLayout(vehicle.rotor_arm_m);
   const double start_yaw_rad = vehicle.start_yaw_deg * kDegToRad;
-  const double foot_clearance_m = 0.008;  // capsule radius of the feet
+  const VehicleOutline outline = MakeVehicleOutline(vehicle.rotor_arm_m, vehicle.leg_height_m);
+  const double foot_clearance_m = outline.leg_radius_m;  // the feet's capsules rest on the floor
   std::vector<std::pair<std::string, std::string>> values = {
       {"timestep_s", Num(dt_s)},
       {"wall", wall_xml},
@@ -119,7 +138,6 @@ std::string BuildModelXml(const ModelSpec& spec) {
        Vec(vehicle.inertia_kgm2[0], vehicle.inertia_kgm2[1], vehicle.inertia_kgm2[2])},
       {"arm_z", Num(p_BE0.z())},
       {"arm_end_y", Num(p_BE0.y() + 0.03)},
-      {"foot_z", Num(-vehicle.leg_height_m)},
       {"p_BE0", Vec(p_BE0)},
       {"d_min", Num(-ee.stroke_m)},
       {"spring_k", Num(ee.spring_stiffness_npm)},
@@ -153,6 +171,7 @@ std::string BuildModelXml(const ModelSpec& spec) {
     values.push_back({id + "y", Num(rotors[i].y_m)});
     values.push_back({id + "k", Num(rotors[i].yaw_sign * vehicle.rotor_torque_coeff_m)});
   }
+  AppendOutlineValues(outline, &values);
   const std::string quad_path = model_dir + "/tactile_quad.xml";
   return FillTemplate(ReadFile(quad_path), values, quad_path);
 }

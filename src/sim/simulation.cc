@@ -7,6 +7,7 @@
 
 #include "core/rng.h"
 #include "core/rotation.h"
+#include "core/vehicle_outline.h"
 
 namespace tacsim::sim {
 namespace {
@@ -65,6 +66,7 @@ onboard::FlightStackConfig MakeFlightStackConfig(const Scenario& scenario,
   config.mission = scenario.mission;
   config.flight_control = scenario.flight_control;
   config.airframe = MakeAirframe(plant, scenario.vehicle);
+  config.outline = MakeVehicleOutline(scenario.vehicle.rotor_arm_m, scenario.vehicle.leg_height_m);
   config.loop_rate_hz = scenario.physics.rate_hz;
   return config;
 }

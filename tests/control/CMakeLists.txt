@@ -9,5 +9,6 @@ tacsim_add_test(NAME control_unit_tests
     mission_test.cc
     mission_alloc_test.cc
     mission_reset_test.cc
+    turn_clearance_test.cc
   LIBS tacsim_control
   LABELS unit)

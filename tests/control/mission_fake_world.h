@@ -43,6 +43,10 @@ class FakeWorld {
   /// Surface displacement away from the UAV [m] as a function of the tick time [us] (a wall
   /// that steps back for a while: a contact loss in any phase).
   std::function<double(int64_t)> recess = [](int64_t) { return 0.0; };
+  /// Sideways (x_B) offset of the body from its setpoint while the plate touches the wall [m]:
+  /// the push-off the approach turn reads for its direction (a soft spring's first touch can
+  /// push the wrong way).
+  double sideways_push_m = 0.0;
 
   const Eigen::Matrix3d& R_WS_true() const { return R_WS_true_; }
   const Eigen::Vector3d& p_WB() const { return p_WB_; }
@@ -85,7 +89,9 @@ class FakeWorld {
 
   /// Moves the vehicle toward the mission's setpoint (call once per tick, after Step).
   void Apply(const MissionOutput& out) {
-    p_WB_ += lag * (out.p_WB_des - p_WB_);
+    const Eigen::Vector3d push_W =
+        (touching_ ? sideways_push_m : 0.0) * (Rz(yaw_rad_) * Eigen::Vector3d::UnitX());
+    p_WB_ += lag * (out.p_WB_des + push_W - p_WB_);
     yaw_rad_ = out.yaw_des_rad + yaw_bias_rad;
     // the end stop of the slide blocks the vehicle: push it back along the wall normal
     const double excess_m = Penetration() - stroke_m * std::cos(ThetaFlat());

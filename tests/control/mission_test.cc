@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "control/turn_clearance.h"
 #include "core/rotation.h"
+#include "core/vehicle_outline.h"
 #include "mission_fake_world.h"
 
 namespace tacsim::control {
@@ -438,6 +440,59 @@ TEST(MissionTest, ApproachTurnsTowardAWallAtALargeAngle) {
   FakeWorld paper_world = MakeWorld(30.0);
   const Flight paper_flight = Fly(paper, &paper_world);
   EXPECT_EQ(paper_flight.Count(MissionEventType::kApproachTurn), 0) << "turns with the turn off";
+}
+
+// The wall at 30 deg pushes the body sideways the wrong way (a soft spring's first touch): the
+// probe picks the wrong direction, the turn makes |theta| grow, and the mission reverses it
+// once and flies the mission; the other push sign turns the right way at once.
+TEST(MissionTest, ApproachTurnThatMakesThetaGrowReversesAndCompletes) {
+  const double push_m = 2.0 * BaseParams().approach_turn_push_m;
+  int reversed_flights = 0;
+  for (double sign : {-1.0, 1.0}) {
+    FakeWorld world = MakeWorld(30.0);
+    world.sideways_push_m = sign * push_m;
+    const Flight flight = Fly(BaseParams(), &world);
+    EXPECT_EQ(flight.Count(MissionEventType::kApproachTurn), 1) << "push " << sign * push_m;
+    EXPECT_EQ(flight.outcome, MissionOutcome::kCompleted)
+        << "mission outcome with a sideways push of " << sign * push_m << " m";
+    const int reversals = flight.Count(MissionEventType::kApproachTurnReversed);
+    EXPECT_LE(reversals, 1) << "turn reversals, push " << sign * push_m;
+    reversed_flights += reversals;
+  }
+  EXPECT_EQ(reversed_flights, 1) << "one push sign sets the wrong direction, the other the right";
+}
+
+// With the reversal off, the wrong-way turn gives up (approach_timeout, backing off) before the
+// vehicle's outline comes within approach_turn_clearance_m of the wall the plate lies on.
+TEST(MissionTest, WrongWayTurnGivesUpBeforeTheClearanceRunsOut) {
+  MissionParams params = BaseParams();
+  params.approach_turn_reverse_deg = 0.0;
+  for (double sign : {-1.0, 1.0}) {
+    FakeWorld world = MakeWorld(30.0);
+    world.sideways_push_m = sign * 2.0 * params.approach_turn_push_m;
+    const Flight flight = Fly(params, &world);
+    if (flight.outcome == MissionOutcome::kCompleted) continue;  // the right-way push
+    EXPECT_EQ(flight.outcome, MissionOutcome::kApproachTimeout) << "wrong-way turn outcome";
+    const MissionEvent* turn = flight.First(MissionEventType::kApproachTurn);
+    const MissionEvent* gave_up = flight.First(MissionEventType::kApproachTimeout);
+    ASSERT_NE(turn, nullptr);
+    ASSERT_NE(gave_up, nullptr);
+    // from the turn's second step to the give-up (the first sees the depth the probe left)
+    const int64_t turning_us =
+        turn->t_us + static_cast<int64_t>(params.approach_turn_probe_s * 1e6) + kTickUs;
+    double nearest_m = 1.0;
+    for (const Tick& tick : flight.ticks) {
+      if (tick.out.t_us <= turning_us || tick.out.t_us > gave_up->t_us) continue;
+      if (tick.d_m == 0.0) continue;  // not touching: no wall the plate lies on
+      nearest_m = std::min(nearest_m, FlatPlateWallClearance(VehicleOutline{}, EeGeometry{},
+                                                             tick.d_m, tick.theta_rad));
+    }
+    // one planner tick of the turn (6 deg/s * 0.05 s) beyond the limit at most
+    EXPECT_GT(nearest_m, params.approach_turn_clearance_m - 0.005)
+        << "closest approach of the outline to the wall [m]";
+    return;
+  }
+  ADD_FAILURE() << "neither push sign turned the wrong way";
 }
 
 TEST(MissionTest, ApproachTargetLiesBehindTheExpectedWallStraightAhead) {

@@ -10,6 +10,7 @@
 
 #include "core/rng.h"
 #include "core/rotation.h"
+#include "core/vehicle_outline.h"
 #include "flight_rig.h"
 
 namespace tacsim::sim {
@@ -91,6 +92,53 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
   EXPECT_LT(ids.vehicle_geom_radius_m, 0.6) << "vehicle geom sphere radius";
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+// The onboard clearance model (core/vehicle_outline.h, the approach turn's limit) and the crash
+// check measure the same shapes: for poses all around the wall, the outline's clearance from
+// the wall's face plane equals minus the crash check's penetration, on a model whose rotor arm
+// and leg height are not the defaults (the geoms are generated from the outline).
+TEST(WallClearance, TheOnboardOutlineIsTheModelsCollisionGeometry) {
+  ModelSpec spec = testing::DefaultSpec();
+  spec.vehicle.rotor_arm_m = 0.2;
+  spec.vehicle.leg_height_m = 0.18;
+  VehiclePlant plant(spec);
+  const mjModel* m = plant.world().model();
+  const ModelIds& ids = plant.world().ids();
+  mjData* d = mj_makeData(m);
+  const VehicleOutline outline = MakeVehicleOutline(0.2, 0.18);
+  mj_forward(m, d);
+  const Eigen::Matrix3d R_WWall = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      d->geom_xmat + 9 * ids.wall_geom);
+  const Eigen::Vector3d n_W = R_WWall.col(1);
+  const Eigen::Vector3d p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
+  RandomStream rng(11, 0);
+  double worst_m = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Vector3d p_WB = p_W_surface + (0.02 + 0.38 * rng.Uniform()) * n_W +
+                                 (rng.Uniform() - 0.5) * R_WWall.col(0) +
+                                 Eigen::Vector3d(0.0, 0.0, 1.0);
+    const Eigen::Matrix3d R_WB = Rz(2.0 * kPi * rng.Uniform()) *
+                                 Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
+                                 Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad);
+    const Eigen::Quaterniond q_WB(R_WB);
+    mj_resetData(m, d);
+    for (int k = 0; k < 3; ++k) d->qpos[ids.root_qpos + k] = p_WB[k];
+    d->qpos[ids.root_qpos + 3] = q_WB.w();
+    d->qpos[ids.root_qpos + 4] = q_WB.x();
+    d->qpos[ids.root_qpos + 5] = q_WB.y();
+    d->qpos[ids.root_qpos + 6] = q_WB.z();
+    mj_forward(m, d);
+    const double outline_clearance_m =
+        OutlineClearance(outline, R_WB.transpose() * n_W, R_WB.transpose() * (p_W_surface - p_WB));
+    const double difference_m = outline_clearance_m + VehicleWallPenetration(m, d, ids);
+    worst_m = std::max(worst_m, std::abs(difference_m));
+    EXPECT_NEAR(difference_m, 0.0, 1e-9)
+        << "trial " << trial << ": outline clearance " << outline_clearance_m
+        << " m against the crash check's penetration " << VehicleWallPenetration(m, d, ids) << " m";
+  }
+  RecordProperty("worst_difference_m", std::to_string(worst_m));
+  mj_deleteData(d);
 }
 
 TEST(WallClearance, TheFlightModelLetsOnlyTheBallsTouchTheWall) {
