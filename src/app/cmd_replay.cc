@@ -1,8 +1,9 @@
-// tacsim replay LOG.csv --out DIR [--scenario FILE] [--set key=value ...] [--events FILE]
+// tacsim replay LOG.csv|BAG --out DIR [--scenario FILE] [--set key=value ...] [--events FILE]
 //   [--no-events] [--t-contact S] [--t-end S] [--tb-map x=+Y,z=+X] [--wall-yaw-offset-deg D]
-//   [--check-identical] [--force]
+//   [--mapping FILE] [--check-identical] [--force]
 // Runs the estimator and the metrics on a recorded sensor log: a tacsim log.csv (detected by its
-// header) or the real-flight CSV layout of docs/metrics.md.
+// header), the real-flight CSV layout of docs/metrics.md or a rosbag2 bag of a flight
+// (docs/rosbag.md), the last two through the same flight samples.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -15,11 +16,13 @@
 #include "campaign/exit_status.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
+#include "metrics/flight_bag.h"
 #include "metrics/flight_csv.h"
 #include "metrics/metrics_json.h"
 #include "metrics/replay.h"
 #include "metrics/run_metrics.h"
 #include "metrics/tum.h"
+#include "scenario/bag_mapping_file.h"
 #include "scenario/scenario_io.h"
 
 namespace tacsim::app {
@@ -36,6 +39,7 @@ struct ReplayOptions {
   double t_contact_s = -1.0;
   double t_end_s = -1.0;
   std::string tb_map = "x=+Y,z=+X";
+  std::string mapping_path;  ///< a bag's mapping file; empty = the authors' topics
   double wall_yaw_offset_deg = 0.0;
   bool check_identical = false;
   bool force = false;
@@ -79,9 +83,11 @@ struct ReplayInput {
   std::vector<metrics::LogRow> rows;
   std::vector<metrics::ContactTransition> transitions;
   metrics::PhaseTimes phase;
-  std::string layout;       ///< tacsim_log | flight_csv
+  std::string layout;       ///< tacsim_log | flight_csv | rosbag2
   std::string events_used;  ///< the events.csv read, empty when none
   std::string events_text;  ///< its text, copied to the output folder
+  metrics::FlightBag bag;   ///< a bag's storage and skipped rows (rows moved out)
+  std::string mapping;      ///< a bag's mapping: "default" or the mapping file
 };
 
 // runs `read`, reporting any failure as bad input (exit status 2)
@@ -125,17 +131,41 @@ void ReadTacsimLog(const ReplayOptions& options, const fs::path& log_dir, Replay
   }
 }
 
-// the real-flight CSV layout of docs/metrics.md
-void ReadFlightLog(const ReplayOptions& options, ReplayInput* in) {
-  in->layout = "flight_csv";
-  const estimator::EstimatorParams& est = in->scenario.estimator;
+// the options of a real flight's samples (CSV or bag) from the scenario and the command line
+metrics::FlightCsvOptions FlightOptions(const ReplayOptions& options, const Scenario& scenario) {
+  const estimator::EstimatorParams& est = scenario.estimator;
   metrics::FlightCsvOptions flight;
   flight.trackball_m_per_count = 3.14159265358979323846 * est.ball_diameter_m / est.counts_per_rev;
   flight.t_contact_s = options.t_contact_s;
   flight.t_end_s = options.t_end_s;
   flight.wall_yaw_offset_deg = options.wall_yaw_offset_deg;
   flight.geometry = est.geometry;
+  return flight;
+}
+
+// a rosbag2 bag of a flight: the mapping file's topics, else the authors'
+void ReadBagLog(const ReplayOptions& options, ReplayInput* in) {
+  in->layout = "rosbag2";
+  const metrics::BagMapping mapping =
+      options.mapping_path.empty()
+          ? metrics::BagMapping{}
+          : AsInputError([&] { return LoadBagMappingFile(options.mapping_path); });
+  in->mapping = mapping.source;
+  in->bag = AsInputError([&] {
+    return metrics::ReadFlightBag(options.log_path, mapping, FlightOptions(options, in->scenario));
+  });
+  in->rows = std::move(in->bag.rows);
+  in->bag.rows.clear();
+  in->phase = metrics::PhaseTimesFromLog(in->rows);
+  in->transitions = metrics::TransitionsFromLog(in->rows);
+}
+
+// the real-flight CSV layout of docs/metrics.md
+void ReadFlightLog(const ReplayOptions& options, ReplayInput* in) {
+  in->layout = "flight_csv";
+  metrics::FlightCsvOptions flight;
   in->rows = AsInputError([&] {
+    flight = FlightOptions(options, in->scenario);
     flight.axis_map = metrics::ParseTrackballAxisMap(options.tb_map);
     return metrics::ReadFlightCsv(options.log_path, flight);
   });
@@ -148,9 +178,14 @@ ReplayInput LoadReplayInput(const ReplayOptions& options) {
   const fs::path log_dir = fs::path(options.log_path).parent_path();
   ReplayInput in;
   in.scenario = LoadReplayScenario(options, log_dir);
-  const std::vector<std::string> header =
-      AsInputError([&] { return metrics::ReadCsvHeader(options.log_path); });
-  if (metrics::IsLogHeader(header)) {
+  if (!options.mapping_path.empty() && !metrics::IsBagPath(options.log_path)) {
+    throw InputError(options.log_path + ": --mapping is for rosbag2 bags, this is not one");
+  }
+  if (metrics::IsBagPath(options.log_path)) {
+    ReadBagLog(options, &in);
+  } else if (const std::vector<std::string> header =
+                 AsInputError([&] { return metrics::ReadCsvHeader(options.log_path); });
+             metrics::IsLogHeader(header)) {
     ReadTacsimLog(options, log_dir, &in);
   } else if (metrics::IsFlightCsvHeader(header)) {
     ReadFlightLog(options, &in);
@@ -208,6 +243,11 @@ nlohmann::ordered_json ReplayMetricsJson(const ReplayOptions& options, const Rep
                  {"phi_offset_deg", est.phi_offset_deg},
                  {"median_window", est.median_window},
                  {"fusion", est.fusion}};
+  if (in.layout == "rosbag2") {
+    j["replay"]["bag"] = {{"storage", in.bag.storage_id},
+                          {"mapping", in.mapping},
+                          {"rows_skipped", in.bag.rows_skipped}};
+  }
   metrics::AppendRunMetricsJson(result.metrics, config, &j);
   if (in.layout == "tacsim_log") {  // only tacsim's own logs hold the simulation's truth
     metrics::MetricsConfig physical = config;
@@ -311,9 +351,11 @@ void RegisterReplayCommand(CLI::App* app) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app->add_subcommand(
       "replay",
-      "run the estimator and the metrics on a recorded sensor log (tacsim log.csv or "
-      "the real-flight CSV layout)");
-  cmd->add_option("log", options->log_path, "log.csv or real-flight CSV")->required();
+      "run the estimator and the metrics on a recorded sensor log (tacsim log.csv, "
+      "the real-flight CSV layout or a rosbag2 bag)");
+  cmd->add_option("log", options->log_path,
+                  "log.csv, real-flight CSV or rosbag2 bag (folder, .db3 or .mcap)")
+      ->required();
   cmd->add_option("--out", options->out_dir, "output folder")->required();
   cmd->add_option("--scenario", options->scenario_path,
                   "scenario for the estimator parameters (default: scenario.yaml beside the log, "
@@ -329,6 +371,8 @@ void RegisterReplayCommand(CLI::App* app) {
                   "real-flight CSV: mouse axes -> O axes (default x=+Y,z=+X)");
   cmd->add_option("--wall-yaw-offset-deg", options->wall_yaw_offset_deg,
                   "real-flight CSV: rotation about z from the wall body's axes to S [deg]");
+  cmd->add_option("--mapping", options->mapping_path,
+                  "rosbag2 bag: mapping file of topics to roles (default: the authors' topics)");
   cmd->add_flag("--check-identical", options->check_identical,
                 "exit 1 unless the replayed estimate equals the logged one bit-for-bit");
   cmd->add_flag("--force", options->force, "replace an existing output folder");

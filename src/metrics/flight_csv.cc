@@ -7,8 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/rotation.h"
-#include "sensors/attitude_filter.h"
+#include "metrics/flight_samples.h"
 
 namespace tacsim::metrics {
 namespace {
@@ -61,8 +60,6 @@ class Table {
   std::string path_;
   std::map<std::string, size_t> index_;
 };
-
-int64_t Micros(double t_s) { return std::llround(t_s * 1e6); }
 
 Eigen::Quaterniond Quaternion(const Table& table, const std::vector<std::string>& fields,
                               const std::string& prefix, int line, const std::string& path) {
@@ -180,10 +177,10 @@ FlightColumns CheckFlightColumns(const Table& table, const std::string& path,
   return columns;
 }
 
-// trackball: cumulative mouse axes -> O axes
+// trackball: the cumulative mouse axes in counts
 void ReadTrackball(const Table& table, const std::vector<std::string>& f, int line_number,
-                   bool metres, const FlightCsvOptions& options, LogRow* row) {
-  int64_t mouse[2];
+                   bool metres, const FlightCsvOptions& options, FlightSample* sample) {
+  std::int64_t* mouse = sample->mouse_counts;
   if (metres) {
     mouse[0] =
         table.Integer(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count,
@@ -197,54 +194,33 @@ void ReadTrackball(const Table& table, const std::vector<std::string>& f, int li
     mouse[1] = table.Integer(table.Get(f, "tb_mouse_y_counts", line_number), "tb_mouse_y_counts",
                              line_number);
   }
-  const TrackballAxisMap& map = options.axis_map;
-  row->tb_t_us = row->t_us;
-  row->tb_counts_x = map.x_sign * mouse[map.x_source];
-  row->tb_counts_z = map.z_sign * mouse[map.z_source];
 }
 
-// the joints and the EE IMU
+// the joints and the EE IMU, as published
 void ReadJointsAndImu(const Table& table, const std::vector<std::string>& f, int line_number,
-                      const std::string& path, LogRow* row) {
-  // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
-  row->joint_t_us =
+                      const std::string& path, FlightSample* sample) {
+  sample->joint_t_us =
       table.Has("joint_t_s")
           ? table.Integer(table.Get(f, "joint_t_s", line_number) * 1e6, "joint_t_s", line_number)
-          : row->t_us;
-  row->joint_d_m = table.Get(f, "joint_d_m", line_number);
-  row->joint_theta_rad = -table.Get(f, "joint_theta_code_rad", line_number);
-  // EE IMU: gravity-referenced angles of the quaternion, as the simulated EE attitude
-  row->imu_t_us = table.Has("imu_t_s") ? table.Integer(table.Get(f, "imu_t_s", line_number) * 1e6,
-                                                       "imu_t_s", line_number)
-                                       : row->t_us;
-  const sensors::GravityAngles angles =
-      sensors::GravityAnglesOf(Quaternion(table, f, "imu_", line_number, path));
-  row->phi_imu_rad = angles.phi_rad;
-  row->theta_imu_rad = angles.theta_rad;
+          : sample->t_us;
+  sample->joint_d_m = table.Get(f, "joint_d_m", line_number);
+  sample->joint_theta_code_rad = table.Get(f, "joint_theta_code_rad", line_number);
+  sample->imu_t_us =
+      table.Has("imu_t_s")
+          ? table.Integer(table.Get(f, "imu_t_s", line_number) * 1e6, "imu_t_s", line_number)
+          : sample->t_us;
+  sample->imu_q_WI = Quaternion(table, f, "imu_", line_number, path);
 }
 
-// motion capture (also the "truth" columns: a real flight has no other)
+// motion capture: the body and the wall rigid bodies
 void ReadMocap(const Table& table, const std::vector<std::string>& f, int line_number,
-               const std::string& path, const FlightCsvOptions& options,
-               const Eigen::Matrix3d& R_wall_offset, LogRow* row) {
-  row->mocap_p_WB = {table.Get(f, "body_x_m", line_number), table.Get(f, "body_y_m", line_number),
-                     table.Get(f, "body_z_m", line_number)};
-  row->mocap_q_WB = Quaternion(table, f, "body_", line_number, path);
-  row->mocap_p_W_wall = {table.Get(f, "wall_x_m", line_number),
-                         table.Get(f, "wall_y_m", line_number),
-                         table.Get(f, "wall_z_m", line_number)};
-  row->mocap_q_W_wall = Eigen::Quaterniond(
-      Quaternion(table, f, "wall_", line_number, path).toRotationMatrix() * R_wall_offset);
-  row->p_WB = row->mocap_p_WB;
-  row->p_WO =
-      ForwardKinematics(options.geometry, row->mocap_p_WB, row->mocap_q_WB.toRotationMatrix(),
-                        row->joint_d_m, row->joint_theta_rad)
-          .p_WO;
-  row->q_WB = row->mocap_q_WB;
-  row->d_m = row->joint_d_m;
-  row->theta_rad = row->joint_theta_rad;
-  row->p_W_wall = row->mocap_p_W_wall;
-  row->yaw_W_wall_rad = YawOf(row->mocap_q_W_wall.toRotationMatrix());
+               const std::string& path, FlightSample* sample) {
+  sample->body_p = {table.Get(f, "body_x_m", line_number), table.Get(f, "body_y_m", line_number),
+                    table.Get(f, "body_z_m", line_number)};
+  sample->body_q = Quaternion(table, f, "body_", line_number, path);
+  sample->wall_p = {table.Get(f, "wall_x_m", line_number), table.Get(f, "wall_y_m", line_number),
+                    table.Get(f, "wall_z_m", line_number)};
+  sample->wall_q = Quaternion(table, f, "wall_", line_number, path);
 }
 
 }  // namespace
@@ -255,36 +231,26 @@ std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty log");
   const Table table(path, Split(line));
   const FlightColumns columns = CheckFlightColumns(table, path, options);
-  const Eigen::Matrix3d R_wall_offset = Rz(options.wall_yaw_offset_deg * kDegToRad);
 
-  std::vector<LogRow> rows;
+  std::vector<FlightSample> samples;
   int line_number = 1;
-  int64_t previous_t_us = 0;
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> f = Split(line);
-    LogRow row;
-    row.t_us = table.Integer(table.Get(f, "t_s", line_number) * 1e6, "t_s", line_number);
-    if (!rows.empty() && row.t_us < previous_t_us) {
+    FlightSample sample;
+    sample.t_us = table.Integer(table.Get(f, "t_s", line_number) * 1e6, "t_s", line_number);
+    if (!samples.empty() && sample.t_us < samples.back().t_us) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": t_s goes backwards");
     }
-    previous_t_us = row.t_us;
-    ReadTrackball(table, f, line_number, columns.metres, options, &row);
-    ReadJointsAndImu(table, f, line_number, path, &row);
-    ReadMocap(table, f, line_number, path, options, R_wall_offset, &row);
-    if (columns.has_contact) {
-      row.in_contact = table.Get(f, "in_contact", line_number) != 0.0;
-    } else {
-      // compare in whole microseconds, as the phase does
-      row.in_contact = row.t_us >= Micros(options.t_contact_s) &&
-                       (options.t_end_s < 0.0 || row.t_us < Micros(options.t_end_s));
-    }
-    row.trajectory_active = row.in_contact;
-    rows.push_back(row);
+    ReadTrackball(table, f, line_number, columns.metres, options, &sample);
+    ReadJointsAndImu(table, f, line_number, path, &sample);
+    ReadMocap(table, f, line_number, path, &sample);
+    if (columns.has_contact) sample.in_contact = table.Get(f, "in_contact", line_number) != 0.0;
+    samples.push_back(sample);
   }
-  if (rows.empty()) throw std::runtime_error(path + ": no data rows");
-  return rows;
+  if (samples.empty()) throw std::runtime_error(path + ": no data rows");
+  return FlightSamplesToLogRows(samples, options);
 }
 
 }  // namespace tacsim::metrics

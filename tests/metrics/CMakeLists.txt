@@ -13,6 +13,7 @@ tacsim_add_test(NAME metrics_unit_tests
     contact_phase_test.cc
     calibration_test.cc
     flight_csv_test.cc
+    flight_bag_test.cc
     report_test.cc
     log_csv_test.cc
     slip_scoring_test.cc

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "flight_layout_csv.h"
+#include "metrics/flight_bag_export.h"
 #include "metrics/replay.h"
 #include "metrics/run_log.h"
 
@@ -241,6 +243,80 @@ TEST_F(CliTest, ReportWithoutPythonStillWritesTheTables) {
   EXPECT_TRUE(fs::exists(kOut + "/report_nopython/summary.md"));
   EXPECT_EQ(ReadJson(kOut + "/report_nopython/summary.json")["scenarios"][0]["n"].get<int>(), 1)
       << "a run folder alone is a batch of one";
+}
+
+std::string FileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// a run's log as the authors' bag and as the real-flight CSV (the established path): `tacsim
+// replay` of the bag writes the CSV replay's log.csv, TUM files and metrics, and reproduces the
+// run's own estimate within rounding (the EE attitude goes through a quaternion)
+TEST_F(CliTest, ReplayOfAFlightBagEqualsTheReplayOfItsCsv) {
+  const std::string run = kOut + "/batch/run1";
+  const std::vector<LogRow> flown = ReadLogCsv(run + "/log.csv");
+  FlightCsvOptions options;
+  test::WriteFlightLayoutCsv(flown, kOut + "/flight.csv", options.trackball_m_per_count);
+  WriteFlightBag(flown, kOut + "/flight_bag", options);
+  const std::string scenario = " --scenario " + run + "/scenario.yaml --force";
+  const Result csv =
+      Tacsim("replay " + kOut + "/flight.csv --out " + kOut + "/from_csv" + scenario);
+  ASSERT_EQ(csv.status, 0) << csv.out;
+  const Result bag =
+      Tacsim("replay " + kOut + "/flight_bag --out " + kOut + "/from_bag" + scenario);
+  ASSERT_EQ(bag.status, 0) << bag.out;
+  EXPECT_NE(bag.out.find("(rosbag2, " + std::to_string(flown.size()) + " rows)"), std::string::npos)
+      << bag.out;
+  int compared = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(kOut + "/from_csv")) {
+    const std::string file = entry.path().filename().string();
+    if (file == "metrics.json") continue;
+    EXPECT_EQ(FileText(kOut + "/from_bag/" + file), FileText(entry.path().string())) << file;
+    ++compared;
+  }
+  EXPECT_GE(compared, 7) << "log.csv, scenario.yaml, events.csv and the TUM tracks";
+  nlohmann::json a = ReadJson(kOut + "/from_csv/metrics.json");
+  nlohmann::json b = ReadJson(kOut + "/from_bag/metrics.json");
+  EXPECT_EQ(b["replay"]["layout"], "rosbag2");
+  EXPECT_EQ(b["replay"]["bag"]["storage"], "sqlite3");
+  EXPECT_EQ(b["replay"]["bag"]["rows_skipped"], 0);
+  for (nlohmann::json* j : {&a, &b}) {
+    for (const char* volatile_key : {"wall_time_s", "realtime_factor", "replay"})
+      j->erase(volatile_key);
+  }
+  EXPECT_EQ(a, b) << "metrics.json apart from the timing and the replay block";
+  const std::vector<LogRow> replayed = ReadLogCsv(kOut + "/from_bag/log.csv");
+  ASSERT_EQ(replayed.size(), flown.size());
+  for (size_t i = 0; i < flown.size(); ++i) {
+    ASSERT_EQ(replayed[i].est_valid, flown[i].est_valid) << "row " << i;
+    ASSERT_LT((replayed[i].p_SO_est - flown[i].p_SO_est).norm(), 1e-9) << "row " << i;
+  }
+}
+
+TEST_F(CliTest, BagReplayNamesAMissingRoleAndABadMappingKey) {
+  const std::string run = kOut + "/batch/run1";
+  WriteFlightBag(ReadLogCsv(run + "/log.csv"), kOut + "/flight_bag", FlightCsvOptions{});
+  const std::string mapping = kOut + "/mapping.yaml";
+  std::ofstream(mapping) << "ee_imu:\n  topic: /ee/imu\n";
+  const Result missing =
+      Tacsim("replay " + kOut + "/flight_bag --mapping " + mapping + " --out " + kOut + "/missing");
+  EXPECT_EQ(missing.status, 2) << missing.out;
+  EXPECT_NE(missing.out.find("no topic '/ee/imu' for the role ee_imu (sensor_msgs/msg/Imu); the "
+                             "bag has: /trackballX19/position (geometry_msgs/msg/PointStamped, "),
+            std::string::npos)
+      << missing.out;
+  EXPECT_NE(missing.out.find("/imu/data (sensor_msgs/msg/Imu, "), std::string::npos) << missing.out;
+  std::ofstream(mapping) << "trackball:\n  topik: /tb\n";
+  const Result bad =
+      Tacsim("replay " + kOut + "/flight_bag --mapping " + mapping + " --out " + kOut + "/bad");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find(mapping + ":2:3: trackball.topik: unknown key 'topik'; did you mean "
+                                   "'topic'?"),
+            std::string::npos)
+      << bad.out;
 }
 
 TEST_F(CliTest, BadInputExitsTwoNamingTheFile) {

@@ -12,5 +12,6 @@ tacsim_add_test(NAME scenario_unit_tests
     envelope_test.cc
     sweep_test.cc
     named_values_test.cc
+    bag_mapping_file_test.cc
   LIBS tacsim_scenario tacsim_faults
   LABELS unit)

@@ -1,0 +1,88 @@
+#include "metrics/flight_bag_export.h"
+
+#include "core/rotation.h"
+#include "rosbag/message_encoders.h"
+#include "rosbag/sqlite_writer.h"
+
+namespace tacsim::metrics {
+namespace {
+namespace msg = rosbag::msg;
+
+msg::Header HeaderAt(std::int64_t t_us, const char* frame) {
+  return msg::Header{msg::TimeOfNanoseconds(t_us * 1000), frame};
+}
+
+msg::Quaternion QuaternionOf(const Eigen::Quaterniond& q) {
+  return msg::Quaternion{q.x(), q.y(), q.z(), q.w()};
+}
+
+msg::PoseStamped PoseAt(std::int64_t t_us, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  msg::PoseStamped m;
+  m.header = HeaderAt(t_us, "world");
+  m.pose.position = msg::Vector3{p.x(), p.y(), p.z()};
+  m.pose.orientation = QuaternionOf(q);
+  return m;
+}
+
+void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions& options,
+              rosbag::SqliteBagWriter* bag) {
+  const std::int64_t now_ns = row.t_us * 1000;
+  // the driver's cumulative mouse axes, from the O axes back through the axis map
+  const TrackballAxisMap& map = options.axis_map;
+  std::int64_t mouse[2] = {0, 0};
+  mouse[map.x_source] = map.x_sign * row.tb_counts_x;
+  mouse[map.z_source] = map.z_sign * row.tb_counts_z;
+  msg::PointStamped tb;
+  tb.header = HeaderAt(row.tb_t_us, "trackball");
+  tb.point = msg::Vector3{static_cast<double>(mouse[0]) * options.trackball_m_per_count,
+                          static_cast<double>(mouse[1]) * options.trackball_m_per_count, 0.0};
+  if (previous == nullptr || previous->joint_t_us != row.joint_t_us) {
+    msg::JointState js;
+    js.header = HeaderAt(row.joint_t_us, "");
+    js.name = {"linear", "revolute"};
+    js.position = {row.joint_d_m, -row.joint_theta_rad};
+    js.velocity = {row.joint_d_vel_mps, -row.joint_theta_vel_radps};
+    bag->Write("/joint_state", now_ns, msg::EncodeJointState(js));
+  }
+  if (previous == nullptr || previous->imu_t_us != row.imu_t_us) {
+    msg::Imu imu;
+    imu.header = HeaderAt(row.imu_t_us, "imu");
+    imu.orientation = QuaternionOf(Eigen::Quaterniond(Rx(row.theta_imu_rad) * Ry(row.phi_imu_rad)));
+    bag->Write("/imu/data", now_ns, msg::EncodeImu(imu));
+  }
+  // the row's other samples at the trackball's stamp, so the replay pairs them with it
+  bag->Write("/mocap_pose", now_ns,
+             msg::EncodePoseStamped(PoseAt(row.tb_t_us, row.mocap_p_WB, row.mocap_q_WB)));
+  // without an offset the logged quaternion as it is (a matrix round trip would round it)
+  const Eigen::Quaterniond wall =
+      options.wall_yaw_offset_deg == 0.0
+          ? row.mocap_q_W_wall
+          : Eigen::Quaterniond(row.mocap_q_W_wall.toRotationMatrix() *
+                               Rz(-options.wall_yaw_offset_deg * kDegToRad));
+  bag->Write("/wall_pose", now_ns,
+             msg::EncodePoseStamped(PoseAt(row.tb_t_us, row.mocap_p_W_wall, wall)));
+  bag->Write("/planner/in_contact", now_ns, msg::EncodeBool(msg::Bool{row.in_contact}));
+  // last: the trackball message makes the onboard node pair the latest of the others
+  bag->Write("/trackballX19/position", now_ns, msg::EncodePointStamped(tb));
+}
+
+}  // namespace
+
+void WriteFlightBag(const std::vector<LogRow>& rows, const std::string& dir,
+                    const FlightCsvOptions& options) {
+  rosbag::SqliteBagWriter bag(dir);
+  bag.AddTopic("/trackballX19/position", msg::kPointStampedType);
+  bag.AddTopic("/joint_state", msg::kJointStateType);
+  bag.AddTopic("/imu/data", msg::kImuType);
+  bag.AddTopic("/mocap_pose", msg::kPoseStampedType);
+  bag.AddTopic("/wall_pose", msg::kPoseStampedType);
+  bag.AddTopic("/planner/in_contact", msg::kBoolType);
+  const LogRow* previous = nullptr;
+  for (const LogRow& row : rows) {
+    WriteRow(row, previous, options, &bag);
+    previous = &row;
+  }
+  bag.Close();
+}
+
+}  // namespace tacsim::metrics
