@@ -7,6 +7,7 @@ add_executable(tacsim
   cmd_calibrate.cc
   cmd_check.cc
   cmd_envelope.cc
+  cmd_export.cc
   cmd_keys.cc
   cmd_merge.cc
   cmd_render.cc

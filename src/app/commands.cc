@@ -20,6 +20,7 @@ void RegisterCommands(CLI::App* app) {
   RegisterEnvelopeCommand(app);
   RegisterSweepCommand(app);
   RegisterBagCommand(app);
+  RegisterExportCommand(app);
 }
 int ExitCode() { return exit_code; }
 void SetExitCode(int code) { exit_code = code; }

@@ -28,5 +28,6 @@ void RegisterCheckCommand(CLI::App* app);
 void RegisterEnvelopeCommand(CLI::App* app);
 void RegisterSweepCommand(CLI::App* app);
 void RegisterBagCommand(CLI::App* app);
+void RegisterExportCommand(CLI::App* app);
 
 }  // namespace tacsim::app

@@ -1,8 +1,10 @@
 #include "metrics/flight_bag_export.h"
 
+#include <memory>
+
 #include "core/rotation.h"
+#include "rosbag/bag_writer.h"
 #include "rosbag/message_encoders.h"
-#include "rosbag/sqlite_writer.h"
 
 namespace tacsim::metrics {
 namespace {
@@ -25,7 +27,7 @@ msg::PoseStamped PoseAt(std::int64_t t_us, const Eigen::Vector3d& p, const Eigen
 }
 
 void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions& options,
-              rosbag::SqliteBagWriter* bag) {
+              rosbag::BagWriter* bag) {
   const std::int64_t now_ns = row.t_us * 1000;
   // the driver's cumulative mouse axes, from the O axes back through the axis map
   const TrackballAxisMap& map = options.axis_map;
@@ -66,20 +68,47 @@ void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions&
   bag->Write("/trackballX19/position", now_ns, msg::EncodePointStamped(tb));
 }
 
+// the simulation's truth of a row, on the topics of its own
+void WriteTruth(const LogRow& row, rosbag::BagWriter* bag) {
+  const std::int64_t now_ns = row.t_us * 1000;
+  bag->Write("/tacsim/truth/body_pose", now_ns,
+             msg::EncodePoseStamped(PoseAt(row.t_us, row.p_WB, row.q_WB)));
+  msg::PointStamped tcp;
+  tcp.header = HeaderAt(row.t_us, "world");
+  tcp.point = msg::Vector3{row.p_WO.x(), row.p_WO.y(), row.p_WO.z()};
+  bag->Write("/tacsim/truth/tcp", now_ns, msg::EncodePointStamped(tcp));
+  bag->Write("/tacsim/truth/wall_pose", now_ns,
+             msg::EncodePoseStamped(
+                 PoseAt(row.t_us, row.p_W_wall, Eigen::Quaterniond(Rz(row.yaw_W_wall_rad)))));
+  msg::JointState js;
+  js.header = HeaderAt(row.t_us, "");
+  js.name = {"linear", "revolute"};
+  js.position = {row.d_m, row.theta_rad};
+  bag->Write("/tacsim/truth/joint_state", now_ns, msg::EncodeJointState(js));
+}
+
 }  // namespace
 
 void WriteFlightBag(const std::vector<LogRow>& rows, const std::string& dir,
-                    const FlightCsvOptions& options) {
-  rosbag::SqliteBagWriter bag(dir);
+                    const FlightCsvOptions& options, bool truth, const std::string& storage) {
+  const std::unique_ptr<rosbag::BagWriter> writer = rosbag::MakeBagWriter(dir, storage);
+  rosbag::BagWriter& bag = *writer;
   bag.AddTopic("/trackballX19/position", msg::kPointStampedType);
   bag.AddTopic("/joint_state", msg::kJointStateType);
   bag.AddTopic("/imu/data", msg::kImuType);
   bag.AddTopic("/mocap_pose", msg::kPoseStampedType);
   bag.AddTopic("/wall_pose", msg::kPoseStampedType);
   bag.AddTopic("/planner/in_contact", msg::kBoolType);
+  if (truth) {
+    bag.AddTopic("/tacsim/truth/body_pose", msg::kPoseStampedType);
+    bag.AddTopic("/tacsim/truth/tcp", msg::kPointStampedType);
+    bag.AddTopic("/tacsim/truth/wall_pose", msg::kPoseStampedType);
+    bag.AddTopic("/tacsim/truth/joint_state", msg::kJointStateType);
+  }
   const LogRow* previous = nullptr;
   for (const LogRow& row : rows) {
     WriteRow(row, previous, options, &bag);
+    if (truth) WriteTruth(row, &bag);
     previous = &row;
   }
   bag.Close();

@@ -11,7 +11,7 @@
 
 namespace tacsim::metrics {
 
-/// Writes `rows` into the new bag folder `dir` (sqlite3 storage with metadata.yaml):
+/// Writes `rows` into the new bag folder `dir` (`storage` sqlite3 or mcap, with metadata.yaml):
 /// /trackballX19/position (cumulative mouse metres: O axes back through options.axis_map, counts
 /// times options.trackball_m_per_count), /joint_state ([d, theta_code = -theta], names linear and
 /// revolute) at each joint sample's time, /imu/data (the EE attitude as Rx(theta) Ry(phi), whose
@@ -19,8 +19,13 @@ namespace tacsim::metrics {
 /// stamped as the row's trackball sample, and /planner/in_contact (std_msgs/Bool) at each row.
 /// Header stamps are the samples' times, log times the row at which a sample first appears (when
 /// the onboard software had it).
+/// With `truth`, a simulated run's ground truth goes on topics of its own at each row (the
+/// replay never reads them): /tacsim/truth/body_pose (B in W), /tacsim/truth/tcp (the ball tip O
+/// in W), /tacsim/truth/wall_pose (the wall: its position, Rz(yaw)) and /tacsim/truth/joint_state
+/// (d and theta in the paper's sign, names linear and revolute).
 /// @throws rosbag::BagError naming the path when it cannot write.
 void WriteFlightBag(const std::vector<LogRow>& rows, const std::string& dir,
-                    const FlightCsvOptions& options);
+                    const FlightCsvOptions& options, bool truth = false,
+                    const std::string& storage = "sqlite3");
 
 }  // namespace tacsim::metrics

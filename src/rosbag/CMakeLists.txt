@@ -1,11 +1,14 @@
 # tacsim_rosbag: rosbag2 bags (a bag folder with or without metadata.yaml, or one .db3 / .mcap
 # file), the MCAP record reader, the sqlite3 storage and the CDR decoder of the message types a
-# tactile-odometry flight records, and the sqlite3 bag writer with the CDR encoder. No MuJoCo.
+# tactile-odometry flight records, and the bag writer (sqlite3, MCAP) with the CDR encoder. No
+# MuJoCo.
 add_library(tacsim_rosbag
   bag.cc
+  bag_writer.cc
   cdr.cc
   cdr_encoder.cc
   mcap.cc
+  mcap_writer.cc
   message_encoders.cc
   messages.cc
   sqlite_storage.cc

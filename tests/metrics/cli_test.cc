@@ -319,6 +319,42 @@ TEST_F(CliTest, BagReplayNamesAMissingRoleAndABadMappingKey) {
       << bad.out;
 }
 
+// `tacsim export` writes the run as the authors' bag with the truth on topics of its own; the
+// replay of that bag reproduces the run's own estimate (p_SO within 1e-9 m)
+TEST_F(CliTest, ExportOfARunReplaysToItsOwnEstimate) {
+  const std::string run = kOut + "/batch/run1";
+  const std::string bag = kOut + "/exported";
+  const Result exported = Tacsim("export " + run + " --rosbag " + bag);
+  ASSERT_EQ(exported.status, 0) << exported.out;
+  const Result info = Tacsim("bag info " + bag);
+  ASSERT_EQ(info.status, 0) << info.out;
+  for (const char* topic :
+       {"/trackballX19/position", "/joint_state", "/imu/data", "/mocap_pose", "/wall_pose",
+        "/planner/in_contact", "/tacsim/truth/body_pose", "/tacsim/truth/tcp",
+        "/tacsim/truth/wall_pose", "/tacsim/truth/joint_state"}) {
+    EXPECT_NE(info.out.find(topic), std::string::npos) << topic << "\n" << info.out;
+  }
+  EXPECT_EQ(Tacsim("export " + run + " --rosbag " + bag).status, 2) << "an existing bag is kept";
+  EXPECT_EQ(Tacsim("export " + run + " --rosbag " + bag + "2 --storage zip").status, 2);
+  const Result mcap = Tacsim("export " + run + " --rosbag " + bag + "_mcap --storage mcap");
+  ASSERT_EQ(mcap.status, 0) << mcap.out;
+  const std::vector<LogRow> flown = ReadLogCsv(run + "/log.csv");
+  for (const std::string& exported : {bag, bag + "_mcap"}) {
+    const Result replay = Tacsim("replay " + exported + " --scenario " + run +
+                                 "/scenario.yaml --out " + exported + "_replayed --force");
+    ASSERT_EQ(replay.status, 0) << replay.out;
+    const std::vector<LogRow> replayed = ReadLogCsv(exported + "_replayed/log.csv");
+    ASSERT_EQ(replayed.size(), flown.size());
+    for (size_t i = 0; i < flown.size(); ++i) {
+      ASSERT_EQ(replayed[i].est_valid, flown[i].est_valid) << exported << " row " << i;
+      ASSERT_LT((replayed[i].p_SO_est - flown[i].p_SO_est).norm(), 1e-9)
+          << exported << " row " << i;
+    }
+  }
+  EXPECT_EQ(FileText(bag + "_replayed/tcp_est.tum"), FileText(bag + "_mcap_replayed/tcp_est.tum"))
+      << "both storages replay alike";
+}
+
 TEST_F(CliTest, BadInputExitsTwoNamingTheFile) {
   const std::string missing = kOut + "/no_such_log.csv";
   Result r = Tacsim("replay " + missing + " --out " + kOut + "/bad1");

@@ -78,15 +78,18 @@ void ExpectSameRows(const std::vector<LogRow>& a, const std::vector<LogRow>& b) 
   }
 }
 
-TEST(FlightBagTest, BagOfAFlightReadsAsItsCsvAndReplaysToTheSameEstimate) {
+class FlightBagStorageTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FlightBagStorageTest, BagOfAFlightReadsAsItsCsvAndReplaysToTheSameEstimate) {
+  const std::string storage = GetParam();
   const std::vector<LogRow> rows = SyntheticFlight();
   const FlightCsvOptions options;
   const std::vector<LogRow> csv =
       ReadFlightCsv(test::WriteFlightLayoutCsv(rows, TempPath("flight.csv"), kK0), options);
-  const std::string bag_dir = TempPath("bag");
-  WriteFlightBag(rows, bag_dir, options);
+  const std::string bag_dir = TempPath("bag_" + storage);
+  WriteFlightBag(rows, bag_dir, options, /*truth=*/true, storage);
   const FlightBag bag = ReadFlightBag(bag_dir, BagMapping{}, options);
-  EXPECT_EQ(bag.storage_id, "sqlite3");
+  EXPECT_EQ(bag.storage_id, storage);
   EXPECT_EQ(bag.rows_skipped, 0u);
   ExpectSameRows(csv, bag.rows);
   const estimator::EstimatorParams params;
@@ -96,9 +99,21 @@ TEST(FlightBagTest, BagOfAFlightReadsAsItsCsvAndReplaysToTheSameEstimate) {
   EXPECT_GT(a.back().p_SO_est.norm(), 0.5) << "the odometry ran";
   // the single storage file is a bag too
   EXPECT_TRUE(IsBagPath(bag_dir));
-  EXPECT_TRUE(IsBagPath(bag_dir + "/" + fs::path(bag_dir).filename().string() + "_0.db3"));
+  const std::string file = bag_dir + "/" + fs::path(bag_dir).filename().string() + "_0." +
+                           (storage == "mcap" ? "mcap" : "db3");
+  EXPECT_TRUE(IsBagPath(file));
+  EXPECT_EQ(CountEstimateDifferences(ReplayEstimator(ReadFlightBag(file, {}, options).rows, params,
+                                                     TransitionsFromLog(bag.rows)),
+                                     a),
+            0)
+      << "the storage file alone";
+  const std::string renamed = TempPath("no_extension_" + storage);
+  fs::copy_file(file, renamed);
+  EXPECT_TRUE(IsBagPath(renamed)) << "recognised by its first bytes";
   EXPECT_FALSE(IsBagPath(TempPath("flight.csv")));
 }
+
+INSTANTIATE_TEST_SUITE_P(BothStorages, FlightBagStorageTest, ::testing::Values("sqlite3", "mcap"));
 
 // the message a reader error throws, or "" when it read
 std::string ReadError(const std::string& path, const BagMapping& mapping,

@@ -1,17 +1,18 @@
-// The sqlite3 bag writer and the CDR encoders: a bag written with every flight message type reads
-// back through Bag::Open (folder with metadata.yaml, and the bare .db3) with its topics, types,
-// counts and time range, and every message decodes to what was written; the encoder's bytes are
-// those of the independent test encoder; a non-empty target folder is refused.
+// The bag writer (sqlite3 and MCAP) and the CDR encoders: a bag written with every flight message
+// type reads back through Bag::Open (folder with metadata.yaml, and the bare storage file) with
+// its topics, types, counts and time range, and every message decodes to what was written; the
+// encoder's bytes are those of the independent test encoder; a non-empty folder is refused.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "cdr_writer.h"
 #include "rosbag/bag.h"
+#include "rosbag/bag_writer.h"
 #include "rosbag/message_encoders.h"
 #include "rosbag/messages.h"
-#include "rosbag/sqlite_writer.h"
 
 namespace tacsim::rosbag {
 namespace {
@@ -23,10 +24,14 @@ std::string TempBag(const std::string& name) {
   return path.string();
 }
 
-TEST(SqliteBagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
-  const std::string dir = TempBag("flight");
+class BagWriterTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
+  const std::string storage = GetParam();
+  const std::string dir = TempBag("flight_" + storage);
   {
-    SqliteBagWriter bag(dir);
+    const std::unique_ptr<BagWriter> writer = MakeBagWriter(dir, storage);
+    BagWriter& bag = *writer;
     bag.AddTopic("/tb", msg::kPointStampedType);
     bag.AddTopic("/js", msg::kJointStateType);
     bag.AddTopic("/imu", msg::kImuType);
@@ -54,10 +59,12 @@ TEST(SqliteBagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
     }
     bag.Close();
   }
-  for (const std::string& path : {dir, dir + "/" + fs::path(dir).filename().string() + "_0.db3"}) {
+  const std::string file =
+      dir + "/" + fs::path(dir).filename().string() + "_0." + (storage == "mcap" ? "mcap" : "db3");
+  for (const std::string& path : {dir, file}) {
     SCOPED_TRACE(path);
     Bag bag = Bag::Open(path);
-    EXPECT_EQ(bag.StorageId(), "sqlite3");
+    EXPECT_EQ(bag.StorageId(), storage);
     bag.Scan();
     EXPECT_EQ(bag.MessageCount(), 23u);
     EXPECT_EQ(*bag.StartTimeNs(), 1700000000123456789LL);
@@ -92,7 +99,9 @@ TEST(SqliteBagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
   }
 }
 
-TEST(SqliteBagWriterTest, EncoderBytesAreTheIndependentEncodersAndNegativeTimesNormalise) {
+INSTANTIATE_TEST_SUITE_P(BothStorages, BagWriterTest, ::testing::Values("sqlite3", "mcap"));
+
+TEST(BagWriterEncoding, EncoderBytesAreTheIndependentEncodersAndNegativeTimesNormalise) {
   msg::PointStamped p{{{-2, 5}, "f"}, {1.5, -2.5, 3.5}};
   test::CdrWriter expected(true);
   expected.Header(-2, 5, "f").Put(1.5).Put(-2.5).Put(3.5);
@@ -103,14 +112,22 @@ TEST(SqliteBagWriterTest, EncoderBytesAreTheIndependentEncodersAndNegativeTimesN
   EXPECT_EQ(t.Nanoseconds(), -1);
 }
 
-TEST(SqliteBagWriterTest, RefusesANonEmptyFolder) {
+TEST(BagWriterFolder, RefusesANonEmptyFolderAndAnUnknownStorage) {
   const std::string dir = TempBag("taken");
-  { SqliteBagWriter bag(dir); }
+  MakeBagWriter(dir, "sqlite3")->Close();
+  for (const char* storage : {"sqlite3", "mcap"}) {
+    try {
+      MakeBagWriter(dir, storage);
+      FAIL() << "wrote into a bag folder";
+    } catch (const BagError& e) {
+      EXPECT_NE(std::string(e.what()).find(dir + ": exists and is not empty"), std::string::npos);
+    }
+  }
   try {
-    SqliteBagWriter again(dir);
-    FAIL() << "wrote into a bag folder";
+    MakeBagWriter(TempBag("zip"), "zip");
+    FAIL() << "unknown storage written";
   } catch (const BagError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + ": exists and is not empty"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("storage 'zip' cannot be written"), std::string::npos);
   }
 }
 

@@ -1,0 +1,79 @@
+// tacsim export RUN_DIR --rosbag OUT [--storage sqlite3|mcap] [--force]
+// Writes a simulated run's log.csv as a rosbag2 bag in the authors' layout (docs/rosbag.md), with
+// the ground truth on topics of its own, so the flight can be fed to ROS 2 tools; `tacsim replay`
+// of the bag reproduces the run's own estimate.
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "campaign/exit_status.h"
+#include "campaign/run_folder.h"
+#include "campaign/run_inputs.h"
+#include "metrics/flight_bag_export.h"
+#include "metrics/run_log.h"
+#include "rosbag/bag_error.h"
+
+namespace tacsim::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct ExportOptions {
+  std::string run_dir;
+  std::string rosbag_out;
+  std::string storage = "sqlite3";
+  bool force = false;
+};
+
+int Export(const ExportOptions& options) {
+  std::vector<metrics::LogRow> rows;
+  metrics::FlightCsvOptions flight;
+  try {
+    if (options.storage != "sqlite3" && options.storage != "mcap") {
+      throw InputError("--storage " + options.storage + ": sqlite3 or mcap");
+    }
+    std::error_code error;
+    if (!options.force && fs::exists(options.rosbag_out, error) &&
+        !fs::is_empty(options.rosbag_out, error)) {
+      throw InputError(options.rosbag_out + ": exists and is not empty (use --force to replace)");
+    }
+    const Scenario scenario = LoadRunScenario(options.run_dir, {}, "export");
+    const estimator::EstimatorParams& est = scenario.estimator;
+    flight.trackball_m_per_count =
+        3.14159265358979323846 * est.ball_diameter_m / est.counts_per_rev;
+    flight.geometry = est.geometry;
+    const std::string log = (fs::path(options.run_dir) / "log.csv").string();
+    try {
+      rows = metrics::ReadLogCsv(log);
+    } catch (const std::exception& e) {
+      throw InputError(e.what());
+    }
+  } catch (const std::exception& e) {
+    return FailWith("tacsim export", e);
+  }
+  try {
+    std::error_code error;
+    if (options.force) fs::remove_all(options.rosbag_out, error);
+    metrics::WriteFlightBag(rows, options.rosbag_out, flight, /*truth=*/true, options.storage);
+  } catch (const rosbag::BagError& e) {
+    std::cerr << "tacsim export: cannot write the bag: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "tacsim export: " << options.run_dir << " -> " << options.rosbag_out << " ("
+            << rows.size() << " trackball messages, " << options.storage << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterExportCommand(CLI::App* app) {
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "export", "write a run folder's log as a rosbag2 bag in the authors' layout");
+  cmd->add_option("run_dir", options->run_dir, "run folder (log.csv, scenario.yaml)")->required();
+  cmd->add_option("--rosbag", options->rosbag_out, "bag folder to create")->required();
+  cmd->add_option("--storage", options->storage, "storage of the bag: sqlite3 (default) or mcap");
+  cmd->add_flag("--force", options->force, "replace an existing bag folder");
+  cmd->callback([options]() { SetExitCode(Export(*options)); });
+}
+
+}  // namespace tacsim::app
