@@ -38,7 +38,7 @@ struct ReplayOptions {
   bool no_events = false;
   double t_contact_s = -1.0;
   double t_end_s = -1.0;
-  std::string tb_map = "x=+Y,z=+X";
+  std::string tb_map;        ///< mouse axes -> O axes; empty = x=+Y,z=+X (a bag: its mapping's)
   std::string mapping_path;  ///< a bag's mapping file; empty = the authors' topics
   double wall_yaw_offset_deg = 0.0;
   bool check_identical = false;
@@ -146,10 +146,11 @@ metrics::FlightCsvOptions FlightOptions(const ReplayOptions& options, const Scen
 // a rosbag2 bag of a flight: the mapping file's topics, else the authors'
 void ReadBagLog(const ReplayOptions& options, ReplayInput* in) {
   in->layout = "rosbag2";
-  const metrics::BagMapping mapping =
+  metrics::BagMapping mapping =
       options.mapping_path.empty()
           ? metrics::BagMapping{}
           : AsInputError([&] { return LoadBagMappingFile(options.mapping_path); });
+  if (!options.tb_map.empty()) mapping.trackball_axes = options.tb_map;  // the command line wins
   in->mapping = mapping.source;
   in->bag = AsInputError([&] {
     return metrics::ReadFlightBag(options.log_path, mapping, FlightOptions(options, in->scenario));
@@ -166,7 +167,8 @@ void ReadFlightLog(const ReplayOptions& options, ReplayInput* in) {
   metrics::FlightCsvOptions flight;
   in->rows = AsInputError([&] {
     flight = FlightOptions(options, in->scenario);
-    flight.axis_map = metrics::ParseTrackballAxisMap(options.tb_map);
+    flight.axis_map =
+        metrics::ParseTrackballAxisMap(options.tb_map.empty() ? "x=+Y,z=+X" : options.tb_map);
     return metrics::ReadFlightCsv(options.log_path, flight);
   });
   in->phase = metrics::PhaseTimesFromLog(in->rows);
@@ -367,8 +369,9 @@ void RegisterReplayCommand(CLI::App* app) {
                 "ignore events.csv: contact transitions from the in_contact column");
   cmd->add_option("--t-contact", options->t_contact_s, "first stable contact t_c [s]");
   cmd->add_option("--t-end", options->t_end_s, "end of the scored phase [s]");
-  cmd->add_option("--tb-map", options->tb_map,
-                  "real-flight CSV: mouse axes -> O axes (default x=+Y,z=+X)");
+  cmd->add_option(
+      "--tb-map", options->tb_map,
+      "real-flight CSV or bag: mouse axes -> O axes (default x=+Y,z=+X, a bag: its mapping's)");
   cmd->add_option("--wall-yaw-offset-deg", options->wall_yaw_offset_deg,
                   "real-flight CSV: rotation about z from the wall body's axes to S [deg]");
   cmd->add_option("--mapping", options->mapping_path,
