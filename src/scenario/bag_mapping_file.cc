@@ -9,6 +9,7 @@
 
 #include "metrics/flight_csv.h"
 #include "scenario/did_you_mean.h"
+#include "scenario/yaml_file_reader.h"
 #include "scenario/yaml_read_archive.h"
 
 namespace tacsim {
@@ -29,13 +30,13 @@ const std::vector<std::string> kPoseKeys = {"topic", "quaternion_order", "positi
 const std::vector<std::string> kContactKeys = {"topic"};
 
 // collects the problems of one mapping file, each at its node's position
-class MappingReader {
+class MappingReader : YamlFileReader {
  public:
-  explicit MappingReader(std::string file) : file_(std::move(file)) {}
+  explicit MappingReader(std::string file) : YamlFileReader(std::move(file)) {}
 
   BagMapping Read(const YAML::Node& root) {
     BagMapping map;
-    map.source = file_;
+    map.source = file();
     if (!root.IsMap()) {
       Error(root, "", "a mapping file is a map of roles (trackball:, joints:, ee_imu:, ...)");
       Throw();
@@ -58,7 +59,7 @@ class MappingReader {
     if (const YAML::Node n = Section(root, "in_contact", kContactKeys)) {
       Topic(n, "in_contact", &map.in_contact_topic, /*may_be_empty=*/true);
     }
-    if (!errors_.empty()) Throw();
+    if (has_errors()) Throw();
     return map;
   }
 
@@ -187,47 +188,15 @@ class MappingReader {
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string key = it->first.as<std::string>("");
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-      std::string message = "unknown key '" + key + "'";
-      const std::string suggestion = ClosestMatch(key, known);
-      if (!suggestion.empty()) {
-        message += "; did you mean '" + suggestion + "'?";
-      } else {
-        message += "; valid keys: " + JoinWords(known);
-      }
-      Error(it->first, prefix + key, message);
+      Error(it->first, prefix + key, UnknownKeyMessage(key, known));
     }
   }
-
-  SourceLocation Where(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.line < 0 || mark.column < 0) return SourceLocation{file_, 0, 0};
-    return SourceLocation{file_, mark.line + 1, mark.column + 1};
-  }
-
-  void Error(const YAML::Node& node, const std::string& key, std::string message) {
-    errors_.push_back(Diagnostic{Where(node), key, std::move(message)});
-  }
-
-  [[noreturn]] void Throw() {
-    SortDiagnostics(&errors_);
-    throw ScenarioError(errors_);
-  }
-
-  std::string file_;
-  std::vector<Diagnostic> errors_;
 };
 
 }  // namespace
 
 metrics::BagMapping LoadBagMappingString(const std::string& yaml, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    SourceLocation where{file, 0, 0};
-    if (e.mark.line >= 0 && e.mark.column >= 0) where = {file, e.mark.line + 1, e.mark.column + 1};
-    throw ScenarioError({Diagnostic{where, "", "malformed YAML: " + YamlErrorText(e)}});
-  }
+  const YAML::Node root = ParseYamlDocument(yaml, file);
   if (root.IsNull()) return metrics::BagMapping{file};  // an empty file: the defaults
   return MappingReader(file).Read(root);
 }

@@ -60,4 +60,15 @@ std::string JoinWords(const std::vector<std::string>& words) {
   return text;
 }
 
+std::string UnknownKeyMessage(const std::string& key, const std::vector<std::string>& known) {
+  std::string message = "unknown key '" + key + "'";
+  const std::string suggestion = ClosestMatch(key, known);
+  if (!suggestion.empty()) {
+    message += "; did you mean '" + suggestion + "'?";
+  } else if (!known.empty()) {
+    message += "; valid keys: " + JoinWords(known);
+  }
+  return message;
+}
+
 }  // namespace tacsim

@@ -14,6 +14,10 @@ int EditDistance(const std::string& a, const std::string& b);
 /// (1 edit for words of up to 3 letters, else 2 edits or a third of the length), else "".
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
+/// "unknown key 'k'; did you mean 'x'?" when a known key is close, else "unknown key 'k'; valid
+/// keys: a, b, c" (the scenario reader's wording, shared by every YAML input reader).
+std::string UnknownKeyMessage(const std::string& key, const std::vector<std::string>& known);
+
 /// "a, b, c".
 std::string JoinWords(const std::vector<std::string>& words);
 

@@ -14,6 +14,7 @@
 #include "metrics/expect_check.h"
 #include "scenario/hardware_mirror.h"
 #include "scenario/scenario_overrides.h"
+#include "scenario/yaml_file_reader.h"
 #include "scenario/yaml_read_archive.h"
 #include "scenario/yaml_write_archive.h"
 
@@ -22,18 +23,6 @@ namespace {
 
 [[noreturn]] void ThrowOne(const std::string& file, const std::string& message) {
   throw ScenarioError({Diagnostic{SourceLocation{file, 0, 0}, "", message}});
-}
-
-// the parsed document; malformed YAML is thrown at once (nothing else can be checked)
-YAML::Node Parse(const std::string& yaml, const std::string& file) {
-  try {
-    return YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    // yaml-cpp marks are 0-based, -1 when unknown
-    SourceLocation where{file, 0, 0};
-    if (e.mark.line >= 0 && e.mark.column >= 0) where = {file, e.mark.line + 1, e.mark.column + 1};
-    throw ScenarioError({Diagnostic{where, "", "malformed YAML: " + YamlErrorText(e)}});
-  }
 }
 
 // whether `path` is `ancestor` or a key inside it ("a.b" and "a.b[0]" are inside "a")
@@ -61,7 +50,7 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& name_for
                             const std::vector<std::string>& overrides, KeyLocations* locations,
                             std::vector<Diagnostic>* warnings) {
   const std::string& file = name_for_errors;
-  YAML::Node root = Parse(yaml, file);
+  YAML::Node root = ParseYamlDocument(yaml, file);
   ExpandOutcomeShorthand(&root);
   std::vector<Diagnostic> errors;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "scenario/did_you_mean.h"
+#include "scenario/yaml_file_reader.h"
 #include "scenario/yaml_read_archive.h"
 
 namespace tacsim {
@@ -22,15 +23,15 @@ const std::vector<std::string> kDesignKeys = {"type", "samples", "seed"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "steps", "log"};
 
 // collects the problems of one sweep file, each at its node's position
-class SweepReader {
+class SweepReader : YamlFileReader {
  public:
   SweepReader(std::string file, std::string base_dir)
-      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+      : YamlFileReader(std::move(file)), base_dir_(std::move(base_dir)) {}
 
   SweepSpec Read(const YAML::Node& root) {
     SweepSpec spec;
-    spec.file = file_;
-    spec.name = fs::path(file_).stem().string();
+    spec.file = file();
+    spec.name = fs::path(file()).stem().string();
     if (!root.IsMap()) {
       Error(root, "", "a sweep file is a map (base:, axes:, design:, trials:)");
       Throw();
@@ -72,39 +73,17 @@ class SweepReader {
     } else {
       ReadAxes(root["axes"], &spec);
     }
-    if (!errors_.empty()) Throw();
+    if (has_errors()) Throw();
     return spec;
   }
 
  private:
-  SourceLocation Where(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.line < 0 || mark.column < 0) return SourceLocation{file_, 0, 0};
-    return SourceLocation{file_, mark.line + 1, mark.column + 1};
-  }
-
-  void Error(const YAML::Node& node, const std::string& key, std::string message) {
-    errors_.push_back(Diagnostic{Where(node), key, std::move(message)});
-  }
-
   // the scenario reader's wording: a suggestion when one is close, else the valid keys
   void UnknownKey(const YAML::Node& node, const std::string& key,
                   const std::vector<std::string>& known) {
     const size_t dot = key.rfind('.');
     const std::string bare = dot == std::string::npos ? key : key.substr(dot + 1);
-    std::string message = "unknown key '" + bare + "'";
-    const std::string suggestion = ClosestMatch(bare, known);
-    if (!suggestion.empty()) {
-      message += "; did you mean '" + suggestion + "'?";
-    } else {
-      message += "; valid keys: " + JoinWords(known);
-    }
-    Error(node, key, message);
-  }
-
-  [[noreturn]] void Throw() {
-    SortDiagnostics(&errors_);
-    throw ScenarioError(errors_);
+    Error(node, key, UnknownKeyMessage(bare, known));
   }
 
   std::string Scalar(const YAML::Node& node, const std::string& key) {
@@ -262,9 +241,7 @@ class SweepReader {
     return out.c_str();
   }
 
-  std::string file_;
   std::string base_dir_;
-  std::vector<Diagnostic> errors_;
 };
 
 }  // namespace
@@ -283,14 +260,7 @@ const char* SweepDesignName(SweepDesign design) {
 
 SweepSpec LoadSweepString(const std::string& yaml, const std::string& file,
                           const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    SourceLocation where{file, 0, 0};
-    if (e.mark.line >= 0 && e.mark.column >= 0) where = {file, e.mark.line + 1, e.mark.column + 1};
-    throw ScenarioError({Diagnostic{where, "", "malformed YAML: " + YamlErrorText(e)}});
-  }
+  const YAML::Node root = ParseYamlDocument(yaml, file);
   return SweepReader(file, base_dir).Read(root);
 }
 

@@ -180,14 +180,8 @@ void YamlReadArchive::CheckUnknownKeys() {
   for (const Entry& entry : entries_) {
     if (entry.visited) continue;
     const std::string path = internal::JoinKeyPath(key_path_, entry.key);
-    const std::string suggestion = ClosestMatch(entry.key, known_keys_);
-    std::string message = "unknown key '" + entry.key + "'";
-    if (!suggestion.empty()) {
-      message += "; did you mean '" + suggestion + "'?";
-    } else if (!known_keys_.empty()) {
-      message += "; valid keys: " + JoinWords(known_keys_);
-    }
-    context_->ErrorAt(context_->KeyLocation(path, entry.key_node), path, std::move(message));
+    context_->ErrorAt(context_->KeyLocation(path, entry.key_node), path,
+                      UnknownKeyMessage(entry.key, known_keys_));
   }
 }
 

@@ -26,6 +26,18 @@ bool MujocoFindsAVehicleWallContact(const mjModel* m, const mjData* d, const Mod
   return false;
 }
 
+// the vehicle at pose (p_WB, q_WB), everything else at its reset state, kinematics computed
+void PlaceBody(const mjModel* m, mjData* d, const ModelIds& ids, const Eigen::Vector3d& p_WB,
+               const Eigen::Quaterniond& q_WB) {
+  mj_resetData(m, d);
+  for (int k = 0; k < 3; ++k) d->qpos[ids.root_qpos + k] = p_WB[k];
+  d->qpos[ids.root_qpos + 3] = q_WB.w();
+  d->qpos[ids.root_qpos + 4] = q_WB.x();
+  d->qpos[ids.root_qpos + 5] = q_WB.y();
+  d->qpos[ids.root_qpos + 6] = q_WB.z();
+  mj_forward(m, d);
+}
+
 TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
   VehiclePlant plant(testing::DefaultSpec());
   const MujocoWorld& world = plant.world();
@@ -59,13 +71,7 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
     const Eigen::Quaterniond q_WB(Rz(2.0 * kPi * rng.Uniform()) *
                                   Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
                                   Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad));
-    mj_resetData(m, d);
-    for (int k = 0; k < 3; ++k) d->qpos[ids.root_qpos + k] = p_WB[k];
-    d->qpos[ids.root_qpos + 3] = q_WB.w();
-    d->qpos[ids.root_qpos + 4] = q_WB.x();
-    d->qpos[ids.root_qpos + 5] = q_WB.y();
-    d->qpos[ids.root_qpos + 6] = q_WB.z();
-    mj_forward(m, d);
+    PlaceBody(m, d, ids, p_WB, q_WB);
     const double penetration_m = VehicleWallPenetration(m, d, ids);
     EXPECT_EQ(VehicleTouchesWall(m, d, ids), penetration_m > 0.0)
         << "trial " << trial << ": the early-out check against the full one, body " << distance_m
@@ -122,13 +128,7 @@ TEST(WallClearance, TheOnboardOutlineIsTheModelsCollisionGeometry) {
                                  Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
                                  Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad);
     const Eigen::Quaterniond q_WB(R_WB);
-    mj_resetData(m, d);
-    for (int k = 0; k < 3; ++k) d->qpos[ids.root_qpos + k] = p_WB[k];
-    d->qpos[ids.root_qpos + 3] = q_WB.w();
-    d->qpos[ids.root_qpos + 4] = q_WB.x();
-    d->qpos[ids.root_qpos + 5] = q_WB.y();
-    d->qpos[ids.root_qpos + 6] = q_WB.z();
-    mj_forward(m, d);
+    PlaceBody(m, d, ids, p_WB, q_WB);
     const double outline_clearance_m =
         OutlineClearance(outline, R_WB.transpose() * n_W, R_WB.transpose() * (p_W_surface - p_WB));
     const double difference_m = outline_clearance_m + VehicleWallPenetration(m, d, ids);
