@@ -17,7 +17,8 @@ if(NOT TACSIM_ONBOARD_ONLY)  # the simulator and its data
   # (sim/share_dir.h); copied at configure time, re-copied whenever a source file changes.
   set(TACSIM_STAGE_DIR "${PROJECT_BINARY_DIR}/share/tacsim")
   file(GLOB _tacsim_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.xml")
-  file(GLOB _tacsim_plot_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scripts/plot_*.py")
+  file(GLOB _tacsim_plot_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scripts/plot_*.py"
+       "${PROJECT_SOURCE_DIR}/scripts/report_*.py")
   foreach(_file IN LISTS _tacsim_models)
     get_filename_component(_name "${_file}" NAME)
     configure_file("${_file}" "${TACSIM_STAGE_DIR}/models/${_name}" COPYONLY)

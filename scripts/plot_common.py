@@ -7,6 +7,7 @@ python3-numpy are enough.
 import argparse
 import csv
 import os
+import re
 
 import matplotlib
 
@@ -185,3 +186,67 @@ def grid_and_legend(axes, **legend):
     for ax in axes:
         ax.grid(True, linewidth=0.3)
         ax.legend(fontsize=8, **legend)
+
+
+# colours of the fault windows on every time axis, by fault type (others purple)
+FAULT_COLOURS = {"encoder_read_failure": "tab:red", "slip": "tab:orange"}
+
+
+def fault_windows(path, t_end):
+    """[(index, type, start, stop)] from an events.csv (fault_start / fault_stop of
+    faults[index]); a window still open at the end stops at t_end. [] without the file."""
+    if not path or not os.path.exists(path):
+        return []
+    open_windows, windows = {}, []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            match = re.match(r"faults\[(\d+)\] (\S+)", row.get("detail") or "")
+            if not match:
+                continue
+            key, kind = match.group(1), match.group(2)
+            if row["type"] == "fault_start":
+                open_windows[key] = (kind, float(row["t_s"]))
+            elif row["type"] == "fault_stop" and key in open_windows:
+                kind, start = open_windows.pop(key)
+                windows.append((int(key), kind, start, float(row["t_s"])))
+    windows += [(int(key), kind, start, t_end) for key, (kind, start) in open_windows.items()]
+    return sorted(windows)
+
+
+def spans(t, flags):
+    """[(start, stop)] of the runs of true values of `flags` over the times `t`."""
+    out, start = [], None
+    for time, flag in zip(t, flags):
+        if flag and start is None:
+            start = time
+        elif not flag and start is not None:
+            out.append((start, time))
+            start = None
+    if start is not None:
+        out.append((start, t[-1]))
+    return out
+
+
+def shade_windows(ax, windows, slip=(), label=True):
+    """Shades the fault windows (by type) and the spans of true slip (grey hatching) on a time
+    axis; labels each kind once when `label`."""
+    labelled = set()
+    for _, kind, start, stop in windows:
+        ax.axvspan(start, stop, color=FAULT_COLOURS.get(kind, "tab:purple"), alpha=0.15, lw=0,
+                   label=f"{kind} window" if label and kind not in labelled else None)
+        labelled.add(kind)
+    for k, (start, stop) in enumerate(slip):
+        ax.axvspan(start, stop, facecolor="none", edgecolor="0.45", hatch="////", lw=0,
+                   label="true slip" if label and k == 0 else None)
+
+
+def clipped_limits(values, floor=1.0):
+    """Axis limits from the 5th-95th percentiles of `values` (at least +-floor) with a margin,
+    so a few degenerate values do not flatten the rest; those beyond are drawn at the edge."""
+    values = values[np.isfinite(values)]
+    if not len(values):
+        return -floor, floor
+    lo, hi = np.percentile(values, [5, 95])
+    lo, hi = min(lo, -floor), max(hi, floor)
+    pad = 0.15 * (hi - lo)
+    return lo - pad, hi + pad

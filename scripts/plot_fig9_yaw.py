@@ -9,16 +9,12 @@ theta, red ticks along the bottom of the yaw axis), so the theta spikes they cau
 usage: plot_fig9_yaw.py fig9_yaw.csv out.png [--title T] [--t-contact S] [--t-aligned S]
                         [--band-deg D] [--events events.csv]
 """
-import csv
-import os
-import re
 import sys
 
 import numpy as np
 
-from plot_common import figure_args, floats, grid_and_legend, load_or_placeholder, plt, save
-
-FAULT_COLOURS = {"encoder_read_failure": "tab:red", "slip": "tab:orange"}
+from plot_common import (FAULT_COLOURS, fault_windows, figure_args, floats, grid_and_legend,
+                         load_or_placeholder, plt, save)
 
 
 def add_options(parser):
@@ -26,27 +22,6 @@ def add_options(parser):
     parser.add_argument("--t-aligned", type=float, default=None)
     parser.add_argument("--band-deg", type=float, default=None)
     parser.add_argument("--events", default=None)
-
-
-def fault_windows(path, t_end):
-    """[(index, type, start, stop)] from an events.csv; a window still open at the end stops at
-    t_end."""
-    if not path or not os.path.exists(path):
-        return []
-    open_windows, windows = {}, []
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            match = re.match(r"faults\[(\d+)\] (\S+)", row.get("detail") or "")
-            if not match:
-                continue
-            key, kind = match.group(1), match.group(2)
-            if row["type"] == "fault_start":
-                open_windows[key] = (kind, float(row["t_s"]))
-            elif row["type"] == "fault_stop" and key in open_windows:
-                kind, start = open_windows.pop(key)
-                windows.append((int(key), kind, start, float(row["t_s"])))
-    windows += [(int(key), kind, start, t_end) for key, (kind, start) in open_windows.items()]
-    return sorted(windows)
 
 
 def main(argv=None):

@@ -150,8 +150,8 @@ def scatter(points, keys, metric, title, out, vmin, vmax):
     save(fig, out)
 
 
-def main():
-    args = figure_args(__doc__, options)
+def main(argv=None):
+    args = figure_args(__doc__, options, argv)
     data = read_csv(args.data)
     points = Points(data, args.metric, args.axes)
     title = f"{args.title}: {args.metric}" if args.title else args.metric

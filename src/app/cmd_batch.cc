@@ -88,7 +88,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   BatchSummary summary;
   {
     const FolderLock lock(out, ".results.lock");
-    summary = WriteBatchSummary(out, outcomes, options.plots);
+    summary = WriteBatchSummary(out, outcomes, options.plots, options.quiet ? nullptr : &std::cerr);
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim batch", &manifest);
   }

@@ -52,7 +52,8 @@ int Merge(const MergeOptions& options) {
     return 2;
   }
   if (merged.manifest.sweep) return MergeSweep(options, merged);
-  const BatchSummary summary = WriteBatchSummary(options.out_dir, merged.outcomes, options.plots);
+  const BatchSummary summary = WriteBatchSummary(options.out_dir, merged.outcomes, options.plots,
+                                                 options.quiet ? nullptr : &std::cerr);
   const int failed = CountFailed(merged.outcomes);
   if (!options.quiet) std::cout << OutcomeTable(merged.outcomes);
   std::cout << "tacsim merge: " << options.shard_dirs.size() << " shards, "

@@ -86,6 +86,8 @@ void RegisterReportCommand(CLI::App* app) {
   cmd->add_option("--scripts", request->scripts_dir,
                   "folder of plot_*.py (default $TACSIM_SCRIPTS_DIR, else share/tacsim/scripts "
                   "next to the binary)");
+  cmd->add_option("-j,--jobs", request->plot_jobs,
+                  "processes drawing the figures (default: one per core)");
   cmd->add_option("--metric", *metric,
                   "sweep folder: metric of the figure (default: the sweep's, else coverage_pct)");
   cmd->callback([request, no_plots, no_calibration, metric]() {

@@ -13,6 +13,7 @@ add_library(tacsim_campaign STATIC
   exit_status.cc
   plot_runner.cc
   progress.cc
+  report_pages.cc
   report_writer.cc
   run_claim.cc
   run_folder.cc

@@ -59,7 +59,8 @@ std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
 }  // namespace
 
 BatchSummary WriteBatchSummary(const std::string& batch_dir,
-                               const std::vector<RunOutcome>& outcomes, bool figures) {
+                               const std::vector<RunOutcome>& outcomes, bool figures,
+                               std::ostream* progress) {
   const fs::path dir(batch_dir);
   bool any_complete = false;
   for (const RunOutcome& o : outcomes) any_complete = any_complete || o.complete;
@@ -72,18 +73,22 @@ BatchSummary WriteBatchSummary(const std::string& batch_dir,
       ReportRequest request;
       request.dir = batch_dir;
       request.plots = figures;
-      ReportResult report = WriteReport(request, warnings);
-      md = std::move(report.markdown);
-      summary = std::move(report.json);
-      result.figures_dir = report.figures_dir;
+      request.progress = progress;
+      // the batch section goes in before the files are written: the report page reads them
+      request.amend = [&outcomes](std::string* markdown, Json* json) {
+        (*json)["batch"] = BatchJson(outcomes);
+        *markdown += BatchMarkdown(outcomes);
+      };
+      result.figures_dir = WriteReport(request, warnings).figures_dir;
     } else {
       // nothing the report could score: the failures are the summary
-      md = "# Batch summary\n\nNo run completed.\n";
+      Json summary;
+      summary["batch"] = BatchJson(outcomes);
       WriteFileAtomic((dir / "summary.csv").string(), "");
+      WriteFileAtomic((dir / "summary.md").string(),
+                      "# Batch summary\n\nNo run completed.\n" + BatchMarkdown(outcomes));
+      WriteFileAtomic((dir / "summary.json").string(), summary.dump(2) + "\n");
     }
-    summary["batch"] = BatchJson(outcomes);
-    WriteFileAtomic((dir / "summary.md").string(), md + BatchMarkdown(outcomes));
-    WriteFileAtomic((dir / "summary.json").string(), summary.dump(2) + "\n");
     result.ok = true;
   } catch (const std::exception& e) {
     result.error = e.what();

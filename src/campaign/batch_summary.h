@@ -4,6 +4,7 @@
 // "batch" section listing every run that failed, including those without metrics.json that the
 // report cannot see. And the final table of `tacsim batch` / `tacsim merge` on stdout.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,12 @@ struct BatchSummary {
 };
 
 /// Writes the summary files into `batch_dir`; `outcomes` in plan order. With `figures`, also
-/// the PNGs of paper Figs. 6-10 into `batch_dir`/plots. The report's warnings go to
-/// `batch_dir`/report.log.
+/// the PNGs of paper Figs. 6-10 into `batch_dir`/plots, every run's figures and the report
+/// pages (report.html), printing the drawing's progress to `progress` (null: quiet). The
+/// report's warnings go to `batch_dir`/report.log.
 BatchSummary WriteBatchSummary(const std::string& batch_dir,
-                               const std::vector<RunOutcome>& outcomes, bool figures);
+                               const std::vector<RunOutcome>& outcomes, bool figures,
+                               std::ostream* progress = nullptr);
 
 /// Runs in `outcomes` that are not ok.
 int CountFailed(const std::vector<RunOutcome>& outcomes);

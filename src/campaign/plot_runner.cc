@@ -85,7 +85,8 @@ bool PlotRunner::Run(const std::string& script, const std::vector<std::string>& 
   return true;
 }
 
-bool PlotRunner::RunAll(const std::vector<std::vector<std::string>>& commands) {
+bool PlotRunner::RunAll(const std::vector<std::vector<std::string>>& commands,
+                        RunAllOptions options) {
   if (commands.empty()) return true;
   if (!Available()) return false;
   std::error_code error;
@@ -100,8 +101,9 @@ bool PlotRunner::RunAll(const std::vector<std::vector<std::string>>& commands) {
     error_ = failed;
     return failed.empty();
   }
-  // plot_report.py --figure SCRIPT ARGS... --figure SCRIPT ARGS...
-  std::vector<std::string> argv = {python_, all.string()};
+  // plot_report.py -j N [--progress] --figure SCRIPT ARGS... --figure SCRIPT ARGS...
+  std::vector<std::string> argv = {python_, all.string(), "-j", std::to_string(options.jobs)};
+  if (options.progress) argv.push_back("--progress");
   for (const std::vector<std::string>& command : commands) {
     argv.push_back("--figure");
     argv.insert(argv.end(), command.begin(), command.end());

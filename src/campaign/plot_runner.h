@@ -23,10 +23,18 @@ class PlotRunner {
   /// Runs `python scripts_dir/script args...`; false (reason in error()) on failure.
   bool Run(const std::string& script, const std::vector<std::string>& args);
 
-  /// Runs every command {script, args...} in one interpreter (scripts_dir/plot_report.py), else,
-  /// for a scripts folder without it, one interpreter per command; false (reason in error())
-  /// when any failed.
-  bool RunAll(const std::vector<std::vector<std::string>>& commands);
+  struct RunAllOptions {
+    int jobs = 1;           ///< processes plot_report.py forks to draw (0: one per core)
+    bool progress = false;  ///< plot_report.py prints its progress on stderr
+  };
+
+  /// Runs every command {script, args...} in one interpreter (scripts_dir/plot_report.py; the
+  /// report pages, report_html.py, after the figures), else, for a scripts folder without it,
+  /// one interpreter per command; false (reason in error()) when any failed.
+  bool RunAll(const std::vector<std::vector<std::string>>& commands, RunAllOptions options);
+  bool RunAll(const std::vector<std::vector<std::string>>& commands) {
+    return RunAll(commands, RunAllOptions{});
+  }
 
   const std::string& python() const { return python_; }
   const std::string& scripts_dir() const { return scripts_dir_; }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "campaign/plot_runner.h"
+#include "campaign/report_pages.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
 #include "core/rotation.h"
@@ -192,27 +193,12 @@ bool Calibrate(const ReportRequest& request, const std::vector<ScoredRun>& score
   return true;
 }
 
-// the Fig 9 marks of a failed rotary read: raw 0 reads theta = -zero * resolution, the zero
-// taken at take-off on the ground (the hinge's rest-angle jitter and the read noise move it)
-metrics::EncoderFailureMark EncoderFailures(const Scenario& scenario) {
-  metrics::EncoderFailureMark mark;
-  for (size_t i = 0; i < scenario.faults.size() && i < 32; ++i) {
-    if (scenario.faults[i].type == "encoder_read_failure") mark.fault_mask |= 1u << i;
-  }
-  const sensors::EncoderParams& encoder = scenario.sensors.encoders;
-  const double resolution = 2.0 * kPi / std::max(1, encoder.rotary_counts_per_rev);
-  mark.theta_rad = WrapAngle(-encoder.rotary_zero_offset_counts * resolution);
-  mark.tolerance_rad = scenario.randomize.hinge_rest_deg * kDegToRad +
-                       (4.0 * encoder.rotary_noise_counts + 2.0) * resolution;
-  return mark;
-}
-
-// the plot data, and the PNGs when asked; returns the PNG folder, empty when none were drawn
-std::string WriteFigures(const ReportRequest& request, const fs::path& out,
-                         const std::vector<metrics::ReportRun>& runs,
-                         const std::vector<ScoredRun>& scored,
-                         const std::vector<std::string>& groups, std::ostream& warnings,
-                         const std::string& who) {
+// the campaign figures' data (written either way) and the commands that draw them
+std::vector<PlotCommand> CampaignFigures(const ReportRequest& request, const fs::path& out,
+                                         const std::vector<metrics::ReportRun>& runs,
+                                         const std::vector<ScoredRun>& scored,
+                                         const std::vector<std::string>& groups,
+                                         std::ostream& warnings, const std::string& who) {
   const fs::path data = out / "plots" / "data";
   std::error_code error;
   fs::create_directories(data, error);
@@ -222,69 +208,108 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
   for (size_t i = 0; i < scored.size(); ++i) {
     figure_runs.push_back({runs[scored[i].report_index].dir, groups[i], scored[i].samples});
   }
+  // {script, data csv, png, options...}; the data is written here, the png by the script
+  const auto job = [&](const char* script, const char* csv, const std::string& text,
+                       const char* png) {
+    WriteFileAtomic((data / csv).string(), text);
+    return PlotCommand{script, (data / csv).string(), (out / "plots" / png).string()};
+  };
+  std::vector<PlotCommand> jobs = {
+      job("plot_fig6_track_errors.py", "fig6_segments.csv", metrics::Fig6SegmentsCsv(runs),
+          "fig6_track_errors.png"),
+      job("plot_fig7_wall_paths.py", "fig7_stations.csv", metrics::Fig7StationsCsv(figure_runs),
+          "fig7_wall_paths.png"),
+      job("plot_fig8_body_error.py", "fig8_body_error.csv", metrics::Fig8BodyErrorCsv(figure_runs),
+          "fig8_body_error.png"),
+      job("plot_feedback_paths.py", "feedback_paths.csv", metrics::FeedbackPathsCsv(figure_runs),
+          "feedback_paths.png"),
+  };
+  // the runs of Figs 7 and 8 (path lengths, contact), read beside their data by the scripts
+  WriteFileAtomic((data / "figure_runs.csv").string(), metrics::FigureRunsCsv(figure_runs));
+  if (scored.empty()) return jobs;
   // the Fig 9/10 run: plot_run, else the first scored run
   size_t chosen = 0;
   for (size_t i = 0; i < scored.size(); ++i) {
     if (runs[scored[i].report_index].dir == request.plot_run) chosen = i;
   }
-  if (!request.plot_run.empty() &&
-      (scored.empty() || runs[scored[chosen].report_index].dir != request.plot_run)) {
+  if (!request.plot_run.empty() && runs[scored[chosen].report_index].dir != request.plot_run) {
     warnings << who << ": warning: --plot-run " << request.plot_run
              << " is not a scored run; using the first one\n";
     chosen = 0;
   }
-  struct Job {
-    const char* script;
-    std::string data;
-    const char* png;
-    std::vector<std::string> extra;
-  };
-  std::vector<Job> jobs = {
-      {"plot_fig6_track_errors.py",
-       (data / "fig6_segments.csv").string(),
-       "fig6_track_errors.png",
-       {}},
-      {"plot_fig7_wall_paths.py", (data / "fig7_stations.csv").string(), "fig7_wall_paths.png", {}},
-      {"plot_fig8_body_error.py",
-       (data / "fig8_body_error.csv").string(),
-       "fig8_body_error.png",
-       {}},
-      {"plot_feedback_paths.py", (data / "feedback_paths.csv").string(), "feedback_paths.png", {}},
-  };
-  WriteFileAtomic(jobs[0].data, metrics::Fig6SegmentsCsv(runs));
-  WriteFileAtomic(jobs[1].data, metrics::Fig7StationsCsv(figure_runs));
-  WriteFileAtomic(jobs[2].data, metrics::Fig8BodyErrorCsv(figure_runs));
-  WriteFileAtomic(jobs[3].data, metrics::FeedbackPathsCsv(figure_runs));
-  // the runs of Figs 7 and 8 (path lengths, contact), read beside their data by the scripts
-  WriteFileAtomic((data / "figure_runs.csv").string(), metrics::FigureRunsCsv(figure_runs));
-  if (!scored.empty()) {
-    const ScoredRun& run = scored[chosen];
-    const std::string label = runs[run.report_index].dir;
-    Job fig9{"plot_fig9_yaw.py", (data / "fig9_yaw.csv").string(), "fig9_yaw.png", {}};
-    Job fig10{
-        "plot_fig10_top_view.py", (data / "fig10_top_view.csv").string(), "fig10_top_view.png", {}};
-    WriteFileAtomic(fig9.data, metrics::Fig9YawCsv(run.loaded.rows, run.loaded.phase, 5.0,
-                                                    EncoderFailures(run.loaded.scenario)));
-    WriteFileAtomic(fig10.data, metrics::Fig10TopViewCsv(run.samples));
-    fig9.extra = {"--title", label, "--t-contact", Str(1e-6 * run.loaded.phase.t_contact_us)};
-    if (run.loaded.phase.t_aligned_us >= 0) {
-      fig9.extra.push_back("--t-aligned");
-      fig9.extra.push_back(Str(1e-6 * run.loaded.phase.t_aligned_us));
-    }
-    fig9.extra.push_back("--band-deg");
-    fig9.extra.push_back(Str(run.loaded.scenario.mission.align_band_deg));
-    const fs::path events = fs::path(run.loaded.dir) / "events.csv";
-    if (fs::exists(events, error)) {  // the fault windows, marked on the time axes
-      fig9.extra.push_back("--events");
-      fig9.extra.push_back(events.string());
-    }
-    fig10.extra = {"--title",        label,
-                   "--wall-x",       Str(run.samples.frame.p_WS.x()),
-                   "--wall-y",       Str(run.samples.frame.p_WS.y()),
-                   "--wall-yaw-deg", Str(YawOf(run.samples.frame.R_WS) * kRadToDeg)};
-    jobs.push_back(std::move(fig9));
-    jobs.push_back(std::move(fig10));
+  const ScoredRun& run = scored[chosen];
+  const std::string label = runs[run.report_index].dir;
+  PlotCommand fig9 = job("plot_fig9_yaw.py", "fig9_yaw.csv",
+                         metrics::Fig9YawCsv(run.loaded.rows, run.loaded.phase, 5.0,
+                                             EncoderFailures(run.loaded.scenario)),
+                         "fig9_yaw.png");
+  fig9.insert(fig9.end(),
+              {"--title", label, "--t-contact", Str(1e-6 * run.loaded.phase.t_contact_us)});
+  if (run.loaded.phase.t_aligned_us >= 0) {
+    fig9.insert(fig9.end(), {"--t-aligned", Str(1e-6 * run.loaded.phase.t_aligned_us)});
   }
+  fig9.insert(fig9.end(), {"--band-deg", Str(run.loaded.scenario.mission.align_band_deg)});
+  const fs::path events = fs::path(run.loaded.dir) / "events.csv";
+  if (fs::exists(events, error)) {  // the fault windows, marked on the time axes
+    fig9.insert(fig9.end(), {"--events", events.string()});
+  }
+  PlotCommand fig10 = job("plot_fig10_top_view.py", "fig10_top_view.csv",
+                          metrics::Fig10TopViewCsv(run.samples), "fig10_top_view.png");
+  fig10.insert(fig10.end(), {"--title", label, "--wall-x", Str(run.samples.frame.p_WS.x()),
+                             "--wall-y", Str(run.samples.frame.p_WS.y()), "--wall-yaw-deg",
+                             Str(YawOf(run.samples.frame.R_WS) * kRadToDeg)});
+  jobs.push_back(std::move(fig9));
+  jobs.push_back(std::move(fig10));
+  return jobs;
+}
+
+// the folder of a run's page and figures: the run folder itself, or its name under --out
+fs::path PageDir(const ReportRequest& request, const fs::path& out, const std::string& run_dir) {
+  if (request.out_dir.empty()) return run_dir;
+  return fs::equivalent(run_dir, request.dir) ? out : out / fs::path(run_dir).filename();
+}
+
+// the per-run figures of every run whose log reads (a failed or contact-less run too: its
+// timeline is what shows why), one command each
+std::vector<PlotCommand> RunFigures(const ReportRequest& request, const fs::path& out,
+                                    const std::vector<std::string>& dirs,
+                                    const std::vector<metrics::ReportRun>& runs,
+                                    const std::vector<ScoredRun>& scored, std::ostream& warnings,
+                                    const std::string& who) {
+  std::vector<const ScoredRun*> by_run(runs.size(), nullptr);
+  for (const ScoredRun& s : scored) by_run[s.report_index] = &s;
+  std::vector<PlotCommand> jobs;
+  for (size_t i = 0; i < runs.size() && i < dirs.size(); ++i) {
+    const std::string page = PageDir(request, out, dirs[i]).string();
+    if (by_run[i] != nullptr) {
+      jobs.push_back(
+          RunFigureCommand(by_run[i]->loaded, by_run[i]->samples, runs[i].segments_raw, page));
+      continue;
+    }
+    LoadedRun loaded;
+    try {
+      loaded = LoadRunFolder(dirs[i], false);
+    } catch (const std::exception& e) {  // a run that died before its log: its page says so
+      warnings << who << ": warning: no figures of " << dirs[i] << ": " << e.what() << "\n";
+      continue;
+    }
+    const metrics::PhaseSamples samples =
+        metrics::ExtractPhase(loaded.rows, loaded.phase, loaded.scenario.estimator.geometry);
+    jobs.push_back(RunFigureCommand(loaded, samples, {}, page));
+  }
+  return jobs;
+}
+
+// the plot data, and the PNGs and the report pages when asked; returns the PNG folder, empty
+// when none were drawn
+std::string WriteFigures(const ReportRequest& request, const fs::path& out,
+                         const std::vector<std::string>& dirs,
+                         const std::vector<metrics::ReportRun>& runs,
+                         const std::vector<ScoredRun>& scored,
+                         const std::vector<std::string>& groups, std::ostream& warnings,
+                         const std::string& who) {
+  std::vector<PlotCommand> commands =
+      CampaignFigures(request, out, runs, scored, groups, warnings, who);
   if (!request.plots) return {};
   PlotRunner plots(request.python, request.scripts_dir);
   if (!plots.Available()) {
@@ -292,16 +317,20 @@ std::string WriteFigures(const ReportRequest& request, const fs::path& out,
              << " (tables and plot data written)\n";
     return {};
   }
-  const fs::path png = out / "plots";
-  std::vector<std::vector<std::string>> commands;
-  for (const Job& job : jobs) {
-    std::vector<std::string> command = {job.script, job.data, (png / job.png).string()};
-    command.insert(command.end(), job.extra.begin(), job.extra.end());
+  for (PlotCommand& command : RunFigures(request, out, dirs, runs, scored, warnings, who)) {
     commands.push_back(std::move(command));
   }
-  // every figure in one interpreter (plot_report.py), else one per script
-  if (!plots.RunAll(commands)) warnings << who << ": warning: " << plots.error() << "\n";
-  return png.string();
+  const bool single = dirs.size() == 1 && fs::equivalent(dirs[0], request.dir);
+  commands.push_back(ReportHtmlCommand(single ? "run" : "batch", out.string(), request.dir));
+  if (request.progress != nullptr) {
+    *request.progress << who << ": drawing the figures and pages of " << runs.size()
+                      << (runs.size() == 1 ? " run" : " runs") << " into " << out.string() << "\n";
+  }
+  // every figure in one interpreter (plot_report.py), in parallel processes, the pages last
+  if (!plots.RunAll(commands, {request.plot_jobs, request.progress != nullptr})) {
+    warnings << who << ": warning: " << plots.error() << "\n";
+  }
+  return (out / "plots").string();
 }
 
 }  // namespace
@@ -312,8 +341,10 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
   std::vector<metrics::ReportRun> runs;
   std::vector<ScoredRun> scored;
   std::vector<std::string> groups;
+  std::vector<std::string> dirs;
   try {
-    runs = LoadRuns(FindRunFolders(request.dir, "metrics.json"), &scored, &groups, warnings, who);
+    dirs = FindRunFolders(request.dir, "metrics.json");
+    runs = LoadRuns(dirs, &scored, &groups, warnings, who);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -333,12 +364,13 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
     if (error) throw OutputError(out.string() + ": cannot create: " + error.message());
     result.markdown = metrics::ReportMarkdown(report);
     result.json = metrics::ReportJson(report);
+    if (request.amend) request.amend(&result.markdown, &result.json);
     result.summary_md_path = (out / "summary.md").string();
     WriteFileAtomic(result.summary_md_path, result.markdown);
     WriteFileAtomic((out / "summary.csv").string(), metrics::ReportCsv(report));
     WriteFileAtomic((out / "summary_track_errors.csv").string(), metrics::TrackErrorsCsv(report));
     WriteFileAtomic((out / "summary.json").string(), result.json.dump(2) + "\n");
-    result.figures_dir = WriteFigures(request, out, runs, scored, groups, warnings, who);
+    result.figures_dir = WriteFigures(request, out, dirs, runs, scored, groups, warnings, who);
   } catch (const OutputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -1,10 +1,14 @@
 #pragma once
 // The report of a batch or run folder: reads every run folder, scores the runs, fits the
 // calibrated variant, writes summary.md/csv/json (paper Table II layout) and the figures of
-// paper Figs. 6-10 (plot data always, PNGs through scripts/plot_*.py when asked). Shared by
+// paper Figs. 6-10 (plot data always, PNGs through scripts/plot_*.py when asked), with the PNGs
+// the figures of every run (scripts/plot_run.py) and the report.html pages
+// (scripts/report_html.py), all in one plotting process. Shared by
 // `tacsim report` and the batch summary of `tacsim batch` / `tacsim merge`, which call it in
 // their own process.
 
+#include <functional>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -22,6 +26,13 @@ struct ReportRequest {
   std::string plot_run;     ///< run folder name of Figs. 9 and 10; empty: the first scored run
   std::string python;       ///< empty: PlotRunner's default
   std::string scripts_dir;  ///< empty: PlotRunner's default
+  /// plotting processes of the figures (0: one per core)
+  int plot_jobs = 0;
+  /// where the drawing's progress goes (the figures of a campaign take seconds); null: nowhere
+  std::ostream* progress = &std::cerr;
+  /// called with summary.md and summary.json before they are written (the batch adds its
+  /// section), so the report pages, drawn afterwards, read the final files
+  std::function<void(std::string* markdown, nlohmann::ordered_json* json)> amend;
 };
 
 struct ReportResult {

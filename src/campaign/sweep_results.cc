@@ -9,6 +9,7 @@
 #include <set>
 
 #include "campaign/plot_runner.h"
+#include "campaign/report_pages.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
 #include "metrics/expect_check.h"
@@ -342,15 +343,15 @@ SweepWritten WriteSweepResults(const std::string& dir, const BatchManifest& mani
     warnings << "warning: sweep figure skipped: " << runner.error() << "\n";
     return written;
   }
-  std::vector<std::string> args = {csv_path,  png.string(),         "--metric",
-                                   metric,    "--design",           manifest.sweep->design,
-                                   "--title", manifest.sweep->name, "--axes"};
-  args.insert(args.end(), manifest.sweep->axes.begin(), manifest.sweep->axes.end());
-  if (runner.Run("plot_sweep.py", args)) {
-    written.figure = png.string();
-  } else {
-    warnings << "warning: " << runner.error() << "\n";
-  }
+  std::vector<std::string> figure = {
+      "plot_sweep.py",        csv_path,  png.string(),         "--metric", metric, "--design",
+      manifest.sweep->design, "--title", manifest.sweep->name, "--axes"};
+  figure.insert(figure.end(), manifest.sweep->axes.begin(), manifest.sweep->axes.end());
+  fs::remove(png, error);  // a figure left from before must not read as drawn now
+  // the map, then report.html with it and the table, in one interpreter
+  const bool drawn = runner.RunAll({figure, ReportHtmlCommand("sweep", dir, dir)});
+  if (!drawn) warnings << "warning: " << runner.error() << "\n";
+  if (fs::exists(png, error)) written.figure = png.string();
   return written;
 }
 

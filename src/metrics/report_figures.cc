@@ -2,38 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/rotation.h"
+#include "metrics/figure_text.h"
 
 namespace tacsim::metrics {
 namespace {
 
-std::string Num(double value) {
-  char text[40];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-
-// continuous angle sequence in degrees
-class Unwrapper {
- public:
-  double Next(double angle_rad) {
-    if (!started_) {
-      value_ = angle_rad;
-      started_ = true;
-    } else {
-      value_ += WrapAngle(angle_rad - last_);
-    }
-    last_ = angle_rad;
-    return value_ * kRadToDeg;
-  }
-
- private:
-  bool started_ = false;
-  double last_ = 0.0, value_ = 0.0;
-};
+std::string Num(double value) { return FigureNum(value); }
 
 }  // namespace
 
@@ -97,8 +74,8 @@ std::string Fig7StationsCsv(const std::vector<FigureRun>& runs, double station_m
       const Eigen::Vector3d d = p.rows[i].p_SO_des + a * (p.rows[j].p_SO_des - p.rows[i].p_SO_des);
       const double true_s = p.s_true_m[i] + a * (p.s_true_m[j] - p.s_true_m[i]);
       o << run.group << ',' << run.label << ',' << Num(s) << ',' << Num(t.x()) << ',' << Num(t.y())
-        << ',' << Num(e.x()) << ',' << Num(e.y()) << ',' << Num(true_s) << ',' << Num(d.x())
-        << ',' << Num(d.z()) << '\n';
+        << ',' << Num(e.x()) << ',' << Num(e.y()) << ',' << Num(true_s) << ',' << Num(d.x()) << ','
+        << Num(d.z()) << '\n';
     }
   }
   return o.str();

@@ -42,6 +42,7 @@ if(EXISTS "${prefix}/include/tacsim/core/test_defect.h")
 endif()
 foreach(file bin/tacsim share/tacsim/models/tactile_quad.xml share/tacsim/models/wall.xml
         share/tacsim/scripts/plot_common.py share/tacsim/scripts/plot_fig6_track_errors.py
+        share/tacsim/scripts/plot_run.py share/tacsim/scripts/report_html.py
         share/tacsim/scenarios/examples/quick_line.yaml share/tacsim/scenarios/paper/set2_line_0deg.yaml
         include/tacsim/estimator/tactile_odometry.h include/tacsim/control/mixer.h
         include/tacsim/core/samples.h lib/cmake/tacsim/tacsimConfig.cmake
