@@ -36,7 +36,7 @@ th { background: #eee; } td.text, th.text { text-align: left; }
 tr.total td { font-weight: bold; } tr.bad td { background: #fde8e8; }
 figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.85em; color: #555; } .note { color: #555; font-size: 0.9em; }
-video { max-width: 100%; }
+video { max-width: 100%; } .wide { overflow-x: auto; } .wide td { white-space: nowrap; }
 """
 
 # Table II columns: (header, key path in a summary.json scenario, decimals)
@@ -364,7 +364,7 @@ def sweep_page(out):
     body = (f"<p>{esc(sweep.get('design', ''))} design over {len(axes)} axes, {len(points)} points."
             " Mean and std over each point's ok runs; red rows: a run failed or a mission did not"
             " complete.</p><h2>Map</h2>" + figures(maps, os.path.join(out, "plots"), out)
-            + "<h2>Points</h2>" + table(headers, rows, "sweep")
+            + '<h2>Points</h2><div class="wide">' + table(headers, rows, "sweep") + "</div>"
             + files(["sweep.csv", "sweep.md", "batch.json"], out, out))
     write(os.path.join(out, "report.html"), page(f"sweep {sweep.get('name', os.path.basename(out))}",
                                                  body))

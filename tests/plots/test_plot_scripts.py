@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Unit tests of the report's plot scripts: no band from fewer than MIN_RUNS runs, the runs set
-apart, and plot_report.py drawing several figures in one interpreter (one failing figure does not
-stop the others).
+apart, plot_report.py drawing several figures in one interpreter and in forked workers (one
+failing figure does not stop the others), the fault windows and slip spans every time axis
+shades, and a run's figures (plot_run.py) with and without a contact phase.
 
 usage: test_plot_scripts.py SCRIPTS_DIR OUT_DIR
 """
@@ -123,6 +124,97 @@ class Scripts(unittest.TestCase):
         done = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "x.csv"],
                               capture_output=True, text=True)
         self.assertEqual(done.returncode, 2)
+
+
+def run_data(folder, contact=True):
+    """The per-run figure data of a 10 s flight: a slip fault window 4-6 s, true slip 4.5-5.5 s,
+    two failed encoder reads; without `contact` no contact phase (no path, no segments)."""
+    os.makedirs(folder, exist_ok=True)
+    rows, path = [], []
+    for i in range(201):
+        t = 0.05 * i
+        phase = contact and t >= 2.0
+        rows.append([t, 5, int(phase), 180.0, 180.0, 14.6 if i in (90, 110) else 0.1,
+                     int(i in (90, 110)), 2.5 if phase else 0.0, 0.02 if 4.5 <= t < 5.5 else 0.0,
+                     0.0, int(4.5 <= t < 5.5), 0, int(4.0 <= t < 6.0), 0.001 * t if phase else ""])
+        if phase:
+            path.append([t, 0.1 * (t - 2), 0.0, 0.098 * (t - 2), 0.001, 0.1 * (t - 2), 0.0, 1])
+    write_csv(os.path.join(folder, "run_timeline.csv"),
+              ["t_s", "mission_state", "in_contact", "yaw_WB_deg", "yaw_WS_deg", "theta_deg",
+               "encoder_read_failed", "compression_mm", "slip_x19_mps", "slip_x13_mps",
+               "true_slip", "est_slip", "fault_flags", "tcp_error_m"], rows)
+    write_csv(os.path.join(folder, "run_wall_path.csv"),
+              ["t_s", "true_x_m", "true_z_m", "est_x_m", "est_z_m", "des_x_m", "des_z_m",
+               "in_contact"], path)
+    segments = [[0.1, 2.0 + k, 3.0 + k, 2.0 if k != 3 else 60.0, 0.5, 1, 1] for k in range(6)]
+    write_csv(os.path.join(folder, "run_segments.csv"),
+              ["length_m", "t_begin_s", "t_end_s", "on_track_pct", "off_track_pct",
+               "angle_defined", "functional"], segments if contact else [])
+    write_csv(os.path.join(folder, "run_top_view.csv"),
+              ["t_s", "true_x_m", "true_y_m", "est_x_m", "est_y_m"],
+              [[p[0], -p[1], 1.5, -p[3], 1.5] for p in path])
+    with open(os.path.join(folder, "events.csv"), "w") as f:
+        f.write("t_s,type,detail\n4.0,fault_start,faults[0] slip severity=0.5\n"
+                "6.0,fault_stop,faults[0] slip\n8.0,fault_start,faults[1] tick_loss p=0.1\n")
+    return folder
+
+
+class TimeAxes(unittest.TestCase):
+    def test_fault_windows_from_events(self):
+        folder = run_data(os.path.join(OUT, "windows"))
+        windows = plot_common.fault_windows(os.path.join(folder, "events.csv"), 10.0)
+        # a window still open at the end of the log stops there
+        self.assertEqual(windows, [(0, "slip", 4.0, 6.0), (1, "tick_loss", 8.0, 10.0)])
+        self.assertEqual(plot_common.fault_windows(os.path.join(folder, "none.csv"), 1.0), [])
+
+    def test_spans_of_flags(self):
+        t = [0, 1, 2, 3, 4, 5]
+        self.assertEqual(plot_common.spans(t, [0, 1, 1, 0, 1, 1]), [(1, 3), (4, 5)])
+        self.assertEqual(plot_common.spans(t, [0] * 6), [])
+
+    def test_limits_leave_outliers_out(self):
+        lo, hi = plot_common.clipped_limits(np.array([1.0] * 40 + [-2300.0]), floor=5.0)
+        self.assertGreater(lo, -100.0)
+        self.assertGreaterEqual(hi, 5.0)
+
+
+class RunFigures(unittest.TestCase):
+    def draw(self, folder):
+        return subprocess.run(
+            [sys.executable, os.path.join(SCRIPTS, "plot_run.py"), folder, folder, "--title", "r",
+             "--events", os.path.join(folder, "events.csv"), "--t-contact", "2", "--t-end", "8",
+             "--band-deg", "2", "--wall-x", "0", "--wall-y", "2", "--wall-yaw-deg", "0"],
+            capture_output=True, text=True)
+
+    def test_a_run_with_contact_draws_both_figures(self):
+        folder = run_data(os.path.join(OUT, "run"))
+        done = self.draw(folder)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        for png in ("run_timeline.png", "run_paths.png"):
+            self.assertGreater(os.path.getsize(os.path.join(folder, png)), 10000)
+
+    def test_a_run_without_contact_still_has_its_timeline(self):
+        folder = run_data(os.path.join(OUT, "no_contact"), contact=False)
+        done = self.draw(folder)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertGreater(os.path.getsize(os.path.join(folder, "run_timeline.png")), 10000)
+        self.assertTrue(os.path.exists(os.path.join(folder, "run_paths.png")))  # a placeholder
+
+    def test_workers_draw_every_figure_and_name_the_failed_one(self):
+        folder = run_data(os.path.join(OUT, "workers"))
+        two = small_batch(os.path.join(OUT, "workers_batch"), 2)
+        argv = [sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "-j", "2", "--progress",
+                "--figure", "plot_run.py", folder, folder, "--title", "run1",
+                "--figure", "plot_fig8_body_error.py", os.path.join(two, "fig8_body_error.csv"),
+                os.path.join(two, "fig8.png"),
+                "--figure", "plot_fig7_wall_paths.py", os.path.join(two, "missing.csv"),
+                os.path.join(two, "bad.png")]
+        done = subprocess.run(argv, capture_output=True, text=True)
+        self.assertEqual(done.returncode, 1)
+        self.assertIn("plot_fig7_wall_paths.py failed", done.stderr)
+        self.assertIn("[3/3] figures and pages drawn", done.stderr)
+        self.assertTrue(os.path.exists(os.path.join(two, "fig8.png")))
+        self.assertTrue(os.path.exists(os.path.join(folder, "run_timeline.png")))
 
 
 if __name__ == "__main__":
