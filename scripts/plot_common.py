@@ -250,3 +250,29 @@ def clipped_limits(values, floor=1.0):
     lo, hi = min(lo, -floor), max(hi, floor)
     pad = 0.15 * (hi - lo)
     return lo - pad, hi + pad
+
+
+_REUSED = {}
+
+
+def reused_subplots(rows, cols, **kwargs):
+    """plt.subplots for a figure drawn once per run: the first call makes it, later calls (in the
+    same process, same layout) hand back the same figure with its axes emptied - lines,
+    collections, patches, texts and legends removed, autoscaling on again. Making the axes and
+    their ticks is about half of such a figure's time, and a campaign draws it for every run.
+    Release it with plt.close only at exit; savefig as usual."""
+    key = (rows, cols, tuple(sorted((k, repr(v)) for k, v in kwargs.items())))
+    if key not in _REUSED:
+        _REUSED[key] = plt.subplots(rows, cols, **kwargs)
+        return _REUSED[key]
+    fig, axes = _REUSED[key]
+    for ax in fig.axes:
+        for artist in list(ax.lines) + list(ax.collections) + list(ax.patches) + list(ax.texts):
+            artist.remove()
+        if ax.get_legend() is not None:
+            ax.get_legend().remove()
+        ax.set_title("")
+        ax.set_prop_cycle(None)  # the colours start over, as on a new axis
+        ax.relim()
+        ax.set_autoscale_on(True)
+    return fig, axes

@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-from plot_common import (clipped_limits, empty_figure, fault_windows, floats, plt, read_csv,
-                         shade_windows, spans)
+from plot_common import (clipped_limits, empty_figure, fault_windows, floats, read_csv,
+                         reused_subplots, shade_windows, spans)
 
 SEGMENT_M = 0.1  # the segment length of the track-error panel
 DPI = 90
@@ -111,7 +111,7 @@ def timeline(args, d, windows):
     d["t"] = t = floats(d["t_s"])
     slip = spans(t, [v == "1" for v in d["true_slip"]])
     segments = read_csv(os.path.join(args.data, "run_segments.csv"))
-    fig, axes = plt.subplots(5, 1, figsize=(11, 11), sharex=True)
+    fig, axes = reused_subplots(5, 1, figsize=(11, 11), sharex=True)
     yaw_panels(axes[0], axes[1], d, args)
     track_panel(axes[2], segments)
     tcp = np.array([float(v) * 100 if v else np.nan for v in d["tcp_error_m"]])
@@ -124,11 +124,11 @@ def timeline(args, d, windows):
         mark_times(ax, args, label=k == 0)
         ax.set_xlim(t[0], t[-1])
         ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[0].set_title(f"timeline: {args.title}")
     fig.subplots_adjust(left=0.08, right=0.74, top=0.96, bottom=0.05, hspace=0.12)
     fig.savefig(out, dpi=DPI)
-    plt.close(fig)
 
 
 def top_view(ax, data, args):
@@ -168,7 +168,7 @@ def paths(args, windows):
     if not read_csv(os.path.join(args.data, "run_wall_path.csv")).get("t_s"):
         empty_figure(out, "no contact phase: no path on the wall")
         return
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    fig, axes = reused_subplots(1, 2, figsize=(12, 5))
     top_view(axes[0], args.data, args)
     wall_view(axes[1], args.data, windows)
     for ax in axes:
@@ -178,7 +178,6 @@ def paths(args, windows):
     fig.suptitle(args.title)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
     fig.savefig(out, dpi=DPI)
-    plt.close(fig)
 
 
 def main(argv=None):
