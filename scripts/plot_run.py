@@ -27,6 +27,9 @@ from plot_common import (clipped_limits, empty_figure, fault_windows, floats, re
 
 SEGMENT_M = 0.1  # the segment length of the track-error panel
 DPI = 90
+# zlib's fastest level: PNG encoding is a tenth of a run's drawing at the default level; the
+# files grow by about a tenth
+PNG = {"compress_level": 1}
 
 
 def parse(argv):
@@ -128,7 +131,7 @@ def timeline(args, d, windows):
             ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[0].set_title(f"timeline: {args.title}")
     fig.subplots_adjust(left=0.08, right=0.74, top=0.96, bottom=0.05, hspace=0.12)
-    fig.savefig(out, dpi=DPI)
+    fig.savefig(out, dpi=DPI, pil_kwargs=PNG)
 
 
 def top_view(ax, data, args):
@@ -177,7 +180,7 @@ def paths(args, windows):
         ax.legend(fontsize=7, loc="best")
     fig.suptitle(args.title)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
-    fig.savefig(out, dpi=DPI)
+    fig.savefig(out, dpi=DPI, pil_kwargs=PNG)
 
 
 def main(argv=None):
