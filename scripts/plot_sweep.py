@@ -73,6 +73,19 @@ class Points:
             self.note.append(f"{label}\n{completed[i]}/{runs[i]} done")
 
 
+# a map with more cells than this along an axis is dense: no numbers in its cells (the
+# incomplete ones keep their hatch and red outline) and at most MAX_TICKS tick labels per axis
+MAX_LABELLED_CELLS = 12
+MAX_TICKS = 11
+
+
+def thinned_ticks(values):
+    """Every k-th tick position and label, so that at most MAX_TICKS are drawn."""
+    step = max(1, -(-len(values) // MAX_TICKS))
+    positions = list(range(0, len(values), step))
+    return positions, [values[k] for k in positions]
+
+
 def heat_map(ax, points, rows, x_key, y_key, vmin, vmax, metric):
     """One heat map of `rows` (indices into points) over x_key x y_key; returns the image."""
     xs, _ = axis_values([points.axes[x_key][i] for i in rows])
@@ -87,6 +100,7 @@ def heat_map(ax, points, rows, x_key, y_key, vmin, vmax, metric):
     image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", cmap="viridis", vmin=vmin,
                       vmax=vmax, aspect="auto")
     ax.set_facecolor("0.85")  # no value at all (every run failed): grey
+    dense = len(xs) > MAX_LABELLED_CELLS or len(ys) > MAX_LABELLED_CELLS
     for (r, c), i in cell.items():
         value = points.mean[i]
         text = "-" if not np.isfinite(value) else f"{value:.3g}"
@@ -95,11 +109,13 @@ def heat_map(ax, points, rows, x_key, y_key, vmin, vmax, metric):
             ax.add_patch(plt.Rectangle((c - 0.5, r - 0.5), 1, 1, fill=False, hatch="///",
                                        edgecolor="tab:red", linewidth=1.5))
             text += "\n" + points.note[i]
+        if dense:
+            continue
         bright = np.isfinite(value) and vmax > vmin and (value - vmin) / (vmax - vmin) > 0.6
         ax.text(c, r, text, ha="center", va="center", fontsize=7,
                 color="black" if bright or not np.isfinite(value) else "white")
-    ax.set_xticks(range(len(xs)), xs)
-    ax.set_yticks(range(len(ys)), ys)
+    ax.set_xticks(*thinned_ticks(xs))
+    ax.set_yticks(*thinned_ticks(ys))
     ax.set_xlabel(x_key)
     ax.set_ylabel(y_key)
     return image

@@ -2,7 +2,8 @@
 """Unit tests of the report's plot scripts: no band from fewer than MIN_RUNS runs, the runs set
 apart, plot_report.py drawing several figures in one interpreter and in forked workers (one
 failing figure does not stop the others), the fault windows and slip spans every time axis
-shades, and a run's figures (plot_run.py) with and without a contact phase.
+shades, a run's figures (plot_run.py) with and without a contact phase, and a dense sweep map
+(plot_sweep.py) without numbers in its cells and with thinned tick labels.
 
 usage: test_plot_scripts.py SCRIPTS_DIR OUT_DIR
 """
@@ -124,6 +125,39 @@ class Scripts(unittest.TestCase):
         done = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "x.csv"],
                               capture_output=True, text=True)
         self.assertEqual(done.returncode, 2)
+
+
+class SweepMaps(unittest.TestCase):
+    def grid(self, nx, ny, incomplete=()):
+        """A heat map of nx x ny points, value 100 except the `incomplete` (x, y) cells."""
+        import plot_sweep  # noqa: E402 (imports matplotlib, Agg)
+        xs = [str(x) for x in range(nx)]
+        ys = [str(200 + 40 * y) for y in range(ny)]
+        keys = [(x, y) for y in ys for x in xs]
+        points = type("P", (), {})()
+        points.axes = {"x": [k[0] for k in keys], "y": [k[1] for k in keys]}
+        points.mean = np.array([50.0 if (int(x), ys.index(y)) in incomplete else 100.0
+                                for x, y in keys])
+        points.incomplete = [(int(x), ys.index(y)) in incomplete for x, y in keys]
+        points.note = ["crash" if bad else "" for bad in points.incomplete]
+        fig, ax = plot_sweep.plt.subplots()
+        plot_sweep.heat_map(ax, points, list(range(len(keys))), "x", "y", 0.0, 100.0, "m")
+        return fig, ax
+
+    def test_small_map_numbers_every_cell(self):
+        fig, ax = self.grid(3, 2, incomplete={(1, 1)})
+        self.assertEqual(len(ax.texts), 6, "a number in each of the 6 cells")
+        self.assertEqual(len(ax.patches), 1, "the incomplete cell's hatch")
+        self.assertEqual(len(ax.get_xticks()), 3)
+
+    def test_dense_map_keeps_the_failures_and_thins_the_ticks(self):
+        fig, ax = self.grid(51, 26, incomplete={(10, 2), (40, 20)})
+        self.assertEqual(len(ax.texts), 0, "no numbers in a dense map's cells")
+        self.assertEqual(len(ax.patches), 2, "every incomplete cell still hatched")
+        self.assertLessEqual(len(ax.get_xticks()), 11, "x tick labels")
+        self.assertLessEqual(len(ax.get_yticks()), 11, "y tick labels")
+        labels = [t.get_text() for t in ax.get_xticklabels()]
+        self.assertEqual(labels[0], "0", "the first value is labelled")
 
 
 def run_data(folder, contact=True):
