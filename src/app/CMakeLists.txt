@@ -20,6 +20,7 @@ add_executable(tacsim
   main.cc
   pooled_check.cc
   render_common.cc
+  run_mcap_export.cc
   run_video.cc
   test_switches.cc)
 target_link_libraries(tacsim PRIVATE tacsim_campaign tacsim_sim tacsim_scenario tacsim_metrics tacsim_rosbag

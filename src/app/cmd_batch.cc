@@ -32,6 +32,7 @@ struct BatchOptions {
   bool quiet = false;
   bool timing = false;
   bool plots = false;  ///< the report's figures too (PNG)
+  bool mcap = false;   ///< each run also writes run.mcap (tacsim run --mcap)
 };
 
 // runs/<first input's stem>, with the shard appended when sharded
@@ -73,8 +74,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   ExecuteResult executed;
   int exit_code = 0;
   if (!ExecuteRunsOrReport(runs, options.request.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim batch"}, shard_note,
-                           &executed, &exit_code)) {
+                           ExecuteOptions{jobs, options.quiet, "tacsim batch", options.mcap},
+                           shard_note, &executed, &exit_code)) {
     return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
@@ -133,6 +134,8 @@ void RegisterBatchCommand(CLI::App* app) {
   cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
   cmd->add_flag("--plots", options->plots,
                 "also draw the report's figures (paper Figs. 6-10) into the batch folder's plots/");
+  cmd->add_flag("--mcap", options->mcap,
+                "each run also writes run.mcap for Foxglove (docs/foxglove.md)");
   cmd->callback([options, cmd]() { SetExitCode(Batch(*options, cmd)); });
 }
 

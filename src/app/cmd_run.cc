@@ -1,9 +1,10 @@
 // tacsim run SCENARIO.yaml [--out DIR] [--seed N] [--set key.path=value ...] [--force]
-//            [--video FILE] [--flight-record]
+//            [--video FILE] [--flight-record] [--mcap]
 #include <chrono>
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/run_mcap_export.h"
 #include "app/run_video.h"
 #include "app/test_switches.h"
 #include "campaign/exit_status.h"
@@ -25,6 +26,7 @@ struct RunOptions {
   bool force = false;
   std::string video;           ///< also record an MP4 while running
   bool flight_record = false;  ///< also write flight_record.txt (onboard/flight_record.h)
+  bool mcap = false;           ///< also write run.mcap for Foxglove, from the finished folder
 };
 
 int RunScenario(const RunOptions& options) {
@@ -88,6 +90,8 @@ int RunScenario(const RunOptions& options) {
     if (options.flight_record) {
       WriteFileAtomic(out_dir + "/flight_record.txt", simulation->flight_record());
     }
+    // from the run folder's files, after they are complete: the simulation never sees it
+    if (options.mcap) ExportRunMcap(out_dir, out_dir + "/run.mcap");
     std::cout << "tacsim run: " << scenario.name << " seed " << scenario.seed << ": "
               << (result.ok ? "ok" : "FAILED (" + result.failure + ")") << ", mission "
               << result.mission_outcome << ", " << result.sim_time_s << " s simulated in "
@@ -116,6 +120,8 @@ void RegisterRunCommand(CLI::App* app) {
   run->add_flag("--flight-record", options->flight_record,
                 "also write flight_record.txt: the flight stack's samples and answers, tick by "
                 "tick, for driving the installed stack without the simulator");
+  run->add_flag("--mcap", options->mcap,
+                "also write run.mcap for Foxglove (docs/foxglove.md) from the run folder");
   run->callback([options, run]() {
     options->seed_given = run->count("--seed") > 0;
     SetExitCode(RunScenario(*options));

@@ -80,8 +80,8 @@ int Sweep(const SweepOptions& options) {
   ExecuteResult executed;
   int exit_code = 0;
   if (!ExecuteRunsOrReport(runs, manifest.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim sweep"}, note, &executed,
-                           &exit_code)) {
+                           ExecuteOptions{jobs, options.quiet, "tacsim sweep", false}, note,
+                           &executed, &exit_code)) {
     return exit_code;
   }
   // every run has finished (here or in another runner on this folder): the results come from the

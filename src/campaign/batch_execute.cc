@@ -82,7 +82,7 @@ std::vector<size_t> RunsToDo(const std::vector<PlannedRun>& runs, const std::str
 // `tacsim run` of one planned run: the batch's --set overrides first, then the run's own
 std::vector<std::string> RunCommandLine(const std::string& exe, const PlannedRun& run,
                                         const fs::path& run_dir,
-                                        const std::vector<std::string>& overrides) {
+                                        const std::vector<std::string>& overrides, bool mcap) {
   std::vector<std::string> argv = {exe,
                                    "run",
                                    run.scenario_file,
@@ -91,6 +91,7 @@ std::vector<std::string> RunCommandLine(const std::string& exe, const PlannedRun
                                    "--out",
                                    run_dir.string(),
                                    "--force"};
+  if (mcap) argv.push_back("--mcap");
   for (const std::vector<std::string>* sets : {&overrides, &run.overrides}) {
     for (const std::string& set : *sets) {
       argv.push_back("--set");
@@ -217,7 +218,7 @@ class RunScheduler {
     fs::remove(run_dir / "run_failure.json", error);
     fs::create_directories(run_dir, error);
     if (error) throw OutputError(run_dir.string() + ": cannot create: " + error.message());
-    command->argv = RunCommandLine(exe_, runs_[i], run_dir, overrides_);
+    command->argv = RunCommandLine(exe_, runs_[i], run_dir, overrides_, options_.mcap);
     command->log_path = (run_dir / "run.log").string();
     // the child keeps the claim's lock held while it lives (also when this process is killed)
     command->inherit_fd = claim.fd();

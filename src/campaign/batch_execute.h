@@ -22,6 +22,7 @@ struct ExecuteOptions {
   int jobs = 1;
   bool quiet = false;
   std::string who = "tacsim batch";  ///< prefix of the messages
+  bool mcap = false;                 ///< `tacsim run --mcap`: each run also writes run.mcap
 };
 
 struct ExecuteResult {

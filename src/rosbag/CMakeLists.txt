@@ -8,7 +8,9 @@ add_library(tacsim_rosbag
   cdr.cc
   cdr_encoder.cc
   mcap.cc
+  mcap_file_writer.cc
   mcap_writer.cc
+  message_definitions.cc
   message_encoders.cc
   messages.cc
   sqlite_storage.cc

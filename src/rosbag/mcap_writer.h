@@ -1,14 +1,15 @@
 #pragma once
-// The MCAP storage of a written bag (bag_writer.h): NAME_0.mcap with the leading magic, a Header
-// (profile ros2), per topic a Schema (encoding ros2msg, named by the type; its data, the message
-// definition, is left empty) and a Channel (encoding cdr), the Messages in write order, DataEnd
-// with the data section's CRC, an empty summary, the Footer and the closing magic. No chunks or
-// indexes: readers read it sequentially, as Bag::Open does.
+// The MCAP storage of a written bag (bag_writer.h): NAME_0.mcap (mcap_file_writer.h) with a Header
+// of profile ros2, per topic a Schema (encoding ros2msg, named by the type, its data the
+// message definition of message_definitions.h) and a Channel (encoding cdr), the Messages in
+// write order and a summary with the statistics. No chunks: readers read it sequentially, as
+// Bag::Open does.
 
-#include <fstream>
+#include <memory>
 #include <string>
 
 #include "rosbag/bag_writer.h"
+#include "rosbag/mcap_file_writer.h"
 
 namespace tacsim::rosbag {
 
@@ -24,13 +25,9 @@ class McapBagWriter : public BagWriter {
   void DoAddTopic(int id, const std::string& name, const std::string& type) override;
   void DoWrite(int id, std::int64_t log_time_ns, const std::vector<std::uint8_t>& cdr) override;
   void DoClose() override;
-  /// One record: opcode, uint64 length, content; the data section's CRC follows every byte.
-  void Record(std::uint8_t op, const std::vector<std::uint8_t>& content);
-  void Bytes(const std::uint8_t* data, std::size_t size);
 
-  std::ofstream out_;
-  std::uint32_t crc_ = 0;
-  std::uint32_t sequence_ = 0;
+  std::unique_ptr<McapFileWriter> file_;
+  std::vector<std::uint16_t> channels_;  ///< by topic id - 1
 };
 
 }  // namespace tacsim::rosbag

@@ -1,0 +1,224 @@
+#include "metrics/run_mcap.h"
+
+#include <cstdio>
+#include <map>
+
+#include "core/rotation.h"
+#include "metrics/contact_truth.h"
+#include "metrics/foxglove_json.h"
+#include "metrics/foxglove_schemas.h"
+#include "rosbag/bag_error.h"
+#include "rosbag/mcap_file_writer.h"
+
+namespace tacsim::metrics {
+namespace {
+using fox::Json;
+
+// topic -> schema, in declaration order
+const std::vector<std::pair<std::string, std::string>>& TopicSchemas() {
+  static const std::vector<std::pair<std::string, std::string>> topics = {
+      {"/tacsim/tf/body", "foxglove.FrameTransform"},
+      {"/tacsim/tf/plate", "foxglove.FrameTransform"},
+      {"/tacsim/tf/wall", "foxglove.FrameTransform"},
+      {"/tacsim/tf/S", "foxglove.FrameTransform"},
+      {"/tacsim/scene", "foxglove.SceneUpdate"},
+      {"/tacsim/log", "tacsim.LogRow"},
+      {"/tacsim/tcp/true", "foxglove.PoseInFrame"},
+      {"/tacsim/tcp/estimate", "foxglove.PoseInFrame"},
+      {"/tacsim/body/true", "foxglove.PoseInFrame"},
+      {"/tacsim/body/estimate", "foxglove.PoseInFrame"},
+      {"/tacsim/path/tcp_true", "foxglove.PosesInFrame"},
+      {"/tacsim/path/tcp_estimate", "foxglove.PosesInFrame"},
+      {"/tacsim/path/body_true", "foxglove.PosesInFrame"},
+      {"/tacsim/path/body_estimate", "foxglove.PosesInFrame"},
+      {"/tacsim/events", "foxglove.Log"},
+      {"/tacsim/faults", "foxglove.Log"},
+  };
+  return topics;
+}
+
+constexpr std::int64_t kNsPerUs = 1000;
+
+Json Transform(std::int64_t t_ns, const std::string& parent, const std::string& child,
+               const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  return {{"timestamp", fox::Time(t_ns)},
+          {"parent_frame_id", parent},
+          {"child_frame_id", child},
+          {"translation", fox::Vec3(p)},
+          {"rotation", fox::Quat(q)}};
+}
+
+Eigen::Quaterniond Yaw(double rad) { return Eigen::Quaterniond(Rz(rad)); }
+
+// the estimator's and the truth's poses in S of one row from t_c on
+struct PosesInS {
+  Json tcp_true, tcp_est, body_true, body_est;
+  bool est_valid = false;
+};
+
+PosesInS PosesOf(const LogRow& row, const WallFrameTruth& truth) {
+  PosesInS p;
+  p.tcp_true = fox::Pose(truth.p_SO, Eigen::Quaterniond::Identity());
+  p.body_true = fox::Pose(truth.p_SB, Yaw(truth.gamma_SB_rad));
+  p.tcp_est = fox::Pose(row.p_SO_est, Eigen::Quaterniond::Identity());
+  p.body_est = fox::Pose(row.p_SB_est, Yaw(row.gamma_SB_est_rad));
+  p.est_valid = row.est_valid;
+  return p;
+}
+
+// foxglove.Log level: run failures are errors, faults and lost contact warnings, the rest info
+int LevelOf(const std::string& type) {
+  if (type == "run_failed") return 4;
+  if (type == "fault_start" || type == "fault_stop" || type == "contact_lost") return 3;
+  return 2;
+}
+
+class RunMcapWriter {
+ public:
+  RunMcapWriter(const RunMcapInput& input, const std::string& path) : in_(input), file_(path, "") {
+    for (const auto& [topic, schema] : TopicSchemas()) {
+      if (schema_ids_.count(schema) == 0) {
+        const std::string text = schema == "tacsim.LogRow" ? NumberRecordSchema(schema, in_.columns)
+                                                           : FoxgloveSchema(schema);
+        schema_ids_[schema] = file_.AddSchema(schema, "jsonschema", text);
+      }
+      channels_[topic] = file_.AddChannel(schema_ids_[schema], topic, "json");
+    }
+  }
+
+  void WriteAll() {
+    const size_t contact = in_.phase.t_contact_us >= 0
+                               ? FirstRowAt(in_.rows, in_.phase.t_contact_us)
+                               : in_.rows.size();
+    std::vector<WallFrameTruth> truth;
+    if (contact < in_.rows.size()) {
+      truth = WallFrameTruthFrom(in_.rows, in_.phase.t_contact_us, in_.scene.ee);
+    }
+    for (size_t i = 0; i < in_.rows.size(); ++i) {
+      const std::int64_t t_ns = in_.rows[i].t_us * kNsPerUs;
+      EventsUpTo(in_.rows[i].t_us);
+      if (i == 0) Put("/tacsim/scene", t_ns, SceneUpdateJson(in_.scene, t_ns));
+      RowMessages(i, t_ns);
+      if (i == contact) ContactFrame(contact, truth, t_ns);
+      if (i >= contact && i - contact < truth.size()) {
+        PhaseMessages(PosesOf(in_.rows[i], truth[i - contact]), t_ns);
+      }
+    }
+    EventsUpTo(INT64_MAX);
+    file_.Close();
+  }
+
+ private:
+  void Put(const std::string& topic, std::int64_t t_ns, const Json& message) {
+    const std::string text = message.dump();
+    file_.Write(channels_.at(topic), t_ns, reinterpret_cast<const std::uint8_t*>(text.data()),
+                text.size());
+  }
+
+  void RowMessages(size_t i, std::int64_t t_ns) {
+    const LogRow& row = in_.rows[i];
+    Put("/tacsim/tf/body", t_ns, Transform(t_ns, "world", "body", row.p_WB, row.q_WB));
+    Put("/tacsim/tf/plate", t_ns,
+        Transform(t_ns, "body", "plate", PivotInBody(in_.scene.ee, row.d_m), Yaw(row.theta_rad)));
+    Put("/tacsim/tf/wall", t_ns,
+        Transform(t_ns, "world", "wall", row.p_W_wall, Yaw(row.yaw_W_wall_rad)));
+    nlohmann::ordered_json record;
+    const std::vector<double>& values = in_.values.at(i);
+    for (size_t c = 0; c < in_.columns.size() && c < values.size(); ++c) {
+      record[in_.columns[c]] = values[c];
+    }
+    const std::string text = record.dump();
+    file_.Write(channels_.at("/tacsim/log"), t_ns,
+                reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  }
+
+  // S at t_c (the frame of the paths) and the whole paths from t_c to the end of the log
+  void ContactFrame(size_t contact, const std::vector<WallFrameTruth>& truth, std::int64_t t_ns) {
+    const TrueWallFrame frame = TrueWallFrameAt(in_.rows[contact], in_.scene.ee);
+    Put("/tacsim/tf/S", t_ns,
+        Transform(t_ns, "world", "S", frame.p_WS, Eigen::Quaterniond(frame.R_WS)));
+    Json tcp_true = Json::array(), tcp_est = Json::array(), body_true = Json::array(),
+         body_est = Json::array();
+    for (size_t k = 0; k < truth.size(); ++k) {
+      const PosesInS p = PosesOf(in_.rows[contact + k], truth[k]);
+      tcp_true.push_back(p.tcp_true);
+      body_true.push_back(p.body_true);
+      if (!p.est_valid) continue;
+      tcp_est.push_back(p.tcp_est);
+      body_est.push_back(p.body_est);
+    }
+    const auto path = [&](const char* topic, Json poses) {
+      Put(topic, t_ns, {{"timestamp", fox::Time(t_ns)}, {"frame_id", "S"}, {"poses", poses}});
+    };
+    path("/tacsim/path/tcp_true", tcp_true);
+    path("/tacsim/path/tcp_estimate", tcp_est);
+    path("/tacsim/path/body_true", body_true);
+    path("/tacsim/path/body_estimate", body_est);
+  }
+
+  void PhaseMessages(const PosesInS& p, std::int64_t t_ns) {
+    const auto pose = [&](const char* topic, const Json& value) {
+      Put(topic, t_ns, {{"timestamp", fox::Time(t_ns)}, {"frame_id", "S"}, {"pose", value}});
+    };
+    pose("/tacsim/tcp/true", p.tcp_true);
+    pose("/tacsim/body/true", p.body_true);
+    if (!p.est_valid) return;
+    pose("/tacsim/tcp/estimate", p.tcp_est);
+    pose("/tacsim/body/estimate", p.body_est);
+  }
+
+  // every event at or before t_us not written yet, in file order; fault windows also on
+  // /tacsim/faults
+  void EventsUpTo(std::int64_t t_us) {
+    for (; next_event_ < in_.events.size() && in_.events[next_event_].t_us <= t_us; ++next_event_) {
+      const EventRecord& e = in_.events[next_event_];
+      const std::int64_t t_ns = e.t_us * kNsPerUs;
+      const std::string text = e.detail.empty() ? e.type : e.type + ": " + e.detail;
+      const bool fault = e.type == "fault_start" || e.type == "fault_stop";
+      Json log = {{"timestamp", fox::Time(t_ns)},
+                  {"level", LevelOf(e.type)},
+                  {"message", text},
+                  {"name", fault ? "tacsim.faults" : "tacsim.mission"},
+                  {"file", "events.csv"},
+                  {"line", next_event_ + 2}};  // after the header line
+      Put("/tacsim/events", t_ns, log);
+      if (!fault) continue;
+      log["message"] =
+          (e.type == "fault_start" ? "fault window opens: " : "fault window closes: ") + e.detail;
+      Put("/tacsim/faults", t_ns, log);
+    }
+  }
+
+  const RunMcapInput& in_;
+  rosbag::McapFileWriter file_;
+  std::map<std::string, std::uint16_t> schema_ids_, channels_;
+  size_t next_event_ = 0;
+};
+
+}  // namespace
+
+const std::vector<std::string>& RunMcapTopics() {
+  static const std::vector<std::string> topics = [] {
+    std::vector<std::string> names;
+    for (const auto& topic : TopicSchemas()) names.push_back(topic.first);
+    return names;
+  }();
+  return topics;
+}
+
+void WriteRunMcap(const RunMcapInput& input, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  try {
+    RunMcapWriter writer(input, temporary);
+    writer.WriteAll();
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw rosbag::BagError(path + ": cannot write (rename failed)");
+  }
+}
+
+}  // namespace tacsim::metrics
