@@ -1,6 +1,5 @@
 #include "app/run_mcap_export.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,21 +19,18 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return fields;
 }
 
-// log.csv's header and numbers (ReadLogCsv has checked the layout already)
+// log.csv's header and data lines (ReadLogCsv has checked the layout already)
 void ReadLogTable(const std::string& path, metrics::RunMcapInput* input) {
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty");
   input->columns = SplitCsv(line);
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> values;
-    for (const std::string& field : SplitCsv(line))
-      values.push_back(std::strtod(field.c_str(), nullptr));
-    input->values.push_back(std::move(values));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty()) input->lines.push_back(line);
   }
-  if (input->values.size() != input->rows.size()) {
-    throw InputError(path + ": " + std::to_string(input->values.size()) + " data lines for " +
+  if (input->lines.size() != input->rows.size()) {
+    throw InputError(path + ": " + std::to_string(input->lines.size()) + " data lines for " +
                      std::to_string(input->rows.size()) + " rows");
   }
 }

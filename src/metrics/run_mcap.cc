@@ -1,5 +1,7 @@
 #include "metrics/run_mcap.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 
@@ -39,29 +41,50 @@ const std::vector<std::pair<std::string, std::string>>& TopicSchemas() {
 
 constexpr std::int64_t kNsPerUs = 1000;
 
-Json Transform(std::int64_t t_ns, const std::string& parent, const std::string& child,
-               const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  return {{"timestamp", fox::Time(t_ns)},
-          {"parent_frame_id", parent},
-          {"child_frame_id", child},
-          {"translation", fox::Vec3(p)},
-          {"rotation", fox::Quat(q)}};
+// foxglove.FrameTransform (frame names are plain identifiers: no escaping needed)
+std::string Transform(std::int64_t t_ns, const char* parent, const char* child,
+                      const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  std::string text = "{\"timestamp\":";
+  fox::AppendTime(&text, t_ns);
+  text += std::string(",\"parent_frame_id\":\"") + parent + "\",\"child_frame_id\":\"" + child +
+          "\",\"translation\":";
+  fox::AppendVec3(&text, p);
+  text += ",\"rotation\":";
+  fox::AppendQuat(&text, q);
+  return text + "}";
+}
+
+// foxglove.PoseInFrame in S
+std::string PoseInSText(std::int64_t t_ns, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  std::string text = "{\"timestamp\":";
+  fox::AppendTime(&text, t_ns);
+  text += ",\"frame_id\":\"S\",\"pose\":{\"position\":";
+  fox::AppendVec3(&text, p);
+  text += ",\"orientation\":";
+  fox::AppendQuat(&text, q);
+  return text + "}}";
 }
 
 Eigen::Quaterniond Yaw(double rad) { return Eigen::Quaterniond(Rz(rad)); }
 
 // the estimator's and the truth's poses in S of one row from t_c on
+struct PoseInS {
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  Json ToJson() const { return fox::Pose(p, q); }
+};
 struct PosesInS {
-  Json tcp_true, tcp_est, body_true, body_est;
+  PoseInS tcp_true, tcp_est, body_true, body_est;
   bool est_valid = false;
 };
 
 PosesInS PosesOf(const LogRow& row, const WallFrameTruth& truth) {
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
   PosesInS p;
-  p.tcp_true = fox::Pose(truth.p_SO, Eigen::Quaterniond::Identity());
-  p.body_true = fox::Pose(truth.p_SB, Yaw(truth.gamma_SB_rad));
-  p.tcp_est = fox::Pose(row.p_SO_est, Eigen::Quaterniond::Identity());
-  p.body_est = fox::Pose(row.p_SB_est, Yaw(row.gamma_SB_est_rad));
+  p.tcp_true = {truth.p_SO, identity};
+  p.body_true = {truth.p_SB, Yaw(truth.gamma_SB_rad)};
+  p.tcp_est = {row.p_SO_est, identity};
+  p.body_est = {row.p_SB_est, Yaw(row.gamma_SB_est_rad)};
   p.est_valid = row.est_valid;
   return p;
 }
@@ -71,6 +94,45 @@ int LevelOf(const std::string& type) {
   if (type == "run_failed") return 4;
   if (type == "fault_start" || type == "fault_stop" || type == "contact_lost") return 3;
   return 2;
+}
+
+// a CSV number as a JSON number: the text itself where it is one (log.csv writes full
+// precision, so the value is the file's), null for nan and inf
+bool IsJsonNumber(const char* p, const char* end) {
+  if (p < end && *p == '-') ++p;
+  if (p == end || !std::isdigit(static_cast<unsigned char>(*p))) return false;
+  if (*p == '0' && p + 1 < end && std::isdigit(static_cast<unsigned char>(p[1]))) return false;
+  while (p < end && std::isdigit(static_cast<unsigned char>(*p))) ++p;
+  if (p < end && *p == '.') {
+    if (++p == end || !std::isdigit(static_cast<unsigned char>(*p))) return false;
+    while (p < end && std::isdigit(static_cast<unsigned char>(*p))) ++p;
+  }
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    if (++p < end && (*p == '+' || *p == '-')) ++p;
+    if (p == end || !std::isdigit(static_cast<unsigned char>(*p))) return false;
+    while (p < end && std::isdigit(static_cast<unsigned char>(*p))) ++p;
+  }
+  return p == end;
+}
+
+// {"column": value, ...} of one log.csv line, spliced from its text (no number is reformatted)
+std::string LogRecordJson(const std::vector<std::string>& columns, const std::string& line) {
+  std::string json = "{";
+  json.reserve(line.size() + 24 * columns.size());
+  size_t start = 0;
+  for (size_t c = 0; c < columns.size(); ++c) {
+    const size_t comma = std::min(line.find(',', start), line.size());
+    if (c > 0) json += ',';
+    json += '"' + columns[c] + "\":";
+    const char* field = line.data() + start;
+    if (start < line.size() && IsJsonNumber(field, line.data() + comma)) {
+      json.append(field, comma - start);
+    } else {
+      json += "null";
+    }
+    start = comma + 1;
+  }
+  return json + "}";
 }
 
 class RunMcapWriter {
@@ -110,42 +172,38 @@ class RunMcapWriter {
 
  private:
   void Put(const std::string& topic, std::int64_t t_ns, const Json& message) {
-    const std::string text = message.dump();
+    PutText(topic, t_ns, message.dump());
+  }
+  void PutText(const std::string& topic, std::int64_t t_ns, const std::string& text) {
     file_.Write(channels_.at(topic), t_ns, reinterpret_cast<const std::uint8_t*>(text.data()),
                 text.size());
   }
 
   void RowMessages(size_t i, std::int64_t t_ns) {
     const LogRow& row = in_.rows[i];
-    Put("/tacsim/tf/body", t_ns, Transform(t_ns, "world", "body", row.p_WB, row.q_WB));
-    Put("/tacsim/tf/plate", t_ns,
+    PutText("/tacsim/tf/body", t_ns, Transform(t_ns, "world", "body", row.p_WB, row.q_WB));
+    PutText(
+        "/tacsim/tf/plate", t_ns,
         Transform(t_ns, "body", "plate", PivotInBody(in_.scene.ee, row.d_m), Yaw(row.theta_rad)));
-    Put("/tacsim/tf/wall", t_ns,
-        Transform(t_ns, "world", "wall", row.p_W_wall, Yaw(row.yaw_W_wall_rad)));
-    nlohmann::ordered_json record;
-    const std::vector<double>& values = in_.values.at(i);
-    for (size_t c = 0; c < in_.columns.size() && c < values.size(); ++c) {
-      record[in_.columns[c]] = values[c];
-    }
-    const std::string text = record.dump();
-    file_.Write(channels_.at("/tacsim/log"), t_ns,
-                reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+    PutText("/tacsim/tf/wall", t_ns,
+            Transform(t_ns, "world", "wall", row.p_W_wall, Yaw(row.yaw_W_wall_rad)));
+    PutText("/tacsim/log", t_ns, LogRecordJson(in_.columns, in_.lines.at(i)));
   }
 
   // S at t_c (the frame of the paths) and the whole paths from t_c to the end of the log
   void ContactFrame(size_t contact, const std::vector<WallFrameTruth>& truth, std::int64_t t_ns) {
     const TrueWallFrame frame = TrueWallFrameAt(in_.rows[contact], in_.scene.ee);
-    Put("/tacsim/tf/S", t_ns,
-        Transform(t_ns, "world", "S", frame.p_WS, Eigen::Quaterniond(frame.R_WS)));
+    PutText("/tacsim/tf/S", t_ns,
+            Transform(t_ns, "world", "S", frame.p_WS, Eigen::Quaterniond(frame.R_WS)));
     Json tcp_true = Json::array(), tcp_est = Json::array(), body_true = Json::array(),
          body_est = Json::array();
     for (size_t k = 0; k < truth.size(); ++k) {
       const PosesInS p = PosesOf(in_.rows[contact + k], truth[k]);
-      tcp_true.push_back(p.tcp_true);
-      body_true.push_back(p.body_true);
+      tcp_true.push_back(p.tcp_true.ToJson());
+      body_true.push_back(p.body_true.ToJson());
       if (!p.est_valid) continue;
-      tcp_est.push_back(p.tcp_est);
-      body_est.push_back(p.body_est);
+      tcp_est.push_back(p.tcp_est.ToJson());
+      body_est.push_back(p.body_est.ToJson());
     }
     const auto path = [&](const char* topic, Json poses) {
       Put(topic, t_ns, {{"timestamp", fox::Time(t_ns)}, {"frame_id", "S"}, {"poses", poses}});
@@ -157,8 +215,8 @@ class RunMcapWriter {
   }
 
   void PhaseMessages(const PosesInS& p, std::int64_t t_ns) {
-    const auto pose = [&](const char* topic, const Json& value) {
-      Put(topic, t_ns, {{"timestamp", fox::Time(t_ns)}, {"frame_id", "S"}, {"pose", value}});
+    const auto pose = [&](const char* topic, const PoseInS& value) {
+      PutText(topic, t_ns, PoseInSText(t_ns, value.p, value.q));
     };
     pose("/tacsim/tcp/true", p.tcp_true);
     pose("/tacsim/body/true", p.body_true);

@@ -17,11 +17,11 @@
 namespace tacsim::metrics {
 
 struct RunMcapInput {
-  std::vector<LogRow> rows;                 ///< log.csv
-  std::vector<std::string> columns;         ///< log.csv's header
-  std::vector<std::vector<double>> values;  ///< log.csv's numbers, one vector per row
-  std::vector<EventRecord> events;          ///< events.csv (may be empty)
-  PhaseTimes phase;                         ///< t_c: where S and the paths start
+  std::vector<LogRow> rows;          ///< log.csv
+  std::vector<std::string> columns;  ///< log.csv's header
+  std::vector<std::string> lines;    ///< log.csv's data lines, one per row (its numbers' text)
+  std::vector<EventRecord> events;   ///< events.csv (may be empty)
+  PhaseTimes phase;                  ///< t_c: where S and the paths start
   RunSceneGeometry scene;
 };
 
