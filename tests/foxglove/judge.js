@@ -8,7 +8,8 @@
 // one number per log.csv column); every message parses as JSON and has its schema's required
 // fields; the topic counts equal log.csv's rows, events.csv's events and fault windows; the
 // summary's statistics equal the messages read. The bag: every schema is a non-empty ros2msg
-// definition that @foxglove/rosmsg parses, and every message decodes with it.
+// definition that @foxglove/rosmsg parses, and every message decodes with it. The X19 tip carried
+// through the plate and body frames is the log's true_p_WO.
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -63,6 +64,14 @@ function requiredFieldsPresent(schema, value, where) {
     }
     if (sub.type === "number") check(typeof value[key] === "number", where + "." + key + ": not a number");
   }
+}
+
+// a FrameTransform applied to a point of its child frame: R(q) p + t
+function apply(transform, p) {
+  const { x, y, z, w } = transform.rotation, t = transform.translation;
+  const tx = 2 * (y * p.z - z * p.y), ty = 2 * (z * p.x - x * p.z), tz = 2 * (x * p.y - y * p.x);
+  return { x: p.x + w * tx + (y * tz - z * ty) + t.x, y: p.y + w * ty + (z * tx - x * tz) + t.y,
+           z: p.z + w * tz + (x * ty - y * tx) + t.z };
 }
 
 function csvRows(file) {
@@ -173,6 +182,23 @@ function judgeRunMcap(runDir, file) {
   check(ee && ee.spheres.length === 2 && ee.frame_id === "plate", "two trackballs in frame plate");
   const vehicle = scene.find((e) => e.id === "vehicle");
   check(vehicle && vehicle.cylinders.length >= 4, "four rotor disks");
+  // the X19 ball's tip (its sphere's lowest point along y_E) carried through /tacsim/tf/plate and
+  // /tacsim/tf/body is the simulated tip true_p_WO of the same row
+  if (ee && ee.spheres.length === 2) {
+    const ball = ee.spheres[0];
+    const tip = { x: ball.pose.position.x, y: ball.pose.position.y - ball.size.y / 2,
+                  z: ball.pose.position.z };
+    const bodies = decoded.get("/tacsim/tf/body"), plates = decoded.get("/tacsim/tf/plate");
+    let worst = 0;
+    for (let i = 0; i < rows; i++) {
+      const inBody = apply(plates[i].value, tip), inWorld = apply(bodies[i].value, inBody);
+      const row = logged[i].value;
+      worst = Math.max(worst, Math.hypot(inWorld.x - row.true_p_WO_x, inWorld.y - row.true_p_WO_y,
+                                         inWorld.z - row.true_p_WO_z));
+    }
+    check(worst < 1e-9, "the X19 tip through the frames is " + worst + " m from true_p_WO");
+    console.log("X19 tip through the frames vs true_p_WO: " + worst.toExponential(2) + " m");
+  }
   check(statistics !== null, "no Statistics record in the summary");
   if (statistics) {
     check(Number(statistics.messageCount) === messages, "Statistics.messageCount " +
