@@ -18,6 +18,7 @@ tacsim_add_test(NAME metrics_unit_tests
     log_csv_test.cc
     slip_scoring_test.cc
     tum_test.cc
+    run_mcap_test.cc
   LIBS tacsim_metrics
   LABELS unit)
 
