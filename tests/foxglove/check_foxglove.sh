@@ -5,7 +5,7 @@
 # or the npm registry cannot be had.
 set -euo pipefail
 tacsim=$1 repo=$2 prefix=$3 out=$4
-packages=(@mcap/core@2 @foxglove/schemas@1 @foxglove/rosmsg@5 @foxglove/rosmsg2-serialization@3)
+packages=(@mcap/core@2 @foxglove/schemas@2 @foxglove/rosmsg@5 @foxglove/rosmsg2-serialization@3)
 
 for tool in node npm; do
   if ! command -v "$tool" > /dev/null; then
@@ -13,12 +13,14 @@ for tool in node npm; do
     exit 77
   fi
 done
-if [[ ! -f "$prefix/node_modules/@foxglove/rosmsg2-serialization/package.json" ]]; then
+# installed once per build tree; again when the list above changes
+if [[ "$(cat "$prefix/installed.txt" 2>/dev/null)" != "${packages[*]}" ]]; then
   mkdir -p "$prefix"
   if ! npm install --prefix "$prefix" --no-audit --no-fund --loglevel=error "${packages[@]}"; then
     echo "SKIP: npm could not install ${packages[*]} from $(npm config get registry)"
     exit 77
   fi
+  echo "${packages[*]}" > "$prefix/installed.txt"
 fi
 export NODE_PATH="$prefix/node_modules"
 
