@@ -1,4 +1,5 @@
-# The approach over the declared envelope's wall friction (0.1 steps) and wall yaw (1 deg steps),
+# The approach over the declared envelope's wall friction (its ends and three values between,
+# denser where the balls come close to sliding) and wall yaw (1 deg steps),
 # 2 trials a point with the take-off heading jittered by +-20 deg: a 0.2 m circle at 0.1 m/s
 # (quick_line's mission otherwise), the companion of approach_stiffness_yaw.yaml
 # (docs/results/envelope.md, "Approach turn map").
@@ -14,5 +15,5 @@ set:
   duration_s: 90
 metric: coverage_pct
 axes:
-  wall.friction: {from: 0.2, to: 1.5, steps: 14}
+  wall.friction: [0.2, 0.3, 0.5, 0.8, 1.5]
   wall.yaw_deg: {from: -25, to: 25, steps: 51}

@@ -29,3 +29,9 @@ tacsim_add_test(NAME flight_stack_integration_tests
   LIBS tacsim_sim tacsim_scenario
   LABELS integration
   TIMEOUT 300)
+# the approach turn on a wall where the first touch pushes the body the wrong way
+tacsim_add_test(NAME approach_turn_integration_tests
+  SOURCES approach_turn_test.cc
+  LIBS tacsim_sim tacsim_scenario
+  LABELS integration
+  TIMEOUT 300)
