@@ -10,7 +10,7 @@ set_tests_properties(soak.envelope_draws_complete PROPERTIES LABELS soak TIMEOUT
   RUN_SERIAL TRUE)
 # The approach over spring stiffness x wall yaw (the coarse version of
 # scenarios/sweeps/approach_stiffness_yaw.yaml): every point completes, no approach turn flies a
-# rotor into the wall. About 40 s on 2 cores.
+# rotor into the wall. About 20 s on 2 cores.
 add_test(NAME soak.approach_map_completes
   COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/approach_map && $<TARGET_FILE:tacsim> sweep ${CMAKE_CURRENT_SOURCE_DIR}/approach_map_coarse.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/approach_map -j 2 --quiet --no-plots && python3 ${CMAKE_CURRENT_SOURCE_DIR}/every_point_completes.py ${CMAKE_CURRENT_BINARY_DIR}/approach_map")
 set_tests_properties(soak.approach_map_completes PROPERTIES LABELS soak TIMEOUT 600
