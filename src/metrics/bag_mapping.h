@@ -34,6 +34,9 @@ struct BagMapping {
   std::string trackball_topic = "/trackballX19/position";
   bool trackball_in_counts = false;  ///< point.x/y are counts, else metres (counts * pi D / N)
   std::string trackball_axes = "x=+Y,z=+X";  ///< mouse axes -> O axes, as --tb-map
+  /// optional: the second (X13) trackball, same type, units and axes; empty = none. Without its
+  /// topic in the bag (or before its first message) the X13 counts are 0.
+  std::string trackball_x13_topic = "/trackballX13/position";
 
   /// sensor_msgs/JointState: the linear joint d and the revolute joint theta
   std::string joints_topic = "/joint_state";
@@ -60,8 +63,8 @@ struct BagMapping {
 
 /// The role names as the mapping file and the error messages use them.
 inline const std::vector<std::string>& BagRoleNames() {
-  static const std::vector<std::string> names = {"trackball", "joints",    "ee_imu",
-                                                 "body_pose", "wall_pose", "in_contact"};
+  static const std::vector<std::string> names = {
+      "trackball", "trackball_x13", "joints", "ee_imu", "body_pose", "wall_pose", "in_contact"};
   return names;
 }
 

@@ -30,7 +30,8 @@ struct Pose {
 // every stream of the flight, each in time order after Sort()
 struct Streams {
   std::vector<Stamped<std::array<std::int64_t, 2>>> trackball;
-  std::vector<Stamped<std::array<double, 2>>> joints;  // d [m], theta_code [rad]
+  std::vector<Stamped<std::array<std::int64_t, 2>>> trackball_x13;  // optional
+  std::vector<Stamped<std::array<double, 2>>> joints;               // d [m], theta_code [rad]
   std::vector<Stamped<Eigen::Quaterniond>> imu;
   std::vector<Stamped<Pose>> body, wall;
   std::vector<Stamped<bool>> contact;
@@ -81,12 +82,13 @@ std::int64_t CountsOf(double value, double m_per_count, const rosbag::BagMessage
   return std::llround(counts);
 }
 
+// a trackball message (either ball: same units) into `stream`
 void AddTrackball(const rosbag::BagMessage& m, const BagMapping& map, double m_per_count,
-                  Streams* s) {
+                  std::vector<Stamped<std::array<std::int64_t, 2>>>* stream) {
   const msg::PointStamped p = msg::DecodePointStamped(m);
   const double scale = map.trackball_in_counts ? 1.0 : m_per_count;
-  s->trackball.push_back({StampOf(m, p.header, map.stamp),
-                          {CountsOf(p.point.x, scale, m), CountsOf(p.point.y, scale, m)}});
+  stream->push_back({StampOf(m, p.header, map.stamp),
+                     {CountsOf(p.point.x, scale, m), CountsOf(p.point.y, scale, m)}});
 }
 
 void AddJoints(const rosbag::BagMessage& m, const BagMapping& map, Streams* s) {
@@ -120,7 +122,9 @@ void AddMessage(const rosbag::BagMessage& m, const BagMapping& map, double m_per
   const std::string& topic = m.topic->name;
   std::int64_t t_ns = 0;
   if (topic == map.trackball_topic) {
-    AddTrackball(m, map, m_per_count, s);
+    AddTrackball(m, map, m_per_count, &s->trackball);
+  } else if (!map.trackball_x13_topic.empty() && topic == map.trackball_x13_topic) {
+    AddTrackball(m, map, m_per_count, &s->trackball_x13);
   } else if (topic == map.joints_topic) {
     AddJoints(m, map, s);
   } else if (topic == map.imu_topic) {
@@ -188,6 +192,7 @@ std::int64_t Micros(std::int64_t t_ns, const rosbag::Bag& bag) {
 // one sample per trackball message from the latest sample of each stream at its time
 FlightBag AssembleFlight(const rosbag::Bag& bag, Streams s, const FlightCsvOptions& options) {
   SortByTime(&s.trackball);
+  SortByTime(&s.trackball_x13);
   SortByTime(&s.joints);
   SortByTime(&s.imu);
   SortByTime(&s.body);
@@ -196,7 +201,7 @@ FlightBag AssembleFlight(const rosbag::Bag& bag, Streams s, const FlightCsvOptio
   FlightBag flight;
   flight.storage_id = bag.StorageId();
   const bool has_contact = !s.contact.empty();
-  std::size_t joint = 0, imu = 0, body = 0, wall = 0, contact = 0;
+  std::size_t joint = 0, imu = 0, body = 0, wall = 0, contact = 0, x13 = 0;
   std::vector<FlightSample> samples;
   for (const auto& tb : s.trackball) {
     // every stream advances to the trackball's time, so no short-circuit here
@@ -206,6 +211,7 @@ FlightBag AssembleFlight(const rosbag::Bag& bag, Streams s, const FlightCsvOptio
     const bool have_wall = Latest(s.wall, tb.t_ns, &wall);
     const bool ready = have_joint && have_imu && have_body && have_wall;
     const bool contact_known = Latest(s.contact, tb.t_ns, &contact);
+    const bool have_x13 = Latest(s.trackball_x13, tb.t_ns, &x13);
     if (!ready) {
       ++flight.rows_skipped;
       continue;
@@ -214,6 +220,10 @@ FlightBag AssembleFlight(const rosbag::Bag& bag, Streams s, const FlightCsvOptio
     sample.t_us = Micros(tb.t_ns, bag);
     sample.mouse_counts[0] = tb.value[0];
     sample.mouse_counts[1] = tb.value[1];
+    if (have_x13) {
+      sample.mouse2_counts[0] = s.trackball_x13[x13 - 1].value[0];
+      sample.mouse2_counts[1] = s.trackball_x13[x13 - 1].value[1];
+    }
     sample.joint_t_us = Micros(s.joints[joint - 1].t_ns, bag);
     sample.joint_d_m = s.joints[joint - 1].value[0];
     sample.joint_theta_code_rad = s.joints[joint - 1].value[1];

@@ -1,6 +1,8 @@
 #include "metrics/flight_bag_export.h"
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/rotation.h"
 #include "rosbag/bag_writer.h"
@@ -26,18 +28,25 @@ msg::PoseStamped PoseAt(std::int64_t t_us, const Eigen::Vector3d& p, const Eigen
   return m;
 }
 
+// a trackball message: the driver's cumulative mouse axes, from the O axes back through the
+// axis map, in metres
+std::vector<std::uint8_t> TrackballMessage(std::int64_t t_us, std::int64_t counts_x,
+                                           std::int64_t counts_z, const FlightCsvOptions& options,
+                                           const char* frame) {
+  const TrackballAxisMap& map = options.axis_map;
+  std::int64_t mouse[2] = {0, 0};
+  mouse[map.x_source] = map.x_sign * counts_x;
+  mouse[map.z_source] = map.z_sign * counts_z;
+  msg::PointStamped tb;
+  tb.header = HeaderAt(t_us, frame);
+  tb.point = msg::Vector3{static_cast<double>(mouse[0]) * options.trackball_m_per_count,
+                          static_cast<double>(mouse[1]) * options.trackball_m_per_count, 0.0};
+  return msg::EncodePointStamped(tb);
+}
+
 void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions& options,
               rosbag::BagWriter* bag) {
   const std::int64_t now_ns = row.t_us * 1000;
-  // the driver's cumulative mouse axes, from the O axes back through the axis map
-  const TrackballAxisMap& map = options.axis_map;
-  std::int64_t mouse[2] = {0, 0};
-  mouse[map.x_source] = map.x_sign * row.tb_counts_x;
-  mouse[map.z_source] = map.z_sign * row.tb_counts_z;
-  msg::PointStamped tb;
-  tb.header = HeaderAt(row.tb_t_us, "trackball");
-  tb.point = msg::Vector3{static_cast<double>(mouse[0]) * options.trackball_m_per_count,
-                          static_cast<double>(mouse[1]) * options.trackball_m_per_count, 0.0};
   if (previous == nullptr || previous->joint_t_us != row.joint_t_us) {
     msg::JointState js;
     js.header = HeaderAt(row.joint_t_us, "");
@@ -64,8 +73,12 @@ void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions&
   bag->Write("/wall_pose", now_ns,
              msg::EncodePoseStamped(PoseAt(row.tb_t_us, row.mocap_p_W_wall, wall)));
   bag->Write("/planner/in_contact", now_ns, msg::EncodeBool(msg::Bool{row.in_contact}));
-  // last: the trackball message makes the onboard node pair the latest of the others
-  bag->Write("/trackballX19/position", now_ns, msg::EncodePointStamped(tb));
+  bag->Write(
+      "/trackballX13/position", now_ns,
+      TrackballMessage(row.tb_t_us, row.tb2_counts_x, row.tb2_counts_z, options, "trackball_x13"));
+  // last: the X19 trackball message makes the onboard node pair the latest of the others
+  bag->Write("/trackballX19/position", now_ns,
+             TrackballMessage(row.tb_t_us, row.tb_counts_x, row.tb_counts_z, options, "trackball"));
 }
 
 // the simulation's truth of a row, on the topics of its own
@@ -94,6 +107,7 @@ void WriteFlightBag(const std::vector<LogRow>& rows, const std::string& dir,
   const std::unique_ptr<rosbag::BagWriter> writer = rosbag::MakeBagWriter(dir, storage);
   rosbag::BagWriter& bag = *writer;
   bag.AddTopic("/trackballX19/position", msg::kPointStampedType);
+  bag.AddTopic("/trackballX13/position", msg::kPointStampedType);
   bag.AddTopic("/joint_state", msg::kJointStateType);
   bag.AddTopic("/imu/data", msg::kImuType);
   bag.AddTopic("/mocap_pose", msg::kPoseStampedType);

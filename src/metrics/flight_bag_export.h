@@ -13,7 +13,8 @@ namespace tacsim::metrics {
 
 /// Writes `rows` into the new bag folder `dir` (`storage` sqlite3 or mcap, with metadata.yaml):
 /// /trackballX19/position (cumulative mouse metres: O axes back through options.axis_map, counts
-/// times options.trackball_m_per_count), /joint_state ([d, theta_code = -theta], names linear and
+/// times options.trackball_m_per_count; /trackballX13/position the same of the second ball, just
+/// before it), /joint_state ([d, theta_code = -theta], names linear and
 /// revolute) at each joint sample's time, /imu/data (the EE attitude as Rx(theta) Ry(phi), whose
 /// gravity angles are phi and theta) at each IMU sample's time, /mocap_pose and /wall_pose
 /// stamped as the row's trackball sample, and /planner/in_contact (std_msgs/Bool) at each row.

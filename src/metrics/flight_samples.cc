@@ -20,6 +20,8 @@ LogRow FlightSampleToLogRow(const FlightSample& s, const FlightCsvOptions& optio
   row.tb_t_us = row.t_us;
   row.tb_counts_x = map.x_sign * s.mouse_counts[map.x_source];
   row.tb_counts_z = map.z_sign * s.mouse_counts[map.z_source];
+  row.tb2_counts_x = map.x_sign * s.mouse2_counts[map.x_source];
+  row.tb2_counts_z = map.z_sign * s.mouse2_counts[map.z_source];
   // joints: d as published; theta from the authors' sign (theta_code = -theta_paper)
   row.joint_t_us = s.joint_t_us;
   row.joint_d_m = s.joint_d_m;

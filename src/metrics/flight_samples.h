@@ -19,6 +19,8 @@ struct FlightSample {
   std::int64_t t_us = 0;  ///< stamp of the trackball message
   /// the driver's cumulative mouse axes X and Y in counts (since its reset)
   std::int64_t mouse_counts[2] = {0, 0};
+  /// the same of the second (X13) trackball, paired with this sample (0 when not recorded)
+  std::int64_t mouse2_counts[2] = {0, 0};
   std::int64_t joint_t_us = 0;
   double joint_d_m = 0.0;             ///< linear joint, <= 0 in compression
   double joint_theta_code_rad = 0.0;  ///< revolute joint in the authors' sign (-theta_paper)

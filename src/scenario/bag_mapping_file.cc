@@ -19,15 +19,15 @@ using metrics::BagMapping;
 using metrics::BagPoseRole;
 using metrics::QuaternionOrder;
 
-const std::vector<std::string> kTopKeys = {"stamp",     "trackball", "joints",    "ee_imu",
-                                           "body_pose", "wall_pose", "in_contact"};
+const std::vector<std::string> kTopKeys = {"stamp",  "trackball", "trackball_x13", "joints",
+                                           "ee_imu", "body_pose", "wall_pose",     "in_contact"};
 const std::vector<std::string> kTrackballKeys = {"topic", "units", "axes"};
 const std::vector<std::string> kJointKeys = {"topic",          "linear",         "revolute",
                                              "linear_units",   "revolute_units", "revolute_sign",
                                              "linear_positive"};
 const std::vector<std::string> kImuKeys = {"topic", "quaternion_order"};
 const std::vector<std::string> kPoseKeys = {"topic", "quaternion_order", "position_units"};
-const std::vector<std::string> kContactKeys = {"topic"};
+const std::vector<std::string> kContactKeys = {"topic"};  // also trackball_x13
 
 // collects the problems of one mapping file, each at its node's position
 class MappingReader : YamlFileReader {
@@ -47,6 +47,9 @@ class MappingReader : YamlFileReader {
       map.stamp = s == "receive" ? metrics::BagStamp::kReceive : metrics::BagStamp::kHeader;
     }
     if (const YAML::Node n = Section(root, "trackball", kTrackballKeys)) ReadTrackball(n, &map);
+    if (const YAML::Node n = Section(root, "trackball_x13", kContactKeys)) {
+      Topic(n, "trackball_x13", &map.trackball_x13_topic, /*may_be_empty=*/true);
+    }
     if (const YAML::Node n = Section(root, "joints", kJointKeys)) ReadJoints(n, &map);
     if (const YAML::Node n = Section(root, "ee_imu", kImuKeys)) {
       Topic(n, "ee_imu", &map.imu_topic);

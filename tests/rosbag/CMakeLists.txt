@@ -11,3 +11,12 @@ add_test(NAME rosbag.bag_info_cli
           -DDATA=${PROJECT_SOURCE_DIR}/tests/data/rosbag2 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bag_info.cmake)
 set_tests_properties(rosbag.bag_info_cli PROPERTIES LABELS integration TIMEOUT 120)
+
+# round trips of simulated runs (the five paper sets, a slip fault, a dual-ball run): run -> bag
+# (sqlite3 and MCAP, `tacsim export`) -> `tacsim replay` reproduces the run's estimate -> log.csv
+# -> `tacsim replay --check-identical` (check_round_trips.py)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME rosbag.round_trips
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_round_trips.py
+          $<TARGET_FILE:tacsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/round_trips)
+set_tests_properties(rosbag.round_trips PROPERTIES LABELS integration TIMEOUT 300)

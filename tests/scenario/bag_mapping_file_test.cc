@@ -23,6 +23,7 @@ std::string ErrorOf(const std::string& yaml) {
 TEST(BagMappingFileTest, AnEmptyFileIsTheAuthorsLayout) {
   const metrics::BagMapping m = LoadBagMappingString("", "map.yaml");
   EXPECT_EQ(m.trackball_topic, "/trackballX19/position");
+  EXPECT_EQ(m.trackball_x13_topic, "/trackballX13/position");
   EXPECT_EQ(m.joints_topic, "/joint_state");
   EXPECT_EQ(m.imu_topic, "/imu/data");
   EXPECT_EQ(m.body.topic, "/mocap_pose");
@@ -41,7 +42,8 @@ TEST(BagMappingFileTest, EveryKeySetsItsField) {
       "ee_imu: {topic: /ee/imu, quaternion_order: wxyz}\n"
       "body_pose: {topic: /vrpn/uav, position_units: mm}\n"
       "wall_pose: {topic: /vrpn/wall, quaternion_order: wxyz}\n"
-      "in_contact: {topic: null}\n",
+      "in_contact: {topic: null}\n"
+      "trackball_x13: {topic: /tb2/pos}\n",
       "map.yaml");
   EXPECT_EQ(m.source, "map.yaml");
   EXPECT_EQ(m.stamp, metrics::BagStamp::kReceive);
@@ -62,6 +64,10 @@ TEST(BagMappingFileTest, EveryKeySetsItsField) {
   EXPECT_DOUBLE_EQ(m.body.position_scale, 1e-3);
   EXPECT_EQ(m.wall.quaternion_order, metrics::QuaternionOrder::kWxyz);
   EXPECT_EQ(m.in_contact_topic, "") << "no contact topic: --t-contact gives it";
+  EXPECT_EQ(m.trackball_x13_topic, "/tb2/pos");
+  EXPECT_EQ(LoadBagMappingString("trackball_x13: {topic: null}\n", "map.yaml").trackball_x13_topic,
+            "")
+      << "no X13 trackball";
 }
 
 TEST(BagMappingFileTest, BadKeysAndValuesNameFileLineColumnAndKey) {
