@@ -24,4 +24,9 @@ tacsim_add_fuzzer(fuzz_mcap tacsim_rosbag)
 # seeds: fuzz/corpus/cdr (first byte: the type)
 tacsim_add_fuzzer(fuzz_cdr tacsim_rosbag)
 
-add_custom_target(fuzzers DEPENDS fuzz_scenario fuzz_log_csv fuzz_mcap fuzz_cdr)
+# rosbag2 sqlite3 files (written to a temporary .db3) -> topics, messages and their payloads
+# decoded as their types: only BagError may come out
+# seeds: tests/data/rosbag2/sqlite3 (ROS 2's own bags)
+tacsim_add_fuzzer(fuzz_sqlite tacsim_rosbag)
+
+add_custom_target(fuzzers DEPENDS fuzz_scenario fuzz_log_csv fuzz_mcap fuzz_cdr fuzz_sqlite)

@@ -43,6 +43,8 @@ int ExportBag(const ExportOptions& options) {
     const estimator::EstimatorParams& est = scenario.estimator;
     flight.trackball_m_per_count =
         3.14159265358979323846 * est.ball_diameter_m / est.counts_per_rev;
+    flight.trackball_x13_m_per_count =
+        3.14159265358979323846 * est.second_ball_diameter_m / est.second_counts_per_rev;
     flight.geometry = est.geometry;
     const std::string log = (fs::path(options.run_dir) / "log.csv").string();
     try {

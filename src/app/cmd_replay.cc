@@ -136,6 +136,8 @@ metrics::FlightCsvOptions FlightOptions(const ReplayOptions& options, const Scen
   const estimator::EstimatorParams& est = scenario.estimator;
   metrics::FlightCsvOptions flight;
   flight.trackball_m_per_count = 3.14159265358979323846 * est.ball_diameter_m / est.counts_per_rev;
+  flight.trackball_x13_m_per_count =
+      3.14159265358979323846 * est.second_ball_diameter_m / est.second_counts_per_rev;
   flight.t_contact_s = options.t_contact_s;
   flight.t_end_s = options.t_end_s;
   flight.wall_yaw_offset_deg = options.wall_yaw_offset_deg;

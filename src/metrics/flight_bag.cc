@@ -117,14 +117,14 @@ Pose PoseOf(const rosbag::BagMessage& m, const BagPoseRole& role, BagStamp stamp
 }
 
 // one message of a mapped topic into its stream (others are ignored)
-void AddMessage(const rosbag::BagMessage& m, const BagMapping& map, double m_per_count,
+void AddMessage(const rosbag::BagMessage& m, const BagMapping& map, const FlightCsvOptions& options,
                 Streams* s) {
   const std::string& topic = m.topic->name;
   std::int64_t t_ns = 0;
   if (topic == map.trackball_topic) {
-    AddTrackball(m, map, m_per_count, &s->trackball);
+    AddTrackball(m, map, options.trackball_m_per_count, &s->trackball);
   } else if (!map.trackball_x13_topic.empty() && topic == map.trackball_x13_topic) {
-    AddTrackball(m, map, m_per_count, &s->trackball_x13);
+    AddTrackball(m, map, options.trackball_x13_m_per_count, &s->trackball_x13);
   } else if (topic == map.joints_topic) {
     AddJoints(m, map, s);
   } else if (topic == map.imu_topic) {
@@ -275,7 +275,7 @@ FlightBag ReadFlightBag(const std::string& path, const BagMapping& mapping,
   rosbag::Bag bag = rosbag::Bag::Open(path);
   Streams s;
   bag.ForEachMessage([&](const rosbag::BagMessage& m) {
-    AddMessage(m, mapping, options.trackball_m_per_count, &s);
+    AddMessage(m, mapping, options, &s);
     return true;
   });
   RequireRole(bag, "trackball", mapping.trackball_topic, msg::kPointStampedType,

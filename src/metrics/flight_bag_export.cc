@@ -32,15 +32,15 @@ msg::PoseStamped PoseAt(std::int64_t t_us, const Eigen::Vector3d& p, const Eigen
 // axis map, in metres
 std::vector<std::uint8_t> TrackballMessage(std::int64_t t_us, std::int64_t counts_x,
                                            std::int64_t counts_z, const FlightCsvOptions& options,
-                                           const char* frame) {
+                                           double m_per_count, const char* frame) {
   const TrackballAxisMap& map = options.axis_map;
   std::int64_t mouse[2] = {0, 0};
   mouse[map.x_source] = map.x_sign * counts_x;
   mouse[map.z_source] = map.z_sign * counts_z;
   msg::PointStamped tb;
   tb.header = HeaderAt(t_us, frame);
-  tb.point = msg::Vector3{static_cast<double>(mouse[0]) * options.trackball_m_per_count,
-                          static_cast<double>(mouse[1]) * options.trackball_m_per_count, 0.0};
+  tb.point = msg::Vector3{static_cast<double>(mouse[0]) * m_per_count,
+                          static_cast<double>(mouse[1]) * m_per_count, 0.0};
   return msg::EncodePointStamped(tb);
 }
 
@@ -73,12 +73,13 @@ void WriteRow(const LogRow& row, const LogRow* previous, const FlightCsvOptions&
   bag->Write("/wall_pose", now_ns,
              msg::EncodePoseStamped(PoseAt(row.tb_t_us, row.mocap_p_W_wall, wall)));
   bag->Write("/planner/in_contact", now_ns, msg::EncodeBool(msg::Bool{row.in_contact}));
-  bag->Write(
-      "/trackballX13/position", now_ns,
-      TrackballMessage(row.tb_t_us, row.tb2_counts_x, row.tb2_counts_z, options, "trackball_x13"));
+  bag->Write("/trackballX13/position", now_ns,
+             TrackballMessage(row.tb_t_us, row.tb2_counts_x, row.tb2_counts_z, options,
+                              options.trackball_x13_m_per_count, "trackball_x13"));
   // last: the X19 trackball message makes the onboard node pair the latest of the others
   bag->Write("/trackballX19/position", now_ns,
-             TrackballMessage(row.tb_t_us, row.tb_counts_x, row.tb_counts_z, options, "trackball"));
+             TrackballMessage(row.tb_t_us, row.tb_counts_x, row.tb_counts_z, options,
+                              options.trackball_m_per_count, "trackball"));
 }
 
 // the simulation's truth of a row, on the topics of its own

@@ -29,6 +29,8 @@ TrackballAxisMap ParseTrackballAxisMap(const std::string& text);
 struct FlightCsvOptions {
   /// metres per count of the driver's cumulative position (pi * D / N, the driver's own scale)
   double trackball_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;
+  /// the same of the second (X13) trackball's driver
+  double trackball_x13_m_per_count = 3.14159265358979323846 * 0.013 / 300.0;
   TrackballAxisMap axis_map;
   /// contact window when the file has no in_contact column [s]; -1 = none
   double t_contact_s = -1.0;

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # check_foxglove.sh TACSIM REPO NPM_PREFIX OUT: runs a fault scenario through `tacsim batch
 # --mcap` and `tacsim run` with and without --mcap, exports the run as MCAP (for Foxglove and as
-# a rosbag) and lets judge.js (Foxglove's libraries) read them. Exit 77 (skipped) when node, npm
-# or the npm registry cannot be had.
+# a rosbag) and lets judge.js (Foxglove's libraries) read them; then write_bag.js writes bags of
+# the fault run and a dual-ball run with Foxglove's libraries, and `tacsim replay` of them must
+# reproduce the runs' estimates. Exit 77 (skipped) when node, npm or the npm registry cannot be
+# had.
 set -euo pipefail
 tacsim=$1 repo=$2 prefix=$3 out=$4
 packages=(@mcap/core@2 @foxglove/schemas@2 @foxglove/rosmsg@5 @foxglove/rosmsg2-serialization@3)
@@ -46,3 +48,25 @@ cmp "$out/plain.mcap" "$out/with/run.mcap" || { echo "FAIL: export --mcap != run
 echo "seed ${seed:-?}: judging $run/run.mcap and $out/with/run.mcap"
 node "$repo/tests/foxglove/judge.js" "$run" "$run/run.mcap" "$out/bag/bag_0.mcap"
 node "$repo/tests/foxglove/judge.js" "$out/with" "$out/with/run.mcap"
+
+# a bag written by Foxglove's libraries from a run's log (write_bag.js): `tacsim replay` of it
+# reproduces the run's own estimate, for the fault run and a dual-ball run (X13 on its topic);
+# a replay that leaves out the X13 topic must not pass the comparison
+judge_replay() {  # RUN_DIR NAME [tacsim replay options]
+  local run=$1 name=$2
+  shift 2
+  node "$repo/tests/foxglove/write_bag.js" write "$run" "$out/$name.mcap"
+  "$tacsim" replay "$out/$name.mcap" --scenario "$run/scenario.yaml" --out "$out/$name-replayed" \
+    "$@" > /dev/null
+  node "$repo/tests/foxglove/write_bag.js" compare "$run/log.csv" "$out/$name-replayed/log.csv"
+}
+judge_replay "$out/plain" foxglove-bag
+"$tacsim" run "$repo/scenarios/dual_ball/slip_line0_sev03.yaml" --set estimator.fusion=dual_ball \
+  --out "$out/dual" > /dev/null
+judge_replay "$out/dual" foxglove-dual-bag
+echo 'trackball_x13: {topic: null}' > "$out/without_x13.yaml"
+if judge_replay "$out/dual" foxglove-dual-blind --mapping "$out/without_x13.yaml" 2> /dev/null; then
+  echo "FAIL: the comparison passed a replay without the X13 trackball"
+  exit 1
+fi
+echo "foxglove-written bags: ok"

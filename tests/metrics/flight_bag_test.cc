@@ -200,5 +200,32 @@ TEST(FlightBagTest, MappingUnitsSignsAndQuaternionOrderAreApplied) {
   EXPECT_EQ(b.tb_counts_z, a.tb_counts_x) << "z_O = +mouse Y";
 }
 
+// the second (X13) trackball: its own topic in its own metres (pi D13 / N13 per count), read back
+// to the same counts with the X19's axis map; without the topic (or with the role unmapped) 0
+TEST(FlightBagTest, TheX13TrackballTravelsOnItsOwnTopic) {
+  std::vector<LogRow> rows = SyntheticFlight();
+  for (LogRow& r : rows) {
+    r.tb2_counts_x = r.tb_counts_x * 3 / 4 + 7;
+    r.tb2_counts_z = -r.tb_counts_z / 2 - 5;
+  }
+  FlightCsvOptions options;
+  options.trackball_x13_m_per_count = 3.14159265358979323846 * 0.013 / 300.0;
+  const std::string dir = TempPath("x13");
+  WriteFlightBag(rows, dir, options, /*truth=*/false, "mcap");
+  const FlightBag bag = ReadFlightBag(dir, BagMapping{}, options);
+  ASSERT_EQ(bag.rows.size(), rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(bag.rows[i].tb2_counts_x, rows[i].tb2_counts_x) << "row " << i;
+    ASSERT_EQ(bag.rows[i].tb2_counts_z, rows[i].tb2_counts_z) << "row " << i;
+  }
+  BagMapping without;
+  without.trackball_x13_topic.clear();
+  EXPECT_EQ(ReadFlightBag(dir, without, options).rows.back().tb2_counts_x, 0);
+  EXPECT_NE(rows.back().tb2_counts_x, 0);
+  options.trackball_x13_m_per_count *= 2.0;  // read with another ball: half the counts
+  EXPECT_EQ(ReadFlightBag(dir, BagMapping{}, options).rows.back().tb2_counts_x,
+            std::llround(rows.back().tb2_counts_x / 2.0));
+}
+
 }  // namespace
 }  // namespace tacsim::metrics
