@@ -144,7 +144,24 @@ namespace {
 struct FlightColumns {
   bool metres = false;       ///< trackball as cumulative metres, else as counts
   bool has_contact = false;  ///< an in_contact column, else the contact comes from the options
+  bool has_x13 = false;      ///< the optional X13 trackball columns (tb2_mouse_*)
+  bool x13_metres = false;
 };
+
+// true for metres, false for counts of the trackball columns PREFIX_{x,y}_{m,counts}; throws
+// when both or (unless optional) neither are there
+bool TrackballInMetres(const Table& table, const std::string& path, const std::string& prefix,
+                       bool optional, bool* present) {
+  const bool metres = table.Has(prefix + "_x_m") && table.Has(prefix + "_y_m");
+  const bool counts = table.Has(prefix + "_x_counts") && table.Has(prefix + "_y_counts");
+  *present = metres || counts;
+  if ((metres && counts) || (!optional && !metres && !counts)) {
+    throw std::runtime_error(path + ":1: give the trackball as " + prefix + "_x_m," + prefix +
+                             "_y_m (cumulative metres) or " + prefix + "_x_counts," + prefix +
+                             "_y_counts, not both" + (optional ? "" : " or neither"));
+  }
+  return metres;
+}
 
 // the required columns are there and the trackball and contact columns are unambiguous
 FlightColumns CheckFlightColumns(const Table& table, const std::string& path,
@@ -159,40 +176,30 @@ FlightColumns CheckFlightColumns(const Table& table, const std::string& path,
     table.Require(name);
   }
   FlightColumns columns;
-  columns.metres = table.Has("tb_mouse_x_m") && table.Has("tb_mouse_y_m");
-  const bool counts = table.Has("tb_mouse_x_counts") && table.Has("tb_mouse_y_counts");
-  if (columns.metres == counts) {
-    throw std::runtime_error(path +
-                             ":1: give the trackball as tb_mouse_x_m,tb_mouse_y_m (cumulative "
-                             "metres) or tb_mouse_x_counts,tb_mouse_y_counts, not both or neither");
-  }
+  bool present = false;
+  columns.metres = TrackballInMetres(table, path, "tb_mouse", /*optional=*/false, &present);
+  columns.x13_metres = TrackballInMetres(table, path, "tb2_mouse", /*optional=*/true, &present);
+  columns.has_x13 = present;
   columns.has_contact = table.Has("in_contact");
   if (!columns.has_contact && options.t_contact_s < 0.0) {
     throw std::runtime_error(path +
                              ":1: no in_contact column: give the contact time (--t-contact)");
   }
-  if (!(options.trackball_m_per_count > 0.0)) {
+  if (!(options.trackball_m_per_count > 0.0) || !(options.trackball_x13_m_per_count > 0.0)) {
     throw std::invalid_argument("trackball metres per count must be > 0");
   }
   return columns;
 }
 
-// trackball: the cumulative mouse axes in counts
+// a trackball: the cumulative mouse axes of the columns PREFIX_{x,y}_{m,counts} in counts
 void ReadTrackball(const Table& table, const std::vector<std::string>& f, int line_number,
-                   bool metres, const FlightCsvOptions& options, FlightSample* sample) {
-  std::int64_t* mouse = sample->mouse_counts;
-  if (metres) {
-    mouse[0] =
-        table.Integer(table.Get(f, "tb_mouse_x_m", line_number) / options.trackball_m_per_count,
-                      "tb_mouse_x_m", line_number);
-    mouse[1] =
-        table.Integer(table.Get(f, "tb_mouse_y_m", line_number) / options.trackball_m_per_count,
-                      "tb_mouse_y_m", line_number);
-  } else {
-    mouse[0] = table.Integer(table.Get(f, "tb_mouse_x_counts", line_number), "tb_mouse_x_counts",
-                             line_number);
-    mouse[1] = table.Integer(table.Get(f, "tb_mouse_y_counts", line_number), "tb_mouse_y_counts",
-                             line_number);
+                   const std::string& prefix, bool metres, double m_per_count,
+                   std::int64_t mouse[2]) {
+  const char* axes[2] = {"_x", "_y"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string column = prefix + axes[i] + (metres ? "_m" : "_counts");
+    const double value = table.Get(f, column, line_number);
+    mouse[i] = table.Integer(metres ? value / m_per_count : value, column, line_number);
   }
 }
 
@@ -243,7 +250,12 @@ std::vector<LogRow> ParseFlightCsv(std::istream& in, const std::string& path,
     if (!samples.empty() && sample.t_us < samples.back().t_us) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": t_s goes backwards");
     }
-    ReadTrackball(table, f, line_number, columns.metres, options, &sample);
+    ReadTrackball(table, f, line_number, "tb_mouse", columns.metres, options.trackball_m_per_count,
+                  sample.mouse_counts);
+    if (columns.has_x13) {
+      ReadTrackball(table, f, line_number, "tb2_mouse", columns.x13_metres,
+                    options.trackball_x13_m_per_count, sample.mouse2_counts);
+    }
     ReadJointsAndImu(table, f, line_number, path, &sample);
     ReadMocap(table, f, line_number, path, &sample);
     if (columns.has_contact) sample.in_contact = table.Get(f, "in_contact", line_number) != 0.0;

@@ -67,6 +67,28 @@ TEST(FlightCsvTest, ConvertsUnitsSignsAndAxes) {
   EXPECT_EQ(other[2].tb_counts_z, -7) << "z_O = +Y";
 }
 
+// the optional X13 columns: counts or metres of its own ball (pi D13 / N13), the X19's axis map
+TEST(FlightCsvTest, TheOptionalX13ColumnsGiveTheSecondBall) {
+  std::string header = kHeader;
+  header = header.substr(0, header.size() - 1) + ",tb2_mouse_x_counts,tb2_mouse_y_counts\n";
+  std::string row = Row(0.05, 10 * kK0, -3 * kK0, 0.05, 0.1, 1);
+  row = row.substr(0, row.size() - 1) + ",4,-9\n";
+  std::vector<LogRow> rows =
+      ReadFlightCsv(WriteTemp("tacsim_flight_x13.csv", header + row), FlightCsvOptions{});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].tb2_counts_x, -9) << "x_O from mouse Y";
+  EXPECT_EQ(rows[0].tb2_counts_z, 4) << "z_O from mouse X";
+  const FlightCsvOptions options;
+  header = header.substr(0, header.find(",tb2_")) + ",tb2_mouse_x_m,tb2_mouse_y_m\n";
+  row = row.substr(0, row.rfind(",4,-9")) + "," +
+        std::to_string(6 * options.trackball_x13_m_per_count) + ",0\n";
+  rows = ReadFlightCsv(WriteTemp("tacsim_flight_x13m.csv", header + row), options);
+  EXPECT_EQ(rows[0].tb2_counts_z, 6) << "metres of the X13 ball";
+  const std::string plain = std::string(kHeader) + Row(0.05, 10 * kK0, -3 * kK0, 0.05, 0.1, 1);
+  EXPECT_EQ(ReadFlightCsv(WriteTemp("tacsim_flight_no_x13.csv", plain), options)[0].tb2_counts_z, 0)
+      << "without the columns: 0";
+}
+
 TEST(FlightCsvTest, ContactWindowFromOptionsWhenThereIsNoColumn) {
   std::string header = kHeader;
   header = header.substr(0, header.rfind(",in_contact")) + "\n";
