@@ -1,7 +1,7 @@
 #pragma once
 // A real flight recorded as a rosbag2 bag (sqlite3 or MCAP, read by src/rosbag), turned into the
 // same samples as the real-flight CSV layout (flight_samples.h): one per trackball message, with
-// the latest joint, EE-IMU, motion-capture and contact message at or before its time
+// the latest X13 trackball (optional), joint, EE-IMU, motion-capture and contact message at or before its time
 // (zero-order hold, as the onboard node pairs them). Topics, units and conventions come from a
 // BagMapping (by default the authors' topics). Times are the stamps as they are, in
 // microseconds: since the epoch for a wall-clock recording, from 0 for simulated time.
