@@ -63,6 +63,8 @@ void ExpectSameRows(const std::vector<LogRow>& a, const std::vector<LogRow>& b) 
     EXPECT_EQ(a[i].t_us, b[i].t_us);
     EXPECT_EQ(a[i].tb_counts_x, b[i].tb_counts_x);
     EXPECT_EQ(a[i].tb_counts_z, b[i].tb_counts_z);
+    EXPECT_EQ(a[i].tb2_counts_x, b[i].tb2_counts_x);
+    EXPECT_EQ(a[i].tb2_counts_z, b[i].tb2_counts_z);
     EXPECT_EQ(a[i].joint_t_us, b[i].joint_t_us);
     EXPECT_TRUE(Same(a[i].joint_d_m, b[i].joint_d_m));
     EXPECT_TRUE(Same(a[i].joint_theta_rad, b[i].joint_theta_rad));
