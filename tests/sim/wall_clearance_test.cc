@@ -26,6 +26,43 @@ bool MujocoFindsAVehicleWallContact(const mjModel* m, const mjData* d, const Mod
   return false;
 }
 
+// the wall's face from the compiled model: its frame, outward normal and a point of its surface
+struct WallFace {
+  Eigen::Matrix3d R_WWall;
+  Eigen::Vector3d n_W;
+  Eigen::Vector3d p_W_surface;
+};
+
+WallFace WallFaceOf(const mjData* d, const ModelIds& ids) {
+  WallFace face;
+  face.R_WWall = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat +
+                                                                                9 * ids.wall_geom);
+  face.n_W = face.R_WWall.col(1);
+  face.p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
+  return face;
+}
+
+struct BodyPose {
+  double distance_m;  ///< of the body centre in front of the surface
+  Eigen::Vector3d p_WB;
+  Eigen::Matrix3d R_WB;
+};
+
+// the body centre 0.02-0.40 m in front of the surface, +-0.5 m along it, 1 m up, any yaw, tilts
+// to 30 deg (the draws in this order, so a seed gives the same poses)
+BodyPose DrawPoseInFrontOf(const WallFace& face, RandomStream* rng) {
+  BodyPose pose;
+  pose.distance_m = 0.02 + 0.38 * rng->Uniform();
+  const double along_m = -0.5 + rng->Uniform();
+  pose.p_WB = face.p_W_surface + pose.distance_m * face.n_W + along_m * face.R_WWall.col(0) +
+              Eigen::Vector3d(0.0, 0.0, 1.0);
+  const double yaw_rad = 2.0 * kPi * rng->Uniform();
+  const double roll_rad = (rng->Uniform() - 0.5) * 60.0 * kDegToRad;
+  const double pitch_rad = (rng->Uniform() - 0.5) * 60.0 * kDegToRad;
+  pose.R_WB = Rz(yaw_rad) * Rx(roll_rad) * Ry(pitch_rad);
+  return pose;
+}
+
 // the vehicle at pose (p_WB, q_WB), everything else at its reset state, kinematics computed
 void PlaceBody(const mjModel* m, mjData* d, const ModelIds& ids, const Eigen::Vector3d& p_WB,
                const Eigen::Quaterniond& q_WB) {
@@ -55,23 +92,15 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
   ASSERT_EQ(vehicle_geoms, 9) << "frame box, four rotor disks, four legs";
   // the wall's surface, its outward normal and up direction from the compiled model
   mj_forward(m, d);
-  const Eigen::Matrix3d R_WWall = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      d->geom_xmat + 9 * ids.wall_geom);
-  const Eigen::Vector3d n_W = R_WWall.col(1);
-  const Eigen::Vector3d p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
+  const WallFace face = WallFaceOf(d, ids);
 
   RandomStream rng(7, 0);
   int touching = 0, clear = 0, compared = 0, early_outs = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    // the body centre 0.02-0.40 m in front of the surface, 1 m up, any yaw, tilts to 30 deg
-    const double distance_m = 0.02 + 0.38 * rng.Uniform();
-    const double along_m = -0.5 + rng.Uniform();
-    const Eigen::Vector3d p_WB =
-        p_W_surface + distance_m * n_W + along_m * R_WWall.col(0) + Eigen::Vector3d(0.0, 0.0, 1.0);
-    const Eigen::Quaterniond q_WB(Rz(2.0 * kPi * rng.Uniform()) *
-                                  Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
-                                  Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad));
-    PlaceBody(m, d, ids, p_WB, q_WB);
+    const BodyPose pose = DrawPoseInFrontOf(face, &rng);
+    const double distance_m = pose.distance_m;
+    const Eigen::Vector3d& p_WB = pose.p_WB;
+    PlaceBody(m, d, ids, p_WB, Eigen::Quaterniond(pose.R_WB));
     const double penetration_m = VehicleWallPenetration(m, d, ids);
     EXPECT_EQ(VehicleTouchesWall(m, d, ids), penetration_m > 0.0)
         << "trial " << trial << ": the early-out check against the full one, body " << distance_m
@@ -79,7 +108,7 @@ TEST(WallClearance, AgreesWithMujocosContactsForPosesAllAroundTheWall) {
     const Eigen::Vector3d p_W_wall_centre =
         Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * ids.wall_geom);
     const double clearance_m =
-        n_W.dot(p_WB - p_W_wall_centre) - m->geom_size[3 * ids.wall_geom + 1];
+        face.n_W.dot(p_WB - p_W_wall_centre) - m->geom_size[3 * ids.wall_geom + 1];
     early_outs += clearance_m > ids.vehicle_geom_radius_m;
     // MuJoCo's convex solver (MPR) decides a grazing touch within its tolerance either way
     if (std::abs(penetration_m) < 2e-4) continue;
@@ -114,23 +143,15 @@ TEST(WallClearance, TheOnboardOutlineIsTheModelsCollisionGeometry) {
   mjData* d = mj_makeData(m);
   const VehicleOutline outline = MakeVehicleOutline(0.2, 0.18);
   mj_forward(m, d);
-  const Eigen::Matrix3d R_WWall = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      d->geom_xmat + 9 * ids.wall_geom);
-  const Eigen::Vector3d n_W = R_WWall.col(1);
-  const Eigen::Vector3d p_W_surface = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * ids.wall);
+  const WallFace face = WallFaceOf(d, ids);
   RandomStream rng(11, 0);
   double worst_m = 0.0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const Eigen::Vector3d p_WB = p_W_surface + (0.02 + 0.38 * rng.Uniform()) * n_W +
-                                 (rng.Uniform() - 0.5) * R_WWall.col(0) +
-                                 Eigen::Vector3d(0.0, 0.0, 1.0);
-    const Eigen::Matrix3d R_WB = Rz(2.0 * kPi * rng.Uniform()) *
-                                 Rx((rng.Uniform() - 0.5) * 60.0 * kDegToRad) *
-                                 Ry((rng.Uniform() - 0.5) * 60.0 * kDegToRad);
-    const Eigen::Quaterniond q_WB(R_WB);
-    PlaceBody(m, d, ids, p_WB, q_WB);
-    const double outline_clearance_m =
-        OutlineClearance(outline, R_WB.transpose() * n_W, R_WB.transpose() * (p_W_surface - p_WB));
+    const BodyPose pose = DrawPoseInFrontOf(face, &rng);
+    const Eigen::Matrix3d& R_WB = pose.R_WB;
+    PlaceBody(m, d, ids, pose.p_WB, Eigen::Quaterniond(R_WB));
+    const double outline_clearance_m = OutlineClearance(
+        outline, R_WB.transpose() * face.n_W, R_WB.transpose() * (face.p_W_surface - pose.p_WB));
     const double difference_m = outline_clearance_m + VehicleWallPenetration(m, d, ids);
     worst_m = std::max(worst_m, std::abs(difference_m));
     EXPECT_NEAR(difference_m, 0.0, 1e-9)
