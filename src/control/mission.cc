@@ -11,7 +11,7 @@ namespace tacsim::control {
 namespace {
 
 // |theta| growth in the approach turn below this is the plate's jitter, not the turn [rad]
-constexpr double kTurnGrowthNoiseRad = 0.5 * 3.14159265358979323846 / 180.0;
+constexpr double kTurnGrowthNoiseRad = 0.5 * kDegToRad;
 // |theta| above approach_turn_deg this long starts the approach turn [s]
 constexpr double kApproachTurnTriggerS = 0.25;
 // the re-approach closes in once the body moved less than this per planner tick ... [m/s]

@@ -17,7 +17,7 @@ double FlatPlateWallClearance(const VehicleOutline& outline, const EeGeometry& g
 
 double ClearanceLimitTheta(const VehicleOutline& outline, const EeGeometry& geometry, double d_m,
                            double margin_m) {
-  const double quarter_turn = 0.5 * 3.14159265358979323846;
+  const double quarter_turn = 0.5 * kPi;
   double limit = quarter_turn;
   for (double sign : {-1.0, 1.0}) {
     auto clear = [&](double theta_abs) {
