@@ -15,6 +15,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
 import numpy as np  # noqa: E402
 
+# Titles at a fixed height above the axes: the automatic placement measures every axis' tick
+# labels on each draw, also on the axes without a title.
+plt.rcParams["axes.titley"] = 1.0
+
 
 def read_csv(path):
     """Columns of a CSV as a dict of lists of strings (header names as keys)."""
@@ -32,9 +36,11 @@ def floats(values):
 
 
 def save(fig, path, rect=None):
-    """Writes the PNG (dpi 120); `rect`: the tight-layout box, leaving room for a figure legend."""
+    """Writes the PNG (dpi 120); `rect`: the tight-layout box, leaving room for a figure legend.
+    No bbox_inches="tight": tight_layout already makes room for the labels and legends, and the
+    cropping draws the whole figure once more (a third of a campaign figure's time)."""
     fig.tight_layout(rect=rect)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
@@ -229,15 +235,19 @@ def spans(t, flags):
 
 def shade_windows(ax, windows, slip=(), label=True):
     """Shades the fault windows (by type) and the spans of true slip (grey hatching) on a time
-    axis; labels each kind once when `label`."""
-    labelled = set()
+    axis; labels each kind once when `label`. One collection per kind: a run has tens of spans
+    on each of its axes, and a patch each was a fifth of its timeline's drawing."""
+    by_kind = {}
     for _, kind, start, stop in windows:
-        ax.axvspan(start, stop, color=FAULT_COLOURS.get(kind, "tab:purple"), alpha=0.15, lw=0,
-                   label=f"{kind} window" if label and kind not in labelled else None)
-        labelled.add(kind)
-    for k, (start, stop) in enumerate(slip):
-        ax.axvspan(start, stop, facecolor="none", edgecolor="0.45", hatch="////", lw=0,
-                   label="true slip" if label and k == 0 else None)
+        by_kind.setdefault(kind, []).append((start, stop - start))
+    band = ax.get_xaxis_transform()  # x in data, y over the whole axis height
+    for kind, ranges in by_kind.items():
+        ax.broken_barh(ranges, (0, 1), transform=band, color=FAULT_COLOURS.get(kind, "tab:purple"),
+                       alpha=0.15, lw=0, label=f"{kind} window" if label else None)
+    if slip:
+        ax.broken_barh([(start, stop - start) for start, stop in slip], (0, 1), transform=band,
+                       facecolor="none", edgecolor="0.45", hatch="////", lw=0,
+                       label="true slip" if label else None)
 
 
 def clipped_limits(values, floor=1.0):

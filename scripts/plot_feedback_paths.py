@@ -34,7 +34,7 @@ def main(argv=None):
         ax.set_ylabel("z_S [m]")
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=8, loc="upper right")  # "best" tries every point: slow
     if args.title:
         fig.suptitle(args.title)
     save(fig, args.out)

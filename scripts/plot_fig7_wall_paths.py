@@ -103,7 +103,7 @@ def main(argv=None):
         ax.set_ylabel("z_S [m]")
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
         count_axis(ax_count, np.array(stations), np.array(counts), len(pooled),
                    xlabel="station: nominal arc length [m]")
     save(fig, args.out)

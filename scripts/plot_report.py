@@ -6,39 +6,61 @@ of this folder and its own command line, as it would take it alone:
 usage: plot_report.py [-j N] [--progress]
                       --figure plot_fig6_track_errors.py fig6_segments.csv fig6.png
                       [--figure plot_fig9_yaw.py fig9_yaw.csv fig9.png --title T ...]...
+       plot_report.py [-j N] [--progress] [--ready-fd FD] --stdin
+
+--stdin reads the figures from standard input instead, one a line, each a JSON array of strings
+(["plot_run.py", DATA, OUT, "--title", T]), and draws each as soon as it arrives, until the end of
+the input: `tacsim report` starts it before its tables and calibrations, so the runs' figures are
+drawn while it computes them. --ready-fd FD: "ready" is written to that inherited file
+descriptor once matplotlib is imported, so the caller can tell a python that never ran this
+script from figures that failed.
 
 Each figure is drawn by its module's main(argv); -j N draws them in N processes forked from this
 one after matplotlib's import (0: one per core; 1: in this process). The report pages
 (report_html.py) run last, in this process, since they list the figures drawn. --progress prints
 `[done/total]` lines on stderr (redrawn in place on a terminal). A figure that fails (an
 exception or a non-zero return) is named on stderr and the others are still drawn; exit status 1
-when any failed, 2 on a wrong command line.
+when any failed, 2 on a wrong command line, 3 when matplotlib or numpy cannot be imported.
 """
 import importlib
+import json
 import multiprocessing
 import os
 import sys
 import time
 import traceback
 
-import plot_common  # noqa: F401  (matplotlib and its backend, once)
+try:
+    import plot_common  # noqa: F401  (matplotlib and its backend, once)
+except ImportError as e:  # `tacsim report` says "plots skipped" with the packages to install
+    sys.stderr.write(f"plot_report.py: cannot import matplotlib and numpy: {e}\n")
+    sys.exit(3)
 
 PAGES = "report_html.py"  # drawn after every figure
 
 
 def split_figures(argv):
-    """(jobs, progress, [[script, args...], ...]) from the command line; None when malformed."""
-    jobs, progress, figures = 1, False, []
+    """(jobs, progress, [[script, args...], ...] or None for --stdin) from the command line;
+    None when malformed."""
+    jobs, progress, figures, stdin = 1, False, [], False
     i = 0
     while i < len(argv) and not figures:
         if argv[i] == "-j" and i + 1 < len(argv) and argv[i + 1].isdigit():
             jobs, i = int(argv[i + 1]), i + 2
         elif argv[i] == "--progress":
             progress, i = True, i + 1
+        elif argv[i] == "--stdin":
+            stdin, i = True, i + 1
+        elif argv[i] == "--ready-fd" and i + 1 < len(argv) and argv[i + 1].isdigit():
+            say_ready(int(argv[i + 1]))
+            i += 2
         elif argv[i] == "--figure":
             break
         else:
             return None
+    jobs = jobs or os.cpu_count() or 1
+    if stdin:
+        return (jobs, progress, None) if i == len(argv) else None
     for arg in argv[i:]:
         if arg == "--figure":
             figures.append([])
@@ -46,9 +68,39 @@ def split_figures(argv):
             return None
         else:
             figures[-1].append(arg)
-    if not figures or any(not f or not f[0].endswith(".py") for f in figures):
+    if not valid(figures):
         return None
-    return jobs or os.cpu_count() or 1, progress, figures
+    return jobs, progress, figures
+
+
+def say_ready(fd):
+    try:
+        with os.fdopen(fd, "w") as ready:
+            ready.write("ready\n")
+    except OSError:
+        pass  # the caller stopped listening; it still sees the exit status
+
+
+def valid(figures):
+    return bool(figures) and all(f and f[0].endswith(".py") for f in figures)
+
+
+def read_figures(stream):
+    """The figures of --stdin, a JSON array a line, as they arrive; a line that is not an
+    array of strings naming a script is named on stderr and skipped (it counts as failed)."""
+    for number, line in enumerate(stream, 1):
+        if not line.strip():
+            continue
+        try:
+            figure = json.loads(line)
+        except ValueError:
+            figure = None
+        if not (isinstance(figure, list) and all(isinstance(a, str) for a in figure)
+                and valid([figure])):
+            sys.stderr.write(f"plot_report.py: stdin line {number}: not a figure: {line!r}\n")
+            yield None
+            continue
+        yield figure
 
 
 def label(figure):
@@ -75,12 +127,18 @@ def draw(figure):
 
 
 class Progress:
-    """`[done/total] what` on stderr: redrawn in place on a terminal, one line each otherwise."""
+    """`[done/total] what` on stderr: redrawn in place on a terminal, one line each otherwise.
+    `total` None (--stdin): the total is what has arrived so far."""
 
     def __init__(self, total, enabled):
-        self.total, self.done, self.enabled = total, 0, enabled
+        self.growing = total is None
+        self.total, self.done, self.enabled = total or 0, 0, enabled
         self.tty = enabled and sys.stderr.isatty()
         self.start = time.monotonic()
+
+    def arrived(self, count=1):
+        if self.growing:
+            self.total += count
 
     def step(self, what):
         self.done += 1
@@ -89,29 +147,45 @@ class Progress:
         line = (f"report: [{self.done}/{self.total}] figures and pages drawn "
                 f"({time.monotonic() - self.start:.1f} s, last: {what})")
         sys.stderr.write(("\r\033[K" + line) if self.tty else line + "\n")
-        if self.tty and self.done == self.total:
-            sys.stderr.write("\n")
         sys.stderr.flush()
+
+    def finish(self):
+        if self.tty and self.done:
+            sys.stderr.write("\n")
 
 
 def run_all(figures, jobs, progress):
-    """Draws every figure (in `jobs` processes), then the pages; returns [(label, status, s)]."""
-    plots = [f for f in figures if os.path.basename(f[0]) != PAGES]
-    pages = [f for f in figures if os.path.basename(f[0]) == PAGES]
-    results = []
-    jobs = min(jobs, len(plots))
+    """Draws every figure of the iterable `figures` (in `jobs` processes) as it comes, the pages
+    after all others; returns [(label, status, s)]. A None figure is a malformed one."""
+    pages, results = [], []
+
+    def plots():
+        for figure in figures:
+            if figure is None:
+                progress.arrived()
+                results.append(("a malformed figure line", 2, 0.0))
+                progress.step(results[-1][0])
+            elif os.path.basename(figure[0]) == PAGES:
+                pages.append(figure)
+            else:
+                progress.arrived()
+                yield figure
+
     if jobs > 1:
         with multiprocessing.get_context("fork").Pool(jobs) as pool:
-            for result in pool.imap_unordered(draw, plots):
+            # the pool's feeder thread reads `figures` (stdin too) while the workers draw
+            for result in pool.imap_unordered(draw, plots()):
                 results.append(result)
                 progress.step(result[0])
     else:
-        for figure in plots:
+        for figure in plots():
             results.append(draw(figure))
             progress.step(results[-1][0])
+    progress.arrived(len(pages))
     for figure in pages:
         results.append(draw(figure))
         progress.step(results[-1][0])
+    progress.finish()
     return results
 
 
@@ -124,7 +198,11 @@ def main(argv):
     here = os.path.dirname(os.path.abspath(__file__))
     if here not in sys.path:
         sys.path.insert(0, here)
-    progress = Progress(len(figures), show_progress and len(figures) > 1)
+    if figures is None:  # --stdin: how many is known at the end
+        progress = Progress(None, show_progress)
+        figures = read_figures(sys.stdin)
+    else:
+        progress = Progress(len(figures), show_progress and len(figures) > 1)
     failed = 0
     for what, status, seconds in run_all(figures, jobs, progress):
         if status:

@@ -177,7 +177,7 @@ def paths(args, windows):
     for ax in axes:
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
     fig.suptitle(args.title)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
     fig.savefig(out, dpi=DPI, pil_kwargs=PNG)

@@ -12,6 +12,7 @@ add_library(tacsim_campaign STATIC
   batch_summary.cc
   exit_status.cc
   plot_runner.cc
+  plot_session.cc
   progress.cc
   report_pages.cc
   report_writer.cc

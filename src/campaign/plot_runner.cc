@@ -50,23 +50,28 @@ PlotRunner::PlotRunner(std::string python, std::string scripts_dir)
   }
 }
 
+bool PlotRunner::ScriptsFound() {
+  std::error_code error;
+  if (fs::exists(fs::path(scripts_dir_) / "plot_common.py", error)) return true;
+  const std::string where =
+      scripts_dir_.empty() ? "../share/tacsim/scripts beside the tacsim binary" : scripts_dir_;
+  error_ = "plot scripts not found in " + where + " (set --scripts or TACSIM_SCRIPTS_DIR)";
+  return false;
+}
+
+std::string PlotRunner::NoMatplotlibMessage() const {
+  return python_ +
+         " cannot import matplotlib and numpy (apt-get install python3-matplotlib python3-numpy)";
+}
+
 bool PlotRunner::Available() {
   if (available_ >= 0) return available_ == 1;
   available_ = 0;
-  std::error_code error;
-  if (!fs::exists(fs::path(scripts_dir_) / "plot_common.py", error)) {
-    const std::string where =
-        scripts_dir_.empty() ? "../share/tacsim/scripts beside the tacsim binary" : scripts_dir_;
-    error_ = "plot scripts not found in " + where + " (set --scripts or TACSIM_SCRIPTS_DIR)";
-    return false;
-  }
+  if (!ScriptsFound()) return false;
   const int status =
       RunProcess({python_, "-c", "import matplotlib, numpy; matplotlib.use('Agg')"}, true);
   if (status != 0) {
-    error_ = status < 0 ? "cannot run " + python_
-                        : python_ +
-                              " cannot import matplotlib and numpy (apt-get install "
-                              "python3-matplotlib python3-numpy)";
+    error_ = status < 0 ? "cannot run " + python_ : NoMatplotlibMessage();
     return false;
   }
   available_ = 1;

@@ -19,6 +19,11 @@ class PlotRunner {
   /// the reason in error()) otherwise.
   bool Available();
   const std::string& error() const { return error_; }
+  /// Only the scripts' check of Available(), without starting python; false (reason in
+  /// error()) when scripts_dir has no plot scripts.
+  bool ScriptsFound();
+  /// What Available() says of a python without matplotlib or numpy.
+  std::string NoMatplotlibMessage() const;
 
   /// Runs `python scripts_dir/script args...`; false (reason in error()) on failure.
   bool Run(const std::string& script, const std::vector<std::string>& args);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "campaign/plot_runner.h"
+#include "campaign/plot_session.h"
 #include "campaign/report_pages.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
@@ -270,19 +271,24 @@ fs::path PageDir(const ReportRequest& request, const fs::path& out, const std::s
 }
 
 // the per-run figures of every run whose log reads (a failed or contact-less run too: its
-// timeline is what shows why), one command each
-std::vector<PlotCommand> RunFigures(const ReportRequest& request, const fs::path& out,
-                                    const std::vector<std::string>& dirs,
-                                    const std::vector<metrics::ReportRun>& runs,
-                                    const std::vector<ScoredRun>& scored, std::ostream& warnings,
-                                    const std::string& who) {
+// timeline is what shows why): each run's data written and its command handed to the session
+// before the next run's, so the drawing starts with the first
+void SubmitRunFigures(const ReportRequest& request, const fs::path& out,
+                      const std::vector<std::string>& dirs,
+                      const std::vector<metrics::ReportRun>& runs,
+                      const std::vector<ScoredRun>& scored, PlotSession* session,
+                      std::ostream& warnings, const std::string& who) {
+  if (!session->started()) return;
+  if (request.progress != nullptr) {
+    *request.progress << who << ": drawing the figures and pages of " << runs.size()
+                      << (runs.size() == 1 ? " run" : " runs") << " into " << out.string() << "\n";
+  }
   std::vector<const ScoredRun*> by_run(runs.size(), nullptr);
   for (const ScoredRun& s : scored) by_run[s.report_index] = &s;
-  std::vector<PlotCommand> jobs;
   for (size_t i = 0; i < runs.size() && i < dirs.size(); ++i) {
     const std::string page = PageDir(request, out, dirs[i]).string();
     if (by_run[i] != nullptr) {
-      jobs.push_back(
+      session->Submit(
           RunFigureCommand(by_run[i]->loaded, by_run[i]->samples, runs[i].segments_raw, page));
       continue;
     }
@@ -295,41 +301,43 @@ std::vector<PlotCommand> RunFigures(const ReportRequest& request, const fs::path
     }
     const metrics::PhaseSamples samples =
         metrics::ExtractPhase(loaded.rows, loaded.phase, loaded.scenario.estimator.geometry);
-    jobs.push_back(RunFigureCommand(loaded, samples, {}, page));
+    session->Submit(RunFigureCommand(loaded, samples, {}, page));
   }
-  return jobs;
 }
 
-// the plot data, and the PNGs and the report pages when asked; returns the PNG folder, empty
-// when none were drawn
-std::string WriteFigures(const ReportRequest& request, const fs::path& out,
-                         const std::vector<std::string>& dirs,
-                         const std::vector<metrics::ReportRun>& runs,
-                         const std::vector<ScoredRun>& scored,
-                         const std::vector<std::string>& groups, std::ostream& warnings,
-                         const std::string& who) {
-  std::vector<PlotCommand> commands =
-      CampaignFigures(request, out, runs, scored, groups, warnings, who);
-  if (!request.plots) return {};
+// with --plots, before the runs are read: the plotting interpreter, whose imports then overlap
+// the reading; not started (a warning says why) when python or the scripts are missing
+void StartPlotting(const ReportRequest& request, PlotSession* session, std::ostream& warnings,
+                   const std::string& who) {
+  if (!request.plots) return;
   PlotRunner plots(request.python, request.scripts_dir);
-  if (!plots.Available()) {
-    warnings << who << ": warning: plots skipped: " << plots.error()
+  if (!session->Start(plots, {request.plot_jobs, request.progress != nullptr})) {
+    warnings << who << ": warning: plots skipped: " << session->error()
+             << " (tables and plot data written)\n";
+  }
+}
+
+// the campaign figures' data, and with a started session their PNGs and the report pages;
+// returns the PNG folder, empty when none were drawn
+std::string FinishFigures(const ReportRequest& request, const fs::path& out,
+                          const std::vector<std::string>& dirs,
+                          const std::vector<metrics::ReportRun>& runs,
+                          const std::vector<ScoredRun>& scored,
+                          const std::vector<std::string>& groups, PlotSession* session,
+                          std::ostream& warnings, const std::string& who) {
+  const std::vector<PlotCommand> commands =
+      CampaignFigures(request, out, runs, scored, groups, warnings, who);
+  if (!session->started()) return {};
+  for (const PlotCommand& command : commands) session->Submit(command);
+  const bool single = dirs.size() == 1 && fs::equivalent(dirs[0], request.dir);
+  session->Submit(ReportHtmlCommand(single ? "run" : "batch", out.string(), request.dir));
+  if (session->Finish()) return (out / "plots").string();
+  if (session->unavailable()) {
+    warnings << who << ": warning: plots skipped: " << session->error()
              << " (tables and plot data written)\n";
     return {};
   }
-  for (PlotCommand& command : RunFigures(request, out, dirs, runs, scored, warnings, who)) {
-    commands.push_back(std::move(command));
-  }
-  const bool single = dirs.size() == 1 && fs::equivalent(dirs[0], request.dir);
-  commands.push_back(ReportHtmlCommand(single ? "run" : "batch", out.string(), request.dir));
-  if (request.progress != nullptr) {
-    *request.progress << who << ": drawing the figures and pages of " << runs.size()
-                      << (runs.size() == 1 ? " run" : " runs") << " into " << out.string() << "\n";
-  }
-  // every figure in one interpreter (plot_report.py), in parallel processes, the pages last
-  if (!plots.RunAll(commands, {request.plot_jobs, request.progress != nullptr})) {
-    warnings << who << ": warning: " << plots.error() << "\n";
-  }
+  warnings << who << ": warning: " << session->error() << "\n";
   return (out / "plots").string();
 }
 
@@ -342,6 +350,8 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
   std::vector<ScoredRun> scored;
   std::vector<std::string> groups;
   std::vector<std::string> dirs;
+  PlotSession figures;  // the runs' figures are drawn while the rest of the report is computed
+  StartPlotting(request, &figures, warnings, who);
   try {
     dirs = FindRunFolders(request.dir, "metrics.json");
     runs = LoadRuns(dirs, &scored, &groups, warnings, who);
@@ -349,6 +359,11 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
     throw;
   } catch (const std::exception& e) {
     throw InputError(e.what());  // anything unreadable in a run folder is bad input
+  }
+  try {
+    SubmitRunFigures(request, out, dirs, runs, scored, &figures, warnings, who);
+  } catch (const std::exception& e) {
+    throw OutputError(e.what());
   }
   ReportResult result;
   BatchFits fits;
@@ -370,7 +385,8 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
     WriteFileAtomic((out / "summary.csv").string(), metrics::ReportCsv(report));
     WriteFileAtomic((out / "summary_track_errors.csv").string(), metrics::TrackErrorsCsv(report));
     WriteFileAtomic((out / "summary.json").string(), result.json.dump(2) + "\n");
-    result.figures_dir = WriteFigures(request, out, dirs, runs, scored, groups, warnings, who);
+    result.figures_dir =
+        FinishFigures(request, out, dirs, runs, scored, groups, &figures, warnings, who);
   } catch (const OutputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -43,9 +43,9 @@ add_test(NAME app.unwritable_output_exits_1
 set_tests_properties(app.unwritable_output_exits_1 PROPERTIES LABELS integration TIMEOUT 300)
 
 # WriteFileAtomic and PrepareRunFolder on their own (src/campaign/run_folder.cc; nothing calls
-# MuJoCo)
+# MuJoCo), and the report's plotting session against the real plot_report.py
 tacsim_add_test(NAME app_unit_tests
-  SOURCES run_folder_test.cc
+  SOURCES run_folder_test.cc plot_session_test.cc
   LIBS tacsim_campaign
   LABELS unit)
 

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Unit tests of the report's plot scripts: no band from fewer than MIN_RUNS runs, the runs set
 apart, plot_report.py drawing several figures in one interpreter and in forked workers (one
-failing figure does not stop the others), the fault windows and slip spans every time axis
+failing figure does not stop the others), also as they arrive on its stdin, the fault windows and slip spans every time axis
 shades, a run's figures (plot_run.py) with and without a contact phase, and a dense sweep map
 (plot_sweep.py) without numbers in its cells and with thinned tick labels.
 
 usage: test_plot_scripts.py SCRIPTS_DIR OUT_DIR
 """
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -121,6 +122,33 @@ class Scripts(unittest.TestCase):
         self.assertIn("plot_fig7_wall_paths.py failed", done.stderr)
         self.assertTrue(os.path.exists(os.path.join(folder, "ok.png")))
 
+    def test_stdin_draws_each_figure_line_and_names_a_malformed_one(self):
+        folder = small_batch(os.path.join(OUT, "stdin"), 2)
+        lines = [json.dumps(["plot_fig7_wall_paths.py", os.path.join(folder, "fig7_stations.csv"),
+                             os.path.join(folder, "fig7.png")]),
+                 "not json",
+                 json.dumps(["plot_fig8_body_error.py", os.path.join(folder, "fig8_body_error.csv"),
+                             os.path.join(folder, "fig8.png")])]
+        ready_read, ready_write = os.pipe()
+        done = subprocess.run(
+            [sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "-j", "2", "--progress",
+             "--ready-fd", str(ready_write), "--stdin"], input="\n".join(lines) + "\n",
+            capture_output=True, text=True, pass_fds=(ready_write,))
+        os.close(ready_write)
+        with os.fdopen(ready_read) as ready:
+            self.assertEqual(ready.read(), "ready\n", "the ready line once matplotlib imported")
+        self.assertEqual(done.returncode, 1, done.stderr)
+        self.assertIn("stdin line 2: not a figure", done.stderr)
+        self.assertIn("[3/3] figures and pages drawn", done.stderr)
+        for png in ("fig7.png", "fig8.png"):
+            self.assertGreater(os.path.getsize(os.path.join(folder, png)), 1000)
+
+    def test_stdin_and_figures_on_the_command_line_do_not_mix(self):
+        done = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "--stdin",
+                               "--figure", "plot_fig7_wall_paths.py", "a.csv", "a.png"],
+                              capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+
     def test_wrong_command_line_exits_2(self):
         done = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "x.csv"],
                               capture_output=True, text=True)
@@ -205,6 +233,20 @@ class TimeAxes(unittest.TestCase):
         t = [0, 1, 2, 3, 4, 5]
         self.assertEqual(plot_common.spans(t, [0, 1, 1, 0, 1, 1]), [(1, 3), (4, 5)])
         self.assertEqual(plot_common.spans(t, [0] * 6), [])
+
+    def test_every_window_and_slip_span_is_shaded_once_per_kind(self):
+        import matplotlib.pyplot as plt  # noqa: E402
+        fig, ax = plt.subplots()
+        windows = [(0, "slip", 1.0, 2.0), (1, "slip", 5.0, 6.5), (2, "tick_loss", 3.0, 4.0)]
+        plot_common.shade_windows(ax, windows, slip=[(1.2, 1.4), (5.1, 5.3)])
+        spans = {c.get_label(): [tuple(p.get_extents().bounds) for p in c.get_paths()]
+                 for c in ax.collections}
+        self.assertEqual(sorted(spans), ["slip window", "tick_loss window", "true slip"])
+        # x extents in data units (the paths are in (x data, y axes) coordinates)
+        self.assertEqual([(round(x, 6), round(w, 6)) for x, _, w, _ in spans["slip window"]],
+                         [(1.0, 1.0), (5.0, 1.5)])
+        self.assertEqual(len(spans["true slip"]), 2)
+        plt.close(fig)
 
     def test_limits_leave_outliers_out(self):
         lo, hi = plot_common.clipped_limits(np.array([1.0] * 40 + [-2300.0]), floor=5.0)
