@@ -8,6 +8,7 @@ add_library(tacsim_rosbag
   cdr.cc
   cdr_encoder.cc
   mcap.cc
+  mcap_chunk_builder.cc
   mcap_file_writer.cc
   mcap_writer.cc
   message_definitions.cc

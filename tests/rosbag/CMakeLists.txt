@@ -1,6 +1,6 @@
 # rosbag2 bags read directly (src/rosbag) against the bags of tests/data/rosbag2 (ORIGIN.md)
 tacsim_add_test(NAME rosbag_unit_tests
-  SOURCES bag_test.cc cdr_test.cc mcap_file_writer_test.cc writer_test.cc
+  SOURCES bag_test.cc cdr_test.cc mcap_file_writer_test.cc mcap_index_test.cc writer_test.cc
   LIBS tacsim_rosbag PkgConfig::TACSIM_ZSTD PkgConfig::TACSIM_LZ4
   LABELS unit)
 

@@ -1,8 +1,8 @@
 // The MCAP file writer and the ros2msg definitions of a written bag: the file ends in a Footer
-// whose summary holds every Schema and Channel again and the Statistics (message count, time
-// range, per-channel counts), located by Summary Offset records; the summary CRC is the CRC of
-// the summary through the footer's offsets; a written MCAP bag's schemas carry the
-// concatenated definitions ('=' x 80 lines, MSG: pkg/Type). The Foxglove judge
+// whose summary holds every Schema and Channel again, the Chunk Indexes and the Statistics
+// (message count, chunk count, time range, per-channel counts), located by Summary Offset records;
+// the summary CRC is the CRC of the summary through the footer's offsets; a written MCAP bag's
+// schemas carry the concatenated definitions ('=' x 80 lines, MSG: pkg/Type). The Foxglove judge
 // (tests/foxglove) reads the same files with Foxglove's libraries.
 
 #include "rosbag/mcap_file_writer.h"
@@ -69,7 +69,8 @@ TEST(McapFileWriter, SummaryHoldsSchemasChannelsAndStatistics) {
   const std::uint64_t summary = Le(bytes, footer + 9, 8);
   const std::uint64_t offsets = Le(bytes, footer + 17, 8);
   EXPECT_EQ(Le(bytes, footer + 25, 4), Crc32(bytes.data() + summary, footer + 25 - summary));
-  // the summary: Schema, two Channels, Statistics; then three Summary Offsets
+  // the summary: Schema, two Channels, the Chunk Index of the one chunk, Statistics; then four
+  // Summary Offsets (the chunks themselves: mcap_index_test.cc)
   std::vector<std::uint8_t> ops;
   std::size_t stats = 0;
   for (std::size_t at = summary; at < footer;) {
@@ -78,11 +79,13 @@ TEST(McapFileWriter, SummaryHoldsSchemasChannelsAndStatistics) {
     at += 9 + Le(bytes, at + 1, 8);
     if (at == offsets) ops.push_back(0);
   }
-  EXPECT_EQ(ops, (std::vector<std::uint8_t>{0x03, 0x04, 0x04, 0x0B, 0, 0x0E, 0x0E, 0x0E}));
+  EXPECT_EQ(ops,
+            (std::vector<std::uint8_t>{0x03, 0x04, 0x04, 0x08, 0x0B, 0, 0x0E, 0x0E, 0x0E, 0x0E}));
   ASSERT_NE(stats, 0u);
   EXPECT_EQ(Le(bytes, stats, 8), 3u);          // messages
   EXPECT_EQ(Le(bytes, stats + 8, 2), 1u);      // schemas
   EXPECT_EQ(Le(bytes, stats + 10, 4), 2u);     // channels
+  EXPECT_EQ(Le(bytes, stats + 22, 4), 1u);     // chunks
   EXPECT_EQ(Le(bytes, stats + 26, 8), 1000u);  // start time
   EXPECT_EQ(Le(bytes, stats + 34, 8), 3000u);  // end time
   EXPECT_EQ(Le(bytes, stats + 42, 4), 20u);    // channel counts: (1, 2), (2, 1)
