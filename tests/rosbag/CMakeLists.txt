@@ -1,8 +1,22 @@
 # rosbag2 bags read directly (src/rosbag) against the bags of tests/data/rosbag2 (ORIGIN.md)
 tacsim_add_test(NAME rosbag_unit_tests
-  SOURCES bag_test.cc cdr_test.cc mcap_file_writer_test.cc mcap_index_test.cc writer_test.cc
+  SOURCES bag_test.cc cdr_test.cc failure_modes_test.cc mcap_file_writer_test.cc mcap_index_test.cc
+          writer_test.cc
   LIBS tacsim_rosbag PkgConfig::TACSIM_ZSTD PkgConfig::TACSIM_LZ4
   LABELS unit)
+
+# every failure mode of the reader (bad_bags.h) through `tacsim bag info`, `bag echo` and
+# `replay`: exit 2, the exact message
+tacsim_add_test(NAME rosbag_cli_tests
+  SOURCES bag_cli_test.cc
+  LIBS tacsim_rosbag PkgConfig::TACSIM_ZSTD PkgConfig::TACSIM_LZ4
+  LABELS integration)
+target_compile_definitions(rosbag_cli_tests PRIVATE
+  TACSIM_BINARY="$<TARGET_FILE:tacsim>"
+  TACSIM_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/cli_out")
+add_dependencies(rosbag_cli_tests tacsim)
+# building the unit tests also builds the integration test (as metrics_unit_tests does)
+add_dependencies(rosbag_unit_tests rosbag_cli_tests)
 
 # `tacsim bag info` on a real bag (its topics and counts) and on a corrupt file (exit 2, one line
 # that names the file)

@@ -5,9 +5,7 @@
 #include "rosbag/bag.h"
 
 #include <gtest/gtest.h>
-#include <lz4frame.h>
 #include <unistd.h>
-#include <zstd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -17,6 +15,7 @@
 
 #include "rosbag/cdr_writer.h"
 #include "rosbag/mcap.h"
+#include "rosbag/mcap_test_file.h"
 #include "rosbag/messages.h"
 
 namespace tacsim::rosbag {
@@ -345,85 +344,13 @@ TEST(Bag, BadMetadataAndFoldersAreRefused) {
 }
 
 // --- MCAP chunks with each compression, written here from the MCAP specification ------------
-
-void PutLe(std::vector<std::uint8_t>& b, std::uint64_t v, int bytes) {
-  for (int i = 0; i < bytes; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-}
-void PutStr(std::vector<std::uint8_t>& b, const std::string& s) {
-  PutLe(b, s.size(), 4);
-  b.insert(b.end(), s.begin(), s.end());
-}
-std::vector<std::uint8_t> Record(std::uint8_t op, const std::vector<std::uint8_t>& content) {
-  std::vector<std::uint8_t> r{op};
-  PutLe(r, content.size(), 8);
-  r.insert(r.end(), content.begin(), content.end());
-  return r;
-}
-
-// claimed: the chunk's uncompressed size as written (0: the true one)
-std::vector<std::uint8_t> McapWithChunk(const std::string& compression, bool with_crc, int messages,
-                                        std::uint64_t claimed = 0) {
-  std::vector<std::uint8_t> records, c;
-  PutLe(c, 1, 2);
-  PutStr(c, "std_msgs/msg/String");
-  PutStr(c, "ros2msg");
-  PutStr(c, "string data");
-  auto schema = Record(0x03, c);
-  records.insert(records.end(), schema.begin(), schema.end());
-  c.clear();
-  PutLe(c, 7, 2);
-  PutLe(c, 1, 2);
-  PutStr(c, "/chatter");
-  PutStr(c, "cdr");
-  PutLe(c, 0, 4);  // empty metadata map
-  auto channel = Record(0x04, c);
-  records.insert(records.end(), channel.begin(), channel.end());
-  for (int i = 0; i < messages; ++i) {
-    test::CdrWriter w(true);
-    w.Str("Hello World: " + std::to_string(i));
-    c.clear();
-    PutLe(c, 7, 2);
-    PutLe(c, static_cast<std::uint64_t>(i), 4);
-    PutLe(c, 1000 + static_cast<std::uint64_t>(i), 8);
-    PutLe(c, 1000 + static_cast<std::uint64_t>(i), 8);
-    c.insert(c.end(), w.Bytes().begin(), w.Bytes().end());
-    auto m = Record(0x05, c);
-    records.insert(records.end(), m.begin(), m.end());
-  }
-  std::vector<std::uint8_t> packed = records;
-  if (compression == "zstd") {
-    packed.resize(ZSTD_compressBound(records.size()));
-    packed.resize(ZSTD_compress(packed.data(), packed.size(), records.data(), records.size(), 3));
-  } else if (compression == "lz4") {
-    packed.resize(LZ4F_compressFrameBound(records.size(), nullptr));
-    packed.resize(
-        LZ4F_compressFrame(packed.data(), packed.size(), records.data(), records.size(), nullptr));
-  }
-  c.clear();
-  PutLe(c, 1000, 8);
-  PutLe(c, 1000 + static_cast<std::uint64_t>(messages), 8);
-  PutLe(c, claimed != 0 ? claimed : records.size(), 8);
-  PutLe(c, with_crc ? Crc32(records.data(), records.size()) : 0, 4);
-  PutStr(c, compression);
-  PutLe(c, packed.size(), 8);
-  c.insert(c.end(), packed.begin(), packed.end());
-  const std::uint8_t magic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-  std::vector<std::uint8_t> file(magic, magic + 8), h;
-  PutStr(h, "ros2");
-  PutStr(h, "tacsim test");
-  for (const auto& r : {Record(0x01, h), Record(0x06, c), Record(0x0F, {0, 0, 0, 0}),
-                        Record(0x02, std::vector<std::uint8_t>(20, 0))}) {
-    file.insert(file.end(), r.begin(), r.end());
-  }
-  file.insert(file.end(), magic, magic + 8);
-  return file;
-}
+// (test::McapWithChunk, mcap_test_file.h)
 
 TEST(Mcap, ChunksOfEveryCompressionRead) {
   EXPECT_EQ(Crc32(reinterpret_cast<const std::uint8_t*>("123456789"), 9), 0xCBF43926u);
   for (const char* compression : {"", "zstd", "lz4"}) {
     for (bool crc : {false, true}) {
-      const auto file = McapWithChunk(compression, crc, 50);
+      const auto file = test::McapWithChunk(compression, crc, 50);
       std::vector<std::string> said;
       std::vector<std::uint64_t> times;
       ReadMcap(
@@ -449,7 +376,7 @@ TEST(Mcap, ChunkSizeClaimsAreBounded) {
   for (const char* compression : {"", "zstd", "lz4"}) {
     for (std::uint64_t claimed :
          {std::uint64_t{1} << 27, std::uint64_t{1} << 40, ~std::uint64_t{0}}) {
-      const auto file = McapWithChunk(compression, false, 3, claimed);
+      const auto file = test::McapWithChunk(compression, false, 3, claimed);
       EXPECT_THROW(ReadMcap(
                        "claim.mcap", file.data(), file.size(), [](const McapChannel&) {},
                        [](const McapMessage&) {}),
@@ -461,7 +388,7 @@ TEST(Mcap, ChunkSizeClaimsAreBounded) {
 
 TEST(Mcap, CorruptChunksAreRefused) {
   for (const char* compression : {"", "zstd", "lz4"}) {
-    const auto good = McapWithChunk(compression, true, 20);
+    const auto good = test::McapWithChunk(compression, true, 20);
     // every byte of the file flipped in turn (the CRC catches what the codecs let through)
     for (std::size_t i = 0; i < good.size(); ++i) {
       auto bytes = good;
