@@ -29,10 +29,17 @@ const std::vector<std::pair<std::string, std::string>>& TopicSchemas() {
       {"/tacsim/tcp/estimate", "foxglove.PoseInFrame"},
       {"/tacsim/body/true", "foxglove.PoseInFrame"},
       {"/tacsim/body/estimate", "foxglove.PoseInFrame"},
+      {"/tacsim/tcp/physical", "foxglove.PoseInFrame"},
       {"/tacsim/path/tcp_true", "foxglove.PosesInFrame"},
       {"/tacsim/path/tcp_estimate", "foxglove.PosesInFrame"},
       {"/tacsim/path/body_true", "foxglove.PosesInFrame"},
       {"/tacsim/path/body_estimate", "foxglove.PosesInFrame"},
+      {"/tacsim/path/tcp_physical", "foxglove.PosesInFrame"},
+      {"/tacsim/mocap/body", "foxglove.PoseInFrame"},
+      {"/tacsim/mocap/wall", "foxglove.PoseInFrame"},
+      {"/tacsim/truth/body", "foxglove.PoseInFrame"},
+      {"/tacsim/truth/tcp", "foxglove.PoseInFrame"},
+      {"/tacsim/truth/wall", "foxglove.PoseInFrame"},
       {"/tacsim/events", "foxglove.Log"},
       {"/tacsim/faults", "foxglove.Log"},
   };
@@ -54,11 +61,12 @@ std::string Transform(std::int64_t t_ns, const char* parent, const char* child,
   return text + "}";
 }
 
-// foxglove.PoseInFrame in S
-std::string PoseInSText(std::int64_t t_ns, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+// foxglove.PoseInFrame in `frame` (S or world)
+std::string PoseText(std::int64_t t_ns, const char* frame, const Eigen::Vector3d& p,
+                     const Eigen::Quaterniond& q) {
   std::string text = "{\"timestamp\":";
   fox::AppendTime(&text, t_ns);
-  text += ",\"frame_id\":\"S\",\"pose\":{\"position\":";
+  text += std::string(",\"frame_id\":\"") + frame + "\",\"pose\":{\"position\":";
   fox::AppendVec3(&text, p);
   text += ",\"orientation\":";
   fox::AppendQuat(&text, q);
@@ -75,13 +83,15 @@ struct PoseInS {
 };
 struct PosesInS {
   PoseInS tcp_true, tcp_est, body_true, body_est;
+  PoseInS tcp_physical;  ///< the simulated tip p_WO expressed in S
   bool est_valid = false;
 };
 
-PosesInS PosesOf(const LogRow& row, const WallFrameTruth& truth) {
+PosesInS PosesOf(const LogRow& row, const WallFrameTruth& truth, const TrueWallFrame& frame) {
   const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
   PosesInS p;
   p.tcp_true = {truth.p_SO, identity};
+  p.tcp_physical = {frame.R_WS.transpose() * (row.p_WO - frame.p_WS), identity};
   p.body_true = {truth.p_SB, Yaw(truth.gamma_SB_rad)};
   p.tcp_est = {row.p_SO_est, identity};
   p.body_est = {row.p_SB_est, Yaw(row.gamma_SB_est_rad)};
@@ -163,7 +173,7 @@ class RunMcapWriter {
       RowMessages(i, t_ns);
       if (i == contact) ContactFrame(contact, truth, t_ns);
       if (i >= contact && i - contact < truth.size()) {
-        PhaseMessages(PosesOf(in_.rows[i], truth[i - contact]), t_ns);
+        PhaseMessages(PosesOf(in_.rows[i], truth[i - contact], frame_), t_ns);
       }
     }
     EventsUpTo(INT64_MAX);
@@ -188,19 +198,31 @@ class RunMcapWriter {
     PutText("/tacsim/tf/wall", t_ns,
             Transform(t_ns, "world", "wall", row.p_W_wall, Yaw(row.yaw_W_wall_rad)));
     PutText("/tacsim/log", t_ns, LogRecordJson(in_.columns, in_.lines.at(i)));
+    // the physical truth and, apart from it, the motion capture as the vehicle received it: the
+    // row's latest mocap sample, none while a mocap_dropout holds the link down
+    const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+    PutText("/tacsim/truth/body", t_ns, PoseText(t_ns, "world", row.p_WB, row.q_WB));
+    PutText("/tacsim/truth/tcp", t_ns, PoseText(t_ns, "world", row.p_WO, identity));
+    PutText("/tacsim/truth/wall", t_ns,
+            PoseText(t_ns, "world", row.p_W_wall, Yaw(row.yaw_W_wall_rad)));
+    if ((row.fault_flags & in_.mocap_dropout_flags) != 0) return;
+    PutText("/tacsim/mocap/body", t_ns, PoseText(t_ns, "world", row.mocap_p_WB, row.mocap_q_WB));
+    PutText("/tacsim/mocap/wall", t_ns,
+            PoseText(t_ns, "world", row.mocap_p_W_wall, row.mocap_q_W_wall));
   }
 
   // S at t_c (the frame of the paths) and the whole paths from t_c to the end of the log
   void ContactFrame(size_t contact, const std::vector<WallFrameTruth>& truth, std::int64_t t_ns) {
-    const TrueWallFrame frame = TrueWallFrameAt(in_.rows[contact], in_.scene.ee);
+    frame_ = TrueWallFrameAt(in_.rows[contact], in_.scene.ee);
     PutText("/tacsim/tf/S", t_ns,
-            Transform(t_ns, "world", "S", frame.p_WS, Eigen::Quaterniond(frame.R_WS)));
+            Transform(t_ns, "world", "S", frame_.p_WS, Eigen::Quaterniond(frame_.R_WS)));
     Json tcp_true = Json::array(), tcp_est = Json::array(), body_true = Json::array(),
-         body_est = Json::array();
+         body_est = Json::array(), tcp_physical = Json::array();
     for (size_t k = 0; k < truth.size(); ++k) {
-      const PosesInS p = PosesOf(in_.rows[contact + k], truth[k]);
+      const PosesInS p = PosesOf(in_.rows[contact + k], truth[k], frame_);
       tcp_true.push_back(p.tcp_true.ToJson());
       body_true.push_back(p.body_true.ToJson());
+      tcp_physical.push_back(p.tcp_physical.ToJson());
       if (!p.est_valid) continue;
       tcp_est.push_back(p.tcp_est.ToJson());
       body_est.push_back(p.body_est.ToJson());
@@ -212,14 +234,16 @@ class RunMcapWriter {
     path("/tacsim/path/tcp_estimate", tcp_est);
     path("/tacsim/path/body_true", body_true);
     path("/tacsim/path/body_estimate", body_est);
+    path("/tacsim/path/tcp_physical", tcp_physical);
   }
 
   void PhaseMessages(const PosesInS& p, std::int64_t t_ns) {
     const auto pose = [&](const char* topic, const PoseInS& value) {
-      PutText(topic, t_ns, PoseInSText(t_ns, value.p, value.q));
+      PutText(topic, t_ns, PoseText(t_ns, "S", value.p, value.q));
     };
     pose("/tacsim/tcp/true", p.tcp_true);
     pose("/tacsim/body/true", p.body_true);
+    pose("/tacsim/tcp/physical", p.tcp_physical);
     if (!p.est_valid) return;
     pose("/tacsim/tcp/estimate", p.tcp_est);
     pose("/tacsim/body/estimate", p.body_est);
@@ -251,6 +275,7 @@ class RunMcapWriter {
   rosbag::McapFileWriter file_;
   std::map<std::string, std::uint16_t> schema_ids_, channels_;
   size_t next_event_ = 0;
+  TrueWallFrame frame_;  ///< S, from the contact row on
 };
 
 }  // namespace

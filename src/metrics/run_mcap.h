@@ -3,10 +3,13 @@
 // simulation never sees it). JSON messages with Foxglove's published schemas
 // (foxglove_schemas.h): the frames world -> body, body -> plate, world -> wall and world -> S as
 // foxglove.FrameTransform, the vehicle, end-effector and wall as a foxglove.SceneUpdate
-// (run_scene.h), the true and estimated TCP and body in S as foxglove.PoseInFrame per row and as
-// whole paths (foxglove.PosesInFrame), every log.csv column on /tacsim/log and the mission events
-// and fault windows as foxglove.Log. docs/foxglove.md lists the topics.
+// (run_scene.h), the true (the paper's, from motion capture) and estimated TCP and body in S and
+// the simulated tip in S as foxglove.PoseInFrame per row and as whole paths
+// (foxglove.PosesInFrame), the physical truth and the motion capture the vehicle received apart
+// in W, every log.csv column on /tacsim/log and the mission events and fault windows as
+// foxglove.Log. docs/foxglove.md lists the topics.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,9 @@ struct RunMcapInput {
   std::vector<EventRecord> events;   ///< events.csv (may be empty)
   PhaseTimes phase;                  ///< t_c: where S and the paths start
   RunSceneGeometry scene;
+  /// the fault_flags bits of the scenario's mocap_dropout faults: rows with one set get no
+  /// motion-capture message (the vehicle received none)
+  std::uint32_t mocap_dropout_flags = 0;
 };
 
 /// The topics of run.mcap, in the order their channels are declared.
