@@ -7,7 +7,8 @@
 # had.
 set -euo pipefail
 tacsim=$1 repo=$2 prefix=$3 out=$4
-packages=(@mcap/core@2 @foxglove/schemas@2 @foxglove/rosmsg@5 @foxglove/rosmsg2-serialization@3)
+packages=(@mcap/core@2 @foxglove/schemas@2 @foxglove/rosmsg@5 @foxglove/rosmsg2-serialization@3
+  @foxglove/crc@0 @foxglove/wasm-zstd@1)
 
 for tool in node npm; do
   if ! command -v "$tool" > /dev/null; then
@@ -48,6 +49,9 @@ cmp "$out/plain.mcap" "$out/with/run.mcap" || { echo "FAIL: export --mcap != run
 echo "seed ${seed:-?}: judging $run/run.mcap and $out/with/run.mcap"
 node "$repo/tests/foxglove/judge.js" "$run" "$run/run.mcap" "$out/bag/bag_0.mcap"
 node "$repo/tests/foxglove/judge.js" "$out/with" "$out/with/run.mcap"
+# a mocap dropout: /tacsim/mocap/* leave out the rows where the vehicle received nothing
+"$tacsim" run "$repo/scenarios/faults/mocap_dropout.yaml" --out "$out/dropout" --mcap > /dev/null
+node "$repo/tests/foxglove/judge.js" "$out/dropout" "$out/dropout/run.mcap"
 
 # a bag written by Foxglove's libraries from a run's log (write_bag.js): `tacsim replay` of it
 # reproduces the run's own estimate, for the fault run and a dual-ball run (X13 on its topic);

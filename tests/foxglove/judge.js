@@ -2,8 +2,13 @@
 // run.mcap and an exported rosbag MCAP.
 //   node judge.js RUN_DIR RUN_MCAP BAG_MCAP    (modules from NODE_PATH: @mcap/core,
 //                                              @foxglove/schemas, @foxglove/rosmsg,
-//                                              @foxglove/rosmsg2-serialization)
-// run.mcap: the stream reader checks every record (magic, CRCs); every schema is one of
+//                                              @foxglove/rosmsg2-serialization,
+//                                              @foxglove/wasm-zstd)
+// run.mcap: the stream reader checks every record (magic, CRCs, zstd chunks decompressed with
+// Foxglove's own zstd); the indexed reader finds a Chunk Index per chunk (as many as the
+// Statistics count), reads every message through the Message Indexes (per channel the
+// Statistics' count and the stream's, in log-time order) and a time-range query and a topic
+// query give exactly the messages in that range; the data section CRC is checked; every schema is one of
 // Foxglove's published schemas with the same fields and required lists (or tacsim.LogRow with
 // one number per log.csv column); every message parses as JSON and has its schema's required
 // fields; the topic counts equal log.csv's rows, events.csv's events and fault windows; the
@@ -17,6 +22,13 @@ const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
 const foxgloveJsonSchemas = require("@foxglove/schemas/jsonschema");
 const { parse: parseRosmsg } = require("@foxglove/rosmsg");
 const { MessageReader } = require("@foxglove/rosmsg2-serialization");
+const { crc32 } = require("@foxglove/crc");
+const zstd = require("@foxglove/wasm-zstd");
+
+// chunk decompression as Foxglove does it (its wasm build of zstd)
+const decompressHandlers = {
+  zstd: (buffer, decompressedSize) => zstd.decompress(buffer, Number(decompressedSize)),
+};
 
 let failures = 0;
 function check(ok, what) {
@@ -27,7 +39,7 @@ function check(ok, what) {
 }
 
 function readRecords(file) {
-  const reader = new McapStreamReader({ validateCrcs: true });
+  const reader = new McapStreamReader({ validateCrcs: true, decompressHandlers });
   reader.append(new Uint8Array(fs.readFileSync(file)));
   const records = [];
   for (let r; (r = reader.nextRecord()); ) records.push(r);
@@ -129,6 +141,7 @@ function judgeRunMcap(runDir, file) {
   }
   // the contact phase: rows from t_c (the first contact_detected event) on
   const events = csvRows(path.join(runDir, "events.csv")).rows;
+  const faultEvents = events.filter((e) => e[1] === "fault_start" || e[1] === "fault_stop");
   const contactEvent = events.find((e) => e[1] === "contact_detected");
   const tc = contactEvent ? parseFloat(contactEvent[0]) : Infinity;
   const col = (name) => log.header.indexOf(name);
@@ -140,15 +153,50 @@ function judgeRunMcap(runDir, file) {
   check(n("/tacsim/tcp/estimate") === validRows.length, "/tacsim/tcp/estimate: " +
         n("/tacsim/tcp/estimate") + " for " + validRows.length + " rows with est_valid");
   check(n("/tacsim/body/estimate") === validRows.length, "/tacsim/body/estimate count");
-  const faultEvents = events.filter((e) => e[1] === "fault_start" || e[1] === "fault_stop");
   check(n("/tacsim/events") === events.length, "/tacsim/events: " + n("/tacsim/events") +
         " for " + events.length + " events");
   check(n("/tacsim/faults") === faultEvents.length, "/tacsim/faults: " + n("/tacsim/faults") +
         " for " + faultEvents.length + " fault window edges");
   check(n("/tacsim/scene") >= 1, "/tacsim/scene: no SceneUpdate");
+  // the physical truth per row; the motion capture per row the vehicle received it (not while a
+  // mocap_dropout fault window, named by events.csv, holds its bit of fault_flags)
+  let dropoutBits = 0;
+  for (const e of faultEvents) {
+    const m = /^faults\[(\d+)\] mocap_dropout/.exec(e.slice(2).join(","));
+    if (m) dropoutBits |= 1 << Number(m[1]);
+  }
+  const received = log.rows.filter((r) => (parseInt(r[col("fault_flags")]) & dropoutBits) === 0);
+  for (const topic of ["/tacsim/truth/body", "/tacsim/truth/tcp", "/tacsim/truth/wall"]) {
+    check(n(topic) === rows, topic + ": " + n(topic) + " messages for " + rows + " log rows");
+  }
+  for (const topic of ["/tacsim/mocap/body", "/tacsim/mocap/wall"]) {
+    check(n(topic) === received.length, topic + ": " + n(topic) + " messages for " +
+          received.length + " rows with the motion capture received");
+  }
+  check(n("/tacsim/tcp/physical") === phaseRows.length, "/tacsim/tcp/physical count");
+  // each carries its own columns of the log (the measurement equals the truth only where the
+  // scenario's motion capture has neither noise nor latency)
+  const samePosition = (message, row, prefix) => {
+    const p = message.value.pose.position;
+    return p.x === parseFloat(row[col(prefix + "_x")]) &&
+           p.y === parseFloat(row[col(prefix + "_y")]) && p.z === parseFloat(row[col(prefix + "_z")]);
+  };
+  const positions = [["/tacsim/truth/body", log.rows, "true_p_WB"],
+                     ["/tacsim/truth/tcp", log.rows, "true_p_WO"],
+                     ["/tacsim/truth/wall", log.rows, "true_p_W_wall"],
+                     ["/tacsim/mocap/body", received, "mocap_p_WB"],
+                     ["/tacsim/mocap/wall", received, "mocap_p_W_wall"]];
+  for (const [topic, topicRows, prefix] of positions) {
+    const got = decoded.get(topic) || [];
+    const bad = got.findIndex((m, i) => !samePosition(m, topicRows[i], prefix) ||
+                                        m.value.frame_id !== "world" ||
+                                        m.logTime !== BigInt(Math.round(parseFloat(topicRows[i][0]) * 1e6)) * 1000n);
+    check(bad < 0, topic + ": message " + bad + " is not the log's " + prefix + " of its row");
+  }
   const contact = phaseRows.length > 0 ? 1 : 0;
   for (const topic of ["/tacsim/tf/S", "/tacsim/path/tcp_true", "/tacsim/path/tcp_estimate",
-                       "/tacsim/path/body_true", "/tacsim/path/body_estimate"]) {
+                       "/tacsim/path/body_true", "/tacsim/path/body_estimate",
+                       "/tacsim/path/tcp_physical"]) {
     check(n(topic) === contact, topic + ": " + n(topic) + " messages, expected " + contact);
   }
   if (contact) {
@@ -249,27 +297,87 @@ function judgeBag(file) {
   console.log(file + ": " + readers.size + " ros2msg schemas, " + messages + " messages decoded");
 }
 
-// the summary as an indexed reader sees it (footer, summary CRC, statistics, channels)
-async function judgeSummary(file) {
+// the file as an indexed reader sees it: footer, summary CRC, statistics, channels and the chunk
+// indexes; every message read through the Message Indexes; a time-range and a topic query
+async function judgeIndexed(file) {
   const buf = fs.readFileSync(file);
   const readable = {
     size: async () => BigInt(buf.length),
     read: async (offset, length) =>
       new Uint8Array(buf.buffer, buf.byteOffset + Number(offset), Number(length)),
   };
-  const reader = await McapIndexedReader.Initialize({ readable });
-  check(reader.statistics !== undefined, file + ": the indexed reader finds no statistics");
+  const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+  const stats = reader.statistics;
+  check(stats !== undefined, file + ": the indexed reader finds no statistics");
   check(reader.channelsById.size > 0 && reader.schemasById.size > 0,
         file + ": the indexed reader finds no channels or schemas in the summary");
+  if (!stats) return;
+  // the data section's CRC: every byte before the DataEnd record (13 bytes before the summary)
+  const dataEnd = Number(reader.footer.summaryStart) - 13;
+  check(buf[dataEnd] === 0x0f, file + ": no DataEnd record before the summary");
+  check(reader.dataSectionCrc === crc32(buf.subarray(0, dataEnd)),
+        file + ": DataEnd's data section CRC " + reader.dataSectionCrc + " is not the data's");
+  const chunks = reader.chunkIndexes;
+  check(chunks.length > 0, file + ": no Chunk Index in the summary (the messages are not indexed)");
+  check(Number(stats.chunkCount) === chunks.length, file + ": Statistics count " +
+        stats.chunkCount + " chunks, the summary indexes " + chunks.length);
+  for (const c of chunks) {
+    check(c.messageIndexOffsets.size > 0, file + ": a chunk without Message Index offsets");
+    check(c.messageStartTime <= c.messageEndTime, file + ": a chunk's times are reversed");
+  }
+  const key = (m) => m.logTime + "/" + m.channelId + "/" + m.sequence;
+  const all = [];
+  for await (const m of reader.readMessages()) all.push(m);
+  check(all.length === Number(stats.messageCount), file + ": the index gives " + all.length +
+        " messages, the Statistics count " + stats.messageCount);
+  const perChannel = new Map();
+  for (const m of all) perChannel.set(m.channelId, (perChannel.get(m.channelId) || 0) + 1);
+  for (const [id, channel] of reader.channelsById) {
+    const stated = Number(stats.channelMessageCounts.get(id) || 0n);
+    check((perChannel.get(id) || 0) === stated, file + ": " + channel.topic + ": " +
+          (perChannel.get(id) || 0) + " messages through the index, the Statistics count " + stated);
+  }
+  for (let i = 1; i < all.length; i++) {
+    if (all[i].logTime < all[i - 1].logTime) {
+      check(false, file + ": the indexed reader's messages are not in log-time order");
+      break;
+    }
+  }
+  // the middle third of the time range, and within it one topic
+  const t0 = stats.messageStartTime, span = stats.messageEndTime - stats.messageStartTime;
+  const startTime = t0 + span / 3n, endTime = t0 + (2n * span) / 3n;
+  const inRange = all.filter((m) => m.logTime >= startTime && m.logTime <= endTime);
+  const ranged = [];
+  for await (const m of reader.readMessages({ startTime, endTime })) ranged.push(m);
+  check(inRange.length > 0 && inRange.length < all.length, file + ": the test range holds " +
+        inRange.length + " of " + all.length + " messages");
+  check(JSON.stringify(ranged.map(key).sort()) === JSON.stringify(inRange.map(key).sort()),
+        file + ": the time-range query gives " + ranged.length + " messages, the range holds " +
+        inRange.length);
+  const topic = [...reader.channelsById.values()].sort((a, b) =>
+    (perChannel.get(b.id) || 0) - (perChannel.get(a.id) || 0))[0].topic;
+  const onTopic = inRange.filter((m) => reader.channelsById.get(m.channelId).topic === topic);
+  let queried = 0;
+  for await (const m of reader.readMessages({ startTime, endTime, topics: [topic] })) {
+    check(reader.channelsById.get(m.channelId).topic === topic, "topic query: other topic");
+    queried++;
+  }
+  check(queried === onTopic.length && queried > 0, file + ": the query of " + topic +
+        " in the range gives " + queried + " messages, the range holds " + onTopic.length);
+  console.log(file + ": " + chunks.length + " chunks (" + [...new Set(chunks.map((c) =>
+    c.compression || "none"))].join(", ") + "), " + all.length + " messages through the index, " +
+    ranged.length + " in [" + startTime + ", " + endTime + "] ns, " + queried + " of them on " +
+    topic);
 }
 
 async function main() {
   const [runDir, runMcap, bagMcap] = process.argv.slice(2);
+  await zstd.isLoaded;
   judgeRunMcap(runDir, runMcap);
-  await judgeSummary(runMcap);
+  await judgeIndexed(runMcap);
   if (bagMcap) {
     judgeBag(bagMcap);
-    await judgeSummary(bagMcap);
+    await judgeIndexed(bagMcap);
   }
   if (failures > 0) {
     console.error(failures + " check(s) failed");
