@@ -1,5 +1,5 @@
 // tacsim sweep SWEEP.yaml [--out DIR] [-j N] [--shard K/N] [--metric M] [--no-plots] [--quiet]
-//   [--timing]
+//   [--timing] [--mcap]
 // Expands a sweep file (axes x design x trials, docs/sweep.md) into a batch plan, checks every
 // point before anything runs, runs it through the batch runner (one process per run, -j, resume,
 // shards) and writes sweep.csv, sweep.md and the figure of one metric.
@@ -29,6 +29,7 @@ struct SweepOptions {
   bool no_plots = false;
   bool quiet = false;
   bool timing = false;
+  bool mcap = false;  ///< each run also writes run.mcap (tacsim run --mcap), as batch --mcap
 };
 
 int Sweep(const SweepOptions& options) {
@@ -80,7 +81,7 @@ int Sweep(const SweepOptions& options) {
   ExecuteResult executed;
   int exit_code = 0;
   if (!ExecuteRunsOrReport(runs, manifest.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim sweep", false}, note,
+                           ExecuteOptions{jobs, options.quiet, "tacsim sweep", options.mcap}, note,
                            &executed, &exit_code)) {
     return exit_code;
   }
@@ -137,6 +138,8 @@ void RegisterSweepCommand(CLI::App* app) {
   cmd->add_flag("--no-plots", options->no_plots, "sweep.csv and sweep.md only");
   cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
   cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
+  cmd->add_flag("--mcap", options->mcap,
+                "each run also writes run.mcap for Foxglove (docs/foxglove.md)");
   cmd->callback([options]() { SetExitCode(Sweep(*options)); });
 }
 

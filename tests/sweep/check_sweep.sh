@@ -5,6 +5,10 @@
 #   resume      a deleted metrics.json reruns exactly that run; sweep.csv is unchanged
 #   shards      shards 1/2 and 2/2 merged give the unsharded sweep.csv byte for byte
 #   bad_axis    a bad axis: file:line:col: key: message lines, exit 2, no run folder
+#   mcap        --mcap on a 2-point x 1-trial sweep: every run folder gets a run.mcap that `tacsim
+#               bag info` reads (one /tacsim/log message per log.csv row) and that `tacsim export
+#               --mcap` of the folder reproduces byte for byte; the runs' log.csv, events.csv and
+#               TUM files are those of the same sweep without --mcap
 set -u
 tacsim="$1"; data="$2"; out="$3"; mode="$4"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -88,6 +92,28 @@ bad_axis)
   grep -q "^$data/bad_axis.yaml:5:24: wall.friction: .*(at wall.friction=-1)" "$out/s.log" ||
     fail "no file:line:col line for friction -1: $(cat "$out/s.log")"
   [ ! -e "$out/s" ] || fail "a run folder was created: $(ls -R "$out/s")"
+  ;;
+mcap)
+  "$tacsim" sweep "$data/mcap_sweep.yaml" -j 2 --no-plots --mcap --out "$out/with" >"$out/with.log" 2>&1 ||
+    fail "sweep --mcap: $(cat "$out/with.log")"
+  "$tacsim" sweep "$data/mcap_sweep.yaml" -j 2 --no-plots --out "$out/plain" >"$out/plain.log" 2>&1 ||
+    fail "sweep: $(cat "$out/plain.log")"
+  runs=$(ls -d "$out"/with/p00* | wc -l)
+  [ "$runs" -eq 2 ] || fail "not 2 run folders: $(ls "$out/with")"
+  for run in "$out"/with/p00*; do
+    name=$(basename "$run")
+    [ -s "$run/run.mcap" ] || fail "$name: no run.mcap"
+    [ ! -e "$out/plain/$name/run.mcap" ] || fail "$name: run.mcap without --mcap"
+    for file in log.csv events.csv tcp_true.tum tcp_est.tum body_true.tum body_est.tum; do
+      cmp -s "$run/$file" "$out/plain/$name/$file" || fail "$name: --mcap changed $file"
+    done
+    "$tacsim" bag info "$run/run.mcap" >"$out/$name.info" 2>&1 || fail "bag info: $(cat "$out/$name.info")"
+    rows=$(($(wc -l <"$run/log.csv") - 1))
+    grep -Eq "^  /tacsim/log +tacsim.LogRow +json +$rows\$" "$out/$name.info" ||
+      fail "$name: run.mcap does not hold $rows /tacsim/log messages: $(cat "$out/$name.info")"
+    "$tacsim" export "$out/plain/$name" --mcap "$out/$name.mcap" >/dev/null 2>&1 || fail "export --mcap"
+    cmp -s "$out/$name.mcap" "$run/run.mcap" || fail "$name: export --mcap differs from sweep --mcap"
+  done
   ;;
 *) fail "unknown mode $mode" ;;
 esac
