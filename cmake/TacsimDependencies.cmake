@@ -5,13 +5,16 @@ find_package(CLI11 REQUIRED)                 # CLI11::CLI11
 find_package(nlohmann_json 3 REQUIRED)       # nlohmann_json::nlohmann_json
 find_package(Threads REQUIRED)
 
-# rosbag2 bags (src/rosbag): SQLite 3 for .db3 files, zstd and LZ4 for compressed MCAP chunks
-# (Debian libsqlite3-dev, libzstd-dev, liblz4-dev; scripts/setup installs them)
+# rosbag2 bags (src/rosbag): SQLite 3 for .db3 files, zstd and LZ4 for compressed MCAP chunks,
+# zlib's crc32 for MCAP's CRCs (Debian libsqlite3-dev, libzstd-dev, liblz4-dev, zlib1g-dev;
+# scripts/setup installs them)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TACSIM_SQLITE3 QUIET IMPORTED_TARGET sqlite3)
 pkg_check_modules(TACSIM_ZSTD QUIET IMPORTED_TARGET libzstd)
 pkg_check_modules(TACSIM_LZ4 QUIET IMPORTED_TARGET liblz4)
-foreach(_pair "SQLITE3;sqlite3;libsqlite3-dev" "ZSTD;libzstd;libzstd-dev" "LZ4;liblz4;liblz4-dev")
+pkg_check_modules(TACSIM_ZLIB QUIET IMPORTED_TARGET zlib)
+foreach(_pair "SQLITE3;sqlite3;libsqlite3-dev" "ZSTD;libzstd;libzstd-dev" "LZ4;liblz4;liblz4-dev"
+        "ZLIB;zlib;zlib1g-dev")
   list(GET _pair 0 _var)
   list(GET _pair 1 _module)
   list(GET _pair 2 _package)

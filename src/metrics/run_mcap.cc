@@ -79,7 +79,28 @@ Eigen::Quaterniond Yaw(double rad) { return Eigen::Quaterniond(Rz(rad)); }
 struct PoseInS {
   Eigen::Vector3d p;
   Eigen::Quaterniond q;
-  Json ToJson() const { return fox::Pose(p, q); }
+};
+
+// a PosesInFrame message in S, pose by pose
+class PosesText {
+ public:
+  explicit PosesText(std::int64_t t_ns) : text_("{\"timestamp\":") {
+    fox::AppendTime(&text_, t_ns);
+    text_ += ",\"frame_id\":\"S\",\"poses\":[";
+  }
+  void Add(const PoseInS& pose) {
+    if (count_++ > 0) text_ += ',';
+    text_ += "{\"position\":";
+    fox::AppendVec3(&text_, pose.p);
+    text_ += ",\"orientation\":";
+    fox::AppendQuat(&text_, pose.q);
+    text_ += '}';
+  }
+  std::string Text() const { return text_ + "]}"; }
+
+ private:
+  std::string text_;
+  size_t count_ = 0;
 };
 struct PosesInS {
   PoseInS tcp_true, tcp_est, body_true, body_est;
@@ -216,25 +237,23 @@ class RunMcapWriter {
     frame_ = TrueWallFrameAt(in_.rows[contact], in_.scene.ee);
     PutText("/tacsim/tf/S", t_ns,
             Transform(t_ns, "world", "S", frame_.p_WS, Eigen::Quaterniond(frame_.R_WS)));
-    Json tcp_true = Json::array(), tcp_est = Json::array(), body_true = Json::array(),
-         body_est = Json::array(), tcp_physical = Json::array();
+    // PosesInFrame texts written straight (a few thousand poses: as Json values they were a
+    // tenth of the export)
+    PosesText tcp_true(t_ns), tcp_est(t_ns), body_true(t_ns), body_est(t_ns), tcp_physical(t_ns);
     for (size_t k = 0; k < truth.size(); ++k) {
       const PosesInS p = PosesOf(in_.rows[contact + k], truth[k], frame_);
-      tcp_true.push_back(p.tcp_true.ToJson());
-      body_true.push_back(p.body_true.ToJson());
-      tcp_physical.push_back(p.tcp_physical.ToJson());
+      tcp_true.Add(p.tcp_true);
+      body_true.Add(p.body_true);
+      tcp_physical.Add(p.tcp_physical);
       if (!p.est_valid) continue;
-      tcp_est.push_back(p.tcp_est.ToJson());
-      body_est.push_back(p.body_est.ToJson());
+      tcp_est.Add(p.tcp_est);
+      body_est.Add(p.body_est);
     }
-    const auto path = [&](const char* topic, Json poses) {
-      Put(topic, t_ns, {{"timestamp", fox::Time(t_ns)}, {"frame_id", "S"}, {"poses", poses}});
-    };
-    path("/tacsim/path/tcp_true", tcp_true);
-    path("/tacsim/path/tcp_estimate", tcp_est);
-    path("/tacsim/path/body_true", body_true);
-    path("/tacsim/path/body_estimate", body_est);
-    path("/tacsim/path/tcp_physical", tcp_physical);
+    PutText("/tacsim/path/tcp_true", t_ns, tcp_true.Text());
+    PutText("/tacsim/path/tcp_estimate", t_ns, tcp_est.Text());
+    PutText("/tacsim/path/body_true", t_ns, body_true.Text());
+    PutText("/tacsim/path/body_estimate", t_ns, body_est.Text());
+    PutText("/tacsim/path/tcp_physical", t_ns, tcp_physical.Text());
   }
 
   void PhaseMessages(const PosesInS& p, std::int64_t t_ns) {

@@ -18,5 +18,5 @@ add_library(tacsim_rosbag
   sqlite_writer.cc)
 target_include_directories(tacsim_rosbag PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tacsim_rosbag PRIVATE yaml-cpp PkgConfig::TACSIM_SQLITE3
-                      PkgConfig::TACSIM_ZSTD PkgConfig::TACSIM_LZ4)
+                      PkgConfig::TACSIM_ZSTD PkgConfig::TACSIM_LZ4 PkgConfig::TACSIM_ZLIB)
 tacsim_target_warnings(tacsim_rosbag)

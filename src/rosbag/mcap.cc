@@ -1,6 +1,7 @@
 #include "rosbag/mcap.h"
 
 #include <lz4frame.h>
+#include <zlib.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -300,18 +301,16 @@ class Reader {
 }  // namespace
 
 std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xFF] ^ (crc >> 8);
-  return ~crc;
+  // zlib's CRC-32 is MCAP's (IEEE 802.3, reflected), several bytes a step: a byte-wise table was
+  // a seventh of writing a run's run.mcap
+  uLong value = crc;
+  while (size > 0) {
+    const uInt step = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
+    value = crc32(value, data, step);
+    data += step;
+    size -= step;
+  }
+  return static_cast<std::uint32_t>(value);
 }
 
 void ReadMcap(const std::string& name, const std::uint8_t* bytes, std::size_t size,

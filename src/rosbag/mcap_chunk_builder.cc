@@ -32,8 +32,10 @@ FinishedChunk McapChunkBuilder::Finish() {
   std::vector<std::uint8_t> packed;
   if (compression_ == "zstd") {
     packed.resize(ZSTD_compressBound(records_.size()));
-    const std::size_t n = ZSTD_compress(packed.data(), packed.size(), records_.data(),
-                                        records_.size(), ZSTD_CLEVEL_DEFAULT);
+    // level 1: a run.mcap is written after every `run --mcap`, and the default level 3 took
+    // twice the time for a file of about the same size
+    const std::size_t n =
+        ZSTD_compress(packed.data(), packed.size(), records_.data(), records_.size(), 1);
     if (ZSTD_isError(n)) {
       throw BagError(path_ + ": zstd compression failed: " + ZSTD_getErrorName(n));
     }
