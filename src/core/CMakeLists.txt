@@ -1,5 +1,7 @@
-# tacsim_core: time, frames and rotations, RNG streams, sample structs, kinematics. Eigen only.
-add_library(tacsim_core kinematics.cc rotation.cc vehicle_outline.cc)
+# tacsim_core: time, frames and rotations, RNG streams, sample structs, kinematics, the
+# parameter rules (param_rules.h) and number text. Eigen only.
+add_library(tacsim_core kinematics.cc number_text.cc param_rules.cc rotation.cc
+            vehicle_outline.cc)
 # the mutation check's defect catalogue and its environment switch: test builds only (the option
 # TACSIM_TEST_DEFECTS, top-level CMakeLists.txt); the shipped library reads no environment
 if(TACSIM_TEST_DEFECTS)

@@ -8,69 +8,13 @@
 #include "core/kinematics.h"
 #include "core/rotation.h"
 #include "core/test_defect.h"
+#include "estimator/estimator_rules.h"
 
 namespace tacsim::estimator {
-namespace {
-
-bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
-
-}  // namespace
-
 std::string TactileOdometry::ValidateParams(const EstimatorParams& params) {
-  if (!PositiveFinite(params.k_scale)) {
-    return "k_scale: must be a finite number > 0, got " + std::to_string(params.k_scale);
-  }
-  if (!std::isfinite(params.phi_offset_deg)) return "phi_offset_deg: must be finite";
-  if (params.median_window < 1 || params.median_window > kMaxMedianWindow ||
-      params.median_window % 2 == 0) {
-    return "median_window: must be odd in [1, " + std::to_string(kMaxMedianWindow) + "], got " +
-           std::to_string(params.median_window);
-  }
-  if (params.median_spike_counts < 0) {
-    return "median_spike_counts: must be >= 0, got " + std::to_string(params.median_spike_counts);
-  }
-  if (!PositiveFinite(params.ball_diameter_m)) {
-    return "ball_diameter_m: must be a finite number > 0, got " +
-           std::to_string(params.ball_diameter_m);
-  }
-  if (params.counts_per_rev <= 0) {
-    return "counts_per_rev: must be > 0, got " + std::to_string(params.counts_per_rev);
-  }
-  if (params.tilt_source != "ee_imu" && params.tilt_source != "body_imu") {
-    return "tilt_source: must be ee_imu or body_imu, got '" + params.tilt_source + "'";
-  }
-  if (params.attitude_pairing != "held" && params.attitude_pairing != "window_mean") {
-    return "attitude_pairing: must be held or window_mean, got '" + params.attitude_pairing + "'";
-  }
-  if (params.fusion != "none" && params.fusion != "dual_ball") {
-    return "fusion: must be none or dual_ball, got '" + params.fusion + "'";
-  }
-  if (!PositiveFinite(params.second_ball_diameter_m)) {
-    return "second_ball_diameter_m: must be a finite number > 0, got " +
-           std::to_string(params.second_ball_diameter_m);
-  }
-  if (params.second_counts_per_rev <= 0) {
-    return "second_counts_per_rev: must be > 0, got " +
-           std::to_string(params.second_counts_per_rev);
-  }
-  if (std::abs(params.second_sign_x) != 1 || std::abs(params.second_sign_z) != 1) {
-    return "second_sign_x: second_sign_x and second_sign_z must be 1 or -1";
-  }
-  if (!std::isfinite(params.slip_margin_counts) || params.slip_margin_counts < 0.0) {
-    return "slip_margin_counts: must be a finite number >= 0, got " +
-           std::to_string(params.slip_margin_counts);
-  }
-  if (!std::isfinite(params.slip_noise_m_per_sqrtm) || params.slip_noise_m_per_sqrtm < 0.0) {
-    return "slip_noise_m_per_sqrtm: must be a finite number >= 0, got " +
-           std::to_string(params.slip_noise_m_per_sqrtm);
-  }
-  if (!(params.slip_ratio >= 0.0 && params.slip_ratio < 1.0)) {
-    return "slip_ratio: must be in [0, 1), got " + std::to_string(params.slip_ratio);
-  }
-  if (!params.geometry.p_BE0_m.allFinite() || !params.geometry.p_EO_m.allFinite()) {
-    return "geometry: p_BE0 and p_EO must be finite";
-  }
-  return {};
+  RuleCheck rules;
+  CheckRules(params, &rules);
+  return rules.FirstMessage();
 }
 
 TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params) {

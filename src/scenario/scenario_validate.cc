@@ -8,7 +8,9 @@
 #include <utility>
 
 #include "control/trajectory.h"
+#include "core/param_rules.h"
 #include "core/time.h"
+#include "estimator/estimator_rules.h"
 #include "metrics/batch_expect_check.h"
 #include "metrics/expect_check.h"
 #include "scenario/did_you_mean.h"
@@ -113,6 +115,18 @@ class Checker {
   // a key of ChoiceKeys() at its own path
   void OneOf(const char* key_path, const std::string& value) {
     OneOf(key_path, value, ChoiceKeyOf(key_path));
+  }
+
+  // the broken rules of a parameter struct's rulebook (core/param_rules.h); a value outside a
+  // name table gets the validation's own message with its did-you-mean
+  void Report(const RuleCheck& rules) {
+    for (const RuleViolation& v : rules.violations()) {
+      if (v.choices.empty()) {
+        Error(v.key, v.message);
+      } else {
+        OneOf(v.key.c_str(), v.value);
+      }
+    }
   }
 
  private:
@@ -227,39 +241,11 @@ void CheckSensors(const sensors::SensorParams& sensors, Checker* c) {
   c->NonNegative("sensors.mocap.latency_s", sensors.mocap.latency_s);
 }
 
+// the estimator's own rulebook (estimator/estimator_rules.cc), each broken rule at its key
 void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
-  c->Positive("estimator.k_scale", e.k_scale);
-  if (e.median_window < 1 || e.median_window > 9 || e.median_window % 2 == 0) {
-    c->Error("estimator.median_window",
-             "must be an odd number in 1..9 (1 = off), got " + std::to_string(e.median_window));
-  }
-  c->Positive("estimator.ball_diameter_m", e.ball_diameter_m);
-  c->Positive("estimator.counts_per_rev", e.counts_per_rev);
-  c->OneOf("estimator.tilt_source", e.tilt_source);
-  c->OneOf("estimator.fusion", e.fusion);
-  c->OneOf("estimator.attitude_pairing", e.attitude_pairing);
-  const estimator::TactileInertialParams& in = e.inertial;
-  c->NonNegative("estimator.inertial.accel_noise_mps2_per_sqrthz", in.accel_noise_mps2_per_sqrthz);
-  c->NonNegative("estimator.inertial.accel_bias_walk_mps3_per_sqrthz",
-                 in.accel_bias_walk_mps3_per_sqrthz);
-  c->Positive("estimator.inertial.wall_fix_noise_m", in.wall_fix_noise_m);
-  c->Positive("estimator.inertial.normal_fix_noise_m", in.normal_fix_noise_m);
-  c->Positive("estimator.inertial.pressed_d_m", in.pressed_d_m);
-  c->Positive("estimator.inertial.yaw_time_constant_s", in.yaw_time_constant_s);
-  c->Positive("estimator.inertial.joint_gate_deg", in.joint_gate_deg);
-  c->Positive("estimator.inertial.hold_s", in.hold_s);
-  c->Positive("estimator.second_ball_diameter_m", e.second_ball_diameter_m);
-  c->Positive("estimator.second_counts_per_rev", e.second_counts_per_rev);
-  for (const auto& [key, sign] :
-       {std::pair<const char*, int>{"estimator.second_sign_x", e.second_sign_x},
-        {"estimator.second_sign_z", e.second_sign_z}}) {
-    if (sign != 1 && sign != -1) c->Error(key, "must be 1 or -1, got " + std::to_string(sign));
-  }
-  c->NonNegative("estimator.slip_margin_counts", e.slip_margin_counts);
-  c->NonNegative("estimator.slip_noise_m_per_sqrtm", e.slip_noise_m_per_sqrtm);
-  if (!(e.slip_ratio >= 0.0 && e.slip_ratio < 1.0)) {
-    c->Error("estimator.slip_ratio", "must be in [0, 1), got " + Num(e.slip_ratio));
-  }
+  RuleCheck rules("estimator.");
+  estimator::CheckRules(e, &rules);
+  c->Report(rules);
 }
 
 void CheckMission(const Scenario& s, Checker* c) {

@@ -6,11 +6,9 @@
 #include <optional>
 #include <string>
 
-namespace tacsim {
+#include "core/number_text.h"  // FormatNumber: "0.1", "1e-06", "120", ".inf"
 
-/// The shortest decimal text that reads back as exactly `value` ("0.1", "1e-06", "120"); YAML's
-/// ".inf", "-.inf", ".nan" for non-finite values.
-std::string FormatNumber(double value);
+namespace tacsim {
 
 /// FormatNumber, with ".0" added to integral values so the YAML reads as a float ("120.0").
 std::string FormatDouble(double value);

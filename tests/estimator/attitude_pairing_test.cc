@@ -101,7 +101,7 @@ TEST(AttitudePairingTest, PhiOffsetIsAddedToTheMean) {
 TEST(AttitudePairingTest, UnknownPairingIsRejectedWithItsKey) {
   EstimatorParams p = Pairing("midpoint");
   EXPECT_EQ(TactileOdometry::ValidateParams(p),
-            "attitude_pairing: must be held or window_mean, got 'midpoint'")
+            "attitude_pairing: unknown value 'midpoint'; valid values: held, window_mean")
       << "ValidateParams message";
   EXPECT_THROW(TactileOdometry{p}, std::invalid_argument) << "construction with 'midpoint'";
 }

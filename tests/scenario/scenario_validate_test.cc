@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "estimator/tactile_odometry.h"
 #include "scenario/scenario_io.h"
 #include "scenario_test_util.h"
 
@@ -45,6 +46,43 @@ Scenario Valid() {
 GTEST_TEST(ScenarioValidateTest, DefaultsAreValid) {
   EXPECT_THAT(Problems(Valid()), IsEmpty());
   EXPECT_EQ(WithSet({}), "");
+}
+
+// One rulebook (estimator/estimator_rules.cc): whatever the scenario refuses in `estimator:`,
+// the onboard estimator refuses with the same words, and the other way round. Before, each had
+// rules of its own (median_spike_counts only onboard, the inertial filter's only here).
+GTEST_TEST(ScenarioValidateTest, TheEstimatorsRulesAreTheScenariosRules) {
+  struct Case {
+    const char* override_text;
+    void (*set)(estimator::EstimatorParams*);
+  };
+  const Case cases[] = {
+      {"estimator.k_scale=0", [](estimator::EstimatorParams* p) { p->k_scale = 0; }},
+      {"estimator.median_window=4", [](estimator::EstimatorParams* p) { p->median_window = 4; }},
+      {"estimator.median_spike_counts=-1",
+       [](estimator::EstimatorParams* p) { p->median_spike_counts = -1; }},
+      {"estimator.counts_per_rev=0", [](estimator::EstimatorParams* p) { p->counts_per_rev = 0; }},
+      {"estimator.second_sign_z=2", [](estimator::EstimatorParams* p) { p->second_sign_z = 2; }},
+      {"estimator.slip_ratio=1", [](estimator::EstimatorParams* p) { p->slip_ratio = 1; }},
+      {"estimator.inertial.hold_s=0",
+       [](estimator::EstimatorParams* p) { p->inertial.hold_s = 0; }},
+  };
+  for (const Case& c : cases) {
+    estimator::EstimatorParams params;
+    c.set(&params);
+    const std::string onboard = estimator::TactileOdometry::ValidateParams(params);
+    ASSERT_FALSE(onboard.empty()) << c.override_text << ": the estimator accepts it";
+    EXPECT_THAT(WithSet({c.override_text}), HasSubstr("estimator." + onboard))
+        << c.override_text << ": the scenario's message is the estimator's";
+  }
+  // a choice: the estimator names the table, the scenario adds what it is and did-you-mean
+  estimator::EstimatorParams fusion;
+  fusion.fusion = "dual_bal";
+  EXPECT_EQ(estimator::TactileOdometry::ValidateParams(fusion),
+            "fusion: unknown value 'dual_bal'; valid values: none, dual_ball");
+  EXPECT_THAT(WithSet({"estimator.fusion=dual_bal"}),
+              HasSubstr("estimator.fusion: unknown fusion mode 'dual_bal'; valid values: none, "
+                        "dual_ball (did you mean 'dual_ball'?)"));
 }
 
 GTEST_TEST(ScenarioValidateTest, ProblemsOfDefaultsNameOnlyTheFile) {
