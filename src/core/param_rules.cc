@@ -1,6 +1,7 @@
 #include "core/param_rules.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/number_text.h"
 
@@ -40,6 +41,14 @@ void RuleCheck::UnitSign(const char* key, int value) {
 
 void RuleCheck::Require(bool holds, const char* key, std::string message) {
   if (!holds) Fail(key, std::move(message));
+}
+
+void RuleCheck::Add(const RuleCheck& section) {
+  violations_.insert(violations_.end(), section.violations_.begin(), section.violations_.end());
+}
+
+void RuleCheck::ThrowIfBroken() const {
+  if (!violations_.empty()) throw std::invalid_argument(FirstMessage());
 }
 
 std::string RuleCheck::FirstMessage() const {

@@ -44,6 +44,13 @@ class RuleCheck {
   /// a rule of the struct's own: `message` when `holds` is false
   void Require(bool holds, const char* key, std::string message);
 
+  /// A check of a nested struct's rules, its keys under `name` ("mocap."); Add it back after.
+  RuleCheck Section(const std::string& name) const { return RuleCheck(prefix_ + name); }
+  void Add(const RuleCheck& section);
+  /// Throws std::invalid_argument with FirstMessage() when a rule is broken (the onboard
+  /// constructors' use).
+  void ThrowIfBroken() const;
+
   const std::vector<RuleViolation>& violations() const { return violations_; }
   /// "key: message" of the first broken rule, "" when none
   std::string FirstMessage() const;

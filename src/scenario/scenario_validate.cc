@@ -17,6 +17,7 @@
 #include "scenario/scenario_geometry.h"
 #include "scenario/scenario_keys.h"
 #include "scenario/yaml_format.h"
+#include "sensors/sensor_rules.h"
 
 namespace tacsim {
 namespace {
@@ -190,9 +191,7 @@ void CheckRates(const Scenario& s, bool physics_ok, Checker* c) {
           physics_ok);
   c->Rate("flight_control.attitude_rate_hz", s.flight_control.attitude_rate_hz, physics_hz,
           physics_ok);
-  // asynchronous streams and sensor-internal rates: positive only
-  c->Positive("sensors.mocap.rate_hz", s.sensors.mocap.rate_hz);
-  c->Positive("sensors.trackball.packet_rate_hz", s.sensors.trackball.packet_rate_hz);
+  // the asynchronous streams' and sensor-internal rates: in the sensors' rules (CheckSensors)
 }
 
 // a few core physical parameters only: this file names fields of other folders' params
@@ -235,10 +234,11 @@ void CheckWall(const Scenario& s, Checker* c) {
   }
 }
 
+// the sensors' own rulebook (sensors/sensor_rules.cc)
 void CheckSensors(const sensors::SensorParams& sensors, Checker* c) {
-  c->Positive("sensors.trackball.counts_per_rev", sensors.trackball.counts_per_rev);
-  c->Positive("sensors.trackball.ball_diameter_m", sensors.trackball.ball_diameter_m);
-  c->NonNegative("sensors.mocap.latency_s", sensors.mocap.latency_s);
+  RuleCheck rules("sensors.");
+  sensors::CheckRules(sensors, &rules);
+  c->Report(rules);
 }
 
 // the estimator's own rulebook (estimator/estimator_rules.cc), each broken rule at its key

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sensors/sensor_rate.h"
+#include "sensors/sensor_rules.h"
 
 namespace tacsim::sensors {
 namespace {
@@ -27,11 +28,9 @@ ImuSensor::ImuSensor(const ImuParams& params, ImuSite site, int64_t physics_rate
       clock_(MakeTickClock(physics_rate_hz)),
       rate_(MakeSensorRate(params.rate_hz, physics_rate_hz, RateName(site))),
       seed_(seed) {
-  if (params.gyro_noise_density < 0.0 || params.gyro_random_walk < 0.0 ||
-      params.gyro_turn_on_bias_sigma < 0.0 || params.accel_noise_density < 0.0 ||
-      params.accel_random_walk < 0.0 || params.accel_turn_on_bias_sigma < 0.0) {
-    throw std::invalid_argument("IMU noise parameters must be >= 0");
-  }
+  RuleCheck rules(site == ImuSite::kEndEffector ? "sensors.ee_imu." : "sensors.body_imu.");
+  CheckRules(params, &rules);
+  rules.ThrowIfBroken();
   const double sqrt_f = std::sqrt(params.rate_hz);
   gyro_white_sigma_ = params.gyro_noise_density * sqrt_f;
   accel_white_sigma_ = params.accel_noise_density * sqrt_f;

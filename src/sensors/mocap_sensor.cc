@@ -6,6 +6,7 @@
 
 #include "core/rotation.h"
 #include "sensors/sensor_rate.h"
+#include "sensors/sensor_rules.h"
 #include "sensors/so3.h"
 
 namespace tacsim::sensors {
@@ -13,13 +14,9 @@ namespace tacsim::sensors {
 MocapSensor::MocapSensor(const MocapParams& params, MocapTarget target, int64_t physics_rate_hz,
                          uint64_t seed)
     : params_(params), target_(target), clock_(MakeTickClock(physics_rate_hz)), seed_(seed) {
-  if (!(params.rate_hz > 0.0) || params.rate_hz > 1e6) {
-    throw std::invalid_argument("sensors.mocap.rate_hz must be in (0, 1e6] Hz");
-  }
-  if (!(params.latency_s >= 0.0) || !(params.position_noise_m >= 0.0) ||
-      !(params.angle_noise_deg >= 0.0)) {
-    throw std::invalid_argument("sensors.mocap: latency and noise must be >= 0");
-  }
+  RuleCheck rules("sensors.mocap.");
+  CheckRules(params, &rules);
+  rules.ThrowIfBroken();
   rate_.rate_hz = params.rate_hz;
   latency_us_ = RoundToInt(params.latency_s * 1e6);
   angle_noise_rad_ = params.angle_noise_deg * kDegToRad;

@@ -8,6 +8,7 @@
 #include "core/rotation.h"
 #include "core/test_defect.h"
 #include "sensors/sensor_rate.h"
+#include "sensors/sensor_rules.h"
 #include "sensors/so3.h"
 
 namespace tacsim::sensors {
@@ -28,18 +29,12 @@ TrackballSensor::TrackballSensor(const TrackballParams& params, int ball_index,
     throw std::invalid_argument("trackball index must be 0 or 1, got " +
                                 std::to_string(ball_index));
   }
+  RuleCheck rules("sensors.trackball.");
+  CheckRules(params, &rules);
+  rules.ThrowIfBroken();
   const int counts_per_rev = ball_index == 0 ? params.counts_per_rev : params.second_counts_per_rev;
   const double diameter_m =
       ball_index == 0 ? params.ball_diameter_m : params.second_ball_diameter_m;
-  if (counts_per_rev <= 0 || !(diameter_m > 0.0)) {
-    throw std::invalid_argument("trackball " + std::to_string(ball_index) +
-                                ": counts per rev and ball diameter must be > 0");
-  }
-  if (!(params.max_speed_mps >= 0.0) || !(params.travel_noise_m_per_sqrtm >= 0.0) ||
-      !(params.scale_factor > 0.0)) {
-    throw std::invalid_argument(
-        "trackball: max_speed_mps and travel noise must be >= 0, scale_factor > 0");
-  }
   packet_rate_ = params.packet_clamp ? MakeSensorRate(params.packet_rate_hz, physics_rate_hz,
                                                       "sensors.trackball.packet_rate_hz")
                                      : Rate{};

@@ -13,5 +13,5 @@ tacsim_add_test(NAME scenario_unit_tests
     sweep_test.cc
     named_values_test.cc
     bag_mapping_file_test.cc
-  LIBS tacsim_scenario tacsim_faults
+  LIBS tacsim_scenario tacsim_faults tacsim_sensors
   LABELS unit)

@@ -9,6 +9,9 @@
 #include "estimator/tactile_odometry.h"
 #include "scenario/scenario_io.h"
 #include "scenario_test_util.h"
+#include "sensors/imu_sensor.h"
+#include "sensors/mocap_sensor.h"
+#include "sensors/trackball_sensor.h"
 
 namespace tacsim {
 namespace {
@@ -83,6 +86,47 @@ GTEST_TEST(ScenarioValidateTest, TheEstimatorsRulesAreTheScenariosRules) {
   EXPECT_THAT(WithSet({"estimator.fusion=dual_bal"}),
               HasSubstr("estimator.fusion: unknown fusion mode 'dual_bal'; valid values: none, "
                         "dual_ball (did you mean 'dual_ball'?)"));
+}
+
+// The same for the sensors (sensors/sensor_rules.cc): a sensor built from a scenario's values
+// refuses exactly what the scenario validation refuses, with the same words.
+template <typename Build>
+std::string ConstructorError(Build build) {
+  try {
+    build();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+GTEST_TEST(ScenarioValidateTest, TheSensorsRulesAreTheScenariosRules) {
+  sensors::MocapParams mocap;
+  mocap.latency_s = -0.01;
+  sensors::TrackballParams trackball;
+  trackball.scale_factor = 0.0;
+  sensors::ImuParams ee_imu;
+  ee_imu.gyro_noise_density = -1e-4;
+  sensors::ImuParams body_imu;
+  body_imu.filter_bias_gain = -0.5;
+  const std::pair<std::string, std::string> cases[] = {
+      {"sensors.mocap.latency_s=-0.01", ConstructorError([&] {
+         sensors::MocapSensor(mocap, sensors::MocapTarget::kBody, 1000, 1);
+       })},
+      {"sensors.trackball.scale_factor=0",
+       ConstructorError([&] { sensors::TrackballSensor(trackball, 0, 1000, 1); })},
+      {"sensors.ee_imu.gyro_noise_density=-1e-4", ConstructorError([&] {
+         sensors::ImuSensor(ee_imu, sensors::ImuSite::kEndEffector, 1000, 1);
+       })},
+      {"sensors.body_imu.filter_bias_gain=-0.5",
+       ConstructorError([&] { sensors::ImuSensor(body_imu, sensors::ImuSite::kBody, 1000, 1); })},
+  };
+  for (const auto& [override_text, onboard] : cases) {
+    ASSERT_FALSE(onboard.empty()) << override_text << ": the sensor accepts it";
+    EXPECT_THAT(WithSet({override_text}), HasSubstr(onboard))
+        << override_text << ": the scenario's message is the sensor's";
+  }
+  EXPECT_EQ(cases[0].second, "sensors.mocap.latency_s: must be >= 0, got -0.01");
 }
 
 GTEST_TEST(ScenarioValidateTest, ProblemsOfDefaultsNameOnlyTheFile) {
