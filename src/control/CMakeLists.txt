@@ -1,3 +1,17 @@
 # tacsim_control: mission, wall following and the PX4-like flight controller (paper section IV).
 # Depends on tacsim_core and Eigen only (checked by tests/build_isolation).
-tacsim_library(tacsim_control tacsim_core)
+add_library(tacsim_control
+  contact_detector.cc
+  distance_pid.cc
+  flight_controller.cc
+  mission.cc
+  mission_params.cc
+  mission_types.cc
+  mission_wall_frame.cc
+  mixer.cc
+  state_filter.cc
+  trajectory.cc
+  turn_clearance.cc
+  yaw_aligner.cc)
+target_link_libraries(tacsim_control PUBLIC tacsim_core)
+tacsim_target_warnings(tacsim_control)

@@ -1,2 +1,12 @@
 # tacsim_sensors: ground truth -> quantised, noisy, rate-limited samples. Eigen only.
-tacsim_library(tacsim_sensors tacsim_core)
+add_library(tacsim_sensors
+  attitude_filter.cc
+  imu_sensor.cc
+  joint_encoder_sensor.cc
+  mocap_sensor.cc
+  sensor_rate.cc
+  sensor_rules.cc
+  sensor_suite.cc
+  trackball_sensor.cc)
+target_link_libraries(tacsim_sensors PUBLIC tacsim_core)
+tacsim_target_warnings(tacsim_sensors)

@@ -51,3 +51,16 @@ set_tests_properties(build_isolation.function_length_finds_long_function PROPERT
 set_tests_properties(build_isolation.include_layers build_isolation.include_layers_finds_back_arrow
   build_isolation.function_length build_isolation.function_length_finds_long_function
   PROPERTIES LABELS unit TIMEOUT 60)
+
+# Every library of src/ names its sources (no file(GLOB) of *.cc, in src/ or in cmake/); the
+# fixture holds a forgotten file and a globbing folder, which the check must both name.
+add_test(NAME build_isolation.sources_listed_by_name
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_source_lists.py
+          ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/cmake)
+add_test(NAME build_isolation.sources_listed_finds_a_forgotten_file
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_source_lists.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/source_list_fixture)
+set_tests_properties(build_isolation.sources_listed_finds_a_forgotten_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "globbed/CMakeLists.txt: collects.*lib/forgotten.cc: not named")
+set_tests_properties(build_isolation.sources_listed_by_name
+  build_isolation.sources_listed_finds_a_forgotten_file PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,0 +1,2 @@
+file(GLOB _s *.cc)
+add_library(globbed ${_s})

@@ -1,0 +1,1 @@
+// not listed: the check must name it
