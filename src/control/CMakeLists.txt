@@ -3,6 +3,7 @@
 add_library(tacsim_control
   contact_detector.cc
   distance_pid.cc
+  flight_control_params.cc
   flight_controller.cc
   mission.cc
   mission_params.cc

@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "core/param_rules.h"
+
 namespace tacsim::control {
 
 struct FlightControlParams {
@@ -50,5 +52,10 @@ struct FlightControlParams {
              "motion capture silent this long in flight ends the run: position feedback lost [s]");
   }
 };
+
+/// The one rulebook of the flight controller's parameters (keys relative to `flight_control:`;
+/// the loop rates need the physics rate and are checked with the tick clock): the scenario
+/// validation reports every broken rule, FlightController refuses the first.
+void CheckRules(const FlightControlParams& params, RuleCheck* rules);
 
 }  // namespace tacsim::control

@@ -33,7 +33,11 @@ Eigen::Quaterniond AttitudeFromThrustAndYaw(const Eigen::Vector3d& z_W, double y
 FlightController::FlightController(const FlightControlParams& params, const AirframeModel& airframe)
     : params_(params),
       airframe_(airframe),
-      mixer_(airframe.rotors, airframe.torque_coeff_m, airframe.max_thrust_n) {}
+      mixer_(airframe.rotors, airframe.torque_coeff_m, airframe.max_thrust_n) {
+  RuleCheck rules("flight_control.");
+  CheckRules(params, &rules);
+  rules.ThrowIfBroken();
+}
 
 void FlightController::Reset() { s_ = State{}; }
 

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "core/param_rules.h"
+
 namespace tacsim::control {
 
 struct TrajectoryParams {
@@ -213,12 +215,17 @@ struct MissionParams {
   }
 };
 
-/// Checks a trajectory section; returns "" when valid, else
-/// "mission.trajectory.KEY: what is wrong".
+/// The one rulebook of a trajectory section (keys relative to `mission.trajectory:`); the
+/// scenario validation reports every broken rule, WallTrajectory refuses the first.
+void CheckRules(const TrajectoryParams& params, RuleCheck* rules);
+/// The same for a mission section, its trajectory under "trajectory." (keys relative to
+/// `mission:`); Mission refuses the first broken rule.
+void CheckRules(const MissionParams& params, RuleCheck* rules);
+
+/// "" when valid, else "mission.trajectory.KEY: what is wrong" (the first broken rule).
 std::string CheckTrajectoryParams(const TrajectoryParams& params);
 
-/// Checks a mission section (including its trajectory); returns "" when valid, else
-/// "mission.KEY: what is wrong" for the first offending key.
+/// "" when valid, else "mission.KEY: what is wrong" for the first broken rule.
 std::string CheckMissionParams(const MissionParams& params);
 
 }  // namespace tacsim::control

@@ -29,6 +29,12 @@ void RuleCheck::InHalfOpenRange(const char* key, double value, double min, doubl
                 FormatNumber(value));
 }
 
+void RuleCheck::InOpenRange(const char* key, double value, double min, double max) {
+  if (value > min && value < max) return;
+  Fail(key, "must be in (" + FormatNumber(min) + ", " + FormatNumber(max) + "), got " +
+                FormatNumber(value));
+}
+
 void RuleCheck::OddInRange(const char* key, int value, int min, int max, const char* note) {
   if (value >= min && value <= max && value % 2 != 0) return;
   Fail(key, "must be an odd number in " + std::to_string(min) + ".." + std::to_string(max) + " " +

@@ -32,6 +32,7 @@ class RuleCheck {
   void NonNegative(const char* key, double value);  ///< finite and >= 0
   void Finite(const char* key, double value);
   void InHalfOpenRange(const char* key, double value, double min, double max);  ///< [min, max)
+  void InOpenRange(const char* key, double value, double min, double max);      ///< (min, max)
   /// an odd integer in [min, max]; `note` follows the range ("(1 = off)")
   void OddInRange(const char* key, int value, int min, int max, const char* note);
   void UnitSign(const char* key, int value);  ///< 1 or -1

@@ -118,10 +118,12 @@ class Checker {
     OneOf(key_path, value, ChoiceKeyOf(key_path));
   }
 
-  // the broken rules of a parameter struct's rulebook (core/param_rules.h); a value outside a
-  // name table gets the validation's own message with its did-you-mean
-  void Report(const RuleCheck& rules) {
+  // the broken rules of a parameter struct's rulebook (core/param_rules.h), but `except_key`'s (a
+  // key with a narrower rule of its own here); a value outside a name table gets the
+  // validation's own message with its did-you-mean
+  void Report(const RuleCheck& rules, const std::string& except_key = "") {
     for (const RuleViolation& v : rules.violations()) {
+      if (v.key == except_key) continue;
       if (v.choices.empty()) {
         Error(v.key, v.message);
       } else {
@@ -248,41 +250,26 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   c->Report(rules);
 }
 
+// the mission's and the flight controller's own rulebooks (control/mission_params.cc,
+// control/flight_control_params.cc), and the rules that tie them to other sections
 void CheckMission(const Scenario& s, Checker* c) {
   const control::MissionParams& m = s.mission;
-  c->OneOf("mission.feedback", m.feedback);
-  c->OneOf("mission.approach_heading", m.approach_heading);
-  c->Positive("mission.takeoff_altitude_m", m.takeoff_altitude_m);
-  c->Positive("mission.approach_speed_mps", m.approach_speed_mps);
-  if (s.end_effector.stroke_m > 0.0 &&
-      !(m.d_setpoint_m <= 0.0 && m.d_setpoint_m >= -s.end_effector.stroke_m)) {
+  RuleCheck mission("mission.");
+  control::CheckRules(m, &mission);
+  const bool stroke_rule = s.end_effector.stroke_m > 0.0;
+  // the end effector's stroke gives d_setpoint_m a narrower rule, reported instead of the
+  // mission's own (d <= 0)
+  c->Report(mission, stroke_rule ? "mission.d_setpoint_m" : "");
+  if (stroke_rule && !(m.d_setpoint_m <= 0.0 && m.d_setpoint_m >= -s.end_effector.stroke_m)) {
     const std::string range = "[" + Num(-s.end_effector.stroke_m) + ", 0]";
     c->Error("mission.d_setpoint_m", "must be in [-end_effector.stroke_m, 0] = " + range +
                                          " (d <= 0 in compression), got " + Num(m.d_setpoint_m));
   }
 
-  const control::TrajectoryParams& t = m.trajectory;
-  c->OneOf("mission.trajectory.type", t.type);
-  const std::optional<control::TrajectoryType> type = control::ParseTrajectoryType(t.type);
-  c->Positive("mission.trajectory.speed_mps", t.speed_mps);
-  if (type == control::TrajectoryType::kLine || type == control::TrajectoryType::kSine ||
-      type == control::TrajectoryType::kRectangle) {
-    c->Positive("mission.trajectory.length_m", t.length_m);
-  }
-  if (type == control::TrajectoryType::kSine) {
-    c->NonNegative("mission.trajectory.amplitude_m", t.amplitude_m);
-    c->Positive("mission.trajectory.wavelength_m", t.wavelength_m);
-  }
-  if (type == control::TrajectoryType::kCircle)
-    c->Positive("mission.trajectory.radius_m", t.radius_m);
-  if (type == control::TrajectoryType::kRectangle)
-    c->Positive("mission.trajectory.height_m", t.height_m);
-
   const control::FlightControlParams& f = s.flight_control;
-  if (!(f.max_tilt_deg > 0.0 && f.max_tilt_deg < 90.0)) {
-    c->Error("flight_control.max_tilt_deg", "must be in (0, 90), got " + Num(f.max_tilt_deg));
-  }
-  c->Positive("flight_control.mocap_timeout_s", f.mocap_timeout_s);
+  RuleCheck flight("flight_control.");
+  control::CheckRules(f, &flight);
+  c->Report(flight);
   // the age of the newest pose reaches latency + one period in nominal flight: a shorter timeout
   // would end every flight
   const double mocap_gap_s = s.sensors.mocap.latency_s + 1.0 / s.sensors.mocap.rate_hz;

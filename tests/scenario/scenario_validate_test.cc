@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "control/flight_controller.h"
+#include "control/mission_params.h"
 #include "estimator/tactile_odometry.h"
 #include "scenario/scenario_io.h"
 #include "scenario_test_util.h"
@@ -127,6 +129,34 @@ GTEST_TEST(ScenarioValidateTest, TheSensorsRulesAreTheScenariosRules) {
         << override_text << ": the scenario's message is the sensor's";
   }
   EXPECT_EQ(cases[0].second, "sensors.mocap.latency_s: must be >= 0, got -0.01");
+}
+
+// The same for the mission and the flight controller (control/mission_params.cc,
+// control/flight_control_params.cc).
+GTEST_TEST(ScenarioValidateTest, TheMissionsRulesAreTheScenariosRules) {
+  control::MissionParams approach;
+  approach.approach_speed_mps = 0.0;
+  control::MissionParams trajectory;
+  trajectory.trajectory.speed_mps = -0.1;
+  control::MissionParams heading;
+  heading.approach_heading = "nominl";
+  control::FlightControlParams tilt;
+  tilt.max_tilt_deg = 95.0;
+  const std::pair<std::string, std::string> cases[] = {
+      {"mission.approach_speed_mps=0", control::CheckMissionParams(approach)},
+      {"mission.trajectory.speed_mps=-0.1", control::CheckMissionParams(trajectory)},
+      {"flight_control.max_tilt_deg=95",
+       ConstructorError([&] { control::FlightController(tilt, control::AirframeModel{}); })},
+  };
+  for (const auto& [override_text, onboard] : cases) {
+    ASSERT_FALSE(onboard.empty()) << override_text << ": the onboard code accepts it";
+    EXPECT_THAT(WithSet({override_text}), HasSubstr(onboard))
+        << override_text << ": the scenario's message is the onboard code's";
+  }
+  EXPECT_EQ(cases[2].second, "flight_control.max_tilt_deg: must be in (0, 90), got 95");
+  EXPECT_EQ(control::CheckMissionParams(heading),
+            "mission.approach_heading: unknown value 'nominl'; valid values: nominal, takeoff");
+  EXPECT_THAT(WithSet({"mission.approach_heading=nominl"}), HasSubstr("(did you mean 'nominal'?)"));
 }
 
 GTEST_TEST(ScenarioValidateTest, ProblemsOfDefaultsNameOnlyTheFile) {
