@@ -45,8 +45,22 @@ void RuleCheck::UnitSign(const char* key, int value) {
   if (value != 1 && value != -1) Fail(key, "must be 1 or -1, got " + std::to_string(value));
 }
 
-void RuleCheck::Require(bool holds, const char* key, std::string message) {
-  if (!holds) Fail(key, std::move(message));
+void RuleCheck::InRange(const char* key, double value, double min, double max) {
+  if (value >= min && value <= max) return;
+  Fail(key, "must be in [" + FormatNumber(min) + ", " + FormatNumber(max) + "], got " +
+                FormatNumber(value));
+}
+
+void RuleCheck::Require(bool holds, const char* key, std::string message,
+                        std::initializer_list<const char*> shown_at) {
+  if (holds) return;
+  Fail(key, std::move(message));
+  for (const char* place : shown_at) {
+    // "" is the section itself: the prefix without its final dot
+    const std::string section =
+        !prefix_.empty() && prefix_.back() == '.' ? prefix_.substr(0, prefix_.size() - 1) : prefix_;
+    violations_.back().shown_at.push_back(*place == '\0' ? section : prefix_ + place);
+  }
 }
 
 void RuleCheck::Add(const RuleCheck& section) {
@@ -63,14 +77,14 @@ std::string RuleCheck::FirstMessage() const {
 }
 
 void RuleCheck::Fail(const char* key, std::string message) {
-  violations_.push_back({prefix_ + key, std::move(message), {}, {}});
+  violations_.push_back({prefix_ + key, std::move(message), {}, {}, {}});
 }
 
 void RuleCheck::Choice(const char* key, const std::string& value, std::vector<std::string> names) {
   std::string valid;
   for (const std::string& name : names) valid += (valid.empty() ? "" : ", ") + name;
   violations_.push_back(
-      {prefix_ + key, "unknown value '" + value + "'; valid values: " + valid, value, names});
+      {prefix_ + key, "unknown value '" + value + "'; valid values: " + valid, value, names, {}});
 }
 
 }  // namespace tacsim

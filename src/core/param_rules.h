@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct RuleViolation {
   /// for a value outside a name table: the value and the table's names (did-you-mean)
   std::string value;
   std::vector<std::string> choices;
+  /// where to show it when `key` is not in the file: other key paths, in order (a rule between
+  /// two keys, or a missing key shown at its section)
+  std::vector<std::string> shown_at;
 };
 
 class RuleCheck {
@@ -33,6 +37,7 @@ class RuleCheck {
   void Finite(const char* key, double value);
   void InHalfOpenRange(const char* key, double value, double min, double max);  ///< [min, max)
   void InOpenRange(const char* key, double value, double min, double max);      ///< (min, max)
+  void InRange(const char* key, double value, double min, double max);          ///< [min, max]
   /// an odd integer in [min, max]; `note` follows the range ("(1 = off)")
   void OddInRange(const char* key, int value, int min, int max, const char* note);
   void UnitSign(const char* key, int value);  ///< 1 or -1
@@ -42,8 +47,10 @@ class RuleCheck {
     if (IsNameOf(table, value)) return;
     Choice(key, value, NamesOf(table));
   }
-  /// a rule of the struct's own: `message` when `holds` is false
-  void Require(bool holds, const char* key, std::string message);
+  /// a rule of the struct's own: `message` when `holds` is false; `shown_at`: keys (relative,
+  /// "" for the section itself) where a file shows it when `key` is not in the file
+  void Require(bool holds, const char* key, std::string message,
+               std::initializer_list<const char*> shown_at = {});
 
   /// A check of a nested struct's rules, its keys under `name` ("mocap."); Add it back after.
   RuleCheck Section(const std::string& name) const { return RuleCheck(prefix_ + name); }

@@ -3,6 +3,7 @@
 # their SensorFaults and src/sim a PhysicsFaults to apply to the model.
 add_library(tacsim_faults
   fault_injector.cc
+  fault_rules.cc
   fault_type.cc
   slip_duty_cycle.cc)
 target_link_libraries(tacsim_faults PUBLIC tacsim_core tacsim_sensors)

@@ -30,10 +30,9 @@ std::string Num(double value) {
 FaultInjector::FaultInjector(const std::vector<FaultSpec>& specs, int64_t physics_rate_hz,
                              uint64_t seed)
     : seed_(seed) {
-  if (specs.size() > static_cast<size_t>(kMaxFaults)) {
-    throw std::invalid_argument("faults: at most " + std::to_string(kMaxFaults) +
-                                " faults per scenario, got " + std::to_string(specs.size()));
-  }
+  RuleCheck rules("faults");
+  CheckRules(specs, &rules);
+  rules.ThrowIfBroken();
   if (physics_rate_hz <= 0) throw std::invalid_argument("faults: physics rate must be > 0");
   entries_.reserve(specs.size());
   for (const FaultSpec& spec : specs) {

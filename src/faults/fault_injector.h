@@ -24,6 +24,7 @@
 
 #include "core/rng.h"
 #include "core/time.h"
+#include "faults/fault_rules.h"
 #include "faults/fault_spec.h"
 #include "faults/fault_type.h"
 #include "faults/physics_faults.h"
@@ -47,10 +48,9 @@ struct FaultTransition {
 
 class FaultInjector {
  public:
-  /// At most 32 faults (one LogRow::fault_flags bit each).
-  static constexpr int kMaxFaults = 32;
+  static constexpr int kMaxFaults = faults::kMaxFaults;  ///< fault_rules.h
 
-  /// Throws std::invalid_argument on an unknown type or more than kMaxFaults faults.
+  /// Throws std::invalid_argument with the first broken rule of the schedule (fault_rules.h).
   FaultInjector(const std::vector<FaultSpec>& specs, int64_t physics_rate_hz, uint64_t seed);
 
   /// Back to the just-constructed state (streams restarted, nothing active).

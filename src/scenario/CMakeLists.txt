@@ -22,5 +22,6 @@ add_library(tacsim_scenario
   yaml_format.cc
   yaml_read_archive.cc
   yaml_write_archive.cc)
-target_link_libraries(tacsim_scenario PUBLIC tacsim_scenario_types tacsim_metrics tacsim_control yaml-cpp)
+target_link_libraries(tacsim_scenario PUBLIC tacsim_scenario_types tacsim_metrics tacsim_control tacsim_faults
+                      tacsim_sensors yaml-cpp)
 tacsim_target_warnings(tacsim_scenario)

@@ -11,6 +11,7 @@
 #include "core/param_rules.h"
 #include "core/time.h"
 #include "estimator/estimator_rules.h"
+#include "faults/fault_rules.h"
 #include "metrics/batch_expect_check.h"
 #include "metrics/expect_check.h"
 #include "scenario/did_you_mean.h"
@@ -30,6 +31,17 @@ std::string Approx(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.6g", value);
   return buffer;
+}
+
+// "faults[2].ball" -> "faults[].ball": the key path as ChoiceKeys() lists it
+std::string ListPathOf(const std::string& key_path) {
+  std::string path;
+  for (size_t i = 0; i < key_path.size(); ++i) {
+    path += key_path[i];
+    if (key_path[i] != '[') continue;
+    while (i + 1 < key_path.size() && key_path[i + 1] != ']') ++i;
+  }
+  return path;
 }
 
 // Collects problems attributed to key paths.
@@ -58,8 +70,16 @@ class Checker {
   // a problem of `key_path` shown at `near_path` when the key itself is not in the file (the
   // missing `type` of a fault is shown at that fault)
   void ErrorNear(const std::string& key_path, const std::string& near_path, std::string message) {
+    ErrorNear(key_path, std::vector<std::string>{near_path}, std::move(message));
+  }
+
+  // the same with several places to try, in order
+  void ErrorNear(const std::string& key_path, const std::vector<std::string>& near_paths,
+                 std::string message) {
     const SourceLocation* where = locations_.Find(key_path);
-    if (where == nullptr) where = locations_.Find(near_path);
+    for (size_t i = 0; where == nullptr && i < near_paths.size(); ++i) {
+      where = locations_.Find(near_paths[i]);
+    }
     out_->push_back(Diagnostic{where != nullptr ? *where : locations_.LocationOf(key_path),
                                key_path, std::move(message)});
   }
@@ -125,9 +145,9 @@ class Checker {
     for (const RuleViolation& v : rules.violations()) {
       if (v.key == except_key) continue;
       if (v.choices.empty()) {
-        Error(v.key, v.message);
+        ErrorNear(v.key, v.shown_at, v.message);
       } else {
-        OneOf(v.key.c_str(), v.value);
+        OneOf(v.key, v.value, ChoiceKeyOf(ListPathOf(v.key)));
       }
     }
   }
@@ -282,37 +302,11 @@ void CheckMission(const Scenario& s, Checker* c) {
   }
 }
 
+// the fault schedule's own rulebook (faults/fault_rules.cc)
 void CheckFaults(const Scenario& s, Checker* c) {
-  for (size_t i = 0; i < s.faults.size(); ++i) {
-    const faults::FaultSpec& f = s.faults[i];
-    const std::string prefix = "faults[" + std::to_string(i) + "]";
-    const ChoiceKey& types = ChoiceKeyOf("faults[].type");
-    if (f.type.empty()) {
-      c->ErrorNear(prefix + ".type", prefix,
-                   "missing fault type; valid values: " + JoinWords(types.names));
-    } else {
-      c->OneOf(prefix + ".type", f.type, types);
-    }
-    c->OneOf(prefix + ".anchor", f.anchor, ChoiceKeyOf("faults[].anchor"));
-    c->OneOf(prefix + ".ball", f.ball, ChoiceKeyOf("faults[].ball"));
-    c->NonNegative(prefix + ".start_s", f.start_s);
-    if (f.end_s >= 0.0 && f.start_s >= 0.0 && !(f.end_s > f.start_s)) {
-      c->Error({prefix + ".end_s", prefix + ".start_s", prefix},
-               "end_s " + Num(f.end_s) + " must be after start_s " + Num(f.start_s) +
-                   " (or < 0 for the end of the run)");
-    }
-    c->Probability(prefix + ".probability", f.probability);
-    c->Probability(prefix + ".severity", f.severity);
-    if (!(f.k_scale_error > -1.0)) {
-      c->Error(prefix + ".k_scale_error", "must be > -1, got " + Num(f.k_scale_error));
-    }
-    c->InRange(prefix + ".phi_bias_deg", f.phi_bias_deg, -90.0, 90.0);
-    c->NonNegative(prefix + ".push_force_n", f.push_force_n);
-  }
-  // one LogRow::fault_flags bit per fault
-  if (s.faults.size() > 32) {
-    c->Error("faults", "at most 32 faults, got " + std::to_string(s.faults.size()));
-  }
+  RuleCheck rules("faults");
+  faults::CheckRules(s.faults, &rules);
+  c->Report(rules);
 }
 
 // min/max/band/min_length_m of one band (both blocks)

@@ -9,6 +9,7 @@
 #include "control/flight_controller.h"
 #include "control/mission_params.h"
 #include "estimator/tactile_odometry.h"
+#include "faults/fault_injector.h"
 #include "scenario/scenario_io.h"
 #include "scenario_test_util.h"
 #include "sensors/imu_sensor.h"
@@ -157,6 +158,35 @@ GTEST_TEST(ScenarioValidateTest, TheMissionsRulesAreTheScenariosRules) {
   EXPECT_EQ(control::CheckMissionParams(heading),
             "mission.approach_heading: unknown value 'nominl'; valid values: nominal, takeoff");
   EXPECT_THAT(WithSet({"mission.approach_heading=nominl"}), HasSubstr("(did you mean 'nominal'?)"));
+}
+
+// The same for the fault schedule (faults/fault_rules.cc) and FaultInjector.
+GTEST_TEST(ScenarioValidateTest, TheFaultRulesAreTheScenariosRules) {
+  faults::FaultSpec drop;
+  drop.type = "sample_drop";
+  drop.probability = 1.5;
+  faults::FaultSpec window;
+  window.type = "tick_loss";
+  window.start_s = 3.0;
+  window.end_s = 2.0;
+  const std::string probability = ConstructorError([&] { faults::FaultInjector({drop}, 1000, 1); });
+  const std::string order = ConstructorError([&] { faults::FaultInjector({window}, 1000, 1); });
+  EXPECT_EQ(probability, "faults[0].probability: must be in [0, 1], got 1.5");
+  EXPECT_THAT(LoadError(Named("faults:\n  - {type: sample_drop, probability: 1.5}\n")),
+              HasSubstr(probability));
+  EXPECT_EQ(order,
+            "faults[0].end_s: end_s 2 must be after start_s 3 (or < 0 for the end of the run)");
+  EXPECT_THAT(LoadError(Named("faults:\n  - {type: tick_loss, start_s: 3, end_s: 2}\n")),
+              HasSubstr(order));
+  const std::vector<faults::FaultSpec> many(33, drop);
+  EXPECT_THAT(ConstructorError([&] { faults::FaultInjector(many, 1000, 1); }),
+              HasSubstr("probability"))
+      << "the first broken rule";
+  faults::FaultSpec fine;
+  fine.type = "sample_drop";
+  EXPECT_EQ(ConstructorError(
+                [&] { faults::FaultInjector(std::vector<faults::FaultSpec>(33, fine), 1000, 1); }),
+            "faults: at most 32 faults, got 33");
 }
 
 GTEST_TEST(ScenarioValidateTest, ProblemsOfDefaultsNameOnlyTheFile) {
