@@ -13,6 +13,7 @@
 #include <map>
 #include <tuple>
 
+#include "mcap_test_file.h"
 #include "rosbag/cdr_writer.h"
 #include "rosbag/mcap.h"
 #include "rosbag/mcap_test_file.h"
@@ -28,10 +29,7 @@ std::string BagPath(const std::string& storage, const std::string& name) {
   return kData + "/" + storage + "/" + name;
 }
 
-std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
-}
+using test::ReadBytes;
 
 // a fresh folder under the test's temporary directory
 std::string TempDir(const std::string& name) {

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "mcap_test_file.h"
 #include "rosbag/bag_writer.h"
 #include "rosbag/mcap.h"
 #include "rosbag/message_definitions.h"
@@ -23,10 +24,7 @@ namespace tacsim::rosbag {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::ReadBytes;
 std::uint64_t Le(const std::vector<std::uint8_t>& b, std::size_t at, int size) {
   std::uint64_t v = 0;
   for (int i = 0; i < size; ++i) v |= static_cast<std::uint64_t>(b[at + i]) << (8 * i);

@@ -16,6 +16,7 @@
 #include <iterator>
 #include <map>
 
+#include "mcap_test_file.h"
 #include "rosbag/bag_error.h"
 #include "rosbag/mcap.h"
 #include "rosbag/mcap_file_writer.h"
@@ -24,10 +25,7 @@ namespace tacsim::rosbag {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::ReadBytes;
 std::uint64_t Le(const std::uint8_t* b, int size) {
   std::uint64_t v = 0;
   for (int i = 0; i < size; ++i) v |= static_cast<std::uint64_t>(b[i]) << (8 * i);
