@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "campaign/run_inputs.h"
+#include "faults/fault_type.h"
 #include "metrics/run_mcap.h"
 
 namespace tacsim::app {
@@ -55,7 +56,9 @@ void ExportRunMcap(const std::string& run_dir, const std::string& out_file) {
   input.phase = run.phase;
   input.scene = SceneOf(run.scenario);
   for (size_t i = 0; i < run.scenario.faults.size() && i < 32; ++i) {
-    if (run.scenario.faults[i].type == "mocap_dropout") input.mocap_dropout_flags |= 1u << i;
+    if (faults::ParseFaultType(run.scenario.faults[i].type) == faults::FaultType::kMocapDropout) {
+      input.mocap_dropout_flags |= 1u << i;
+    }
   }
   ReadLogTable((fs::path(run_dir) / "log.csv").string(), &input);
   const fs::path events = fs::path(run_dir) / "events.csv";

@@ -5,6 +5,7 @@
 
 #include "campaign/run_folder.h"
 #include "core/rotation.h"
+#include "faults/fault_type.h"
 #include "metrics/figure_text.h"
 #include "metrics/run_figures.h"
 
@@ -14,7 +15,9 @@ namespace fs = std::filesystem;
 metrics::EncoderFailureMark EncoderFailures(const Scenario& scenario) {
   metrics::EncoderFailureMark mark;
   for (size_t i = 0; i < scenario.faults.size() && i < 32; ++i) {
-    if (scenario.faults[i].type == "encoder_read_failure") mark.fault_mask |= 1u << i;
+    if (faults::ParseFaultType(scenario.faults[i].type) == faults::FaultType::kEncoderReadFailure) {
+      mark.fault_mask |= 1u << i;
+    }
   }
   const sensors::EncoderParams& encoder = scenario.sensors.encoders;
   const double resolution = 2.0 * kPi / std::max(1, encoder.rotary_counts_per_rev);

@@ -23,9 +23,11 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
   k_m_per_count_ =
       params_.k_scale * kPi * params_.ball_diameter_m / static_cast<double>(params_.counts_per_rev);
   phi_offset_rad_ = params_.phi_offset_deg * kDegToRad;
-  tilt_source_ = params_.tilt_source == "body_imu" ? TiltSource::kBodyImu : TiltSource::kEeImu;
-  fusion_ = params_.fusion == "dual_ball" ? Fusion::kDualBall : Fusion::kNone;
-  window_mean_pairing_ = params_.attitude_pairing == "window_mean";
+  // the rules above admit only names of the tables
+  tilt_source_ = *ValueOf(kTiltSources, params_.tilt_source);
+  fusion_ = *ValueOf(kFusionModes, params_.fusion);
+  window_mean_pairing_ =
+      *ValueOf(kAttitudePairings, params_.attitude_pairing) == AttitudePairing::kWindowMean;
   slip_params_.k_x19_m_per_count = k_m_per_count_;
   slip_params_.k_x13_m_per_count = params_.k_scale * kPi * params_.second_ball_diameter_m /
                                    static_cast<double>(params_.second_counts_per_rev);
@@ -118,7 +120,7 @@ void TactileOdometry::StartSegment() {
 }
 
 void TactileOdometry::Integrate(int64_t m_x, int64_t m_z, double heading_rad, double pitch_rad) {
-  if (fusion_ == Fusion::kDualBall) {
+  if (fusion_ == FusionMode::kDualBall) {
     IntegrateWith(&s_.median_fused_x, &s_.median_fused_z, static_cast<double>(m_x),
                   static_cast<double>(m_z), heading_rad, pitch_rad);
   } else {
@@ -239,7 +241,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
     PairedAttitude(&heading_rad, &pitch_rad);
     if (core::TestDefectActive(core::TestDefect::kStalePhiSample))
       heading_rad = s_.prev_heading_rad;
-    if (fusion_ == Fusion::kDualBall) {
+    if (fusion_ == FusionMode::kDualBall) {
       IntegrateDual(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     } else {
       Integrate(m_raw_x, m_raw_z, heading_rad, pitch_rad);
@@ -251,7 +253,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
 
   // eq 1 from the held joints and attitude
   const AttitudeSample& tilt =
-      tilt_source_ == TiltSource::kBodyImu ? s_.body_attitude : s_.ee_attitude;
+      tilt_source_ == TiltSourceMode::kBodyImu ? s_.body_attitude : s_.ee_attitude;
   const double theta_rad = s_.joints.theta_rad;
   const Eigen::Matrix3d R_SB = Rz(-theta_rad) * Ry(tilt.phi_rad) * Rx(tilt.theta_rad);
   // eqs 5-7
@@ -265,7 +267,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
                                sample.t_us >= s_.t_contact_us &&
                                sample.t_us >= s_.segment_start_us && before_stop;
   const bool inputs_ok = s_.ee_attitude_samples > 0 && s_.joint_samples > 0 &&
-                         (tilt_source_ == TiltSource::kEeImu || s_.body_attitude_samples > 0);
+                         (tilt_source_ == TiltSourceMode::kEeImu || s_.body_attitude_samples > 0);
 
   EstimatorOutput& o = s_.output;
   o.t_us = sample.t_us;
@@ -314,7 +316,7 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
 
 bool TactileOdometry::OnTrackballs(const TrackballSample& x19, const TrackballSample& x13,
                                    EstimatorOutput* out) noexcept {
-  if (fusion_ == Fusion::kNone) return OnTrackball(x19, out);
+  if (fusion_ == FusionMode::kNone) return OnTrackball(x19, out);
   // the X13 increment, baselined on its own first sample like the X19's
   const bool first_sample = !s_.has_prev_x13_counts;
   s_.pending_x13_m_x = first_sample ? 0 : x13.counts_x - s_.prev_x13_counts_x;

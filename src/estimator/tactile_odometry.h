@@ -86,9 +86,6 @@ class TactileOdometry {
   const EstimatorParams& params() const { return params_; }
 
  private:
-  enum class TiltSource { kEeImu, kBodyImu };
-  enum class Fusion { kNone, kDualBall };
-
   // resets the median filters and the heading history at the start of a contact segment
   void StartSegment();
   // pushes one raw increment through the median and eq 3-4; adds the result to p_SO
@@ -184,8 +181,8 @@ class TactileOdometry {
   EstimatorParams params_;
   double k_m_per_count_ = 0.0;
   double phi_offset_rad_ = 0.0;
-  TiltSource tilt_source_ = TiltSource::kEeImu;
-  Fusion fusion_ = Fusion::kNone;
+  TiltSourceMode tilt_source_ = TiltSourceMode::kEeImu;  ///< the params' names, read once
+  FusionMode fusion_ = FusionMode::kNone;
   bool window_mean_pairing_ = false;
   SlipDetectorParams slip_params_;
   State s_;

@@ -112,17 +112,22 @@ std::string EnvelopeScenarioYaml(const Scenario& s) {
     y += "  d_setpoint_m: " + FormatDouble(s.mission.d_setpoint_m) + "\n";
   }
   y += "  trajectory: {type: " + t.type + ", speed_mps: " + FormatDouble(t.speed_mps);
-  if (t.type == "line") {
-    y += ", length_m: " + FormatDouble(t.length_m) +
-         ", direction_deg: " + FormatDouble(t.direction_deg);
-  } else if (t.type == "sine") {
-    y += ", length_m: " + FormatDouble(t.length_m) +
-         ", amplitude_m: " + FormatDouble(t.amplitude_m) +
-         ", wavelength_m: " + FormatDouble(t.wavelength_m);
-  } else if (t.type == "circle") {
-    y += ", radius_m: " + FormatDouble(t.radius_m);
-  } else {
-    y += ", length_m: " + FormatDouble(t.length_m) + ", height_m: " + FormatDouble(t.height_m);
+  switch (*control::ParseTrajectoryType(t.type)) {  // the envelope draws only valid types
+    case control::TrajectoryType::kLine:
+      y += ", length_m: " + FormatDouble(t.length_m) +
+           ", direction_deg: " + FormatDouble(t.direction_deg);
+      break;
+    case control::TrajectoryType::kSine:
+      y += ", length_m: " + FormatDouble(t.length_m) +
+           ", amplitude_m: " + FormatDouble(t.amplitude_m) +
+           ", wavelength_m: " + FormatDouble(t.wavelength_m);
+      break;
+    case control::TrajectoryType::kCircle:
+      y += ", radius_m: " + FormatDouble(t.radius_m);
+      break;
+    case control::TrajectoryType::kRectangle:
+      y += ", length_m: " + FormatDouble(t.length_m) + ", height_m: " + FormatDouble(t.height_m);
+      break;
   }
   y += "}\n";
   if (!s.faults.empty()) {
