@@ -9,6 +9,8 @@
 
 namespace tacsim::metrics {
 
+using Event = control::MissionEventType;
+
 size_t FirstRowAt(const std::vector<LogRow>& rows, int64_t t_us) {
   size_t i = 0;
   while (i < rows.size() && rows[i].t_us < t_us) ++i;
@@ -49,9 +51,10 @@ std::vector<EventRecord> ReadEventsCsv(const std::string& path) {
 PhaseTimes PhaseTimesFromEvents(const std::vector<EventRecord>& events) {
   PhaseTimes phase;
   for (const EventRecord& event : events) {
-    if (event.type == "contact_detected" && phase.t_contact_us < 0) phase.t_contact_us = event.t_us;
-    if (event.type == "aligned" && phase.t_aligned_us < 0) phase.t_aligned_us = event.t_us;
-    if (phase.t_end_us < 0 && (event.type == "trajectory_finished" ||
+    if (event.Is(Event::kContactDetected) && phase.t_contact_us < 0)
+      phase.t_contact_us = event.t_us;
+    if (event.Is(Event::kAligned) && phase.t_aligned_us < 0) phase.t_aligned_us = event.t_us;
+    if (phase.t_end_us < 0 && (event.Is(Event::kTrajectoryFinished) ||
                                event.detail.find("->DEPART") != std::string::npos)) {
       phase.t_end_us = event.t_us;
     }
@@ -81,9 +84,9 @@ PhaseTimes PhaseTimesFromLog(const std::vector<LogRow>& rows) {
 std::vector<ContactTransition> TransitionsFromEvents(const std::vector<EventRecord>& events) {
   std::vector<ContactTransition> transitions;
   for (const EventRecord& event : events) {
-    if (event.type == "contact_detected" || event.type == "contact_regained") {
+    if (event.Is(Event::kContactDetected) || event.Is(Event::kContactRegained)) {
       transitions.push_back({event.t_us, true});
-    } else if (event.type == "contact_lost") {
+    } else if (event.Is(Event::kContactLost)) {
       transitions.push_back({event.t_us, false});
     }
   }

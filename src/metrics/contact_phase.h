@@ -3,10 +3,13 @@
 // contact transitions that drive the estimator. Derived from events.csv (a simulated run) or from
 // the log's in_contact column (any log, e.g. a replayed real flight).
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "control/mission_types.h"
+#include "core/named_values.h"
 #include "metrics/run_log.h"
 
 namespace tacsim::metrics {
@@ -18,11 +21,25 @@ struct PhaseTimes {
   int64_t t_end_us = -1;
 };
 
+/// events.csv types the simulation writes itself; the mission's events are
+/// control::kMissionEventTypes.
+enum class RunEventType { kFaultStart, kFaultStop, kRunFailed };
+inline constexpr std::array<NamedValue<RunEventType>, 3> kRunEventTypes = {{
+    {RunEventType::kFaultStart, "fault_start", "a fault window opens (detail: faults[i] ...)"},
+    {RunEventType::kFaultStop, "fault_stop", "a fault window closes"},
+    {RunEventType::kRunFailed, "run_failed", "the run stopped on a failure (detail: the reason)"},
+}};
+static_assert(RowsAreIndexed(kRunEventTypes), "kRunEventTypes: one row per RunEventType");
+inline const char* ToString(RunEventType type) { return NameOf(kRunEventTypes, type); }
+
 /// One row of events.csv (t_s,type,detail).
 struct EventRecord {
   int64_t t_us = 0;
   std::string type;
   std::string detail;
+
+  bool Is(control::MissionEventType event) const { return type == control::ToString(event); }
+  bool Is(RunEventType event) const { return type == ToString(event); }
 };
 
 /// A StartContact (start = true) or StopContact call on the estimator at t_us.

@@ -120,10 +120,14 @@ PosesInS PosesOf(const LogRow& row, const WallFrameTruth& truth, const TrueWallF
   return p;
 }
 
+bool IsFaultWindow(const EventRecord& e) {
+  return e.Is(RunEventType::kFaultStart) || e.Is(RunEventType::kFaultStop);
+}
+
 // foxglove.Log level: run failures are errors, faults and lost contact warnings, the rest info
-int LevelOf(const std::string& type) {
-  if (type == "run_failed") return 4;
-  if (type == "fault_start" || type == "fault_stop" || type == "contact_lost") return 3;
+int LevelOf(const EventRecord& e) {
+  if (e.Is(RunEventType::kRunFailed)) return 4;
+  if (IsFaultWindow(e) || e.Is(control::MissionEventType::kContactLost)) return 3;
   return 2;
 }
 
@@ -275,9 +279,9 @@ class RunMcapWriter {
       const EventRecord& e = in_.events[next_event_];
       const std::int64_t t_ns = e.t_us * kNsPerUs;
       const std::string text = e.detail.empty() ? e.type : e.type + ": " + e.detail;
-      const bool fault = e.type == "fault_start" || e.type == "fault_stop";
+      const bool fault = IsFaultWindow(e);
       Json log = {{"timestamp", fox::Time(t_ns)},
-                  {"level", LevelOf(e.type)},
+                  {"level", LevelOf(e)},
                   {"message", text},
                   {"name", fault ? "tacsim.faults" : "tacsim.mission"},
                   {"file", "events.csv"},
@@ -285,7 +289,8 @@ class RunMcapWriter {
       Put("/tacsim/events", t_ns, log);
       if (!fault) continue;
       log["message"] =
-          (e.type == "fault_start" ? "fault window opens: " : "fault window closes: ") + e.detail;
+          (e.Is(RunEventType::kFaultStart) ? "fault window opens: " : "fault window closes: ") +
+          e.detail;
       Put("/tacsim/faults", t_ns, log);
     }
   }

@@ -115,7 +115,8 @@ void Simulation::Fail(const std::string& reason) {
   result_.failure = reason;
   result_.failure_time_s = plant_.clock().ToSeconds(tick_);
   FlushEvents();  // the events of the run so far come before the failure
-  result_.events.push_back({plant_.clock().ToMicros(tick_), "run_failed", reason});
+  result_.events.push_back({plant_.clock().ToMicros(tick_),
+                            metrics::ToString(metrics::RunEventType::kRunFailed), reason});
   finished_ = true;
 }
 
@@ -183,8 +184,10 @@ void Simulation::RecordFaultEvents(int64_t t_us) {
 void Simulation::FlushEvents() {
   for (const PendingEvent& pending : pending_events_) {
     if (pending.is_fault) {
-      result_.events.push_back({pending.t_us, pending.fault.started ? "fault_start" : "fault_stop",
-                                faults_.Describe(pending.fault)});
+      const metrics::RunEventType type = pending.fault.started ? metrics::RunEventType::kFaultStart
+                                                               : metrics::RunEventType::kFaultStop;
+      result_.events.push_back(
+          {pending.t_us, metrics::ToString(type), faults_.Describe(pending.fault)});
       continue;
     }
     const control::MissionEvent& event = pending.mission;

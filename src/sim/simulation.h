@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "faults/fault_injector.h"
+#include "metrics/contact_phase.h"
 #include "metrics/run_log.h"
 #include "onboard/flight_record.h"
 #include "onboard/flight_stack.h"
@@ -33,12 +34,8 @@
 
 namespace tacsim::sim {
 
-/// A mission, fault or run event for events.csv.
-struct RunEvent {
-  int64_t t_us = 0;
-  std::string type;
-  std::string detail;
-};
+/// A mission, fault or run event for events.csv: the row events.csv is read back into.
+using RunEvent = metrics::EventRecord;
 
 /// Per-trial values drawn from the seed (scenario `randomize:`).
 struct Randomization {
