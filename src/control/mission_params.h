@@ -1,7 +1,8 @@
 #pragma once
 // Wall-following mission parameters (the scenario's `mission:` section). Defaults are the paper's
 // and the authors' planner values (the authors' planner); fields the authors did not have
-// (take-off, contact loss, departure, landing) are ours.
+// (take-off, contact loss, departure, landing) are ours. The fields are documented by their Visit
+// strings (`tacsim keys`).
 
 #include <string>
 
@@ -10,14 +11,14 @@
 namespace tacsim::control {
 
 struct TrajectoryParams {
-  std::string type = "line";  ///< line | sine | circle | rectangle
+  std::string type = "line";
   double speed_mps = 0.1;
-  double length_m = 1.0;       ///< along the wall (line, sine), width (rectangle)
-  double direction_deg = 0.0;  ///< line direction in the wall plane, 0 = wall x (left), 90 = up
-  double amplitude_m = 0.2;    ///< sine
-  double wavelength_m = 1.0;   ///< sine
-  double radius_m = 0.25;      ///< circle
-  double height_m = 0.5;       ///< rectangle
+  double length_m = 1.0;
+  double direction_deg = 0.0;
+  double amplitude_m = 0.2;
+  double wavelength_m = 1.0;
+  double radius_m = 0.25;
+  double height_m = 0.5;
 
   template <typename A>
   void Serialize(A* a) {
@@ -33,85 +34,59 @@ struct TrajectoryParams {
 };
 
 struct MissionParams {
-  bool alignment = true;         ///< 2-point yaw alignment (eqs 11-13)
-  bool distance_control = true;  ///< PID on the linear compliance
+  bool alignment = true;
+  bool distance_control = true;
   TrajectoryParams trajectory;
   double planner_rate_hz = 20.0;
-  double takeoff_altitude_m = 1.65;  ///< climb of body B above its take-off point [m]
-  double takeoff_speed_mps = 0.5;    ///< climb rate of the take-off setpoint ramp [m/s]
-  double takeoff_hover_s = 3.0;      ///< hover before the approach
+  double takeoff_altitude_m = 1.65;
+  double takeoff_speed_mps = 0.5;
+  double takeoff_hover_s = 3.0;
   double approach_speed_mps = 0.25;
-  /// the last approach_final_m of the approach ramp at approach_final_speed_mps (0 = all of it
-  /// at approach_speed_mps, the paper's approach): less overshoot when the wall comes early
   double approach_final_m = 0.0;
   double approach_final_speed_mps = 0.05;
-  /// heading of the approach: "nominal" = vehicle.start_yaw_deg as commanded (the take-off
-  /// heading jitter is flown out during the climb), "takeoff" = wherever the vehicle stood
   std::string approach_heading = "nominal";
-  /// |theta| above this during the approach: the EE met a wall at a large angle; stop, find the
-  /// turn direction and turn toward the wall before pressing (0 = off, the paper's approach)
   double approach_turn_deg = 20.0;
-  double approach_turn_rate_dps = 6.0;     ///< yaw rate of that turn [deg/s]
-  double approach_turn_release_deg = 8.0;  ///< |theta| below this ends the turn [deg]
-  double approach_turn_probe_s = 0.5;      ///< hold before the turn, to read the wall's push [s]
-  /// lateral push-off of the body (along x_B) that decides the turn direction; below it the
-  /// sign of theta decides [m]
+  double approach_turn_rate_dps = 6.0;
+  double approach_turn_release_deg = 8.0;
+  double approach_turn_probe_s = 0.5;
   double approach_turn_push_m = 0.003;
-  /// |theta| growing this far above its smallest value (same sign) since the turn began: the
-  /// turn goes the wrong way; it reverses once and gives up the second time (0 = never) [deg]
   double approach_turn_reverse_deg = 3.0;
-  /// clearance kept between the vehicle's outline and the wall (turn_clearance.h): a turn that
-  /// makes |theta| grow past the angle of this clearance gives up [m]
   double approach_turn_clearance_m = 0.03;
-  /// turn this far without release: approach_timeout; 0 = the outline's rotor reach (the
-  /// |theta| of zero clearance at d = 0: no wall turned farther can be the one touched)
   double approach_turn_max_deg = 0.0;
-  double approach_depth_m = 0.02;        ///< approach target behind the wall surface [m]
-  double approach_timeout_s = 20.0;      ///< no stable contact this long after the ramp: abort [s]
-  double contact_d_threshold_m = 0.001;  ///< epsilon_JS
-  double contact_tb_threshold_m = 0.03;  ///< epsilon_TB
-  double contact_hold_s = 3.0;           ///< t_e
-  /// trackball scale of the contact detector, k0 = pi D / N of the X19 [m/count]
+  double approach_depth_m = 0.02;
+  double approach_timeout_s = 20.0;
+  double contact_d_threshold_m = 0.001;
+  double contact_tb_threshold_m = 0.03;
+  double contact_hold_s = 3.0;
   double trackball_k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;
-  double align_band_deg = 2.0;      ///< theta_band
-  double align_rate_dps = 1.0;      ///< gamma_dot_des
-  double align_gate_deg = 5.0;      ///< trajectory starts once |theta| < gate
-  double trajectory_delay_s = 1.0;  ///< after alignment
-  /// gamma_des(t_c) = the approach yaw setpoint (authors' code) instead of the mocap yaw (paper)
+  double align_band_deg = 2.0;
+  double align_rate_dps = 1.0;
+  double align_gate_deg = 5.0;
+  double trajectory_delay_s = 1.0;
   bool align_initial_yaw_compat = false;
-  /// planner IK (eq 5) with the body's measured roll and pitch, as eq 5's R_SB has them; false =
-  /// the authors' code, Rz(gamma_des) only (the TCP then sinks by ~0.47 m * sin(tilt) in contact)
   bool ik_use_tilt = true;
-  double ik_tilt_filter_s = 0.5;  ///< low-pass time constant of that tilt [s]
-  double align_timeout_s = 60.0;  ///< |theta| above the gate this long after contact: abort [s]
-  double trajectory_end_hold_s = 1.0;  ///< in contact at the path end before departing [s]
+  double ik_tilt_filter_s = 0.5;
+  double align_timeout_s = 60.0;
+  double trajectory_end_hold_s = 1.0;
   double d_setpoint_m = -0.003;
-  double pid_kp = 7.5;  // the authors' new_alignment branch, flown in the paper;
-                        // HEAD: 8.5
-  double pid_kd = 0.1;  // HEAD: 2.0 limit-cycles in this plant (docs/wall-following.md)
+  double pid_kp = 7.5;
+  double pid_kd = 0.1;
   double pid_ki = 0.3;
-  double pid_integral_limit_m = 0.05;  ///< anti-windup clamp on Ki * integral [m]
+  double pid_integral_limit_m = 0.05;
   double pid_output_limit_m = 0.10;
-  bool pid_reference_compat_sign = false;  ///< the authors' (destabilising) P/I sign
+  bool pid_reference_compat_sign = false;
   double depart_distance_m = 0.5;
-  double depart_speed_mps = 0.2;        ///< back-off speed along +y_S [m/s]
-  double depart_hold_s = 1.0;           ///< hover after the back-off [s]
-  double land_speed_mps = 0.3;          ///< descent rate of the landing setpoint [m/s]
-  double land_settle_s = 2.0;           ///< setpoint on the ground this long = done [s]
-  double contact_lost_s = 0.5;          ///< no contact for this long = contact lost
-  double contact_regain_hold_s = 0.25;  ///< |d| > epsilon_JS this long = contact regained [s]
-  double reapproach_speed_mps = 0.02;   ///< re-approach speed along -y_S after a loss [m/s]
-  double reapproach_max_m = 0.15;       ///< re-approach travel before giving up [m]
-  /// after a loss the re-approach starts where the TCP is (at most reapproach_backoff_m in front
-  /// of the last contact), not at the wall, so the vehicle never flies back into the wall
+  double depart_speed_mps = 0.2;
+  double depart_hold_s = 1.0;
+  double land_speed_mps = 0.3;
+  double land_settle_s = 2.0;
+  double contact_lost_s = 0.5;
+  double contact_regain_hold_s = 0.25;
+  double reapproach_speed_mps = 0.02;
+  double reapproach_max_m = 0.15;
   double reapproach_backoff_m = 0.02;
-  double reapproach_fast_mps = 0.1;  ///< re-approach speed while farther than the back-off [m/s]
-  /// before closing in again, turn (pivoting about the TCP) to face the wall frame estimated at
-  /// the first contact: a re-contact at an angle pushes the body's yaw away from the wall
+  double reapproach_fast_mps = 0.1;
   bool reapproach_face_wall = true;
-  /// Position feedback of the flight controller: "mocap" (paper: motion capture
-  /// throughout) or "tactile" (motion capture until the first stable contact, then the
-  /// tactile-inertial estimator, src/estimator/tactile_inertial_filter.h, to the landing).
   std::string feedback = "mocap";
 
   template <typename A>
@@ -128,9 +103,11 @@ struct MissionParams {
     a->Visit("takeoff_speed_mps", &takeoff_speed_mps, "climb rate of the take-off ramp [m/s]");
     a->Visit("takeoff_hover_s", &takeoff_hover_s, "hover time before the approach [s]");
     a->Visit("approach_speed_mps", &approach_speed_mps, "approach speed [m/s]");
-    a->Visit("approach_depth_m", &approach_depth_m, "approach target behind the wall [m]");
-    a->Visit("approach_final_m", &approach_final_m,
-             "last part of the approach ramp flown at approach_final_speed_mps (0 = none) [m]");
+    a->Visit("approach_depth_m", &approach_depth_m, "approach target behind the wall surface [m]");
+    a->Visit(
+        "approach_final_m", &approach_final_m,
+        "last part of the approach ramp flown at approach_final_speed_mps: less overshoot when "
+        "the wall comes early; 0 = none, the paper's approach [m]");
     a->Visit("approach_final_speed_mps", &approach_final_speed_mps,
              "speed of the last approach_final_m of the approach [m/s]");
     a->Visit("approach_heading", &approach_heading,
@@ -146,11 +123,13 @@ struct MissionParams {
     a->Visit("approach_turn_probe_s", &approach_turn_probe_s,
              "hold before the approach turn, reading the wall's sideways push [s]");
     a->Visit("approach_turn_push_m", &approach_turn_push_m,
-             "sideways push-off of the body that sets the turn direction (else sign of theta) [m]");
-    a->Visit("approach_turn_reverse_deg", &approach_turn_reverse_deg,
-             "|theta| growing this far above its smallest value in the approach turn: the turn "
-             "goes the wrong way; reverse once, give up (approach_timeout) the second time; 0 = "
-             "never [deg]");
+             "sideways push-off of the body (along x_B) that sets the turn direction; below it the "
+             "sign of theta does [m]");
+    a->Visit(
+        "approach_turn_reverse_deg", &approach_turn_reverse_deg,
+        "|theta| growing this far above its smallest value (same sign) in the approach turn: the "
+        "turn goes the wrong way; reverse once, give up (approach_timeout) the second time; 0 = "
+        "never [deg]");
     a->Visit("approach_turn_clearance_m", &approach_turn_clearance_m,
              "clearance the approach turn keeps between the vehicle's outline (frame, rotor "
              "disks, legs) and the wall the plate lies on: a turn that makes |theta| grow past "
@@ -165,27 +144,37 @@ struct MissionParams {
     a->Visit("contact_tb_threshold_m", &contact_tb_threshold_m, "epsilon_TB trackball travel [m]");
     a->Visit("contact_hold_s", &contact_hold_s, "t_e: contact condition hold time [s]");
     a->Visit("trackball_k_m_per_count", &trackball_k_m_per_count,
-             "trackball scale used by the contact detector, pi * D / N [m/count]");
-    a->Visit("align_band_deg", &align_band_deg, "theta dead band of the yaw controller [deg]");
-    a->Visit("align_rate_dps", &align_rate_dps, "yaw rate of the 2-point controller [deg/s]");
+             "trackball scale of the contact detector, k0 = pi * D / N of the X19 [m/count]");
+    a->Visit("align_band_deg", &align_band_deg,
+             "theta_band: theta dead band of the yaw controller [deg]");
+    a->Visit("align_rate_dps", &align_rate_dps,
+             "gamma_dot_des: yaw rate of the 2-point controller [deg/s]");
     a->Visit("align_gate_deg", &align_gate_deg, "|theta| below which the trajectory starts [deg]");
-    a->Visit("trajectory_delay_s", &trajectory_delay_s, "delay from alignment to trajectory [s]");
+    a->Visit("trajectory_delay_s", &trajectory_delay_s,
+             "delay from alignment to the trajectory start [s]");
     a->Visit("ik_use_tilt", &ik_use_tilt,
-             "planner IK with the measured body roll/pitch (eq 5); false = authors' Rz only");
+             "planner IK (eq 5) with the measured body roll and pitch, as eq 5's R_SB has them; "
+             "false = the authors' code, Rz(gamma_des) only (the TCP then sinks by ~0.47 m * "
+             "sin(tilt) in contact)");
     a->Visit("ik_tilt_filter_s", &ik_tilt_filter_s, "low-pass time constant of that tilt [s]");
     a->Visit("align_initial_yaw_compat", &align_initial_yaw_compat,
-             "start the yaw law at the approach yaw setpoint (authors' code) instead of the mocap "
-             "body yaw at t_c (paper)");
+             "start the yaw law, gamma_des(t_c), at the approach yaw setpoint (authors' code) "
+             "instead of the mocap body yaw at t_c (paper)");
     a->Visit("align_timeout_s", &align_timeout_s,
              "abort (back off, land) when |theta| stays above the gate this long after "
              "contact [s]");
     a->Visit("trajectory_end_hold_s", &trajectory_end_hold_s,
              "hold the path end point in contact this long before departing [s]");
     a->Visit("d_setpoint_m", &d_setpoint_m, "distance-control setpoint of d [m]");
-    a->Visit("pid_kp", &pid_kp, "distance PID proportional gain [m/m]");
-    a->Visit("pid_kd", &pid_kd, "distance PID derivative gain [m/(m/s)]");
+    a->Visit("pid_kp", &pid_kp,
+             "distance PID proportional gain, the authors' new_alignment branch flown in the "
+             "paper (their HEAD: 8.5) [m/m]");
+    a->Visit("pid_kd", &pid_kd,
+             "distance PID derivative gain (the authors' HEAD 2.0 limit-cycles in this plant, "
+             "docs/wall-following.md) [m/(m/s)]");
     a->Visit("pid_ki", &pid_ki, "distance PID integral gain [m/(m s)]");
-    a->Visit("pid_integral_limit_m", &pid_integral_limit_m, "anti-windup limit of the I term [m]");
+    a->Visit("pid_integral_limit_m", &pid_integral_limit_m,
+             "anti-windup clamp on the I term, Ki * integral [m]");
     a->Visit("pid_output_limit_m", &pid_output_limit_m, "limit of the PID offset [m]");
     a->Visit("pid_reference_compat_sign", &pid_reference_compat_sign,
              "use the authors' code sign for P and I (destabilising; for A/B tests)");
@@ -206,12 +195,13 @@ struct MissionParams {
              "land) [m]");
     a->Visit("reapproach_backoff_m", &reapproach_backoff_m,
              "the re-approach starts at the TCP's distance from the wall, at least this far in "
-             "front of the last contact [m]");
+             "front of the last contact, so the vehicle never flies back into the wall [m]");
     a->Visit("reapproach_fast_mps", &reapproach_fast_mps,
              "re-approach speed while farther from the wall than reapproach_backoff_m [m/s]");
     a->Visit("reapproach_face_wall", &reapproach_face_wall,
              "after a contact loss, turn to face the wall frame latched at the first contact "
-             "(at the approach turn rate, pivoting about the TCP) before closing in again");
+             "(at the approach turn rate, pivoting about the TCP) before closing in again: a "
+             "re-contact at an angle pushes the body's yaw away from the wall");
   }
 };
 

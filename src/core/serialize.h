@@ -11,4 +11,6 @@
 // and the `--set` overrides all walk the same list, so a field added here is readable, written,
 // documented and overridable with no other change. Supported field types: bool, int, int64_t,
 // double, std::string, std::array<double, N>, std::optional<double>, nested structs with
-// Serialize, std::vector<struct>, std::map<std::string, struct>.
+// Serialize, std::vector<struct>, std::map<std::string, struct>. The Visit doc string is the key's
+// one documentation (units, provenance, special values): a visited field carries no `///` comment
+// of its own (docs.scenario_keys_documented_once).

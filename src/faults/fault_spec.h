@@ -3,7 +3,8 @@
 // to the end of the run), measured from its `anchor`: the start of the run, the first stable
 // contact or the start of the path. A window anchored to an event that never happens never opens.
 // The per-sample faults (FaultTypeInfo::per_sample: tick_loss, sample_drop, encoder_read_failure)
-// hit each draw inside the window with `probability`; the others act for the whole window.
+// hit each draw inside the window with `probability`; the others act for the whole window. The
+// fields are documented by their Visit strings (`tacsim keys`).
 
 #include <string>
 
@@ -12,16 +13,16 @@
 namespace tacsim::faults {
 
 struct FaultSpec {
-  std::string type;            ///< a name of kFaultTypes (fault_type.h)
-  std::string anchor = "run";  ///< a name of kFaultAnchors: where start_s and end_s count from
+  std::string type;
+  std::string anchor = "run";
   double start_s = 0.0;
-  double end_s = -1.0;         ///< < 0: until the end of the run
-  double probability = 1.0;    ///< per-draw probability inside the window (per-sample faults only)
-  double severity = 0.5;       ///< slip: share of the ball's rolling lost against pure rolling
-  std::string ball = "x19";    ///< slip: a name of kFaultBalls
-  double phi_bias_deg = 0.0;   ///< sensor_bias: constant phi_IMU offset
-  double k_scale_error = 0.0;  ///< sensor_bias: trackball scale error (0.02 = +2 %)
-  double push_force_n = 6.0;   ///< contact_loss: push-off force away from the wall [N]
+  double end_s = -1.0;
+  double probability = 1.0;
+  double severity = 0.5;
+  std::string ball = "x19";
+  double phi_bias_deg = 0.0;
+  double k_scale_error = 0.0;
+  double push_force_n = 6.0;
 
   template <typename A>
   void Serialize(A* a) {
@@ -41,8 +42,9 @@ struct FaultSpec {
              "slip: share of the ball's rolling lost against pure rolling (0..1): the ball has "
              "no traction for that share of every 0.2 s");
     a->Visit("ball", &ball, kBallDoc.c_str());
-    a->Visit("phi_bias_deg", &phi_bias_deg, "sensor_bias: phi_IMU offset [deg]");
-    a->Visit("k_scale_error", &k_scale_error, "sensor_bias: trackball scale error (fraction)");
+    a->Visit("phi_bias_deg", &phi_bias_deg, "sensor_bias: constant phi_IMU offset [deg]");
+    a->Visit("k_scale_error", &k_scale_error,
+             "sensor_bias: trackball scale error, a fraction (0.02 = +2 %)");
     a->Visit("push_force_n", &push_force_n,
              "contact_loss: force on the body along the wall normal, away from the wall [N]");
   }

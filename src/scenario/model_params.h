@@ -2,7 +2,8 @@
 // Physical parameters of the simulated vehicle, end-effector, wall and physics (the `vehicle:`,
 // `end_effector:`, `wall:` and `physics:` sections of a scenario). Plain data in the scenario's
 // header-only types (tacsim_scenario_types), so that the scenario never includes src/sim; the
-// namespace names the layer that builds the model from them (sim/model_builder.h).
+// namespace names the layer that builds the model from them (sim/model_builder.h). The fields are
+// documented by their Visit strings (`tacsim keys`).
 
 #include <array>
 #include <string>
@@ -10,10 +11,10 @@
 namespace tacsim::sim {
 
 struct PhysicsParams {
-  int rate_hz = 1000;                 ///< physics step rate; must divide 1 MHz
-  double contact_solref_steps = 2.0;  ///< ball-wall solref time constant in physics steps
-  std::array<double, 3> contact_solimp{0.95, 0.99, 0.0001};  ///< ball-wall solimp
-  std::string model_dir;  ///< folder of the MJCF pieces; empty = sim::DefaultModelDir()
+  int rate_hz = 1000;
+  double contact_solref_steps = 2.0;
+  std::array<double, 3> contact_solimp{0.95, 0.99, 0.0001};
+  std::string model_dir;
 
   template <typename A>
   void Serialize(A* a) {
@@ -28,51 +29,50 @@ struct PhysicsParams {
 };
 
 struct VehicleParams {
-  double mass_kg = 2.0;                                       ///< body (frame, battery, arm)
-  std::array<double, 3> inertia_kgm2{0.0217, 0.0217, 0.040};  ///< body principal inertia
-  double rotor_arm_m = 0.174;                                 ///< rotors at (+-arm, +-arm) in B
+  double mass_kg = 2.0;
+  std::array<double, 3> inertia_kgm2{0.0217, 0.0217, 0.040};
+  double rotor_arm_m = 0.174;
   double rotor_max_thrust_n = 8.5;
-  double rotor_torque_coeff_m = 0.016;  ///< drag torque / thrust [N m / N]
+  double rotor_torque_coeff_m = 0.016;
   double motor_tau_up_s = 0.0125;
   double motor_tau_down_s = 0.025;
-  double leg_height_m = 0.16;                             ///< body origin above the feet
-  std::array<double, 3> start_position_m{0.0, 0.0, 0.0};  ///< feet on the ground at this x, y
-  double start_yaw_deg = 180.0;  ///< body x axis heading; 180 = EE (-y_B) toward +y_W
+  double leg_height_m = 0.16;
+  std::array<double, 3> start_position_m{0.0, 0.0, 0.0};
+  double start_yaw_deg = 180.0;
 
   template <typename A>
   void Serialize(A* a) {
-    a->Visit("mass_kg", &mass_kg, "body mass without the end-effector's moving parts [kg]");
+    a->Visit("mass_kg", &mass_kg,
+             "body mass (frame, battery, arm) without the end-effector's moving parts [kg]");
     a->Visit("inertia_kgm2", &inertia_kgm2, "body principal inertia [kg m^2]");
-    a->Visit("rotor_arm_m", &rotor_arm_m, "rotor offset along x_B and y_B [m]");
+    a->Visit("rotor_arm_m", &rotor_arm_m,
+             "rotor offset along x_B and y_B: rotors at (+-arm, +-arm) [m]");
     a->Visit("rotor_max_thrust_n", &rotor_max_thrust_n, "maximum thrust per rotor [N]");
-    a->Visit("rotor_torque_coeff_m", &rotor_torque_coeff_m, "rotor drag torque per thrust [m]");
+    a->Visit("rotor_torque_coeff_m", &rotor_torque_coeff_m,
+             "rotor drag torque per thrust [N m / N]");
     a->Visit("motor_tau_up_s", &motor_tau_up_s, "motor lag time constant, spinning up [s]");
     a->Visit("motor_tau_down_s", &motor_tau_down_s, "motor lag time constant, spinning down [s]");
     a->Visit("leg_height_m", &leg_height_m, "height of the body origin above the feet [m]");
-    a->Visit("start_position_m", &start_position_m, "take-off point on the ground [m]");
-    a->Visit("start_yaw_deg", &start_yaw_deg, "heading of x_B at take-off [deg]");
+    a->Visit("start_position_m", &start_position_m,
+             "take-off point on the ground, the feet at this x, y [m]");
+    a->Visit("start_yaw_deg", &start_yaw_deg,
+             "heading of x_B at take-off; 180 = the EE (-y_B) toward +y_W [deg]");
   }
 };
 
 struct EndEffectorParams {
-  double spring_stiffness_npm = 500.0;       ///< linear compliance spring [N/m]
-  double spring_preload_n = 0.0;             ///< spring force at d = 0 [N]
-  double spring_damping_nspm = 10.0;         ///< linear compliance damping [N s/m]
-  double stroke_m = 0.05;                    ///< compression range, d in [-stroke, 0]
-  double hinge_range_deg = 45.0;             ///< revolute joint range +-
-  double hinge_damping_nmspr = 0.002;        ///< revolute joint viscous damping [N m s/rad]
-  double carriage_mass_kg = 0.08;            ///< slider carriage (moves with d)
-  double plate_mass_kg = 0.06;               ///< mounting plate with IMU (moves with d and theta)
-  double ball_density_kgpm3 = 1200.0;        ///< epoxy
-  double ball_bearing_friction_nm = 1e-4;    ///< ball bearing dry friction torque [N m]
-  double ball_bearing_damping_nmspr = 1e-6;  ///< ball joint damping [N m s/rad]
-  /// how the bearing friction acts: isotropic (default: a torque opposite the ball's rotation
-  /// relative to the plate, whatever its axis) | per_dof (a MuJoCo frictionloss on each of the
-  /// ball joint's three axes, which turn with the ball: spins the ball on turning paths; the
-  /// default until 2026-12-20)
+  double spring_stiffness_npm = 500.0;
+  double spring_preload_n = 0.0;
+  double spring_damping_nspm = 10.0;
+  double stroke_m = 0.05;
+  double hinge_range_deg = 45.0;
+  double hinge_damping_nmspr = 0.002;
+  double carriage_mass_kg = 0.08;
+  double plate_mass_kg = 0.06;
+  double ball_density_kgpm3 = 1200.0;
+  double ball_bearing_friction_nm = 1e-4;
+  double ball_bearing_damping_nmspr = 1e-6;
   std::string ball_bearing_model = "isotropic";
-  /// isotropic model: below this relative rate the dry friction fades linearly to zero (a
-  /// regularised Coulomb law; explicit, so never below f dt / I of the ball, which is used instead)
   double ball_bearing_smoothing_radps = 0.5;
 
   template <typename A>
@@ -83,18 +83,21 @@ struct EndEffectorParams {
     a->Visit("stroke_m", &stroke_m, "linear joint stroke, d in [-stroke, 0] [m]");
     a->Visit("hinge_range_deg", &hinge_range_deg, "revolute joint range +- [deg]");
     a->Visit("hinge_damping_nmspr", &hinge_damping_nmspr, "revolute joint damping [N m s/rad]");
-    a->Visit("carriage_mass_kg", &carriage_mass_kg, "slider carriage mass [kg]");
-    a->Visit("plate_mass_kg", &plate_mass_kg, "mounting plate mass [kg]");
-    a->Visit("ball_density_kgpm3", &ball_density_kgpm3, "trackball density [kg/m^3]");
+    a->Visit("carriage_mass_kg", &carriage_mass_kg, "slider carriage mass (moves with d) [kg]");
+    a->Visit("plate_mass_kg", &plate_mass_kg,
+             "mounting plate mass, with the IMU (moves with d and theta) [kg]");
+    a->Visit("ball_density_kgpm3", &ball_density_kgpm3, "trackball density (epoxy) [kg/m^3]");
     a->Visit("ball_bearing_friction_nm", &ball_bearing_friction_nm,
              "trackball bearing dry friction torque [N m] (per_dof: the joint frictionloss)");
     a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
              "trackball bearing viscous damping [N m s/rad]");
     a->Visit("ball_bearing_model", &ball_bearing_model,
              "trackball bearing friction: isotropic (opposite the ball's rotation relative to "
-             "the plate) | per_dof (a frictionloss on each ball joint axis)");
+             "the plate) | per_dof (a frictionloss on each ball joint axis, turning with the ball: "
+             "spins the ball on turning paths; the default until 2026-12-20)");
     a->Visit("ball_bearing_smoothing_radps", &ball_bearing_smoothing_radps,
-             "isotropic bearing: relative rate below which the friction fades to zero, at least "
+             "isotropic bearing: relative rate below which the dry friction fades linearly to zero "
+             "(a regularised Coulomb law), at least "
              "friction * dt / the ball's inertia [rad/s]");
   }
 };
@@ -106,15 +109,17 @@ inline bool IsotropicBearing(const EndEffectorParams& ee) {
 }
 
 struct WallParams {
-  double yaw_deg = 0.0;                        ///< rotation about z through position_m (CCW)
-  std::array<double, 2> position_m{0.0, 2.0};  ///< a point of the wall surface (x, y) [m]
-  double friction = 0.8;                       ///< ball-wall sliding friction
+  double yaw_deg = 0.0;
+  std::array<double, 2> position_m{0.0, 2.0};
+  double friction = 0.8;
   double width_m = 6.0;
   double height_m = 4.0;
 
   template <typename A>
   void Serialize(A* a) {
-    a->Visit("yaw_deg", &yaw_deg, "wall angle, CCW seen from above, 0 = facing the UAV [deg]");
+    a->Visit(
+        "yaw_deg", &yaw_deg,
+        "wall angle about z through position_m, CCW seen from above, 0 = facing the UAV [deg]");
     a->Visit("position_m", &position_m, "a point (x, y) of the wall surface [m]");
     a->Visit("friction", &friction, "ball-wall sliding friction coefficient");
     a->Visit("width_m", &width_m, "wall width [m]");

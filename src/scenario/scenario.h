@@ -1,6 +1,7 @@
 #pragma once
 // The scenario: one YAML file, every key with a documented default except `name`
 // (docs/scenarios.md, "Scenario file"). Plain data; src/scenario/scenario_io reads and writes it.
+// The fields are documented by their Visit strings (`tacsim keys`).
 
 #include <map>
 #include <optional>
@@ -17,12 +18,9 @@
 namespace tacsim {
 
 struct RandomizeParams {
-  double wall_yaw_deg = 0.0;     ///< +- uniform jitter added to wall.yaw_deg
-  double initial_yaw_deg = 0.0;  ///< +- uniform jitter of the UAV heading at take-off
-  double friction = 0.0;         ///< +- uniform jitter of wall.friction
-  /// +- uniform jitter of the angle the unsprung revolute EE joint rests at on the ground. The
-  /// rotary encoder is zeroed at take-off, so this angle becomes a constant theta offset (and a
-  /// constant yaw error) for the whole flight.
+  double wall_yaw_deg = 0.0;
+  double initial_yaw_deg = 0.0;
+  double friction = 0.0;
   double hinge_rest_deg = 0.0;
 
   template <typename A>
@@ -31,9 +29,11 @@ struct RandomizeParams {
     a->Visit("initial_yaw_deg", &initial_yaw_deg,
              "+- uniform jitter of the take-off heading [deg]");
     a->Visit("friction", &friction, "+- uniform jitter of wall.friction");
-    a->Visit("hinge_rest_deg", &hinge_rest_deg,
-             "+- uniform jitter of the revolute EE joint's rest angle on the ground; the encoder "
-             "is zeroed there at take-off, so it is a constant theta offset [deg]");
+    a->Visit(
+        "hinge_rest_deg", &hinge_rest_deg,
+        "+- uniform jitter of the revolute EE joint's rest angle on the ground; the encoder "
+        "is zeroed there at take-off, so it is a constant theta offset (and yaw error) for the "
+        "whole flight [deg]");
   }
 };
 
@@ -43,7 +43,7 @@ struct ExpectBand {
   std::optional<double> max;
   std::optional<double> band;
   std::optional<double> min_length_m;
-  std::string equals;  ///< mission_outcome only
+  std::string equals;
 
   template <typename A>
   void Serialize(A* a) {
@@ -59,7 +59,7 @@ struct ExpectBand {
 };
 
 struct Scenario {
-  std::string name;  ///< required
+  std::string name;
   int64_t seed = 1;
   int trials = 1;
   double duration_s = 120.0;
@@ -74,9 +74,8 @@ struct Scenario {
   estimator::EstimatorParams estimator;
   std::vector<faults::FaultSpec> faults;
   std::map<std::string, ExpectBand> expect;
-  /// bands on the statistics pooled over all trials of this scenario in a batch (summary.json)
   std::map<std::string, ExpectBand> expect_batch;
-  std::string paper_set;  ///< "set1".."set5" when the scenario reproduces a Table II set
+  std::string paper_set;
 
   template <typename A>
   void Serialize(A* a) {
@@ -96,8 +95,8 @@ struct Scenario {
     a->Visit("faults", &faults, "fault list (empty = nominal)");
     a->Visit("expect", &expect, "regression bands checked by `tacsim check`");
     a->Visit("expect_batch", &expect_batch,
-             "regression bands on the statistics pooled over this scenario's trials in a batch, "
-             "checked by `tacsim check BATCH_DIR`");
+             "regression bands on the statistics pooled over this scenario's trials in a batch "
+             "(summary.json), checked by `tacsim check BATCH_DIR`");
     a->Visit("paper_set", &paper_set, "Table II set this scenario reproduces (set1..set5)");
   }
 };

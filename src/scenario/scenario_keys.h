@@ -25,7 +25,9 @@ inline bool IsRequiredKey(std::string_view key_path) { return key_path == "name"
 /// `tacsim keys` shows.
 inline constexpr std::array<NamedChoice, 2> kBearingModels = {{
     {"isotropic", "opposite the ball's rotation relative to the plate"},
-    {"per_dof", "a frictionloss on each ball joint axis"},
+    {"per_dof",
+     "a frictionloss on each ball joint axis, turning with the ball: spins the ball on turning "
+     "paths; the default until 2026-12-20"},
 }};
 
 /// `paper_set` values ("" = not a paper set): the sets of the paper's Table II.
