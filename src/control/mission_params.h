@@ -104,10 +104,9 @@ struct MissionParams {
     a->Visit("takeoff_hover_s", &takeoff_hover_s, "hover time before the approach [s]");
     a->Visit("approach_speed_mps", &approach_speed_mps, "approach speed [m/s]");
     a->Visit("approach_depth_m", &approach_depth_m, "approach target behind the wall surface [m]");
-    a->Visit(
-        "approach_final_m", &approach_final_m,
-        "last part of the approach ramp flown at approach_final_speed_mps: less overshoot when "
-        "the wall comes early; 0 = none, the paper's approach [m]");
+    a->Visit("approach_final_m", &approach_final_m,
+             "last part of the approach ramp flown at approach_final_speed_mps, less overshoot "
+             "when the wall comes early (0 = none, the paper's approach) [m]");
     a->Visit("approach_final_speed_mps", &approach_final_speed_mps,
              "speed of the last approach_final_m of the approach [m/s]");
     a->Visit("approach_heading", &approach_heading,
@@ -123,13 +122,11 @@ struct MissionParams {
     a->Visit("approach_turn_probe_s", &approach_turn_probe_s,
              "hold before the approach turn, reading the wall's sideways push [s]");
     a->Visit("approach_turn_push_m", &approach_turn_push_m,
-             "sideways push-off of the body (along x_B) that sets the turn direction; below it the "
-             "sign of theta does [m]");
-    a->Visit(
-        "approach_turn_reverse_deg", &approach_turn_reverse_deg,
-        "|theta| growing this far above its smallest value (same sign) in the approach turn: the "
-        "turn goes the wrong way; reverse once, give up (approach_timeout) the second time; 0 = "
-        "never [deg]");
+             "push-off along x_B that sets the turn direction (else the sign of theta) [m]");
+    a->Visit("approach_turn_reverse_deg", &approach_turn_reverse_deg,
+             "|theta| growing this far above its smallest value (same sign) in the approach "
+             "turn: the turn goes the wrong way; reverse once, give up (approach_timeout) the "
+             "second time; 0 = never [deg]");
     a->Visit("approach_turn_clearance_m", &approach_turn_clearance_m,
              "clearance the approach turn keeps between the vehicle's outline (frame, rotor "
              "disks, legs) and the wall the plate lies on: a turn that makes |theta| grow past "
@@ -145,17 +142,13 @@ struct MissionParams {
     a->Visit("contact_hold_s", &contact_hold_s, "t_e: contact condition hold time [s]");
     a->Visit("trackball_k_m_per_count", &trackball_k_m_per_count,
              "trackball scale of the contact detector, k0 = pi * D / N of the X19 [m/count]");
-    a->Visit("align_band_deg", &align_band_deg,
-             "theta_band: theta dead band of the yaw controller [deg]");
-    a->Visit("align_rate_dps", &align_rate_dps,
-             "gamma_dot_des: yaw rate of the 2-point controller [deg/s]");
+    a->Visit("align_band_deg", &align_band_deg, "theta_band: yaw controller dead band [deg]");
+    a->Visit("align_rate_dps", &align_rate_dps, "gamma_dot_des: 2-point yaw rate [deg/s]");
     a->Visit("align_gate_deg", &align_gate_deg, "|theta| below which the trajectory starts [deg]");
-    a->Visit("trajectory_delay_s", &trajectory_delay_s,
-             "delay from alignment to the trajectory start [s]");
+    a->Visit("trajectory_delay_s", &trajectory_delay_s, "delay from alignment to trajectory [s]");
     a->Visit("ik_use_tilt", &ik_use_tilt,
-             "planner IK (eq 5) with the measured body roll and pitch, as eq 5's R_SB has them; "
-             "false = the authors' code, Rz(gamma_des) only (the TCP then sinks by ~0.47 m * "
-             "sin(tilt) in contact)");
+             "planner IK (eq 5) with the measured body roll and pitch; false = the authors' code, "
+             "Rz(gamma_des) only: the TCP sinks by ~0.47 m * sin(tilt) in contact");
     a->Visit("ik_tilt_filter_s", &ik_tilt_filter_s, "low-pass time constant of that tilt [s]");
     a->Visit("align_initial_yaw_compat", &align_initial_yaw_compat,
              "start the yaw law, gamma_des(t_c), at the approach yaw setpoint (authors' code) "
@@ -166,15 +159,10 @@ struct MissionParams {
     a->Visit("trajectory_end_hold_s", &trajectory_end_hold_s,
              "hold the path end point in contact this long before departing [s]");
     a->Visit("d_setpoint_m", &d_setpoint_m, "distance-control setpoint of d [m]");
-    a->Visit("pid_kp", &pid_kp,
-             "distance PID proportional gain, the authors' new_alignment branch flown in the "
-             "paper (their HEAD: 8.5) [m/m]");
-    a->Visit("pid_kd", &pid_kd,
-             "distance PID derivative gain (the authors' HEAD 2.0 limit-cycles in this plant, "
-             "docs/wall-following.md) [m/(m/s)]");
+    a->Visit("pid_kp", &pid_kp, "distance PID P gain, the authors' flown branch (HEAD: 8.5) [m/m]");
+    a->Visit("pid_kd", &pid_kd, "distance PID D gain (HEAD's 2.0 limit-cycles here) [m/(m/s)]");
     a->Visit("pid_ki", &pid_ki, "distance PID integral gain [m/(m s)]");
-    a->Visit("pid_integral_limit_m", &pid_integral_limit_m,
-             "anti-windup clamp on the I term, Ki * integral [m]");
+    a->Visit("pid_integral_limit_m", &pid_integral_limit_m, "anti-windup limit of the I term [m]");
     a->Visit("pid_output_limit_m", &pid_output_limit_m, "limit of the PID offset [m]");
     a->Visit("pid_reference_compat_sign", &pid_reference_compat_sign,
              "use the authors' code sign for P and I (destabilising; for A/B tests)");
@@ -194,14 +182,13 @@ struct MissionParams {
              "re-approach travel along -y_S past the last contact before giving up (back off, "
              "land) [m]");
     a->Visit("reapproach_backoff_m", &reapproach_backoff_m,
-             "the re-approach starts at the TCP's distance from the wall, at least this far in "
-             "front of the last contact, so the vehicle never flies back into the wall [m]");
+             "the re-approach starts at the TCP (never back into the wall), at least this far in "
+             "front of the last contact [m]");
     a->Visit("reapproach_fast_mps", &reapproach_fast_mps,
              "re-approach speed while farther from the wall than reapproach_backoff_m [m/s]");
     a->Visit("reapproach_face_wall", &reapproach_face_wall,
-             "after a contact loss, turn to face the wall frame latched at the first contact "
-             "(at the approach turn rate, pivoting about the TCP) before closing in again: a "
-             "re-contact at an angle pushes the body's yaw away from the wall");
+             "after a contact loss, turn about the TCP (approach turn rate) to face the wall frame "
+             "of the first contact before closing in (an angled re-contact pushes the yaw off)");
   }
 };
 

@@ -20,7 +20,7 @@ GTEST_TEST(ScenarioReferenceTest, IsAMarkdownTable) {
   EXPECT_THAT(table, StartsWith("| Key | Type | Default | Description |\n|---|---|---|---|\n"));
   EXPECT_THAT(table, HasSubstr("| `name` | string | (required) | scenario name (required) |"));
   EXPECT_THAT(table, HasSubstr("| `sensors.trackball.rate_hz` | number | `20.0` | "
-                               "cumulative-position publish rate [Hz] |"));
+                               "driver's cumulative-position publish rate [Hz] |"));
   EXPECT_THAT(table,
               HasSubstr("| `physics.contact_solimp` | 3 numbers | `[0.95, 0.99, 0.0001]` |"));
   EXPECT_THAT(table, HasSubstr("| `faults` | list | `[]` | fault list (empty = nominal) |"));
