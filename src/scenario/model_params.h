@@ -6,9 +6,22 @@
 // documented by their Visit strings (`tacsim keys`).
 
 #include <array>
+#include <optional>
 #include <string>
 
+#include "core/named_values.h"
+
 namespace tacsim::sim {
+
+/// `end_effector.ball_bearing_model`: how the trackballs' bearing friction acts.
+enum class BearingModel { kIsotropic, kPerDof };
+inline constexpr std::array<NamedValue<BearingModel>, 2> kBearingModels = {{
+    {BearingModel::kIsotropic, "isotropic", "opposite the ball's rotation relative to the plate"},
+    {BearingModel::kPerDof, "per_dof",
+     "a frictionloss on each ball joint axis, turning with the ball: spins the ball on turning "
+     "paths; the default until 2026-12-20"},
+}};
+static_assert(RowsAreIndexed(kBearingModels), "kBearingModels: one row per BearingModel");
 
 struct PhysicsParams {
   int rate_hz = 1000;
@@ -91,10 +104,9 @@ struct EndEffectorParams {
              "trackball bearing dry friction torque [N m] (per_dof: the joint frictionloss)");
     a->Visit("ball_bearing_damping_nmspr", &ball_bearing_damping_nmspr,
              "trackball bearing viscous damping [N m s/rad]");
-    a->Visit("ball_bearing_model", &ball_bearing_model,
-             "trackball bearing friction: isotropic (opposite the ball's rotation relative to "
-             "the plate) | per_dof (a frictionloss on each ball joint axis, turning with the ball: "
-             "spins the ball on turning paths; the default until 2026-12-20)");
+    static const std::string kBearingModelDoc =
+        "trackball bearing friction: " + JoinNamesWithDocs(kBearingModels);
+    a->Visit("ball_bearing_model", &ball_bearing_model, kBearingModelDoc.c_str());
     a->Visit("ball_bearing_smoothing_radps", &ball_bearing_smoothing_radps,
              "isotropic bearing: relative rate below which the dry friction fades linearly to zero "
              "(a regularised Coulomb law), at least "
@@ -105,7 +117,7 @@ struct EndEffectorParams {
 /// The isotropic bearing model: the dry friction is applied as a generalized force
 /// (sim/bearing_friction.h), and the ball joints carry no frictionloss.
 inline bool IsotropicBearing(const EndEffectorParams& ee) {
-  return ee.ball_bearing_model == "isotropic";
+  return ValueOf(kBearingModels, ee.ball_bearing_model) == BearingModel::kIsotropic;
 }
 
 struct WallParams {

@@ -15,20 +15,12 @@
 #include "core/named_values.h"
 #include "estimator/estimator_params.h"
 #include "faults/fault_type.h"
+#include "scenario/model_params.h"
 
 namespace tacsim {
 
 /// Keys without a default: a scenario file must give them.
 inline bool IsRequiredKey(std::string_view key_path) { return key_path == "name"; }
-
-/// `end_effector.ball_bearing_model` values (sim/model_params.h); the docs are those
-/// `tacsim keys` shows.
-inline constexpr std::array<NamedChoice, 2> kBearingModels = {{
-    {"isotropic", "opposite the ball's rotation relative to the plate"},
-    {"per_dof",
-     "a frictionloss on each ball joint axis, turning with the ball: spins the ball on turning "
-     "paths; the default until 2026-12-20"},
-}};
 
 /// `paper_set` values ("" = not a paper set): the sets of the paper's Table II.
 inline constexpr std::array<NamedChoice, 5> kPaperSets = {{
@@ -51,7 +43,7 @@ struct ChoiceKey {
 inline const std::vector<ChoiceKey>& ChoiceKeys() {
   static const std::vector<ChoiceKey> kKeys = {
       {"paper_set", "paper set", NamesOf(kPaperSets)},
-      {"end_effector.ball_bearing_model", "bearing model", NamesOf(kBearingModels)},
+      {"end_effector.ball_bearing_model", "bearing model", NamesOf(sim::kBearingModels)},
       {"estimator.tilt_source", "tilt source", NamesOf(estimator::kTiltSources)},
       {"estimator.attitude_pairing", "attitude pairing", NamesOf(estimator::kAttitudePairings)},
       {"estimator.fusion", "fusion mode", NamesOf(estimator::kFusionModes)},

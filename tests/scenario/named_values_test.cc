@@ -103,7 +103,7 @@ GTEST_TEST(NamedValuesTest, ControlAndEstimatorTablesRoundTrip) {
   ExpectUniqueNames(estimator::kTiltSources, "tilt source");
   ExpectUniqueNames(estimator::kAttitudePairings, "attitude pairing");
   ExpectUniqueNames(estimator::kFusionModes, "fusion");
-  ExpectUniqueNames(kBearingModels, "bearing model");
+  ExpectUniqueNames(sim::kBearingModels, "bearing model");
   ExpectUniqueNames(kPaperSets, "paper set");
   ExpectUniqueNames(metrics::kMissionOutcomes, "mission outcome");
   EXPECT_EQ(metrics::MissionOutcomeNames(), NamesOf(metrics::kMissionOutcomes));
@@ -118,7 +118,7 @@ GTEST_TEST(NamedValuesTest, DefaultsAreNamesOfTheTables) {
   EXPECT_TRUE(IsNameOf(control::kFeedbackModes, s.mission.feedback));
   EXPECT_TRUE(IsNameOf(control::kApproachHeadings, s.mission.approach_heading));
   EXPECT_TRUE(IsNameOf(control::kTrajectoryTypes, s.mission.trajectory.type));
-  EXPECT_TRUE(IsNameOf(kBearingModels, s.end_effector.ball_bearing_model));
+  EXPECT_TRUE(IsNameOf(sim::kBearingModels, s.end_effector.ball_bearing_model));
   const faults::FaultSpec fault;
   EXPECT_TRUE(IsNameOf(faults::kFaultAnchors, fault.anchor));
   EXPECT_TRUE(IsNameOf(faults::kFaultBalls, fault.ball));
@@ -173,7 +173,7 @@ GTEST_TEST(NamedValuesTest, KeysDescriptionsMatchTheTables) {
       {"paper_set", "Table II set this scenario reproduces (" +
                         std::string(kPaperSets.front().name) + ".." + kPaperSets.back().name + ")"},
       {"end_effector.ball_bearing_model",
-       "trackball bearing friction: " + JoinNamesWithDocs(kBearingModels)},
+       "trackball bearing friction: " + JoinNamesWithDocs(sim::kBearingModels)},
       {"estimator.tilt_source", "attitude source of phi and theta_IMU in eq 1: " +
                                     JoinNamesWithDocs(estimator::kTiltSources)},
       {"estimator.attitude_pairing", "EE attitude paired with a trackball increment in eqs 3-4: " +
