@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "campaign/plot_session.h"
 #include "sim/share_dir.h"
 
 extern char** environ;
@@ -78,48 +79,18 @@ bool PlotRunner::Available() {
   return true;
 }
 
-bool PlotRunner::Run(const std::string& script, const std::vector<std::string>& args) {
-  if (!Available()) return false;
-  std::vector<std::string> argv = {python_, (fs::path(scripts_dir_) / script).string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const int status = RunProcess(argv, false);
-  if (status != 0) {
-    error_ = script + " failed (exit status " + std::to_string(status) + ")";
-    return false;
-  }
-  return true;
-}
-
 bool PlotRunner::RunAll(const std::vector<std::vector<std::string>>& commands,
                         RunAllOptions options) {
   if (commands.empty()) return true;
-  if (!Available()) return false;
-  std::error_code error;
-  const fs::path all = fs::path(scripts_dir_) / "plot_report.py";
-  if (!fs::exists(all, error)) {  // an older scripts folder: one interpreter per figure
-    std::string failed;
-    for (const std::vector<std::string>& command : commands) {
-      if (!Run(command[0], {command.begin() + 1, command.end()})) {
-        failed += (failed.empty() ? "" : "; ") + error_;
-      }
-    }
-    error_ = failed;
-    return failed.empty();
-  }
-  // plot_report.py -j N [--progress] --figure SCRIPT ARGS... --figure SCRIPT ARGS...
-  std::vector<std::string> argv = {python_, all.string(), "-j", std::to_string(options.jobs)};
-  if (options.progress) argv.push_back("--progress");
-  for (const std::vector<std::string>& command : commands) {
-    argv.push_back("--figure");
-    argv.insert(argv.end(), command.begin(), command.end());
-  }
-  const int status = RunProcess(argv, false);
-  if (status != 0) {
-    error_ = "plot_report.py failed (exit status " + std::to_string(status) +
-             "; the figures it names on stderr are missing)";
+  PlotSession session;  // the same interpreter and protocol as the report's
+  if (!session.Start(*this, options)) {
+    error_ = session.error();
     return false;
   }
-  return true;
+  for (const std::vector<std::string>& command : commands) session.Submit(command);
+  if (session.Finish()) return true;
+  error_ = session.error();
+  return false;
 }
 
 }  // namespace tacsim::app

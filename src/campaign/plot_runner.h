@@ -25,17 +25,14 @@ class PlotRunner {
   /// What Available() says of a python without matplotlib or numpy.
   std::string NoMatplotlibMessage() const;
 
-  /// Runs `python scripts_dir/script args...`; false (reason in error()) on failure.
-  bool Run(const std::string& script, const std::vector<std::string>& args);
-
   struct RunAllOptions {
     int jobs = 1;           ///< processes plot_report.py forks to draw (0: one per core)
     bool progress = false;  ///< plot_report.py prints its progress on stderr
   };
 
-  /// Runs every command {script, args...} in one interpreter (scripts_dir/plot_report.py; the
-  /// report pages, report_html.py, after the figures), else, for a scripts folder without it,
-  /// one interpreter per command; false (reason in error()) when any failed.
+  /// Draws every command {script, args...} in one plotting session (PlotSession: one
+  /// plot_report.py, the report pages, report_html.py, after the figures); false (reason in
+  /// error()) when any failed or python cannot draw.
   bool RunAll(const std::vector<std::vector<std::string>>& commands, RunAllOptions options);
   bool RunAll(const std::vector<std::vector<std::string>>& commands) {
     return RunAll(commands, RunAllOptions{});

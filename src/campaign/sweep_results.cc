@@ -338,11 +338,7 @@ SweepWritten WriteSweepResults(const std::string& dir, const BatchManifest& mani
   std::error_code error;
   fs::create_directories(png.parent_path(), error);
   if (error) throw OutputError(png.parent_path().string() + ": cannot create: " + error.message());
-  PlotRunner runner("", "");
-  if (!runner.Available()) {
-    warnings << "warning: sweep figure skipped: " << runner.error() << "\n";
-    return written;
-  }
+  PlotRunner runner("", "");  // its session says when python cannot draw ("... did not run")
   std::vector<std::string> figure = {
       "plot_sweep.py",        csv_path,  png.string(),         "--metric", metric, "--design",
       manifest.sweep->design, "--title", manifest.sweep->name, "--axes"};
@@ -350,7 +346,7 @@ SweepWritten WriteSweepResults(const std::string& dir, const BatchManifest& mani
   fs::remove(png, error);  // a figure left from before must not read as drawn now
   // the map, then report.html with it and the table, in one interpreter
   const bool drawn = runner.RunAll({figure, ReportHtmlCommand("sweep", dir, dir)});
-  if (!drawn) warnings << "warning: " << runner.error() << "\n";
+  if (!drawn) warnings << "warning: sweep figure not drawn: " << runner.error() << "\n";
   if (fs::exists(png, error)) written.figure = png.string();
   return written;
 }

@@ -32,9 +32,7 @@ void CheckRules(const TrajectoryParams& p, RuleCheck* r) {
 }
 
 void CheckRules(const MissionParams& p, RuleCheck* r) {
-  RuleCheck trajectory = r->Section("trajectory.");
-  CheckRules(p.trajectory, &trajectory);
-  r->Add(trajectory);
+  r->Nested("trajectory.", p.trajectory);
   r->OneOf("feedback", p.feedback, kFeedbackModes);
   r->OneOf("approach_heading", p.approach_heading, kApproachHeadings);
   r->Positive("planner_rate_hz", p.planner_rate_hz);

@@ -55,16 +55,12 @@ void RuleCheck::Require(bool holds, const char* key, std::string message,
                         std::initializer_list<const char*> shown_at) {
   if (holds) return;
   Fail(key, std::move(message));
+  // "" is the section itself: the prefix without its final dot
+  const std::string section =
+      !prefix_.empty() && prefix_.back() == '.' ? prefix_.substr(0, prefix_.size() - 1) : prefix_;
   for (const char* place : shown_at) {
-    // "" is the section itself: the prefix without its final dot
-    const std::string section =
-        !prefix_.empty() && prefix_.back() == '.' ? prefix_.substr(0, prefix_.size() - 1) : prefix_;
     violations_.back().shown_at.push_back(*place == '\0' ? section : prefix_ + place);
   }
-}
-
-void RuleCheck::Add(const RuleCheck& section) {
-  violations_.insert(violations_.end(), section.violations_.begin(), section.violations_.end());
 }
 
 void RuleCheck::ThrowIfBroken() const {
@@ -80,11 +76,13 @@ void RuleCheck::Fail(const char* key, std::string message) {
   violations_.push_back({prefix_ + key, std::move(message), {}, {}, {}});
 }
 
-void RuleCheck::Choice(const char* key, const std::string& value, std::vector<std::string> names) {
-  std::string valid;
-  for (const std::string& name : names) valid += (valid.empty() ? "" : ", ") + name;
-  violations_.push_back(
-      {prefix_ + key, "unknown value '" + value + "'; valid values: " + valid, value, names, {}});
+void RuleCheck::Choice(const char* key, const std::string& value, std::vector<std::string> names,
+                       const std::string& listed) {
+  violations_.push_back({prefix_ + key,
+                         "unknown value '" + value + "'; valid values: " + listed,
+                         value,
+                         std::move(names),
+                         {}});
 }
 
 }  // namespace tacsim

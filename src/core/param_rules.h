@@ -45,16 +45,21 @@ class RuleCheck {
   template <typename Row, std::size_t N>
   void OneOf(const char* key, const std::string& value, const std::array<Row, N>& table) {
     if (IsNameOf(table, value)) return;
-    Choice(key, value, NamesOf(table));
+    Choice(key, value, NamesOf(table), JoinNames(table, ", "));
   }
   /// a rule of the struct's own: `message` when `holds` is false; `shown_at`: keys (relative,
   /// "" for the section itself) where a file shows it when `key` is not in the file
   void Require(bool holds, const char* key, std::string message,
                std::initializer_list<const char*> shown_at = {});
 
-  /// A check of a nested struct's rules, its keys under `name` ("mocap."); Add it back after.
-  RuleCheck Section(const std::string& name) const { return RuleCheck(prefix_ + name); }
-  void Add(const RuleCheck& section);
+  /// A nested struct's rules (its CheckRules, found by argument-dependent lookup), its keys
+  /// under `name` ("mocap.", "[2].").
+  template <typename Params>
+  void Nested(const std::string& name, const Params& params) {
+    RuleCheck section(prefix_ + name);
+    CheckRules(params, &section);
+    violations_.insert(violations_.end(), section.violations_.begin(), section.violations_.end());
+  }
   /// Throws std::invalid_argument with FirstMessage() when a rule is broken (the onboard
   /// constructors' use).
   void ThrowIfBroken() const;
@@ -65,7 +70,8 @@ class RuleCheck {
 
  private:
   void Fail(const char* key, std::string message);
-  void Choice(const char* key, const std::string& value, std::vector<std::string> names);
+  void Choice(const char* key, const std::string& value, std::vector<std::string> names,
+              const std::string& listed);
 
   std::string prefix_;
   std::vector<RuleViolation> violations_;

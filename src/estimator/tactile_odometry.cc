@@ -26,8 +26,7 @@ TactileOdometry::TactileOdometry(const EstimatorParams& params) : params_(params
   // the rules above admit only names of the tables
   tilt_source_ = *ValueOf(kTiltSources, params_.tilt_source);
   fusion_ = *ValueOf(kFusionModes, params_.fusion);
-  window_mean_pairing_ =
-      *ValueOf(kAttitudePairings, params_.attitude_pairing) == AttitudePairing::kWindowMean;
+  pairing_ = *ValueOf(kAttitudePairings, params_.attitude_pairing);
   slip_params_.k_x19_m_per_count = k_m_per_count_;
   slip_params_.k_x13_m_per_count = params_.k_scale * kPi * params_.second_ball_diameter_m /
                                    static_cast<double>(params_.second_counts_per_rev);
@@ -54,7 +53,7 @@ void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
 void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
   s_.ee_attitude = sample;
   ++s_.ee_attitude_samples;
-  if (window_mean_pairing_) {
+  if (pairing_ == AttitudePairing::kWindowMean) {
     // phi summed relative to the window's first sample, so a heading near +-180 deg averages
     if (s_.window.count == 0) s_.window.phi_ref_rad = s_.ee_attitude.phi_rad;
     s_.window.phi_sum_rad += WrapAngle(s_.ee_attitude.phi_rad - s_.window.phi_ref_rad);
@@ -66,7 +65,7 @@ void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
 void TactileOdometry::ClearAttitudeWindow() { s_.window = AttitudeWindow{}; }
 
 void TactileOdometry::PairedAttitude(double* heading_rad, double* pitch_rad) const {
-  if (!window_mean_pairing_ || s_.window.count == 0) {
+  if (pairing_ == AttitudePairing::kHeld || s_.window.count == 0) {
     // paper (or no EE attitude arrived since the previous trackball sample): the held sample
     *heading_rad = HeadingRad();
     *pitch_rad = s_.ee_attitude.theta_rad;

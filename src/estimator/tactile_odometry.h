@@ -183,7 +183,7 @@ class TactileOdometry {
   double phi_offset_rad_ = 0.0;
   TiltSourceMode tilt_source_ = TiltSourceMode::kEeImu;  ///< the params' names, read once
   FusionMode fusion_ = FusionMode::kNone;
-  bool window_mean_pairing_ = false;
+  AttitudePairing pairing_ = AttitudePairing::kHeld;
   SlipDetectorParams slip_params_;
   State s_;
 };

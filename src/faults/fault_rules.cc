@@ -9,10 +9,8 @@ namespace tacsim::faults {
 
 void CheckRules(const FaultSpec& f, RuleCheck* r) {
   if (f.type.empty()) {  // shown at the fault's entry: the key is not in the file
-    std::string names;
-    for (const std::string& name : NamesOf(kFaultTypes))
-      names += (names.empty() ? "" : ", ") + name;
-    r->Require(false, "type", "missing fault type; valid values: " + names, {""});
+    r->Require(false, "type", "missing fault type; valid values: " + JoinNames(kFaultTypes, ", "),
+               {""});
   } else {
     r->OneOf("type", f.type, kFaultTypes);
   }
@@ -33,9 +31,7 @@ void CheckRules(const FaultSpec& f, RuleCheck* r) {
 
 void CheckRules(const std::vector<FaultSpec>& faults, RuleCheck* r) {
   for (size_t i = 0; i < faults.size(); ++i) {
-    RuleCheck fault = r->Section("[" + std::to_string(i) + "].");
-    CheckRules(faults[i], &fault);
-    r->Add(fault);
+    r->Nested("[" + std::to_string(i) + "].", faults[i]);
   }
   r->Require(
       faults.size() <= static_cast<size_t>(kMaxFaults), "",

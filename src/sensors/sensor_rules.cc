@@ -34,15 +34,10 @@ void CheckRules(const MocapParams& p, RuleCheck* r) {
 }
 
 void CheckRules(const SensorParams& p, RuleCheck* r) {
-  const auto section = [r](const char* name, const auto& params) {
-    RuleCheck rules = r->Section(name);
-    CheckRules(params, &rules);
-    r->Add(rules);
-  };
-  section("trackball.", p.trackball);
-  section("ee_imu.", p.ee_imu);
-  section("body_imu.", p.body_imu);
-  section("mocap.", p.mocap);
+  r->Nested("trackball.", p.trackball);
+  r->Nested("ee_imu.", p.ee_imu);
+  r->Nested("body_imu.", p.body_imu);
+  r->Nested("mocap.", p.mocap);
 }
 
 }  // namespace tacsim::sensors
