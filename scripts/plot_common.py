@@ -1,7 +1,7 @@
 """Shared helpers of the report plots (scripts/plot_*.py), run by `tacsim report`.
 
-Each plot script reads one CSV written by the C++ report (plots/data/*.csv) and writes one PNG.
-The numbers come from the C++ metrics; these scripts only draw. Debian's python3-matplotlib and
+Each plot script reads one CSV written by the C++ report (plots/data/*.csv) and writes one PNG
+(a campaign figure) or SVG (a run's own figures, for its report page). The numbers come from the C++ metrics; these scripts only draw. Debian's python3-matplotlib and
 python3-numpy are enough.
 """
 import argparse
@@ -18,6 +18,32 @@ import numpy as np  # noqa: E402
 # Titles at a fixed height above the axes: the automatic placement measures every axis' tick
 # labels on each draw, also on the axes without a title.
 plt.rcParams["axes.titley"] = 1.0
+# SVG text stays text (the browser draws it: no glyph outlines, a quarter of the file), and the
+# element ids are the same in every run, so a figure drawn twice is the same file.
+plt.rcParams["svg.fonttype"] = "none"
+plt.rcParams["svg.hashsalt"] = "tacsim"
+
+
+def _remember_svg_text_metrics():
+    """matplotlib's SVG renderer measures every text anew in each file (its metrics cache is keyed
+    by the renderer, and the SVG backend makes one a file), though a string's size in a font does
+    not change: a campaign measures the same tick labels and legend entries in every run, a
+    fifth of a run's figures. Remembers them for this process."""
+    from matplotlib.backends.backend_svg import RendererSVG
+
+    measure = RendererSVG.get_text_width_height_descent
+    known = {}
+
+    def remembered(renderer, text, prop, ismath):
+        key = (text, hash(prop), ismath)  # FontProperties hashes all that sets a text's size
+        if key not in known:
+            known[key] = measure(renderer, text, prop, ismath)
+        return known[key]
+
+    RendererSVG.get_text_width_height_descent = remembered
+
+
+_remember_svg_text_metrics()
 
 
 def read_csv(path):
@@ -36,16 +62,27 @@ def floats(values):
 
 
 def save(fig, path, rect=None):
-    """Writes the PNG (dpi 120); `rect`: the tight-layout box, leaving room for a figure legend.
-    No bbox_inches="tight": tight_layout already makes room for the labels and legends, and the
-    cropping draws the whole figure once more (a third of a campaign figure's time)."""
+    """Writes the PNG (dpi 120) or SVG (by the name's ending); `rect`: the tight-layout box,
+    leaving room for a figure legend. No bbox_inches="tight": tight_layout already makes room for
+    the labels and legends, and the cropping draws the whole figure once more (a third of a
+    campaign figure's time)."""
     fig.tight_layout(rect=rect)
-    fig.savefig(path, dpi=120)
+    save_as_is(fig, path, dpi=120)
     plt.close(fig)
 
 
+def save_as_is(fig, path, dpi="figure"):
+    """savefig without a date in an SVG (the same figure is the same file); the dpi only sets a
+    PNG's size. PNGs at zlib's fastest level: at the default, encoding is a sixth of a campaign
+    figure's time, for files a tenth smaller."""
+    if path.endswith(".svg"):
+        fig.savefig(path, dpi=dpi, metadata={"Date": None})
+    else:
+        fig.savefig(path, dpi=dpi, pil_kwargs={"compress_level": 1})
+
+
 def empty_figure(path, text):
-    """A placeholder PNG when there is nothing to draw, so the report always has its figures."""
+    """A placeholder figure when there is nothing to draw, so the report always has its figures."""
     fig, ax = plt.subplots(figsize=(6, 3))
     ax.text(0.5, 0.5, text, ha="center", va="center")
     ax.set_axis_off()

@@ -21,6 +21,7 @@ one after matplotlib's import (0: one per core; 1: in this process). The report 
 `[done/total]` lines on stderr (redrawn in place on a terminal). A figure that fails (an
 exception or a non-zero return) is named on stderr and the others are still drawn; exit status 1
 when any failed, 2 on a wrong command line, 3 when matplotlib or numpy cannot be imported.
+With TACSIM_PLOT_TIMES set in the environment each figure's wall and CPU seconds go to stderr.
 """
 import importlib
 import json
@@ -111,10 +112,10 @@ def label(figure):
 
 
 def draw(figure):
-    """Runs one figure's main(args); returns (label, status, seconds)."""
+    """Runs one figure's main(args); returns (label, status, wall seconds, CPU seconds)."""
     script, *args = figure
     name = os.path.splitext(os.path.basename(script))[0]
-    start = time.monotonic()
+    start, start_cpu = time.monotonic(), time.process_time()
     try:
         status = importlib.import_module(name).main(args)
     except SystemExit as e:  # argparse on a bad command line
@@ -123,7 +124,8 @@ def draw(figure):
         traceback.print_exc()
         status = 1
     sys.stderr.flush()
-    return label(figure), status or 0, time.monotonic() - start
+    return (label(figure), status or 0, time.monotonic() - start,
+            time.process_time() - start_cpu)
 
 
 class Progress:
@@ -163,7 +165,7 @@ def run_all(figures, jobs, progress):
         for figure in figures:
             if figure is None:
                 progress.arrived()
-                results.append(("a malformed figure line", 2, 0.0))
+                results.append(("a malformed figure line", 2, 0.0, 0.0))
                 progress.step(results[-1][0])
             elif os.path.basename(figure[0]) == PAGES:
                 pages.append(figure)
@@ -204,12 +206,12 @@ def main(argv):
     else:
         progress = Progress(len(figures), show_progress and len(figures) > 1)
     failed = 0
-    for what, status, seconds in run_all(figures, jobs, progress):
+    for what, status, seconds, cpu_seconds in run_all(figures, jobs, progress):
         if status:
             failed += 1
             sys.stderr.write(f"plot_report.py: {what} failed (status {status})\n")
         elif os.environ.get("TACSIM_PLOT_TIMES"):
-            sys.stderr.write(f"plot_report.py: {what} {seconds:.2f} s\n")
+            sys.stderr.write(f"plot_report.py: {what} {seconds:.2f} s ({cpu_seconds:.2f} s CPU)\n")
     return 1 if failed else 0
 
 

@@ -2,15 +2,18 @@
 """The figures of one run folder, drawn by `tacsim report` for a run and for every run of a batch
 from the data it writes into RUN/plots/data:
 
-- run_timeline.png, the whole flight on one time axis: the yaws of the UAV and the wall (as paper
+- run_timeline.svg, the whole flight on one time axis: the yaws of the UAV and the wall (as paper
   Fig. 9), the revolute joint theta with every failed encoder read (red crosses, and red ticks
   along the yaw axis), the on/off-track error of each 0.1 m segment over its time span (in % of
   its length, limits from the percentiles, the values beyond drawn at the edge with their count),
   the TCP error in the wall plane, and the spring compression with the estimator's slip flags.
   On every axis the fault windows of events.csv are shaded (by type), the spans where a ball
   truly slipped are hatched, and t_c, the alignment and the end of the path are dotted lines.
-- run_paths.png: the top view of the body (as paper Fig. 10) and the TCP path on the wall in S
+- run_paths.svg: the top view of the body (as paper Fig. 10) and the TCP path on the wall in S
   (true, estimated, commanded), the true path's points inside a fault window marked.
+
+SVG (text as text), not PNG: they are looked at in a browser, on the run's report page, and a
+campaign draws them for every run: without rasterising and PNG encoding they cost a third less.
 
 usage: plot_run.py DATA_DIR OUT_DIR [--title T] [--events events.csv] [--t-contact S]
                    [--t-aligned S] [--t-end S] [--band-deg D] [--wall-x X] [--wall-y Y]
@@ -23,13 +26,9 @@ import sys
 import numpy as np
 
 from plot_common import (clipped_limits, empty_figure, fault_windows, floats, read_csv,
-                         reused_subplots, shade_windows, spans)
+                         reused_subplots, save_as_is, shade_windows, spans)
 
 SEGMENT_M = 0.1  # the segment length of the track-error panel
-DPI = 90
-# zlib's fastest level: PNG encoding is a tenth of a run's drawing at the default level; the
-# files grow by about a tenth
-PNG = {"compress_level": 1}
 
 
 def parse(argv):
@@ -107,7 +106,7 @@ def contact_panel(ax, d):
 
 
 def timeline(args, d, windows):
-    out = os.path.join(args.out, "run_timeline.png")
+    out = os.path.join(args.out, "run_timeline.svg")
     if not d.get("t_s"):
         empty_figure(out, "no log rows")
         return
@@ -131,7 +130,7 @@ def timeline(args, d, windows):
             ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[0].set_title(f"timeline: {args.title}")
     fig.subplots_adjust(left=0.08, right=0.74, top=0.96, bottom=0.05, hspace=0.12)
-    fig.savefig(out, dpi=DPI, pil_kwargs=PNG)
+    save_as_is(fig, out)
 
 
 def top_view(ax, data, args):
@@ -167,7 +166,7 @@ def wall_view(ax, data, windows):
 
 
 def paths(args, windows):
-    out = os.path.join(args.out, "run_paths.png")
+    out = os.path.join(args.out, "run_paths.svg")
     if not read_csv(os.path.join(args.data, "run_wall_path.csv")).get("t_s"):
         empty_figure(out, "no contact phase: no path on the wall")
         return
@@ -180,7 +179,7 @@ def paths(args, windows):
         ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
     fig.suptitle(args.title)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
-    fig.savefig(out, dpi=DPI, pil_kwargs=PNG)
+    save_as_is(fig, out)
 
 
 def main(argv=None):

@@ -57,9 +57,9 @@ FIGURES = (
     ("feedback_paths.png", "the commanded path, the true TCP and the estimate, per run"),
 )
 RUN_FIGURES = (
-    ("run_timeline.png", "the flight over time: yaw, theta (failed reads marked), track errors, "
+    ("run_timeline.svg", "the flight over time: yaw, theta (failed reads marked), track errors, "
                          "TCP error, spring; fault windows shaded, true slip hatched"),
-    ("run_paths.png", "top view and the path on the wall"),
+    ("run_paths.svg", "top view and the path on the wall"),
 )
 
 
@@ -109,7 +109,7 @@ def link(target, page_dir, text):
 
 
 def figures(entries, folder, page_dir):
-    """<figure>s of the PNGs of `entries` that exist in `folder`."""
+    """<figure>s of the images of `entries` that exist in `folder`."""
     out = []
     for name, caption in entries:
         path = os.path.join(folder, name)

@@ -17,8 +17,8 @@ foreach(png fig6_track_errors fig7_wall_paths fig8_body_error feedback_paths)
     message(FATAL_ERROR "tacsim batch --plots drew no ${png}.png (report.log: see ${OUT})")
   endif()
 endforeach()
-foreach(file report.html tiny_a-seed11/report.html tiny_a-seed11/plots/run_timeline.png
-        tiny_a-seed11/plots/run_paths.png)
+foreach(file report.html tiny_a-seed11/report.html tiny_a-seed11/plots/run_timeline.svg
+        tiny_a-seed11/plots/run_paths.svg)
   if(NOT EXISTS ${OUT}/${file})
     message(FATAL_ERROR "tacsim batch --plots wrote no ${file}:\n${out}${err}")
   endif()

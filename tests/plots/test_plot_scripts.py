@@ -266,15 +266,29 @@ class RunFigures(unittest.TestCase):
         folder = run_data(os.path.join(OUT, "run"))
         done = self.draw(folder)
         self.assertEqual(done.returncode, 0, done.stderr)
-        for png in ("run_timeline.png", "run_paths.png"):
-            self.assertGreater(os.path.getsize(os.path.join(folder, png)), 10000)
+        for svg in ("run_timeline.svg", "run_paths.svg"):
+            path = os.path.join(folder, svg)
+            self.assertGreater(os.path.getsize(path), 10000)
+            with open(path) as f:
+                self.assertIn("<svg", f.read(), f"{svg} is not an SVG")
+
+    def test_a_runs_figures_keep_their_text_and_are_the_same_file_when_redrawn(self):
+        folder = run_data(os.path.join(OUT, "redrawn"))
+        self.assertEqual(self.draw(folder).returncode, 0)
+        with open(os.path.join(folder, "run_timeline.svg")) as f:
+            first = f.read()
+        # the legend's words are <text> the browser draws, not glyph outlines
+        self.assertRegex(first, r"<text[^>]*>[^<]*revolute joint theta")
+        self.assertEqual(self.draw(folder).returncode, 0)
+        with open(os.path.join(folder, "run_timeline.svg")) as f:
+            self.assertEqual(f.read(), first, "run_timeline.svg differs when drawn again")
 
     def test_a_run_without_contact_still_has_its_timeline(self):
         folder = run_data(os.path.join(OUT, "no_contact"), contact=False)
         done = self.draw(folder)
         self.assertEqual(done.returncode, 0, done.stderr)
-        self.assertGreater(os.path.getsize(os.path.join(folder, "run_timeline.png")), 10000)
-        self.assertTrue(os.path.exists(os.path.join(folder, "run_paths.png")))  # a placeholder
+        self.assertGreater(os.path.getsize(os.path.join(folder, "run_timeline.svg")), 10000)
+        self.assertTrue(os.path.exists(os.path.join(folder, "run_paths.svg")))  # a placeholder
 
     def test_workers_draw_every_figure_and_name_the_failed_one(self):
         folder = run_data(os.path.join(OUT, "workers"))
@@ -290,7 +304,7 @@ class RunFigures(unittest.TestCase):
         self.assertIn("plot_fig7_wall_paths.py failed", done.stderr)
         self.assertIn("[3/3] figures and pages drawn", done.stderr)
         self.assertTrue(os.path.exists(os.path.join(two, "fig8.png")))
-        self.assertTrue(os.path.exists(os.path.join(folder, "run_timeline.png")))
+        self.assertTrue(os.path.exists(os.path.join(folder, "run_timeline.svg")))
 
 
 if __name__ == "__main__":
