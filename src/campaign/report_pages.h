@@ -22,7 +22,7 @@ using PlotCommand = std::vector<std::string>;
 metrics::EncoderFailureMark EncoderFailures(const Scenario& scenario);
 
 /// Writes one run's figure data into `page_dir`/plots/data and returns the command that draws
-/// `page_dir`/plots/run_timeline.png and run_paths.png. `samples` empty (no contact phase): the
+/// `page_dir`/plots/run_timeline.svg and run_paths.svg. `samples` empty (no contact phase): the
 /// timeline only has data. @throws OutputError when the data cannot be written.
 PlotCommand RunFigureCommand(const LoadedRun& run, const metrics::PhaseSamples& samples,
                              const std::vector<metrics::SegmentError>& segments,
