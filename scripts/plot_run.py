@@ -97,12 +97,12 @@ def track_panel(ax, segments):
 
 def contact_panel(ax, d):
     t = d["t"]
-    ax.plot(t, floats(d["compression_mm"]), color="tab:purple", lw=1.0, label="spring compression")
+    ax.plot(t, floats(d["compression_mm"]), color="tab:purple", lw=1.0)  # named by the y label
     est = np.array([v != "0" for v in d["est_slip"]])
     if np.any(est):
         ax.plot(t[est], np.full(int(np.sum(est)), 0.03), "|", color="k", markersize=6,
                 transform=ax.get_xaxis_transform(), label=f"estimator slip flag ({np.sum(est)})")
-    ax.set_ylabel("compression [mm]")
+    ax.set_ylabel("spring\ncompression [mm]")
 
 
 def timeline(args, d, windows):
@@ -117,8 +117,8 @@ def timeline(args, d, windows):
     yaw_panels(axes[0], axes[1], d, args)
     track_panel(axes[2], segments)
     tcp = np.array([float(v) * 100 if v else np.nan for v in d["tcp_error_m"]])
-    axes[3].plot(t, tcp, color="tab:cyan", lw=1.0, label="|p_SO,est - p_SO,true|")
-    axes[3].set_ylabel("TCP error [cm]")
+    axes[3].plot(t, tcp, color="tab:cyan", lw=1.0)
+    axes[3].set_ylabel("TCP error [cm]\n|p_SO,est - p_SO,true|")
     contact_panel(axes[4], d)
     axes[4].set_xlabel("t [s]")
     for k, ax in enumerate(axes):
