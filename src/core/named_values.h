@@ -90,31 +90,47 @@ std::vector<std::string> NamesOf(const std::array<Row, N>& table) {
   return names;
 }
 
+namespace internal {
+
+// the rows as `append` writes each, `separator` between them and `last_separator` before the last
+template <typename Row, std::size_t N, typename Append>
+std::string JoinRows(const std::array<Row, N>& table, std::string_view separator,
+                     std::string_view last_separator, Append append) {
+  std::string text;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) text += i + 1 == N ? last_separator : separator;
+    append(table[i], &text);
+  }
+  return text;
+}
+
+}  // namespace internal
+
 /// "a | b | c" (the separator is the caller's: ", " in messages, " | " in key descriptions).
 template <typename Row, std::size_t N>
 std::string JoinNames(const std::array<Row, N>& table, std::string_view separator = " | ") {
-  std::string text;
-  for (const Row& row : table) {
-    if (!text.empty()) text += separator;
-    text += row.name;
-  }
-  return text;
+  return internal::JoinRows(table, separator, separator,
+                            [](const Row& row, std::string* text) { *text += row.name; });
+}
+
+/// "a, b or c" (for a sentence).
+template <typename Row, std::size_t N>
+std::string JoinNamesOr(const std::array<Row, N>& table) {
+  return internal::JoinRows(table, ", ", " or ",
+                            [](const Row& row, std::string* text) { *text += row.name; });
 }
 
 /// "a (doc of a) | b | c (doc of c)": each name with its description, if any.
 template <typename Row, std::size_t N>
 std::string JoinNamesWithDocs(const std::array<Row, N>& table, std::string_view separator = " | ") {
-  std::string text;
-  for (const Row& row : table) {
-    if (!text.empty()) text += separator;
-    text += row.name;
+  return internal::JoinRows(table, separator, separator, [](const Row& row, std::string* text) {
+    *text += row.name;
     if (row.doc[0] != '\0') {
-      text += " (";
-      text += row.doc;
-      text += ")";
+      *text += " (";
+      *text += row.doc;
+      *text += ")";
     }
-  }
-  return text;
+  });
 }
 
 }  // namespace tacsim

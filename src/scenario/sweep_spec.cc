@@ -138,7 +138,7 @@ class SweepReader : YamlFileReader {
         }
       }
       if (!map["type"]) {
-        Error(map, "design.type", "missing: grid, random or latin_hypercube");
+        Error(map, "design.type", "missing: " + JoinNamesOr(kSweepDesigns));
         return;
       }
       if (map["samples"]) spec->samples = static_cast<int>(Int(map["samples"], "design.samples"));
@@ -146,16 +146,12 @@ class SweepReader : YamlFileReader {
     }
     const YAML::Node type = map.IsMap() ? map["type"] : map;
     const std::string name = Scalar(type, "design");
-    if (name == "grid") {
-      spec->design = SweepDesign::kGrid;
-    } else if (name == "random") {
-      spec->design = SweepDesign::kRandom;
-    } else if (name == "latin_hypercube") {
-      spec->design = SweepDesign::kLatinHypercube;
-    } else {
-      Error(type, "design", "unknown design '" + name + "': grid, random or latin_hypercube");
+    const std::optional<SweepDesign> design = ValueOf(kSweepDesigns, name);
+    if (!design) {
+      Error(type, "design", "unknown design '" + name + "': " + JoinNamesOr(kSweepDesigns));
       return;
     }
+    spec->design = *design;
     if (spec->design != SweepDesign::kGrid && spec->samples < 1) {
       Error(node, "design.samples",
             std::string(SweepDesignName(spec->design)) + " needs samples: design: {type: " + name +
@@ -245,18 +241,6 @@ class SweepReader : YamlFileReader {
 };
 
 }  // namespace
-
-const char* SweepDesignName(SweepDesign design) {
-  switch (design) {
-    case SweepDesign::kGrid:
-      return "grid";
-    case SweepDesign::kRandom:
-      return "random";
-    case SweepDesign::kLatinHypercube:
-      return "latin_hypercube";
-  }
-  return "?";
-}
 
 SweepSpec LoadSweepString(const std::string& yaml, const std::string& file,
                           const std::string& base_dir) {

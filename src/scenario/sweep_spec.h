@@ -4,11 +4,13 @@
 // random, latin_hypercube) and the trials per point. Read with yaml-cpp, every problem reported
 // as `file:line:col: key: message` (ScenarioError).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/named_values.h"
 #include "scenario/diagnostics.h"
 
 namespace tacsim {
@@ -31,8 +33,15 @@ struct SweepAxis {
 
 enum class SweepDesign { kGrid, kRandom, kLatinHypercube };
 
-/// "grid", "random", "latin_hypercube".
-const char* SweepDesignName(SweepDesign design);
+/// `design:` (`type:`) in a sweep file.
+inline constexpr std::array<NamedValue<SweepDesign>, 3> kSweepDesigns = {{
+    {SweepDesign::kGrid, "grid", ""},
+    {SweepDesign::kRandom, "random", ""},
+    {SweepDesign::kLatinHypercube, "latin_hypercube", ""},
+}};
+static_assert(RowsAreIndexed(kSweepDesigns), "kSweepDesigns: one row per SweepDesign");
+
+inline const char* SweepDesignName(SweepDesign design) { return NameOf(kSweepDesigns, design); }
 
 struct SweepSpec {
   std::string file;  ///< the sweep file as given
