@@ -276,10 +276,10 @@ void WriteReplayFolder(const ReplayOptions& options, const ReplayInput& in,
   WriteFileAtomic(
       (folder / "events.csv").string(),
       in.events_text.empty() ? SynthesizedEvents(in.phase, in.transitions) : in.events_text);
-  for (const metrics::TumTrack track : metrics::kTumTracks) {
+  for (const auto& track : metrics::kTumTracks) {
     WriteFileAtomic(
-        (folder / metrics::TumFileName(track)).string(),
-        metrics::TumText(result.replayed, in.phase, in.scenario.estimator.geometry, track));
+        (folder / track.name).string(),
+        metrics::TumText(result.replayed, in.phase, in.scenario.estimator.geometry, track.value));
   }
   WriteFileAtomic((folder / "metrics.json").string(),
                   ReplayMetricsJson(options, in, result, config, wall_time_s).dump(2) + "\n");

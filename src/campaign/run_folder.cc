@@ -127,9 +127,9 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   WriteFileAtomic((folder / "events.csv").string(), EventsCsv(result));
 
   const metrics::PhaseTimes phase = PhaseOf(result);
-  for (const metrics::TumTrack track : metrics::kTumTracks) {
-    WriteFileAtomic((folder / metrics::TumFileName(track)).string(),
-                    metrics::TumText(result.log, phase, scenario.estimator.geometry, track));
+  for (const auto& track : metrics::kTumTracks) {
+    WriteFileAtomic((folder / track.name).string(),
+                    metrics::TumText(result.log, phase, scenario.estimator.geometry, track.value));
   }
 
   nlohmann::ordered_json j;

@@ -7,24 +7,6 @@
 
 namespace tacsim::metrics {
 
-const char* TumFileName(TumTrack track) {
-  switch (track) {
-    case TumTrack::kTcpTrue:
-      return "tcp_true.tum";
-    case TumTrack::kTcpEstimate:
-      return "tcp_est.tum";
-    case TumTrack::kBodyTrue:
-      return "body_true.tum";
-    case TumTrack::kBodyEstimate:
-      return "body_est.tum";
-    case TumTrack::kTcpTrueToEnd:
-      return "tcp_true_to_end.tum";
-    case TumTrack::kTcpEstimateToEnd:
-      return "tcp_est_to_end.tum";
-  }
-  return "";
-}
-
 std::string TumText(const std::vector<LogRow>& rows, const PhaseTimes& phase,
                     const EeGeometry& geometry, TumTrack track) {
   const std::vector<WallFrameTruth> truth = WallFrameTruthFrom(rows, phase.t_contact_us, geometry);

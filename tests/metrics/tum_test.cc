@@ -50,7 +50,7 @@ TEST(Tum, ScoredTracksStopAtTheEndOfThePathAndToEndTracksRunOn) {
 
 TEST(Tum, FileNamesAreDistinct) {
   std::vector<std::string> names;
-  for (const TumTrack track : kTumTracks) names.emplace_back(TumFileName(track));
+  for (const auto& track : kTumTracks) names.emplace_back(track.name);
   EXPECT_EQ(names, (std::vector<std::string>{"tcp_true.tum", "tcp_est.tum", "body_true.tum",
                                              "body_est.tum", "tcp_true_to_end.tum",
                                              "tcp_est_to_end.tum"}));
