@@ -2,8 +2,11 @@
 // Plain options of off-screen rendering and the viewer: which camera, which GL backend, the frame
 // size and rate, and the quality switches. No GL, no MuJoCo.
 
+#include <array>
 #include <optional>
 #include <string>
+
+#include "core/named_values.h"
 
 namespace tacsim::render {
 
@@ -24,12 +27,37 @@ enum class Backend {
 /// fast: no shadows, no reflections, no MSAA (about 3x faster); high: all three on.
 enum class Quality { kFast, kHigh };
 
-const char* ToString(CameraMode mode);
-const char* ToString(Backend backend);
-const char* ToString(Quality quality);
-std::optional<CameraMode> ParseCameraMode(const std::string& text);
-std::optional<Backend> ParseBackend(const std::string& text);
-std::optional<Quality> ParseQuality(const std::string& text);
+// the spellings of the command-line options (--camera, --backend, --quality)
+inline constexpr std::array<NamedValue<CameraMode>, 4> kCameraModes = {{
+    {CameraMode::kSide, "side", ""},
+    {CameraMode::kTop, "top", ""},
+    {CameraMode::kFollow, "follow", ""},
+    {CameraMode::kFree, "free", ""},
+}};
+static_assert(RowsAreIndexed(kCameraModes), "kCameraModes: one row per CameraMode");
+inline constexpr std::array<NamedValue<Backend>, 2> kBackends = {{
+    {Backend::kOsmesa, "osmesa", ""},
+    {Backend::kEgl, "egl", ""},
+}};
+static_assert(RowsAreIndexed(kBackends), "kBackends: one row per Backend");
+inline constexpr std::array<NamedValue<Quality>, 2> kQualities = {{
+    {Quality::kFast, "fast", ""},
+    {Quality::kHigh, "high", ""},
+}};
+static_assert(RowsAreIndexed(kQualities), "kQualities: one row per Quality");
+
+inline const char* ToString(CameraMode mode) { return NameOf(kCameraModes, mode); }
+inline const char* ToString(Backend backend) { return NameOf(kBackends, backend); }
+inline const char* ToString(Quality quality) { return NameOf(kQualities, quality); }
+inline std::optional<CameraMode> ParseCameraMode(const std::string& text) {
+  return ValueOf(kCameraModes, text);
+}
+inline std::optional<Backend> ParseBackend(const std::string& text) {
+  return ValueOf(kBackends, text);
+}
+inline std::optional<Quality> ParseQuality(const std::string& text) {
+  return ValueOf(kQualities, text);
+}
 
 /// What one rendered frame looks like.
 struct FrameOptions {
