@@ -27,18 +27,6 @@ TickClock MakeClock(int64_t loop_rate_hz) {
 
 }  // namespace
 
-const char* Describe(FeedbackLoss loss) {
-  switch (loss) {
-    case FeedbackLoss::kNone:
-      return "none";
-    case FeedbackLoss::kMocapTimeout:
-      return "no motion capture (flight_control.mocap_timeout_s)";
-    case FeedbackLoss::kTactileTimeout:
-      return "no tactile fix (estimator.inertial.hold_s)";
-  }
-  return "unknown";
-}
-
 FlightStack::FlightStack(const FlightStackConfig& config)
     : config_(config),
       clock_(MakeClock(config.loop_rate_hz)),

@@ -121,7 +121,4 @@ class FlightStack {
   FlightStackOutput output_;
 };
 
-/// The name of a feedback loss with the key that bounds it, for a run's failure message.
-const char* Describe(FeedbackLoss loss);
-
 }  // namespace tacsim::onboard
