@@ -30,6 +30,19 @@ int RequireId(const mjModel* m, mjtObj type, const char* name) {
   return id;
 }
 
+// `step` with MuJoCo's errors jumping back here: false when one did
+bool Guarded(void (*step)(const mjModel*, mjData*), const mjModel* m, mjData* d) {
+  std::jmp_buf guard;
+  if (setjmp(guard) != 0) {
+    active_guard = nullptr;
+    return false;
+  }
+  active_guard = &guard;
+  step(m, d);
+  active_guard = nullptr;
+  return true;
+}
+
 }  // namespace
 
 void InstallMujocoHandlers() {
@@ -39,29 +52,9 @@ void InstallMujocoHandlers() {
 
 std::string LastMujocoMessage() { return last_message; }
 
-bool GuardedStep1(const mjModel* m, mjData* d) {
-  std::jmp_buf guard;
-  if (setjmp(guard) != 0) {
-    active_guard = nullptr;
-    return false;
-  }
-  active_guard = &guard;
-  mj_step1(m, d);
-  active_guard = nullptr;
-  return true;
-}
+bool GuardedStep1(const mjModel* m, mjData* d) { return Guarded(mj_step1, m, d); }
 
-bool GuardedStep2(const mjModel* m, mjData* d) {
-  std::jmp_buf guard;
-  if (setjmp(guard) != 0) {
-    active_guard = nullptr;
-    return false;
-  }
-  active_guard = &guard;
-  mj_step2(m, d);
-  active_guard = nullptr;
-  return true;
-}
+bool GuardedStep2(const mjModel* m, mjData* d) { return Guarded(mj_step2, m, d); }
 
 mjModel* LoadModelFromXml(const std::string& xml, const std::string& source) {
   // the VFS is ~2 MB: keep it off the stack
