@@ -8,6 +8,23 @@ void Mark(bool fresh, bool* updated, bool* received) {
   *received = *received || fresh;
 }
 
+struct ImuFresh {
+  bool imu = false;
+  bool attitude = false;
+};
+
+// an IMU's sample and the attitude its filter makes of it (with the heading-bias fault)
+ImuFresh UpdateImu(const Truth& truth, Tick tick, const ImuFaults& faults, ImuSensor* imu,
+                   AttitudeFilter* filter, ImuSample* sample, AttitudeSample* attitude) {
+  ImuFresh fresh;
+  fresh.imu = imu->Update(truth, tick, faults, sample);
+  if (fresh.imu) {
+    fresh.attitude = filter->Update(*sample, attitude);
+    if (fresh.attitude) ApplyPhiBias(faults.phi_bias_rad, attitude);
+  }
+  return fresh;
+}
+
 }  // namespace
 
 SensorSuite::SensorSuite(const SensorParams& params, int64_t physics_rate_hz, uint64_t seed)
@@ -49,23 +66,15 @@ void SensorSuite::Update(const Truth& truth, Tick tick, const SensorFaults& faul
   Mark(joints_.Update(truth, tick, faults.joints, &latest_.joints), &updated_.joints,
        &received_.joints);
 
-  const bool ee_imu = ee_imu_.Update(truth, tick, faults.ee_imu, &latest_.ee_imu);
-  Mark(ee_imu, &updated_.ee_imu, &received_.ee_imu);
-  bool ee_attitude = false;
-  if (ee_imu) {
-    ee_attitude = ee_filter_.Update(latest_.ee_imu, &latest_.ee_attitude);
-    if (ee_attitude) ApplyPhiBias(faults.ee_imu.phi_bias_rad, &latest_.ee_attitude);
-  }
-  Mark(ee_attitude, &updated_.ee_attitude, &received_.ee_attitude);
+  const ImuFresh ee = UpdateImu(truth, tick, faults.ee_imu, &ee_imu_, &ee_filter_, &latest_.ee_imu,
+                                &latest_.ee_attitude);
+  Mark(ee.imu, &updated_.ee_imu, &received_.ee_imu);
+  Mark(ee.attitude, &updated_.ee_attitude, &received_.ee_attitude);
 
-  const bool body_imu = body_imu_.Update(truth, tick, faults.body_imu, &latest_.body_imu);
-  Mark(body_imu, &updated_.body_imu, &received_.body_imu);
-  bool body_attitude = false;
-  if (body_imu) {
-    body_attitude = body_filter_.Update(latest_.body_imu, &latest_.body_attitude);
-    if (body_attitude) ApplyPhiBias(faults.body_imu.phi_bias_rad, &latest_.body_attitude);
-  }
-  Mark(body_attitude, &updated_.body_attitude, &received_.body_attitude);
+  const ImuFresh body = UpdateImu(truth, tick, faults.body_imu, &body_imu_, &body_filter_,
+                                  &latest_.body_imu, &latest_.body_attitude);
+  Mark(body.imu, &updated_.body_imu, &received_.body_imu);
+  Mark(body.attitude, &updated_.body_attitude, &received_.body_attitude);
 
   Mark(mocap_body_.Update(truth, tick, faults.mocap_body, &latest_.mocap_body),
        &updated_.mocap_body, &received_.mocap_body);
