@@ -47,23 +47,6 @@ class SensorSuite {
   const SensorFlags& updated() const { return updated_; }
   const SensorFlags& received() const { return received_; }
 
-  const TrackballSample& trackball(int index = 0) const { return latest_.trackball[index]; }
-  bool trackball_new(int index = 0) const { return updated_.trackball[index]; }
-  const JointSample& joints() const { return latest_.joints; }
-  bool joints_new() const { return updated_.joints; }
-  const ImuSample& ee_imu() const { return latest_.ee_imu; }
-  bool ee_imu_new() const { return updated_.ee_imu; }
-  const AttitudeSample& ee_attitude() const { return latest_.ee_attitude; }
-  bool ee_attitude_new() const { return updated_.ee_attitude; }
-  const ImuSample& body_imu() const { return latest_.body_imu; }
-  bool body_imu_new() const { return updated_.body_imu; }
-  const AttitudeSample& body_attitude() const { return latest_.body_attitude; }
-  bool body_attitude_new() const { return updated_.body_attitude; }
-  const MocapSample& mocap_body() const { return latest_.mocap_body; }
-  bool mocap_body_new() const { return updated_.mocap_body; }
-  const MocapSample& mocap_wall() const { return latest_.mocap_wall; }
-  bool mocap_wall_new() const { return updated_.mocap_wall; }
-
   /// The models, e.g. for their schedules (rate()) and resolutions.
   const TrackballSensor& trackball_sensor(int index) const { return trackballs_[index]; }
   const JointEncoderSensor& joint_sensor() const { return joints_; }

@@ -86,7 +86,7 @@ TEST(SensorSuiteTest, EveryStreamPublishesAtItsRate) {
       if (f.trackball[i]) {
         ++n.trackball[i];
         EXPECT_EQ(tick % 50, 0) << "trackball " << i << " publish tick";
-        EXPECT_EQ(suite.trackball(i).t_us, tick * 1000);
+        EXPECT_EQ(suite.latest().trackball[i].t_us, tick * 1000);
       }
     }
     if (f.joints) {
@@ -101,7 +101,7 @@ TEST(SensorSuiteTest, EveryStreamPublishesAtItsRate) {
     n.body_imu += f.body_imu;
     n.body_attitude += f.body_attitude;
     if (f.mocap_body) {
-      EXPECT_EQ(suite.mocap_body().t_us,
+      EXPECT_EQ(suite.latest().mocap_body.t_us,
                 static_cast<int64_t>(std::floor(n.mocap_body * 1e6 / 120.0 + 0.5)))
           << "mocap stamp k / 120 s";
       ++n.mocap_body;
@@ -126,12 +126,14 @@ TEST(SensorSuiteTest, NoiseFreeOutputsMatchTheTruth) {
   suite.ZeroRotary(motion.At(0));
   for (Tick tick = 0; tick <= 10000; ++tick) suite.Update(motion.At(tick), tick);
   const double k_m = suite.trackball_sensor(0).meters_per_count();
-  EXPECT_LE(std::abs(suite.trackball(0).counts_x * k_m - motion.ball0().travel_P().x()), k_m)
+  EXPECT_LE(std::abs(suite.latest().trackball[0].counts_x * k_m - motion.ball0().travel_P().x()),
+            k_m)
       << "suite trackball x travel";
-  EXPECT_LE(std::abs(suite.trackball(0).counts_z * k_m - motion.ball0().travel_P().z()), k_m)
+  EXPECT_LE(std::abs(suite.latest().trackball[0].counts_z * k_m - motion.ball0().travel_P().z()),
+            k_m)
       << "suite trackball z travel";
-  EXPECT_NEAR(suite.ee_attitude().phi_rad, 0.05, 1e-6) << "EE phi of the plate on the wall";
-  EXPECT_NEAR(suite.joints().theta_rad, 0.2 * std::sin(5.0), 0.5 * 2 * kPi / 4096 + 1e-12)
+  EXPECT_NEAR(suite.latest().ee_attitude.phi_rad, 0.05, 1e-6) << "EE phi of the plate on the wall";
+  EXPECT_NEAR(suite.latest().joints.theta_rad, 0.2 * std::sin(5.0), 0.5 * 2 * kPi / 4096 + 1e-12)
       << "theta reading";
 }
 
@@ -146,11 +148,11 @@ TEST(SensorSuiteTest, FaultInputsReachTheModels) {
   faults.trackball[1].drop_sample = true;
   for (Tick tick = 0; tick <= 200; ++tick) {
     suite.Update(motion.At(tick), tick, faults);
-    EXPECT_FALSE(suite.trackball_new(1)) << "X13 samples dropped";
+    EXPECT_FALSE(suite.updated().trackball[1]) << "X13 samples dropped";
   }
-  EXPECT_NEAR(suite.joints().theta_rad * kRadToDeg, 14.59, 0.005) << "failed rotary read";
-  EXPECT_NEAR(suite.ee_attitude().phi_rad, 0.05 + 0.02, 1e-6) << "phi with the bias fault";
-  EXPECT_EQ(suite.trackball(0).counts_x, 0) << "all increments lost";
+  EXPECT_NEAR(suite.latest().joints.theta_rad * kRadToDeg, 14.59, 0.005) << "failed rotary read";
+  EXPECT_NEAR(suite.latest().ee_attitude.phi_rad, 0.05 + 0.02, 1e-6) << "phi with the bias fault";
+  EXPECT_EQ(suite.latest().trackball[0].counts_x, 0) << "all increments lost";
   EXPECT_FALSE(suite.received().trackball[1]);
 }
 
