@@ -124,6 +124,28 @@ class YamlReadArchive {
   static void Read(const YAML::Node& node, const std::string& path, YamlReadContext* context,
                    std::optional<double>* value);
 
+  // an element of a sequence or a map at `path` (key_node: its key in a map): where it stands
+  // in the file is recorded, then it is read
+  template <typename T>
+  static void ReadElement(const YAML::Node& node, const std::string& path,
+                          const YAML::Node* key_node, YamlReadContext* context, T* value) {
+    context->RecordLocation(path, node, key_node);
+    Read(node, path, context, value);
+  }
+
+  // the start of a list or map value: true when `node` holds elements to read into the (cleared)
+  // container; null is an empty one, another kind than `right_kind` an error that keeps it
+  template <typename Container>
+  static bool StartContainer(const YAML::Node& node, bool right_kind, const char* expected,
+                             const std::string& path, YamlReadContext* context, Container* value) {
+    if (!node.IsNull() && !right_kind) {
+      context->Error(path, std::string("expected ") + expected + ", got " + Describe(node));
+      return false;
+    }
+    value->clear();
+    return !node.IsNull();
+  }
+
   template <size_t N>
   static void Read(const YAML::Node& node, const std::string& path, YamlReadContext* context,
                    std::array<double, N>* value) {
@@ -134,29 +156,17 @@ class YamlReadArchive {
       return;
     }
     for (size_t i = 0; i < N; ++i) {
-      const std::string element_path = internal::IndexKeyPath(path, i);
-      context->RecordLocation(element_path, node[i], nullptr);
-      Read(node[i], element_path, context, &(*value)[i]);
+      ReadElement(node[i], internal::IndexKeyPath(path, i), nullptr, context, &(*value)[i]);
     }
   }
 
   template <typename T>
   static void Read(const YAML::Node& node, const std::string& path, YamlReadContext* context,
                    std::vector<T>* value) {
-    if (node.IsNull()) {
-      value->clear();
-      return;
-    }
-    if (!node.IsSequence()) {
-      context->Error(path, "expected a list, got " + Describe(node));
-      return;
-    }
-    value->clear();
+    if (!StartContainer(node, node.IsSequence(), "a list", path, context, value)) return;
     for (size_t i = 0; i < node.size(); ++i) {
-      const std::string element_path = internal::IndexKeyPath(path, i);
-      context->RecordLocation(element_path, node[i], nullptr);
       T element{};
-      Read(node[i], element_path, context, &element);
+      ReadElement(node[i], internal::IndexKeyPath(path, i), nullptr, context, &element);
       value->push_back(std::move(element));
     }
   }
@@ -164,20 +174,10 @@ class YamlReadArchive {
   template <typename T>
   static void Read(const YAML::Node& node, const std::string& path, YamlReadContext* context,
                    std::map<std::string, T>* value) {
-    if (node.IsNull()) {
-      value->clear();
-      return;
-    }
-    if (!node.IsMap()) {
-      context->Error(path, "expected a map, got " + Describe(node));
-      return;
-    }
-    value->clear();
+    if (!StartContainer(node, node.IsMap(), "a map", path, context, value)) return;
     for (const auto& [key, entry_node, key_node] : MapEntries(node, path, context)) {
-      const std::string entry_path = internal::JoinKeyPath(path, key);
-      context->RecordLocation(entry_path, entry_node, &key_node);
       T element{};
-      Read(entry_node, entry_path, context, &element);
+      ReadElement(entry_node, internal::JoinKeyPath(path, key), &key_node, context, &element);
       (*value)[key] = std::move(element);
     }
   }
