@@ -35,8 +35,10 @@ void ReadCovariance(CdrReader& r, std::array<double, 9>& c) {
   for (double& v : c) v = r.F64();
 }
 
-template <typename Decode>
-auto DecodeChecked(const BagMessage& m, const char* type, Decode decode) {
+// `decode` on a CDR message of the ROS 2 type `type`, its errors naming the message
+template <typename Message>
+Message DecodeChecked(const BagMessage& m, const char* type,
+                      Message (*decode)(const std::uint8_t*, std::size_t)) {
   RequireCdr(m, type);
   try {
     return decode(m.data, m.size);
@@ -101,35 +103,19 @@ String DecodeString(const std::uint8_t* data, std::size_t size) {
 }
 
 PointStamped DecodePointStamped(const BagMessage& m) {
-  return DecodeChecked(m, kPointStampedType, [](const std::uint8_t* d, std::size_t n) {
-    return DecodePointStamped(d, n);
-  });
+  return DecodeChecked(m, kPointStampedType, DecodePointStamped);
 }
 PoseStamped DecodePoseStamped(const BagMessage& m) {
-  return DecodeChecked(m, kPoseStampedType, [](const std::uint8_t* d, std::size_t n) {
-    return DecodePoseStamped(d, n);
-  });
+  return DecodeChecked(m, kPoseStampedType, DecodePoseStamped);
 }
 Vector3Stamped DecodeVector3Stamped(const BagMessage& m) {
-  return DecodeChecked(m, kVector3StampedType, [](const std::uint8_t* d, std::size_t n) {
-    return DecodeVector3Stamped(d, n);
-  });
+  return DecodeChecked(m, kVector3StampedType, DecodeVector3Stamped);
 }
 JointState DecodeJointState(const BagMessage& m) {
-  return DecodeChecked(m, kJointStateType,
-                       [](const std::uint8_t* d, std::size_t n) { return DecodeJointState(d, n); });
+  return DecodeChecked(m, kJointStateType, DecodeJointState);
 }
-Imu DecodeImu(const BagMessage& m) {
-  return DecodeChecked(m, kImuType,
-                       [](const std::uint8_t* d, std::size_t n) { return DecodeImu(d, n); });
-}
-Bool DecodeBool(const BagMessage& m) {
-  return DecodeChecked(m, kBoolType,
-                       [](const std::uint8_t* d, std::size_t n) { return DecodeBool(d, n); });
-}
-String DecodeString(const BagMessage& m) {
-  return DecodeChecked(m, kStringType,
-                       [](const std::uint8_t* d, std::size_t n) { return DecodeString(d, n); });
-}
+Imu DecodeImu(const BagMessage& m) { return DecodeChecked(m, kImuType, DecodeImu); }
+Bool DecodeBool(const BagMessage& m) { return DecodeChecked(m, kBoolType, DecodeBool); }
+String DecodeString(const BagMessage& m) { return DecodeChecked(m, kStringType, DecodeString); }
 
 }  // namespace tacsim::rosbag::msg
