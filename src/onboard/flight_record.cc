@@ -230,6 +230,13 @@ void Append(std::string* line, const Eigen::Quaterniond& q) {
   Append(line, {q.w(), q.x(), q.y(), q.z()});
 }
 
+// t, q_WI, phi, theta: as WordCursor::Attitude reads them
+void Append(std::string* line, const AttitudeSample& attitude) {
+  *line += " " + Number(attitude.t_us);
+  Append(line, attitude.q_WI);
+  Append(line, {attitude.phi_rad, attitude.theta_rad});
+}
+
 // reads the numbers of one stream from words[*at...]
 class WordCursor {
  public:
@@ -320,9 +327,8 @@ std::string FormatFlightRecordTick(const FlightRecordTick& tick) {
     Append(&line, {s.joints.d_m, s.joints.d_vel_mps, s.joints.theta_rad, s.joints.theta_vel_radps});
   }
   if (f.ee_attitude) {
-    line += " ee " + Number(s.ee_attitude.t_us);
-    Append(&line, s.ee_attitude.q_WI);
-    Append(&line, {s.ee_attitude.phi_rad, s.ee_attitude.theta_rad});
+    line += " ee";
+    Append(&line, s.ee_attitude);
   }
   if (f.body_imu) {
     const ImuSample& imu = s.body_imu;
@@ -331,9 +337,8 @@ std::string FormatFlightRecordTick(const FlightRecordTick& tick) {
                    imu.accel_mps2.y(), imu.accel_mps2.z()});
   }
   if (f.body_attitude) {
-    line += " batt " + Number(s.body_attitude.t_us);
-    Append(&line, s.body_attitude.q_WI);
-    Append(&line, {s.body_attitude.phi_rad, s.body_attitude.theta_rad});
+    line += " batt";
+    Append(&line, s.body_attitude);
   }
   if (f.mocap_body) {
     line += " mocap " + Number(s.mocap_body.t_us);
