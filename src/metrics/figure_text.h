@@ -1,11 +1,13 @@
 #pragma once
 // Helpers shared by the figure data tables (report_figures.cc, run_figures.cc): the number format
-// of their CSVs and a continuous (unwrapped) angle sequence.
+// of their CSVs, a continuous (unwrapped) angle sequence and the yaws of Fig. 9.
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "core/rotation.h"
+#include "metrics/run_log.h"
 
 namespace tacsim::metrics {
 
@@ -33,6 +35,31 @@ class Unwrapper {
  private:
   bool started_ = false;
   double last_ = 0.0, value_ = 0.0;
+};
+
+/// The UAV's and the wall's yaw from motion capture [deg], row after row, each unwrapped; the
+/// wall's is shifted by the whole turns that put it next to the UAV's at the first row, so the
+/// two are drawn side by side (Fig. 9).
+class MocapYaws {
+ public:
+  struct Yaws {
+    double body_deg;
+    double wall_deg;
+  };
+  Yaws Next(const LogRow& row) {
+    const double yaw_WB = body_.Next(YawOf(row.mocap_q_WB.toRotationMatrix()));
+    const double yaw_WS = wall_.Next(YawOf(row.mocap_q_W_wall.toRotationMatrix()));
+    if (first_) {
+      wall_shift_deg_ = 360.0 * std::round((yaw_WB - yaw_WS) / 360.0);
+      first_ = false;
+    }
+    return {yaw_WB, yaw_WS + wall_shift_deg_};
+  }
+
+ private:
+  Unwrapper body_, wall_;
+  bool first_ = true;
+  double wall_shift_deg_ = 0.0;
 };
 
 }  // namespace tacsim::metrics

@@ -141,19 +141,12 @@ std::string Fig9YawCsv(const std::vector<LogRow>& rows, const PhaseTimes& phase,
   o << "t_s,yaw_WB_deg,yaw_WS_deg,theta_deg,encoder_read_failed\n";
   const int64_t from_us =
       phase.t_contact_us < 0 ? 0 : phase.t_contact_us - std::llround(before_s * 1e6);
-  Unwrapper body, wall;
-  bool first = true;
-  double wall_shift_deg = 0.0;
+  MocapYaws yaws;
   for (const LogRow& row : rows) {
     if (row.t_us < from_us) continue;
-    const double yaw_WB = body.Next(YawOf(row.mocap_q_WB.toRotationMatrix()));
-    const double yaw_WS = wall.Next(YawOf(row.mocap_q_W_wall.toRotationMatrix()));
-    if (first) {
-      wall_shift_deg = 360.0 * std::round((yaw_WB - yaw_WS) / 360.0);
-      first = false;
-    }
-    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(yaw_WB) << ','
-      << Num(yaw_WS + wall_shift_deg) << ',' << Num(row.joint_theta_rad * kRadToDeg) << ','
+    const MocapYaws::Yaws yaw = yaws.Next(row);
+    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(yaw.body_deg) << ','
+      << Num(yaw.wall_deg) << ',' << Num(row.joint_theta_rad * kRadToDeg) << ','
       << (failure.IsFailedRead(row) ? 1 : 0) << '\n';
   }
   return o.str();

@@ -27,14 +27,11 @@ std::string RunTimelineCsv(const std::vector<LogRow>& rows, const PhaseSamples& 
   std::ostringstream o;
   o << "t_s,mission_state,in_contact,yaw_WB_deg,yaw_WS_deg,theta_deg,encoder_read_failed,"
        "compression_mm,slip_x19_mps,slip_x13_mps,true_slip,est_slip,fault_flags,tcp_error_m\n";
-  Unwrapper body, wall;
-  double wall_shift_deg = 0.0;  // the wall's yaw drawn next to the UAV's (whole turns), as Fig. 9
+  MocapYaws yaws;
   size_t next = 0;
   for (size_t i = 0; i < rows.size(); ++i) {
     const LogRow& row = rows[i];
-    const double yaw_WB = body.Next(YawOf(row.mocap_q_WB.toRotationMatrix()));
-    const double yaw_WS = wall.Next(YawOf(row.mocap_q_W_wall.toRotationMatrix()));
-    if (i == 0) wall_shift_deg = 360.0 * std::round((yaw_WB - yaw_WS) / 360.0);
+    const MocapYaws::Yaws yaw = yaws.Next(row);
     const double dt = i == 0 ? 0.0 : Seconds(row.t_us - rows[i - 1].t_us);
     double slip_mps[2] = {0.0, 0.0};
     for (int ball = 0; ball < 2; ++ball) {
@@ -42,7 +39,7 @@ std::string RunTimelineCsv(const std::vector<LogRow>& rows, const PhaseSamples& 
     }
     const bool true_slip = std::max(slip_mps[0], slip_mps[1]) > kSlipTruthSpeedMps;
     o << FigureNum(Seconds(row.t_us)) << ',' << row.mission_state << ',' << (row.in_contact ? 1 : 0)
-      << ',' << FigureNum(yaw_WB) << ',' << FigureNum(yaw_WS + wall_shift_deg) << ','
+      << ',' << FigureNum(yaw.body_deg) << ',' << FigureNum(yaw.wall_deg) << ','
       << FigureNum(row.joint_theta_rad * kRadToDeg) << ',' << (failure.IsFailedRead(row) ? 1 : 0)
       << ',' << FigureNum(-1e3 * row.joint_d_m) << ',' << FigureNum(slip_mps[0]) << ','
       << FigureNum(slip_mps[1]) << ',' << (true_slip ? 1 : 0) << ',' << row.est_slip << ','
