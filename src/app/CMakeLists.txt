@@ -22,6 +22,7 @@ add_executable(tacsim
   render_common.cc
   run_mcap_export.cc
   run_video.cc
+  runner_options.cc
   test_switches.cc)
 target_link_libraries(tacsim PRIVATE tacsim_campaign tacsim_sim tacsim_scenario tacsim_metrics tacsim_rosbag
                       CLI11::CLI11)

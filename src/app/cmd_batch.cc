@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/runner_options.h"
 #include "campaign/batch_execute.h"
 #include "campaign/batch_manifest.h"
 #include "campaign/batch_plan.h"
@@ -26,41 +27,34 @@ struct BatchOptions {
   BatchRequest request;
   int trials = 0;
   int64_t seed_base = 0;
-  int jobs = 0;
   std::string out_dir;
-  std::string shard = "1/1";
-  bool quiet = false;
-  bool timing = false;
+  RunnerOptions runner;
   bool plots = false;  ///< the report's figures too (PNG)
-  bool mcap = false;   ///< each run also writes run.mcap (tacsim run --mcap)
 };
 
 // runs/<first input's stem>, with the shard appended when sharded
 std::string DefaultOutDir(const BatchOptions& options, const Shard& shard) {
   std::string stem = fs::path(options.request.inputs.front()).lexically_normal().stem().string();
   if (stem.empty() || stem == ".") stem = "batch";
-  if (shard.n > 1) stem += "-shard" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
-  return (fs::path("runs") / stem).string();
+  return (fs::path("runs") / (stem + ShardFolderSuffix(shard))).string();
 }
 
 int Batch(BatchOptions options, CLI::App* cmd) {
   if (cmd->count("--trials") > 0) options.request.trials = options.trials;
   if (cmd->count("--seed-base") > 0) options.request.seed_base = options.seed_base;
-  const int jobs = JobsOrCores(options.jobs);
+  const int jobs = JobsOrCores(options.runner.jobs);
   BatchManifest manifest;
   std::string out;
   std::vector<PlannedRun> runs;
   try {
-    manifest.shard = ParseShard(options.shard);
+    manifest.shard = ParseShard(options.runner.shard);
     manifest.plan = MakeBatchPlan(options.request);
     manifest.overrides = options.request.overrides;
-    runs = ShardRuns(manifest.plan, manifest.shard);
     for (const std::string& warning : manifest.plan.warnings) {
       std::cerr << "tacsim batch: warning: " << warning << "\n";
     }
-    for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
     out = options.out_dir.empty() ? DefaultOutDir(options, manifest.shard) : options.out_dir;
-    PrepareBatchFolder(out, manifest);
+    runs = PrepareShard(out, &manifest);
   } catch (const std::exception& e) {
     return FailWith("tacsim batch", e);
   }
@@ -73,9 +67,10 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   const auto start = std::chrono::steady_clock::now();
   ExecuteResult executed;
   int exit_code = 0;
-  if (!ExecuteRunsOrReport(runs, options.request.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim batch", options.mcap},
-                           shard_note, &executed, &exit_code)) {
+  if (!ExecuteRunsOrReport(
+          runs, options.request.overrides, out,
+          ExecuteOptions{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap},
+          shard_note, &executed, &exit_code)) {
     return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
@@ -89,7 +84,8 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   BatchSummary summary;
   {
     const FolderLock lock(out, ".results.lock");
-    summary = WriteBatchSummary(out, outcomes, options.plots, options.quiet ? nullptr : &std::cerr);
+    summary = WriteBatchSummary(out, outcomes, options.plots,
+                                options.runner.quiet ? nullptr : &std::cerr);
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim batch", &manifest);
   }
@@ -97,12 +93,12 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   const int failed = CountFailed(outcomes);
   int incomplete = 0;
   for (const RunOutcome& o : outcomes) incomplete += o.ok && !o.MissionCompleted() ? 1 : 0;
-  if (!options.quiet) std::cout << OutcomeTable(outcomes);
+  if (!options.runner.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
             << failed << " failed, " << incomplete << " missions not completed ("
             << executed.started << " run now, " << ByOtherNote(executed) << skipped
             << " skipped)\n";
-  if (options.timing) {
+  if (options.runner.timing) {
     std::printf(
         "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "
         "summary %.1f s; total %.1f s\n",
@@ -122,20 +118,18 @@ void RegisterBatchCommand(CLI::App* app) {
                   "scenario files, or folders (every *.yaml in them)")
       ->required();
   cmd->add_option("--trials", options->trials, "runs per scenario (default: its `trials:`)");
-  cmd->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");
+  AddJobsOption(cmd, &options->runner);
   cmd->add_option("--out", options->out_dir,
                   "batch folder (default runs/<first input's name>[-shardKofN])");
-  cmd->add_option("--shard", options->shard, "run only shard K of N (K/N, 1-based)");
+  AddShardOption(cmd, &options->runner);
   cmd->add_option("--seed-base", options->seed_base,
                   "first seed of every scenario (default: its `seed:`)");
   cmd->add_option("--set", options->request.overrides,
                   "override key.path=value in every run (YAML value)");
-  cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
-  cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
+  AddQuietAndTimingOptions(cmd, &options->runner);
   cmd->add_flag("--plots", options->plots,
                 "also draw the report's figures (paper Figs. 6-10) into the batch folder's plots/");
-  cmd->add_flag("--mcap", options->mcap,
-                "each run also writes run.mcap for Foxglove (docs/foxglove.md)");
+  AddMcapOption(cmd, &options->runner);
   cmd->callback([options, cmd]() { SetExitCode(Batch(*options, cmd)); });
 }
 

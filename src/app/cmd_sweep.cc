@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/runner_options.h"
 #include "campaign/batch_execute.h"
 #include "campaign/batch_summary.h"
 #include "campaign/exit_status.h"
@@ -23,22 +24,23 @@ namespace fs = std::filesystem;
 struct SweepOptions {
   std::string file;
   std::string out_dir;
-  int jobs = 0;
-  std::string shard = "1/1";
+  RunnerOptions runner;
   std::string metric;
   bool no_plots = false;
-  bool quiet = false;
-  bool timing = false;
-  bool mcap = false;  ///< each run also writes run.mcap (tacsim run --mcap), as batch --mcap
 };
 
+// runs/sweep-<name>, with the shard appended when sharded
+std::string DefaultOutDir(const SweepSpec& spec, const Shard& shard) {
+  return (fs::path("runs") / ("sweep-" + spec.name + ShardFolderSuffix(shard))).string();
+}
+
 int Sweep(const SweepOptions& options) {
-  const int jobs = JobsOrCores(options.jobs);
+  const int jobs = JobsOrCores(options.runner.jobs);
   BatchManifest manifest;
   std::string out;
   std::vector<PlannedRun> runs;
   try {
-    manifest.shard = ParseShard(options.shard);
+    manifest.shard = ParseShard(options.runner.shard);
     const SweepSpec spec = LoadSweepFile(options.file);
     SweepPlan sweep = MakeSweepPlan(spec);
     manifest.plan = std::move(sweep.plan);
@@ -46,27 +48,16 @@ int Sweep(const SweepOptions& options) {
     manifest.overrides = spec.overrides;
     // an unknown --metric is bad input before anything runs
     if (!options.metric.empty()) CheckSweepMetric(options.metric);
-    runs = ShardRuns(manifest.plan, manifest.shard);
     const size_t shown = std::min<size_t>(manifest.plan.warnings.size(), 5);
-    for (size_t i = 0; i < shown && !options.quiet; ++i) {
+    for (size_t i = 0; i < shown && !options.runner.quiet; ++i) {
       std::cerr << "tacsim sweep: warning: " << manifest.plan.warnings[i] << "\n";
     }
-    if (manifest.plan.warnings.size() > shown && !options.quiet) {
+    if (manifest.plan.warnings.size() > shown && !options.runner.quiet) {
       std::cerr << "tacsim sweep: warning: ... and " << manifest.plan.warnings.size() - shown
                 << " more points outside the operating envelope\n";
     }
-    for (const PlannedRun& run : runs) manifest.run_dirs.push_back(run.dir);
-    if (options.out_dir.empty()) {
-      std::string stem = "sweep-" + spec.name;
-      if (manifest.shard.n > 1) {
-        stem +=
-            "-shard" + std::to_string(manifest.shard.k) + "of" + std::to_string(manifest.shard.n);
-      }
-      out = (fs::path("runs") / stem).string();
-    } else {
-      out = options.out_dir;
-    }
-    PrepareBatchFolder(out, manifest);
+    out = options.out_dir.empty() ? DefaultOutDir(spec, manifest.shard) : options.out_dir;
+    runs = PrepareShard(out, &manifest);
   } catch (const std::exception& e) {
     return FailWith("tacsim sweep", e);
   }
@@ -80,9 +71,10 @@ int Sweep(const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   ExecuteResult executed;
   int exit_code = 0;
-  if (!ExecuteRunsOrReport(runs, manifest.overrides, out,
-                           ExecuteOptions{jobs, options.quiet, "tacsim sweep", options.mcap}, note,
-                           &executed, &exit_code)) {
+  if (!ExecuteRunsOrReport(
+          runs, manifest.overrides, out,
+          ExecuteOptions{jobs, options.runner.quiet, "tacsim sweep", options.runner.mcap}, note,
+          &executed, &exit_code)) {
     return exit_code;
   }
   // every run has finished (here or in another runner on this folder): the results come from the
@@ -102,13 +94,13 @@ int Sweep(const SweepOptions& options) {
     WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim sweep", &manifest);
   }
   const int failed = CountFailed(executed.outcomes);
-  if (!options.quiet) std::cout << OutcomeTable(executed.outcomes);
+  if (!options.runner.quiet) std::cout << OutcomeTable(executed.outcomes);
   std::cout << "tacsim sweep: " << written.tables.points << " points, " << runs.size() << " runs, "
             << runs.size() - failed << " ok, " << failed << " failed, "
             << written.tables.incomplete_points << " points not fully completed ("
             << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
             << " skipped)\n";
-  if (options.timing) {
+  if (options.runner.timing) {
     std::printf(
         "tacsim sweep: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; results and "
         "figure %.1f s; total %.1f s\n",
@@ -131,15 +123,13 @@ void RegisterSweepCommand(CLI::App* app) {
   cmd->add_option("sweep", options->file, "sweep file (docs/sweep.md)")->required();
   cmd->add_option("--out", options->out_dir,
                   "sweep folder (default runs/sweep-<name>[-shardKofN])");
-  cmd->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");
-  cmd->add_option("--shard", options->shard, "run only shard K of N (K/N, 1-based)");
+  AddJobsOption(cmd, &options->runner);
+  AddShardOption(cmd, &options->runner);
   cmd->add_option("--metric", options->metric,
                   "metric of the figure (default: the sweep's metric:, else coverage_pct)");
   cmd->add_flag("--no-plots", options->no_plots, "sweep.csv and sweep.md only");
-  cmd->add_flag("--quiet", options->quiet, "no progress lines and no table");
-  cmd->add_flag("--timing", options->timing, "print a wall/CPU time line");
-  cmd->add_flag("--mcap", options->mcap,
-                "each run also writes run.mcap for Foxglove (docs/foxglove.md)");
+  AddQuietAndTimingOptions(cmd, &options->runner);
+  AddMcapOption(cmd, &options->runner);
   cmd->callback([options]() { SetExitCode(Sweep(*options)); });
 }
 

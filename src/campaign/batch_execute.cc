@@ -36,6 +36,18 @@ void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest) {
   WriteFileAtomic((fs::path(out) / "batch.json").string(), ManifestToJson(manifest).dump(2) + "\n");
 }
 
+std::vector<PlannedRun> PrepareShard(const std::string& out, BatchManifest* manifest) {
+  std::vector<PlannedRun> runs = ShardRuns(manifest->plan, manifest->shard);
+  for (const PlannedRun& run : runs) manifest->run_dirs.push_back(run.dir);
+  PrepareBatchFolder(out, *manifest);
+  return runs;
+}
+
+std::string ShardFolderSuffix(const Shard& shard) {
+  if (shard.n <= 1) return "";
+  return "-shard" + std::to_string(shard.k) + "of" + std::to_string(shard.n);
+}
+
 namespace {
 
 // what a run's run_failure.json was when this invocation started: a record that differs later was

@@ -15,6 +15,13 @@ namespace tacsim::app {
 /// @throws OutputError when it cannot be created, InputError when it holds another batch.
 void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest);
 
+/// This shard's runs of manifest->plan, listed in manifest->run_dirs, with `out` prepared for
+/// them (PrepareBatchFolder). @throws as PrepareBatchFolder.
+std::vector<PlannedRun> PrepareShard(const std::string& out, BatchManifest* manifest);
+
+/// The end of a sharded batch's default folder name: "-shardKofN" ("" when not sharded).
+std::string ShardFolderSuffix(const Shard& shard);
+
 /// -j: `requested` when positive, else the number of cores (at least 1).
 int JobsOrCores(int requested);
 

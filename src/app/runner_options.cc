@@ -1,0 +1,23 @@
+#include "app/runner_options.h"
+
+namespace tacsim::app {
+
+void AddJobsOption(CLI::App* command, RunnerOptions* options) {
+  command->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");
+}
+
+void AddShardOption(CLI::App* command, RunnerOptions* options) {
+  command->add_option("--shard", options->shard, "run only shard K of N (K/N, 1-based)");
+}
+
+void AddQuietAndTimingOptions(CLI::App* command, RunnerOptions* options) {
+  command->add_flag("--quiet", options->quiet, "no progress lines and no table");
+  command->add_flag("--timing", options->timing, "print a wall/CPU time line");
+}
+
+void AddMcapOption(CLI::App* command, RunnerOptions* options) {
+  command->add_flag("--mcap", options->mcap,
+                    "each run also writes run.mcap for Foxglove (docs/foxglove.md)");
+}
+
+}  // namespace tacsim::app
