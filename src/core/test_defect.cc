@@ -29,17 +29,14 @@ TestDefect ReadActiveTestDefect() {
 
 const std::vector<TestDefectInfo>& TestDefectCatalogue() {
   using D = TestDefect;
+  // the defects every flight shows are caught by the paper sets' bands
+  constexpr const char* kPaperBands = "regression.paper_sets_nominal_meet_bands";
   static const std::vector<TestDefectInfo> catalogue = {
-      {D::kThetaSign, "theta_sign", "theta reaches eqs 1 and 5 with the wrong sign",
-       "regression.paper_sets_nominal_meet_bands"},
-      {D::kKScale5Pct, "k_scale_5pct", "trackball constant 5 % too large",
-       "regression.paper_sets_nominal_meet_bands"},
-      {D::kPhiOffset2Deg, "phi_offset_2deg", "EE-IMU heading 2 deg off",
-       "regression.paper_sets_nominal_meet_bands"},
-      {D::kKOff2Pct, "k_off_2pct", "trackball constant 2 % too large",
-       "regression.paper_sets_nominal_meet_bands"},
-      {D::kHeadingOffset1Deg, "heading_offset_1deg", "EE-IMU heading 1 deg off",
-       "regression.paper_sets_nominal_meet_bands"},
+      {D::kThetaSign, "theta_sign", "theta reaches eqs 1 and 5 with the wrong sign", kPaperBands},
+      {D::kKScale5Pct, "k_scale_5pct", "trackball constant 5 % too large", kPaperBands},
+      {D::kPhiOffset2Deg, "phi_offset_2deg", "EE-IMU heading 2 deg off", kPaperBands},
+      {D::kKOff2Pct, "k_off_2pct", "trackball constant 2 % too large", kPaperBands},
+      {D::kHeadingOffset1Deg, "heading_offset_1deg", "EE-IMU heading 1 deg off", kPaperBands},
       {D::kMedianWindowIgnored, "median_window_ignored",
        "the increment median runs with window 1 whatever is set",
        "estimator_unit_tests.OdometryPathTest.MedianThreeRemovesATickBurstAtRest"},
