@@ -74,9 +74,6 @@ int Batch(BatchOptions options, CLI::App* cmd) {
     return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
-  const size_t skipped = executed.skipped;
-  const double runs_wall_s = executed.runs_wall_s;
-  const double cpu_s = executed.runs_cpu_s;
 
   // every run has finished (here or in another runner on this folder); the summary is built
   // from the folders, so each runner writes the same one, one at a time
@@ -96,15 +93,9 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   if (!options.runner.quiet) std::cout << OutcomeTable(outcomes);
   std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
             << failed << " failed, " << incomplete << " missions not completed ("
-            << executed.started << " run now, " << ByOtherNote(executed) << skipped
+            << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
             << " skipped)\n";
-  if (options.runner.timing) {
-    std::printf(
-        "tacsim batch: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; "
-        "summary %.1f s; total %.1f s\n",
-        executed.started, jobs, runs_wall_s, cpu_s, total_wall_s - runs_wall_s, total_wall_s);
-    std::fflush(stdout);
-  }
+  if (options.runner.timing) PrintTiming("tacsim batch", executed, jobs, total_wall_s, "summary");
   return PrintSummaryPaths("tacsim batch", out, summary, options.plots, outcomes);
 }
 

@@ -101,12 +101,7 @@ int Sweep(const SweepOptions& options) {
             << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
             << " skipped)\n";
   if (options.runner.timing) {
-    std::printf(
-        "tacsim sweep: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; results and "
-        "figure %.1f s; total %.1f s\n",
-        executed.started, jobs, executed.runs_wall_s, executed.runs_cpu_s,
-        total_wall_s - executed.runs_wall_s, total_wall_s);
-    std::fflush(stdout);
+    PrintTiming("tacsim sweep", executed, jobs, total_wall_s, "results and figure");
   }
   std::cout << "  results: " << (fs::path(out) / "sweep.csv").string() << "\n";
   if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";

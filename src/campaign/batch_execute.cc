@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <list>
@@ -327,6 +328,15 @@ bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
 std::string ByOtherNote(const ExecuteResult& result) {
   if (result.by_other == 0) return "";
   return std::to_string(result.by_other) + " by another runner, ";
+}
+
+void PrintTiming(const char* who, const ExecuteResult& result, int jobs, double total_wall_s,
+                 const char* results) {
+  std::printf(
+      "%s: timing: %zu runs with -j %d: runs %.1f s wall, %.1f s CPU; %s %.1f s; total %.1f s\n",
+      who, result.started, jobs, result.runs_wall_s, result.runs_cpu_s, results,
+      total_wall_s - result.runs_wall_s, total_wall_s);
+  std::fflush(stdout);
 }
 
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s) {

@@ -62,6 +62,11 @@ bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
 /// "N by another runner, " when another runner ran some of the runs meanwhile, else "".
 std::string ByOtherNote(const ExecuteResult& result);
 
+/// --timing: "WHO: timing: N runs with -j J: runs W s wall, C s CPU; RESULTS R s; total T s" on
+/// stdout, `results` naming what was written after the runs.
+void PrintTiming(const char* who, const ExecuteResult& result, int jobs, double total_wall_s,
+                 const char* results);
+
 /// The batch.json timing object of an invocation.
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);
 
