@@ -123,7 +123,7 @@ void RegisterRenderCommand(CLI::App* app) {
   AddFrameArgs(command, &options->frame, {"side", "top", "follow"}, "frame",
                "frames per second of simulated time");
   command->add_option("--backend", options->backend, "off-screen GL: osmesa or egl")
-      ->check(CLI::IsMember({"osmesa", "egl"}))
+      ->check(CLI::IsMember(NamesOf(render::kBackends)))
       ->capture_default_str();
   command->add_flag("--no-text", options->no_text, "no text panel");
   command->add_flag("--no-paths", options->no_paths, "no TCP paths and force arrow");

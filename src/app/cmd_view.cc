@@ -54,7 +54,7 @@ void RegisterViewCommand(CLI::App* app) {
   CLI::App* command = app->add_subcommand(
       "view", "watch a run live in a window (space pause, right step, +/- speed, c camera)");
   AddScenarioArgs(command, &options->scenario);
-  AddFrameArgs(command, &options->frame, {"side", "top", "follow", "free"}, "window",
+  AddFrameArgs(command, &options->frame, NamesOf(render::kCameraModes), "window",
                "single step / screenshot frame rate [1/s]");
   command->add_option("--speed", options->speed, "simulated seconds per real second (0.125-8)")
       ->check(CLI::Range(0.125, 8.0))

@@ -50,7 +50,7 @@ void AddFrameArgs(CLI::App* command, FrameArgs* args, const std::vector<std::str
   command->add_option("--height", args->height, surface + " height [px]")->capture_default_str();
   command->add_option("--fps", args->fps, fps_help)->capture_default_str();
   command->add_option("--quality", args->quality, "fast (no shadows, no MSAA) or high")
-      ->check(CLI::IsMember({"fast", "high"}))
+      ->check(CLI::IsMember(NamesOf(render::kQualities)))
       ->capture_default_str();
   command
       ->add_option("--floor-grid", args->floor_grid_m,
