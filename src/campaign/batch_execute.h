@@ -15,6 +15,13 @@ namespace tacsim::app {
 /// @throws OutputError when it cannot be created, InputError when it holds another batch.
 void PrepareBatchFolder(const std::string& out, const BatchManifest& manifest);
 
+/// This shard's runs of manifest->plan, listed in manifest->run_dirs, with `out` prepared for
+/// them (PrepareBatchFolder). @throws as PrepareBatchFolder.
+std::vector<PlannedRun> PrepareShard(const std::string& out, BatchManifest* manifest);
+
+/// The end of a sharded batch's default folder name: "-shardKofN" ("" when not sharded).
+std::string ShardFolderSuffix(const Shard& shard);
+
 /// -j: `requested` when positive, else the number of cores (at least 1).
 int JobsOrCores(int requested);
 
@@ -54,6 +61,11 @@ bool ExecuteRunsOrReport(const std::vector<PlannedRun>& runs,
 
 /// "N by another runner, " when another runner ran some of the runs meanwhile, else "".
 std::string ByOtherNote(const ExecuteResult& result);
+
+/// --timing: "WHO: timing: N runs with -j J: runs W s wall, C s CPU; RESULTS R s; total T s" on
+/// stdout, `results` naming what was written after the runs.
+void PrintTiming(const char* who, const ExecuteResult& result, int jobs, double total_wall_s,
+                 const char* results);
 
 /// The batch.json timing object of an invocation.
 nlohmann::ordered_json TimingJson(const ExecuteResult& result, int jobs, double total_wall_s);
