@@ -14,6 +14,7 @@
 #include "campaign/batch_plan.h"
 #include "campaign/batch_summary.h"
 #include "campaign/exit_status.h"
+#include "campaign/plot_session.h"
 #include "campaign/run_claim.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
@@ -65,12 +66,20 @@ int Batch(BatchOptions options, CLI::App* cmd) {
                  std::to_string(manifest.plan.runs.size()) + ")";
   }
   const auto start = std::chrono::steady_clock::now();
+  std::ostream* report_progress = options.runner.quiet ? nullptr : &std::cerr;
+  // with --plots the report's interpreter starts once the last runs fly, on the core they leave
+  // idle, so that its imports are done when the report begins
+  PlotSession plotting;
+  ExecuteOptions execute{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap};
+  if (options.plots) {
+    execute.on_tail = [&] {
+      StartReportPlotting(BatchReportRequest(out, true, report_progress), &plotting);
+    };
+  }
   ExecuteResult executed;
   int exit_code = 0;
-  if (!ExecuteRunsOrReport(
-          runs, options.request.overrides, out,
-          ExecuteOptions{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap},
-          shard_note, &executed, &exit_code)) {
+  if (!ExecuteRunsOrReport(runs, options.request.overrides, out, execute, shard_note, &executed,
+                           &exit_code)) {
     return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
@@ -81,8 +90,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   BatchSummary summary;
   {
     const FolderLock lock(out, ".results.lock");
-    summary = WriteBatchSummary(out, outcomes, options.plots,
-                                options.runner.quiet ? nullptr : &std::cerr);
+    summary = WriteBatchSummary(out, outcomes, options.plots, report_progress, &plotting);
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim batch", &manifest);
   }

@@ -286,7 +286,7 @@ ExecuteResult ExecuteRuns(const std::vector<PlannedRun>& runs,
         options.jobs,
         [&](ChildCommand* command, size_t* id) { return scheduler.Next(command, id); },
         [&](size_t i) { progress.Started(runs[i].dir); },
-        [&](size_t i, const ChildResult& child) { scheduler.Finish(i, child); });
+        [&](size_t i, const ChildResult& child) { scheduler.Finish(i, child); }, options.on_tail);
   } catch (...) {
     progress.Close();
     throw;

@@ -3,6 +3,7 @@
 // checks), one `tacsim run` child process per run with -j workers, the progress line and the
 // outcome of every run (complete runs of an earlier invocation are kept and skipped).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct ExecuteOptions {
   bool quiet = false;
   std::string who = "tacsim batch";  ///< prefix of the messages
   bool mcap = false;                 ///< `tacsim run --mcap`: each run also writes run.mcap
+  /// runs once when every run has been started and a worker is free (RunDynamicPool's on_tail):
+  /// the batch starts its plotting interpreter there, on the core the last runs leave idle
+  std::function<void()> on_tail;
 };
 
 struct ExecuteResult {

@@ -9,6 +9,7 @@
 #include <sys/prctl.h>
 #endif
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -98,14 +99,22 @@ ChildResult ResultOf(int status, const struct rusage& usage, Clock::time_point s
   return result;
 }
 
+ChildResult LostChild(Clock::time_point start) {
+  ChildResult result;  // exit_code -1, no signal
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
 }  // namespace
 
 bool RunDynamicPool(int jobs, const std::function<PoolNext(ChildCommand*, size_t*)>& next,
                     const std::function<void(size_t)>& on_start,
-                    const std::function<void(size_t, const ChildResult&)>& on_done) {
+                    const std::function<void(size_t, const ChildResult&)>& on_done,
+                    const std::function<void()>& on_tail) {
   InterruptGuard guard;
   std::map<pid_t, Running> running;
   bool all_started = false;
+  bool tail_told = !on_tail;
   while (!all_started || !running.empty()) {
     if (interrupted) {
       for (const auto& [pid, run] : running) kill(pid, SIGTERM);
@@ -127,18 +136,25 @@ bool RunDynamicPool(int jobs, const std::function<PoolNext(ChildCommand*, size_t
       on_start(id);
     }
     if (all_started && running.empty()) break;
-    // reap what finished; poll so that an interrupt is seen within a few ms
+    if (all_started && !tail_told && static_cast<int>(running.size()) < jobs) {
+      tail_told = true;
+      on_tail();
+    }
+    // reap what finished (only ours: what on_tail started is its owner's to wait for); poll so
+    // that an interrupt is seen within a few ms
     bool reaped = false;
-    for (;;) {
+    for (auto it = running.begin(); it != running.end();) {
       int status = 0;
       struct rusage usage {};
-      const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
-      if (pid <= 0) break;
-      const auto it = running.find(pid);
-      if (it == running.end()) continue;
+      const pid_t got = wait4(it->first, &status, WNOHANG, &usage);
+      if (got == 0 || (got < 0 && errno == EINTR)) {
+        ++it;
+        continue;
+      }
       const Running run = it->second;
-      running.erase(it);
-      on_done(run.index, ResultOf(status, usage, run.start));
+      it = running.erase(it);
+      // got < 0: reaped elsewhere, its status is lost: a failure, never a success
+      on_done(run.index, got > 0 ? ResultOf(status, usage, run.start) : LostChild(run.start));
       reaped = true;
     }
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -35,10 +35,13 @@ bool RunPool(const std::vector<ChildCommand>& commands, int jobs,
 enum class PoolNext { kStart, kWait, kDone };
 
 /// RunPool with the commands made on demand: `next(&command, &id)` fills the command to start
-/// and an id that on_start / on_done get back. Returns false when interrupted.
+/// and an id that on_start / on_done get back. `on_tail`, when set, runs once, as soon as every
+/// command has been started and a worker is free (what follows the pool may start on that
+/// core). Only the pool's own children are reaped. Returns false when interrupted.
 bool RunDynamicPool(int jobs, const std::function<PoolNext(ChildCommand*, size_t*)>& next,
                     const std::function<void(size_t)>& on_start,
-                    const std::function<void(size_t, const ChildResult&)>& on_done);
+                    const std::function<void(size_t, const ChildResult&)>& on_done,
+                    const std::function<void()>& on_tail = {});
 
 /// Runs one command to completion (same as a pool of one).
 ChildResult RunChild(const ChildCommand& command);

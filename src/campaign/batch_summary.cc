@@ -58,9 +58,18 @@ std::string BatchMarkdown(const std::vector<RunOutcome>& outcomes) {
 
 }  // namespace
 
+ReportRequest BatchReportRequest(const std::string& batch_dir, bool figures,
+                                 std::ostream* progress) {
+  ReportRequest request;
+  request.dir = batch_dir;
+  request.plots = figures;
+  request.progress = progress;
+  return request;
+}
+
 BatchSummary WriteBatchSummary(const std::string& batch_dir,
                                const std::vector<RunOutcome>& outcomes, bool figures,
-                               std::ostream* progress) {
+                               std::ostream* progress, PlotSession* session) {
   const fs::path dir(batch_dir);
   bool any_complete = false;
   for (const RunOutcome& o : outcomes) any_complete = any_complete || o.complete;
@@ -70,10 +79,8 @@ BatchSummary WriteBatchSummary(const std::string& batch_dir,
     Json summary;
     if (any_complete) {
       std::ofstream warnings((dir / "report.log").string(), std::ios::trunc);
-      ReportRequest request;
-      request.dir = batch_dir;
-      request.plots = figures;
-      request.progress = progress;
+      ReportRequest request = BatchReportRequest(batch_dir, figures, progress);
+      request.session = session;
       // the batch section goes in before the files are written: the report page reads them
       request.amend = [&outcomes](std::string* markdown, Json* json) {
         (*json)["batch"] = BatchJson(outcomes);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/report_writer.h"
 #include "campaign/run_outcome.h"
 
 namespace tacsim::app {
@@ -21,11 +22,17 @@ struct BatchSummary {
 
 /// Writes the summary files into `batch_dir`; `outcomes` in plan order. With `figures`, also
 /// the PNGs of paper Figs. 6-10 into `batch_dir`/plots, every run's figures and the report
-/// pages (report.html), printing the drawing's progress to `progress` (null: quiet). The
-/// report's warnings go to `batch_dir`/report.log.
+/// pages (report.html), printing the drawing's progress to `progress` (null: quiet), through
+/// `session` when it was started for BatchReportRequest (else one of its own). The report's
+/// warnings go to `batch_dir`/report.log.
 BatchSummary WriteBatchSummary(const std::string& batch_dir,
                                const std::vector<RunOutcome>& outcomes, bool figures,
-                               std::ostream* progress = nullptr);
+                               std::ostream* progress = nullptr, PlotSession* session = nullptr);
+
+/// The report request of WriteBatchSummary (without its batch section), for starting its
+/// plotting session ahead (StartReportPlotting) with the same python, scripts and progress.
+ReportRequest BatchReportRequest(const std::string& batch_dir, bool figures,
+                                 std::ostream* progress);
 
 /// Runs in `outcomes` that are not ok.
 int CountFailed(const std::vector<RunOutcome>& outcomes);

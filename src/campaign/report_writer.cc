@@ -309,9 +309,8 @@ void SubmitRunFigures(const ReportRequest& request, const fs::path& out,
 // the reading; not started (a warning says why) when python or the scripts are missing
 void StartPlotting(const ReportRequest& request, PlotSession* session, std::ostream& warnings,
                    const std::string& who) {
-  if (!request.plots) return;
-  PlotRunner plots(request.python, request.scripts_dir);
-  if (!session->Start(plots, {request.plot_jobs, request.progress != nullptr})) {
+  if (!request.plots || session->started()) return;
+  if (!StartReportPlotting(request, session)) {
     warnings << who << ": warning: plots skipped: " << session->error()
              << " (tables and plot data written)\n";
   }
@@ -343,6 +342,12 @@ std::string FinishFigures(const ReportRequest& request, const fs::path& out,
 
 }  // namespace
 
+bool StartReportPlotting(const ReportRequest& request, PlotSession* session) {
+  if (!request.plots) return false;
+  PlotRunner plots(request.python, request.scripts_dir);
+  return session->Start(plots, {request.plot_jobs, request.progress != nullptr});
+}
+
 ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
                          const std::string& who) {
   const fs::path out = request.out_dir.empty() ? fs::path(request.dir) : fs::path(request.out_dir);
@@ -350,7 +355,9 @@ ReportResult WriteReport(const ReportRequest& request, std::ostream& warnings,
   std::vector<ScoredRun> scored;
   std::vector<std::string> groups;
   std::vector<std::string> dirs;
-  PlotSession figures;  // the runs' figures are drawn while the rest of the report is computed
+  // the runs' figures are drawn while the rest of the report is computed
+  PlotSession own_session;
+  PlotSession& figures = request.session != nullptr ? *request.session : own_session;
   StartPlotting(request, &figures, warnings, who);
   try {
     dirs = FindRunFolders(request.dir, "metrics.json");

@@ -17,6 +17,8 @@
 
 namespace tacsim::app {
 
+class PlotSession;
+
 struct ReportRequest {
   std::string dir;      ///< batch folder (of run folders) or one run folder
   std::string out_dir;  ///< empty: `dir`
@@ -33,6 +35,9 @@ struct ReportRequest {
   /// called with summary.md and summary.json before they are written (the batch adds its
   /// section), so the report pages, drawn afterwards, read the final files
   std::function<void(std::string* markdown, nlohmann::ordered_json* json)> amend;
+  /// a plotting session started for this request before the report (StartReportPlotting: the
+  /// batch starts it while its last runs fly); null or not started: the report starts its own
+  PlotSession* session = nullptr;
 };
 
 struct ReportResult {
@@ -46,6 +51,12 @@ struct ReportResult {
   nlohmann::ordered_json json;  ///< summary.json as written
   std::string figures_dir;      ///< where the PNGs are; empty when none were drawn
 };
+
+/// Starts `session` as the report would for `request` (its python, scripts, plotting processes
+/// and progress), so that its imports are done before the report begins; false, with nothing
+/// started, when python or the scripts are missing (the report then says so). No-op without
+/// request.plots.
+bool StartReportPlotting(const ReportRequest& request, PlotSession* session);
 
 /// Writes the report; warnings (runs without scenario.yaml, no calibrated variant, plots
 /// skipped) go to `warnings`, one line each, prefixed with `who`.

@@ -57,3 +57,10 @@ tacsim_add_test(NAME batch_claim_unit_tests
   SOURCES run_claim_test.cc
   LIBS tacsim_campaign
   LABELS unit)
+
+# the process pool of a batch (src/campaign/batch_runner.cc) with real /bin/sh children: its tail
+# hook and that it reaps only its own children
+tacsim_add_test(NAME batch_pool_unit_tests
+  SOURCES child_pool_test.cc
+  LIBS tacsim_campaign
+  LABELS unit)
