@@ -25,6 +25,7 @@ option(TACSIM_TEST_DEFECTS
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(TacsimWarnings)
+include(TacsimParams)  # the parameter headers, generated from their schemas (tools/param_gen)
 
 # one definition for every target of the tree, so no two translation units disagree on the hooks;
 # a directory property, not a usage requirement: the exported package never carries it

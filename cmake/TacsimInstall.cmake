@@ -2,7 +2,8 @@
 #
 #   <prefix>/bin/tacsim
 #   <prefix>/share/tacsim/{models,scripts,scenarios}   found by the binary from its own location
-#   <prefix>/include/tacsim/{core,estimator,control,onboard}   the onboard headers
+#   <prefix>/include/tacsim/{core,estimator,control,onboard}   the onboard headers (with the
+#                                                        parameter headers generated from schemas)
 #   <prefix>/lib/libtacsim_{core,estimator,control,onboard}.a
 #   <prefix>/lib/cmake/tacsim/                          find_package(tacsim): tacsim::core,
 #                                                        tacsim::estimator, tacsim::control,
@@ -52,10 +53,16 @@ set_target_properties(tacsim_control PROPERTIES EXPORT_NAME control)
 # the mutation check's defect switch (core/test_defect.h) is a test-only header: never installed
 # (package.onboard_only_build checks that no installed header names a test defect)
 set_target_properties(tacsim_onboard PROPERTIES EXPORT_NAME onboard)
+# the hand-written headers, and beside them the parameter headers generated from the folder's
+# schemas (cmake/TacsimParams.cmake)
 foreach(_dir core estimator control onboard)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/${_dir}/"
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir} FILES_MATCHING PATTERN "*.h"
           PATTERN "test_defect.h" EXCLUDE)
+  get_property(_generated GLOBAL PROPERTY TACSIM_GENERATED_HEADERS_${_dir})
+  if(_generated)
+    install(FILES ${_generated} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tacsim/${_dir})
+  endif()
 endforeach()
 install(TARGETS ${_tacsim_onboard} EXPORT tacsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,6 +8,8 @@ if(TACSIM_TEST_DEFECTS)
   target_sources(tacsim_core PRIVATE test_defect.cc)
 endif()
 # src/ in the build; the installed package adds include/tacsim (cmake/TacsimInstall.cmake)
-target_include_directories(tacsim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+# src/ and the generated parameter headers (cmake/TacsimParams.cmake), for every target
+target_include_directories(tacsim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                              $<BUILD_INTERFACE:${TACSIM_GENERATED_DIR}>)
 target_link_libraries(tacsim_core PUBLIC Eigen3::Eigen)
 tacsim_target_warnings(tacsim_core)

@@ -6,11 +6,12 @@ endif()
 # preprocessed as in a test build (TACSIM_TEST_DEFECTS): the defect hooks' includes are a superset
 # of the shipped build's, and core/test_defect.cc compiles only there
 foreach(source IN LISTS sources)
-  execute_process(COMMAND ${CXX} -std=c++17 -M -DTACSIM_TEST_DEFECTS=1 -I${SRC} -isystem
-                          ${EIGEN_INC} ${source}
+  execute_process(COMMAND ${CXX} -std=c++17 -M -DTACSIM_TEST_DEFECTS=1 -I${SRC} -I${GENERATED}
+                          -isystem ${EIGEN_INC} ${source}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE deps ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${source} does not preprocess with only src/ and Eigen: ${err}")
+    message(FATAL_ERROR "${source} does not preprocess with only src/, the generated parameter "
+                        "headers and Eigen: ${err}")
   endif()
   foreach(pattern IN LISTS forbidden)
     string(FIND "${deps}" "${pattern}" at)

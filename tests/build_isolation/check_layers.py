@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Checks the include graph of src/ against the layer table: a folder may include headers of its
-own layer and of lower ones, never of a higher one.
+own layer and of lower ones, never of a higher one. A parameter schema's `includes:` list (the
+headers its generated header includes, tools/param_gen) counts as that folder's includes.
 
 usage: check_layers.py [SRC]   (default: src/ of the repository)
 Prints every back-arrow as FILE:LINE and exits 1 when there is one, or when a folder of SRC is
@@ -24,6 +25,32 @@ LAYERS = [
 ]
 LAYER_OF = {folder: level for level, row in enumerate(LAYERS) for folder in row}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"/]+)/')
+SCHEMA_INCLUDES = re.compile(r"^includes:\s*(\[.*\])?\s*$")
+
+
+def included(path):
+    """(line number, folder, text) of each include of a source file or parameter schema."""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        lines = f.read().split("\n")
+    if not path.endswith(".yaml"):
+        for number, line in enumerate(lines, 1):
+            m = INCLUDE.match(line)
+            if m:
+                yield number, m.group(1), line.strip()
+        return
+    for number, line in enumerate(lines, 1):
+        m = SCHEMA_INCLUDES.match(line)
+        if not m:
+            continue
+        entries = [(number, e) for e in m.group(1)[1:-1].split(",")] if m.group(1) else []
+        for n in range(number, len(lines)):  # a block list: "  - folder/name.h" lines
+            item = re.match(r"^\s+-\s+(\S+)", lines[n])
+            if not item:
+                break
+            entries.append((n + 1, item.group(1)))
+        for n, entry in entries:
+            if "/" in entry:
+                yield n, entry.strip().split("/")[0], f"includes: {entry.strip()}"
 
 
 def describe(level):
@@ -43,18 +70,15 @@ def main():
         for dirpath, _, files in sorted(os.walk(os.path.join(src, folder))):
             for name in sorted(files):
                 path = os.path.join(dirpath, name)
-                with open(path, encoding="utf-8", errors="replace") as f:
-                    for number, line in enumerate(f, 1):
-                        m = INCLUDE.match(line)
-                        if not m or m.group(1) not in LAYER_OF:
-                            continue  # a system or third-party header
-                        target = m.group(1)
-                        if LAYER_OF[target] > LAYER_OF[folder]:
-                            problems.append(
-                                f"{path}:{number}: error: {folder} (layer {LAYER_OF[folder]}: "
-                                f"{describe(LAYER_OF[folder])}) includes {target}/ (layer "
-                                f"{LAYER_OF[target]}: {describe(LAYER_OF[target])}), a higher "
-                                f"layer: {line.strip()}")
+                for number, target, line in included(path):
+                    if target not in LAYER_OF:
+                        continue  # a system or third-party header
+                    if LAYER_OF[target] > LAYER_OF[folder]:
+                        problems.append(
+                            f"{path}:{number}: error: {folder} (layer {LAYER_OF[folder]}: "
+                            f"{describe(LAYER_OF[folder])}) includes {target}/ (layer "
+                            f"{LAYER_OF[target]}: {describe(LAYER_OF[target])}), a higher "
+                            f"layer: {line}")
     for problem in problems:
         print(problem)
     if problems:

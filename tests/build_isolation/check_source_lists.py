@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Every library of src/ lists its sources by name: each .cc file of a folder is named in that
-folder's CMakeLists.txt, and no CMakeLists.txt under src/ (nor a function it calls from cmake/)
-collects sources with file(GLOB ...). A file dropped into a folder then fails here instead of
+"""Every library of src/ lists its sources by name: each .cc file of a folder, and each parameter
+schema (.yaml, cmake/TacsimParams.cmake), is named in that folder's CMakeLists.txt, and no
+CMakeLists.txt under src/ (nor a function it calls from cmake/) collects sources with
+file(GLOB ...). A file dropped into a folder then fails here instead of
 being compiled, or not, by accident.
 
 usage: check_source_lists.py SRC_DIR [CMAKE_DIR]
@@ -15,21 +16,23 @@ def problems(src, cmake_dir=None):
     found = []
     for folder, _, files in sorted(os.walk(src)):
         lists = os.path.join(folder, "CMakeLists.txt")
-        sources = sorted(f for f in files if f.endswith(".cc"))
+        sources = sorted(f for f in files if f.endswith((".cc", ".yaml")))
         if not sources and not os.path.exists(lists):
             continue
         text = open(lists).read() if os.path.exists(lists) else ""
         if re.search(r"file\s*\(\s*GLOB", text, re.IGNORECASE):
             found.append(f"{lists}: collects files with file(GLOB ...); list the sources by name")
-        words = set(re.findall(r"[\w.+-]+\.cc\b", text))
+        words = set(re.findall(r"[\w.+-]+\.(?:cc|yaml)\b", text))
         for source in sources:
             if source not in words:
                 found.append(f"{os.path.join(folder, source)}: not named in {lists}")
     if cmake_dir:
         for name in sorted(os.listdir(cmake_dir)):
             path = os.path.join(cmake_dir, name)
-            if name.endswith(".cmake") and re.search(r"GLOB[^\n]*\*\.cc", open(path).read()):
-                found.append(f"{path}: collects *.cc with a GLOB")
+            if not name.endswith(".cmake"):
+                continue
+            if re.search(r"GLOB[^\n]*\*\.(?:cc|yaml)", open(path).read()):
+                found.append(f"{path}: collects *.cc or *.yaml with a GLOB")
     return found
 
 
