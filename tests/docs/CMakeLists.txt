@@ -4,20 +4,23 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME docs.self_contained_and_linked
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.self_contained_and_linked PROPERTIES LABELS unit TIMEOUT 60)
-# each scenario key is documented once, in its Visit string (what `tacsim keys` and
-# docs/scenario-keys.md print): a field visited in a Serialize body carries no `///` comment
+# each scenario key is documented once, in the doc: of its field in the section's schema
+# (src/FOLDER/NAME.yaml, from which tools/param_gen writes the Visit strings that `tacsim keys`
+# and docs/scenario-keys.md print): one doc: per field, no # comment beside it; a hand-written
+# Serialize body, if any, carries no `///` comment on a visited field
 add_test(NAME docs.scenario_keys_documented_once
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_key_docs_once.py
           ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(docs.scenario_keys_documented_once PROPERTIES LABELS unit TIMEOUT 60)
-# the check finds both forms of a doubled doc (`///<` after the field, `///` lines above it) and
-# names file:line and the key
+# the check finds a schema field with two doc: entries, with a comment beside its doc, with no
+# doc, and both forms of a doubled doc in a hand-written header (`///<` after the field, `///`
+# lines above it), and names file:line and the key
 add_test(NAME docs.key_docs_once_detects_a_doubled_key
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_key_docs_once.py
           ${CMAKE_CURRENT_SOURCE_DIR}/key_docs_once_fixture/src)
 set_tests_properties(docs.key_docs_once_detects_a_doubled_key PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION
-  "src/doubled_params.h:7: key 'rate_hz'.*src/doubled_params.h:9: key 'gain'.*2 visited field"
+  "src/doubled_params.yaml:10: key 'rate_hz'.*documented twice.*src/doubled_params.yaml:18: key 'gain'.*src/doubled_params.yaml:20: key 'offset'.*no doc.*src/doubled_params.h:7: key 'rate_hz'.*src/doubled_params.h:9: key 'gain'.*5 key doc problem"
   FAIL_REGULAR_EXPRESSION "key '(plain|hidden)'")
 # the tour renders a video and flies the paper campaign: in the regular build only (the sanitizer
 # build has no rendering, and scripts/test runs the same commands on the regular binary)

@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""Each scenario key is documented once: in its Visit doc string.
+"""Each scenario key is documented once: in the `doc:` of its field in the section's schema.
 
-A parameter struct lists its keys in `template <typename A> void Serialize(A* a)` as
-`a->Visit("key", &field, "doc")`; that doc string is what `tacsim keys` prints and
-docs/scenario-keys.md is generated from. Fails (exit 1, one line per problem,
-`file:line: key 'KEY' (field FIELD) ...`) when a field visited in a Serialize body also carries a
-`///` doc comment at its declaration (a `///<` after it or `///` lines right above it): the two
-would drift. Fields that are not visited (not scenario keys) may keep their `///` comments.
+A parameter section is declared in a schema (src/FOLDER/NAME.yaml, read by tools/param_gen, which
+writes the header with the struct and its Serialize list of `a->Visit("key", &field, "doc")`);
+that doc is what `tacsim keys` prints and docs/scenario-keys.md is generated from. Fails (exit 1,
+one line per problem, `file:line: key 'KEY' ...`) when a schema's field has no doc (no `doc:` and
+no `choices:` table), two `doc:` entries (a YAML reader keeps the last one silently), or a `#`
+comment inside its entry beside the doc (the two would drift: merge the comment into the doc; a
+comment above a field's `- key:` line is a note on the schema and allowed). A header written by
+hand that still has a Serialize body is held to the old rule: a visited field carries no `///`
+doc comment at its declaration (a `///<` after it or `///` lines right above it). Fields that are
+not visited (not scenario keys) may keep their `///` comments.
 Usage: check_key_docs_once.py SRC_DIR
 """
 import pathlib
@@ -69,6 +73,48 @@ def problems_in(path, root):
                            f"and delete it")
 
 
+FIELD = re.compile(r"^(\s*)- key:\s*(\w+)")
+STRUCT_NAME = re.compile(r"^\s*- name:\s*(\w+)")
+
+
+def schema_problems(path, root):
+    """The fields of a schema (the subset of YAML tools/param_gen reads) and their docs."""
+    lines = path.read_text(encoding="utf-8", errors="replace").split("\n")
+    fields = []  # [struct, key, line, dash indent (-1: entry ended), [(line, text, quoted)]]
+    struct = "?"
+    in_string = False
+    for n, line in enumerate(lines, 1):
+        if not in_string:
+            m = STRUCT_NAME.match(line)
+            if m:
+                struct = m.group(1)
+            m = FIELD.match(line)
+            if m:
+                fields.append([struct, m.group(2), n, len(m.group(1)), []])
+            elif fields and line.strip() and (len(line) - len(line.lstrip())) <= fields[-1][3]:
+                fields[-1][3] = -1  # the entry ended (a comment or entry at its dash's indent)
+        if fields and fields[-1][3] >= 0:
+            fields[-1][4].append((n, line, in_string))
+        quotes = line.count('"') - line.count('\\"')  # a double-quoted doc may span lines
+        in_string = in_string != (quotes % 2 == 1)
+    for struct, key, n, _, entry in fields:
+        where = f"{path.relative_to(root)}:{n}: key '{key}' ({struct})"
+        docs = [ln for ln, text, quoted in entry if not quoted and re.match(r"^\s*doc:", text)]
+        choices = [ln for ln, text, quoted in entry
+                   if not quoted and re.match(r"^\s*choices:", text)]
+        comments = [ln for ln, text, quoted in entry
+                    if not quoted and (text.strip().startswith("#") or
+                                       re.search(r"^[^\"]*\s#", text))]
+        if not docs and not choices:
+            yield f"{where} has no doc: give it a doc: (what it is, its unit, what 0 means)"
+        if len(docs) > 1:
+            yield (f"{where} is documented twice (doc: at lines "
+                   f"{', '.join(str(d) for d in docs)}): keep one")
+        for c in comments:
+            yield (f"{path.relative_to(root)}:{c}: key '{key}' ({struct}) has a # comment beside "
+                   f"its doc: merge the comment into the doc and delete it")
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -77,21 +123,30 @@ def main():
     root = src.parent
     found = []
     scanned = 0
+    schemas = 0
+    for path in sorted(src.rglob("*.yaml")):
+        text = path.read_text(encoding="utf-8", errors="replace")
+        if not re.search(r"^structs:", text, re.MULTILINE):
+            continue
+        schemas += 1
+        found.extend(schema_problems(path, root))
     for path in sorted(src.rglob("*.h")):
         text = path.read_text(encoding="utf-8", errors="replace")
         if not SERIALIZE.search(text):
             continue
         scanned += 1
         found.extend(problems_in(path, root))
-    if scanned == 0:
-        print(f"check_key_docs_once: no Serialize bodies under {src}", file=sys.stderr)
+    if schemas + scanned == 0:
+        print(f"check_key_docs_once: no schemas or Serialize bodies under {src}", file=sys.stderr)
         return 2
     for p in found:
         print(p)
     if found:
-        print(f"{len(found)} visited field(s) documented twice", file=sys.stderr)
+        sys.stdout.flush()
+        print(f"{len(found)} key doc problem(s)", file=sys.stderr)
         return 1
-    print(f"check_key_docs_once: {scanned} headers with Serialize bodies, every key documented once")
+    print(f"check_key_docs_once: {schemas} schemas and {scanned} hand-written headers with "
+          f"Serialize bodies, every key documented once")
     return 0
 
 
