@@ -5,5 +5,8 @@ add_library(tacsim_estimator
   slip_detector.cc
   tactile_inertial_filter.cc
   tactile_odometry.cc)
+# the parameter headers estimator/estimator_params.h and estimator/tactile_inertial_params.h,
+# generated from their schemas (cmake/TacsimParams.cmake)
+tacsim_param_headers(tacsim_estimator estimator_params.yaml tactile_inertial_params.yaml)
 target_link_libraries(tacsim_estimator PUBLIC tacsim_core)
 tacsim_target_warnings(tacsim_estimator)
