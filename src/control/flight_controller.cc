@@ -1,4 +1,5 @@
 #include "control/flight_controller.h"
+#include "control/flight_control_rules.h"
 
 #include <algorithm>
 #include <cmath>

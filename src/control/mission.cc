@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/mission_rules.h"
 #include "control/turn_clearance.h"
 #include "core/rotation.h"
 

@@ -1,4 +1,5 @@
 #include "control/trajectory.h"
+#include "control/mission_rules.h"
 
 #include <algorithm>
 #include <cmath>

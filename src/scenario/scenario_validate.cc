@@ -1,4 +1,6 @@
 #include "scenario/scenario_validate.h"
+#include "control/flight_control_rules.h"
+#include "control/mission_rules.h"
 
 #include <algorithm>
 #include <cmath>
@@ -270,8 +272,8 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
   c->Report(rules);
 }
 
-// the mission's and the flight controller's own rulebooks (control/mission_params.cc,
-// control/flight_control_params.cc), and the rules that tie them to other sections
+// the mission's and the flight controller's own rulebooks (control/mission_rules.cc,
+// control/flight_control_rules.cc), and the rules that tie them to other sections
 void CheckMission(const Scenario& s, Checker* c) {
   const control::MissionParams& m = s.mission;
   RuleCheck mission("mission.");

@@ -1,4 +1,5 @@
 #include "control/mission_params.h"
+#include "control/mission_rules.h"
 
 #include <gtest/gtest.h>
 

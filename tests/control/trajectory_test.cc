@@ -1,3 +1,4 @@
+#include "control/mission_rules.h"
 #include "control/trajectory.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // Semantic validation: every rule, reported by key path at the key's file:line:col (or at the
 // `--set` override that gave it, or at the bare file name for defaults).
 
+#include "control/mission_rules.h"
 #include "scenario/scenario_validate.h"
 
 #include <gmock/gmock.h>
@@ -132,8 +133,8 @@ GTEST_TEST(ScenarioValidateTest, TheSensorsRulesAreTheScenariosRules) {
   EXPECT_EQ(cases[0].second, "sensors.mocap.latency_s: must be >= 0, got -0.01");
 }
 
-// The same for the mission and the flight controller (control/mission_params.cc,
-// control/flight_control_params.cc).
+// The same for the mission and the flight controller (control/mission_rules.cc,
+// control/flight_control_rules.cc).
 GTEST_TEST(ScenarioValidateTest, TheMissionsRulesAreTheScenariosRules) {
   control::MissionParams approach;
   approach.approach_speed_mps = 0.0;

@@ -1,4 +1,4 @@
-#include "control/mission_params.h"
+#include "control/mission_rules.h"
 
 #include "control/named_choices.h"
 #include "control/trajectory.h"

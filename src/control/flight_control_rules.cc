@@ -1,4 +1,4 @@
-#include "control/flight_control_params.h"
+#include "control/flight_control_rules.h"
 
 namespace tacsim::control {
 
