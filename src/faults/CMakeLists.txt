@@ -6,5 +6,7 @@ add_library(tacsim_faults
   fault_rules.cc
   fault_type.cc
   slip_duty_cycle.cc)
+# the parameter header faults/fault_spec.h, generated from its schema (cmake/TacsimParams.cmake)
+tacsim_param_headers(tacsim_faults fault_spec.yaml)
 target_link_libraries(tacsim_faults PUBLIC tacsim_core tacsim_sensors)
 tacsim_target_warnings(tacsim_faults)
