@@ -1,5 +1,8 @@
 # tacsim_scenario_types: the plain Scenario struct (header only, no YAML).
 add_library(tacsim_scenario_types INTERFACE)
+# the parameter headers scenario/scenario.h and scenario/model_params.h, generated from their
+# schemas (cmake/TacsimParams.cmake); scenario.h includes the other sections' headers
+tacsim_param_headers(tacsim_scenario_types scenario.yaml model_params.yaml)
 target_link_libraries(tacsim_scenario_types INTERFACE tacsim_core)
 # tacsim_scenario: YAML <-> Scenario with file:line:col errors; the only user of yaml-cpp.
 # (tacsim_metrics for the names `expect:` may bound)

@@ -32,7 +32,7 @@ VehiclePlant::VehiclePlant(const ModelSpec& spec)
       motors_(MakeMotors(spec)) {
   clock_.dt_us = 1000000 / spec.physics.rate_hz;
   const EndEffectorParams& ee = spec.end_effector;
-  if (IsotropicBearing(ee)) {
+  if (IsotropicBearing(ee.ball_bearing_model)) {
     const ModelIds& ids = world_->ids();
     bearing_friction_ =
         IsotropicBearingFriction(world_->model(), {ids.ball_qvel[0], ids.ball_qvel[1]},
