@@ -1,9 +1,9 @@
 #include "control/flight_controller.h"
-#include "control/flight_control_rules.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "control/flight_control_rules.h"
 #include "core/rotation.h"
 
 namespace tacsim::control {

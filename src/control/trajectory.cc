@@ -1,10 +1,10 @@
 #include "control/trajectory.h"
-#include "control/mission_rules.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "control/mission_rules.h"
 #include "core/rotation.h"
 
 namespace tacsim::control {

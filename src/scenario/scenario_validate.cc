@@ -1,6 +1,4 @@
 #include "scenario/scenario_validate.h"
-#include "control/flight_control_rules.h"
-#include "control/mission_rules.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "control/flight_control_rules.h"
+#include "control/mission_rules.h"
 #include "control/trajectory.h"
 #include "core/param_rules.h"
 #include "core/time.h"

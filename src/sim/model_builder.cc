@@ -157,7 +157,8 @@ std::string BuildModelXml(const ModelSpec& spec) {
       {"ball1_radius", Num(r1)},
       {"ball_density", Num(ee.ball_density_kgpm3)},
       // the isotropic bearing's friction is applied by the plant (sim/bearing_friction.h)
-      {"ball_friction", Num(IsotropicBearing(ee.ball_bearing_model) ? 0.0 : ee.ball_bearing_friction_nm)},
+      {"ball_friction",
+       Num(IsotropicBearing(ee.ball_bearing_model) ? 0.0 : ee.ball_bearing_friction_nm)},
       {"ball_damping", Num(ee.ball_bearing_damping_nmspr)},
       {"mu", Num(wall.friction)},
       {"solref_s", Num(spec.physics.contact_solref_steps * dt_s)},

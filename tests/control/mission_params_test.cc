@@ -1,5 +1,4 @@
 #include "control/mission_params.h"
-#include "control/mission_rules.h"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +6,8 @@
 #include <set>
 #include <string>
 #include <type_traits>
+
+#include "control/mission_rules.h"
 
 namespace tacsim::control {
 namespace {

@@ -1,4 +1,3 @@
-#include "control/mission_rules.h"
 #include "control/trajectory.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/mission_rules.h"
 #include "core/rotation.h"
 
 namespace tacsim::control {

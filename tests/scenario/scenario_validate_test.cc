@@ -1,7 +1,6 @@
 // Semantic validation: every rule, reported by key path at the key's file:line:col (or at the
 // `--set` override that gave it, or at the bare file name for defaults).
 
-#include "control/mission_rules.h"
 #include "scenario/scenario_validate.h"
 
 #include <gmock/gmock.h>
@@ -9,6 +8,7 @@
 
 #include "control/flight_controller.h"
 #include "control/mission_params.h"
+#include "control/mission_rules.h"
 #include "estimator/tactile_odometry.h"
 #include "faults/fault_injector.h"
 #include "scenario/scenario_io.h"
