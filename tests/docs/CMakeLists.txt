@@ -22,6 +22,14 @@ set_tests_properties(docs.key_docs_once_detects_a_doubled_key PROPERTIES LABELS 
   PASS_REGULAR_EXPRESSION
   "src/doubled_params.yaml:10: key 'rate_hz'.*documented twice.*src/doubled_params.yaml:18: key 'gain'.*src/doubled_params.yaml:20: key 'offset'.*no doc.*src/doubled_params.h:7: key 'rate_hz'.*src/doubled_params.h:9: key 'gain'.*5 key doc problem"
   FAIL_REGULAR_EXPRESSION "key '(plain|hidden)'")
+# the generator refuses a schema field without a doc (naming file:line, the struct and the key)
+# rather than writing a header whose Visit doc is empty
+add_test(NAME docs.param_gen_refuses_an_undocumented_field
+  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/undocumented_params.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/undocumented_params.h
+          tests/docs/param_gen_fixture/undocumented_params.yaml)
+set_tests_properties(docs.param_gen_refuses_an_undocumented_field PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "undocumented_params.yaml:12: error: UndocumentedParams.gain has no doc")
 # the tour renders a video and flies the paper campaign: in the regular build only (the sanitizer
 # build has no rendering, and scripts/test runs the same commands on the regular binary)
 if(NOT TACSIM_BUILD_RENDER OR TACSIM_SANITIZE)

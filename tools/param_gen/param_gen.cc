@@ -452,7 +452,7 @@ std::string Declaration(const Field& f) {
   if (f.type == "std::string") {
     if (d) decl += " = " + CString(Text(*d, "default"));
   } else if (IsNumber(f.type) || f.type == "bool") {
-    need(d != nullptr, "a " + f.type + " needs its default");
+    need(d != nullptr, f.type + " needs its default");
     std::string v = Text(*d, "default");
     need(!d->quoted && !v.empty(), "the default is C++ text, not a string");
     if (f.type == "bool") need(v == "true" || v == "false", "a bool is true or false");
