@@ -523,7 +523,8 @@ std::string Header(const Schema& schema, const std::string& schema_name) {
   if (choices) includes.insert("core/named_values.h");
   if (!std_headers.empty() && !includes.empty()) h << "\n";
   for (const std::string& i : includes) h << "#include \"" << i << "\"\n";
-  h << "\nnamespace " << schema.ns << " {\n";
+  if (!std_headers.empty() || !includes.empty()) h << "\n";
+  h << "namespace " << schema.ns << " {\n";
   for (const Struct& s : schema.structs) {
     h << "\n";
     if (!s.doc.empty()) h << Comment(s.doc, "/// ");
