@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/flight_control_rules.h"
 #include "core/rotation.h"
 
 namespace tacsim::control {

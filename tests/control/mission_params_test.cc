@@ -7,6 +7,8 @@
 #include <string>
 #include <type_traits>
 
+#include "control/mission_rules.h"
+
 namespace tacsim::control {
 namespace {
 

@@ -8,6 +8,7 @@
 
 #include "control/flight_controller.h"
 #include "control/mission_params.h"
+#include "control/mission_rules.h"
 #include "estimator/tactile_odometry.h"
 #include "faults/fault_injector.h"
 #include "scenario/scenario_io.h"
@@ -132,8 +133,8 @@ GTEST_TEST(ScenarioValidateTest, TheSensorsRulesAreTheScenariosRules) {
   EXPECT_EQ(cases[0].second, "sensors.mocap.latency_s: must be >= 0, got -0.01");
 }
 
-// The same for the mission and the flight controller (control/mission_params.cc,
-// control/flight_control_params.cc).
+// The same for the mission and the flight controller (control/mission_rules.cc,
+// control/flight_control_rules.cc).
 GTEST_TEST(ScenarioValidateTest, TheMissionsRulesAreTheScenariosRules) {
   control::MissionParams approach;
   approach.approach_speed_mps = 0.0;
