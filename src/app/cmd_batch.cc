@@ -70,7 +70,7 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   // with --plots the report's interpreter starts once the last runs fly, on the core they leave
   // idle, so that its imports are done when the report begins
   PlotSession plotting;
-  ExecuteOptions execute{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap};
+  ExecuteOptions execute{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap, {}};
   if (options.plots) {
     execute.on_tail = [&] {
       StartReportPlotting(BatchReportRequest(out, true, report_progress), &plotting);

@@ -73,7 +73,7 @@ int Sweep(const SweepOptions& options) {
   int exit_code = 0;
   if (!ExecuteRunsOrReport(
           runs, manifest.overrides, out,
-          ExecuteOptions{jobs, options.runner.quiet, "tacsim sweep", options.runner.mcap}, note,
+          ExecuteOptions{jobs, options.runner.quiet, "tacsim sweep", options.runner.mcap, {}}, note,
           &executed, &exit_code)) {
     return exit_code;
   }
