@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "metrics/contact_phase.h"
 #include "metrics/phase_samples.h"
 #include "metrics/replay.h"
 #include "metrics/run_metrics.h"
@@ -98,6 +99,13 @@ CalibrationResult Calibrate(const std::vector<CalibrationRun>& runs_in,
                             const CalibrationOptions& options) {
   if (runs_in.empty()) throw std::runtime_error("calibration needs at least one run");
   std::vector<CalibrationRun> runs = runs_in;
+  // nothing after a run's scored phase is scored and the estimator is causal: every candidate
+  // replays the rows up to the phase's end only (a third of a paper flight is the departure)
+  for (CalibrationRun& run : runs) {
+    if (run.phase.t_contact_us >= 0 && run.phase.t_end_us >= 0) {
+      run.rows.resize(FirstRowAt(run.rows, run.phase.t_end_us));
+    }
+  }
   if (options.functional_only) {
     // where the odometry worked is a property of the flight: the mask of the run as flown
     for (CalibrationRun& run : runs) {
