@@ -13,7 +13,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
+import matplotlib.transforms as mtransforms  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
 
 # Titles at a fixed height above the axes: the automatic placement measures every axis' tick
 # labels on each draw, also on the axes without a title.
@@ -285,6 +289,40 @@ def shade_windows(ax, windows, slip=(), label=True):
         ax.broken_barh([(start, stop - start) for start, stop in slip], (0, 1), transform=band,
                        facecolor="none", edgecolor="0.45", hatch="////", lw=0,
                        label="true slip" if label else None)
+
+
+def draw_key(ax, x=1.01, y=1.0, fontsize=7):
+    """The labelled artists of `ax` as a key from (x, y) in axes coordinates down, beside the
+    axes: a sample of each (its line, marker or patch in its own style) and its label, a line
+    each. What ax.legend draws without its frame, for the figures drawn for every run:
+    matplotlib's legend lays its entries out through nested boxes that measure each label five
+    times, a fifth of a run's timeline. Call it once the axes have their final place (after
+    subplots_adjust)."""
+    fig = ax.figure
+    step = 1.4 * fontsize  # points from one entry to the next
+    axes_height = ax.get_position().height * fig.get_figheight() * 72.0  # points
+    box_height = 0.7 * fontsize / axes_height  # a patch sample's height, in axes heights
+    for i, (handle, label) in enumerate(zip(*ax.get_legend_handles_labels())):
+        at = mtransforms.offset_copy(ax.transAxes, fig, y=-(i + 0.5) * step, units="points")
+        if isinstance(handle, Line2D):
+            marks_only = handle.get_linestyle() in ("None", "", " ", "none")
+            xs = [x + 0.0125] if marks_only else [x, x + 0.025]
+            ax.add_line(Line2D(xs, [y] * len(xs), transform=at, clip_on=False,
+                               color=handle.get_color(), linestyle=handle.get_linestyle(),
+                               linewidth=handle.get_linewidth(), marker=handle.get_marker(),
+                               markersize=handle.get_markersize(),
+                               markeredgewidth=handle.get_markeredgewidth(),
+                               fillstyle=handle.get_fillstyle(), alpha=handle.get_alpha()))
+        elif isinstance(handle, LineCollection):
+            ax.add_line(Line2D([x, x + 0.025], [y, y], transform=at, clip_on=False,
+                               color=handle.get_colors()[0], linewidth=handle.get_linewidths()[0]))
+        else:  # a collection of patches: the fault windows and slip spans
+            face, edge = handle.get_facecolor(), handle.get_edgecolor()
+            ax.add_patch(Rectangle((x, y - box_height / 2), 0.025, box_height, transform=at,
+                                   clip_on=False, facecolor=face[0] if len(face) else "none",
+                                   edgecolor=edge[0] if len(edge) else "none",
+                                   hatch=handle.get_hatch(), linewidth=0))
+        ax.text(x + 0.032, y, label, transform=at, fontsize=fontsize, va="center", ha="left")
 
 
 def clipped_limits(values, floor=1.0):

@@ -25,8 +25,8 @@ import sys
 
 import numpy as np
 
-from plot_common import (clipped_limits, empty_figure, fault_windows, floats, read_csv,
-                         reused_subplots, save_as_is, shade_windows, spans)
+from plot_common import (clipped_limits, draw_key, empty_figure, fault_windows, floats,
+                         read_csv, reused_subplots, save_as_is, shade_windows, spans)
 
 SEGMENT_M = 0.1  # the segment length of the track-error panel
 
@@ -44,7 +44,7 @@ def parse(argv):
 
 
 def mark_times(ax, args, label):
-    """t_c, the alignment and the end of the path as dotted lines (in the legend when `label`)."""
+    """t_c, the alignment and the end of the path as dotted lines (in the key when `label`)."""
     for value, name, colour in ((args.t_contact, "t_c", "k"), (args.t_aligned, "aligned", "m"),
                                 (args.t_end, "end of path", "tab:brown")):
         if value is not None:
@@ -122,14 +122,16 @@ def timeline(args, d, windows):
     contact_panel(axes[4], d)
     axes[4].set_xlabel("t [s]")
     for k, ax in enumerate(axes):
-        shade_windows(ax, windows, slip, label=k == 0)  # the shared marks in the first legend
+        shade_windows(ax, windows, slip, label=k == 0)  # the shared marks in the first key
         mark_times(ax, args, label=k == 0)
         ax.set_xlim(t[0], t[-1])
         ax.grid(True, linewidth=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        if k < len(axes) - 1:  # the shared time axis is read on the last panel and the grid
+            ax.tick_params(axis="x", bottom=False)
     axes[0].set_title(f"timeline: {args.title}")
     fig.subplots_adjust(left=0.08, right=0.74, top=0.96, bottom=0.05, hspace=0.12)
+    for ax in axes:
+        draw_key(ax)
     save_as_is(fig, out)
 
 
@@ -176,9 +178,10 @@ def paths(args, windows):
     for ax in axes:
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
     fig.suptitle(args.title)
     fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
+    for ax in axes:  # inside the axes: a legend's frame keeps the lines off its labels
+        ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
     save_as_is(fig, out)
 
 

@@ -7,6 +7,7 @@
 #include "metrics/flight_bag.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -27,8 +28,10 @@ namespace fs = std::filesystem;
 using test::kDeg;
 using test::kK0;
 
+// per process: ctest runs each case (both storages) as its own process, side by side
 std::string TempPath(const std::string& name) {
-  const fs::path path = fs::temp_directory_path() / ("tacsim_flight_bag_" + name);
+  const fs::path path =
+      fs::temp_directory_path() / ("tacsim_flight_bag_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(path);
   return path.string();
 }

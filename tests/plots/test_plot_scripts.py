@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Unit tests of the report's plot scripts: no band from fewer than MIN_RUNS runs, the runs set
 apart, plot_report.py drawing several figures in one interpreter and in forked workers (one
-failing figure does not stop the others), also as they arrive on its stdin, the fault windows and slip spans every time axis
-shades, a run's figures (plot_run.py) with and without a contact phase, and a dense sweep map
+failing figure does not stop the others), also as they arrive on its stdin, the fault windows
+and slip spans every time axis shades, the key beside a run's timeline, a run's figures (plot_run.py) with and without a contact phase, and a dense sweep map
 (plot_sweep.py) without numbers in its cells and with thinned tick labels.
 
 usage: test_plot_scripts.py SCRIPTS_DIR OUT_DIR
@@ -246,6 +246,33 @@ class TimeAxes(unittest.TestCase):
         self.assertEqual([(round(x, 6), round(w, 6)) for x, _, w, _ in spans["slip window"]],
                          [(1.0, 1.0), (5.0, 1.5)])
         self.assertEqual(len(spans["true slip"]), 2)
+        plt.close(fig)
+
+    def test_the_key_shows_each_labelled_artist_in_its_own_style(self):
+        import matplotlib.colors as mcolors  # noqa: E402
+        import matplotlib.pyplot as plt  # noqa: E402
+        fig, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1], "--", color="tab:orange", lw=1.5, label="dashed line")
+        ax.plot([0.5], [0.5], "x", color="r", label="marks only")
+        ax.hlines([0.2], [0.0], [1.0], color="tab:blue", lw=2.0, label="segments")
+        plot_common.shade_windows(ax, [(0, "slip", 0.2, 0.4)], slip=[(0.6, 0.7)])
+        ax.plot([0, 1], [1, 0], color="k")  # no label: not in the key
+        lines_before = len(ax.lines)
+        plot_common.draw_key(ax)
+        self.assertEqual([t.get_text() for t in ax.texts],
+                         ["dashed line", "marks only", "segments", "slip window", "true slip"])
+        samples = ax.lines[lines_before:]
+        self.assertEqual([line.get_linestyle() for line in samples], ["--", "None", "-"])
+        self.assertEqual(samples[1].get_marker(), "x")
+        self.assertTrue(mcolors.same_color(samples[0].get_color(), "tab:orange"))
+        self.assertEqual(samples[2].get_linewidth(), 2.0)
+        boxes = ax.patches
+        self.assertEqual(len(boxes), 2, "a patch sample per window kind and the slip spans")
+        self.assertEqual(boxes[1].get_hatch(), "////")
+        # every entry a line further down, beside the axes
+        heights = [t.get_transform().transform((1.0, 1.0))[1] for t in ax.texts]
+        self.assertEqual(heights, sorted(heights, reverse=True))
+        self.assertEqual(len(set(heights)), len(heights))
         plt.close(fig)
 
     def test_limits_leave_outliers_out(self):
