@@ -172,16 +172,16 @@ def paths(args, windows):
     if not read_csv(os.path.join(args.data, "run_wall_path.csv")).get("t_s"):
         empty_figure(out, "no contact phase: no path on the wall")
         return
-    fig, axes = reused_subplots(1, 2, figsize=(12, 5))
+    fig, axes = reused_subplots(1, 2, figsize=(12, 6))
     top_view(axes[0], args.data, args)
     wall_view(axes[1], args.data, windows)
     for ax in axes:
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, linewidth=0.3)
     fig.suptitle(args.title)
-    fig.subplots_adjust(left=0.07, right=0.98, top=0.88, bottom=0.1, wspace=0.25)
-    for ax in axes:  # inside the axes: a legend's frame keeps the lines off its labels
-        ax.legend(fontsize=7, loc="upper right")  # "best" tries every point: slow
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.9, bottom=0.27, wspace=0.25)
+    for ax in axes:  # under the x label, clear of the paths
+        draw_key(ax, x=0.0, y=-0.15)
     save_as_is(fig, out)
 
 
