@@ -31,7 +31,7 @@ void CheckRules(const TrajectoryParams& p, RuleCheck* r) {
   }
 }
 
-void CheckRules(const MissionParams& p, RuleCheck* r) {
+void CheckRules(const MissionParams& p, RuleCheck* r, double stroke_m) {
   r->Nested("trajectory.", p.trajectory);
   r->OneOf("feedback", p.feedback, kFeedbackModes);
   r->OneOf("approach_heading", p.approach_heading, kApproachHeadings);
@@ -63,8 +63,14 @@ void CheckRules(const MissionParams& p, RuleCheck* r) {
   r->NonNegative("align_timeout_s", p.align_timeout_s);
   r->NonNegative("trajectory_end_hold_s", p.trajectory_end_hold_s);
   r->Finite("d_setpoint_m", p.d_setpoint_m);
-  r->Require(!(p.d_setpoint_m > 0.0), "d_setpoint_m",
-             "must be <= 0 (d is negative in compression), got " + FormatNumber(p.d_setpoint_m));
+  if (stroke_m > 0.0) {
+    r->Require(!(p.d_setpoint_m > 0.0 || p.d_setpoint_m < -stroke_m), "d_setpoint_m",
+               "must be in [-end_effector.stroke_m, 0] = [" + FormatNumber(-stroke_m) +
+                   ", 0] (d <= 0 in compression), got " + FormatNumber(p.d_setpoint_m));
+  } else {
+    r->Require(!(p.d_setpoint_m > 0.0), "d_setpoint_m",
+               "must be <= 0 (d is negative in compression), got " + FormatNumber(p.d_setpoint_m));
+  }
   r->NonNegative("pid_kp", p.pid_kp);
   r->NonNegative("pid_kd", p.pid_kd);
   r->NonNegative("pid_ki", p.pid_ki);

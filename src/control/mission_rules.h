@@ -13,8 +13,10 @@ namespace tacsim::control {
 /// scenario validation reports every broken rule, WallTrajectory refuses the first.
 void CheckRules(const TrajectoryParams& params, RuleCheck* rules);
 /// The same for a mission section, its trajectory under "trajectory." (keys relative to
-/// `mission:`); Mission refuses the first broken rule.
-void CheckRules(const MissionParams& params, RuleCheck* rules);
+/// `mission:`); Mission refuses the first broken rule. `stroke_m` > 0: the end effector's
+/// stroke, which bounds d_setpoint_m from below as well (the scenario knows it, the mission on
+/// its own does not: there the rule is d <= 0).
+void CheckRules(const MissionParams& params, RuleCheck* rules, double stroke_m = 0.0);
 
 /// "" when valid, else "mission.trajectory.KEY: what is wrong" (the first broken rule).
 std::string CheckTrajectoryParams(const TrajectoryParams& params);

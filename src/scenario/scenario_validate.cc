@@ -140,12 +140,10 @@ class Checker {
     OneOf(key_path, value, ChoiceKeyOf(key_path));
   }
 
-  // the broken rules of a parameter struct's rulebook (core/param_rules.h), but `except_key`'s (a
-  // key with a narrower rule of its own here); a value outside a name table gets the
-  // validation's own message with its did-you-mean
-  void Report(const RuleCheck& rules, const std::string& except_key = "") {
+  // the broken rules of a parameter struct's rulebook (core/param_rules.h); a value outside a
+  // name table gets the validation's own message with its did-you-mean
+  void Report(const RuleCheck& rules) {
     for (const RuleViolation& v : rules.violations()) {
-      if (v.key == except_key) continue;
       if (v.choices.empty()) {
         ErrorNear(v.key, v.shown_at, v.message);
       } else {
@@ -277,16 +275,8 @@ void CheckEstimator(const estimator::EstimatorParams& e, Checker* c) {
 void CheckMission(const Scenario& s, Checker* c) {
   const control::MissionParams& m = s.mission;
   RuleCheck mission("mission.");
-  control::CheckRules(m, &mission);
-  const bool stroke_rule = s.end_effector.stroke_m > 0.0;
-  // the end effector's stroke gives d_setpoint_m a narrower rule, reported instead of the
-  // mission's own (d <= 0)
-  c->Report(mission, stroke_rule ? "mission.d_setpoint_m" : "");
-  if (stroke_rule && !(m.d_setpoint_m <= 0.0 && m.d_setpoint_m >= -s.end_effector.stroke_m)) {
-    const std::string range = "[" + Num(-s.end_effector.stroke_m) + ", 0]";
-    c->Error("mission.d_setpoint_m", "must be in [-end_effector.stroke_m, 0] = " + range +
-                                         " (d <= 0 in compression), got " + Num(m.d_setpoint_m));
-  }
+  control::CheckRules(m, &mission, s.end_effector.stroke_m);  // d_setpoint_m within the stroke
+  c->Report(mission);
 
   const control::FlightControlParams& f = s.flight_control;
   RuleCheck flight("flight_control.");
