@@ -50,6 +50,25 @@ TEST(MissionParamsTest, EveryFieldIsVisitedAndEveryNumberHasAUnit) {
   }
 }
 
+TEST(MissionParamsTest, TheStrokeBoundsTheDistanceSetpointFromBelowWhereItIsKnown) {
+  MissionParams p;
+  p.d_setpoint_m = -0.06;  // compression beyond a 5 cm stroke
+  RuleCheck alone("mission.");
+  CheckRules(p, &alone);
+  EXPECT_TRUE(alone.violations().empty()) << "without a stroke the rule is d <= 0";
+  RuleCheck with_stroke("mission.");
+  CheckRules(p, &with_stroke, 0.05);
+  ASSERT_EQ(with_stroke.violations().size(), 1u);
+  EXPECT_EQ(with_stroke.violations()[0].key, "mission.d_setpoint_m");
+  EXPECT_EQ(with_stroke.violations()[0].message,
+            "must be in [-end_effector.stroke_m, 0] = [-0.05, 0] (d <= 0 in compression), got "
+            "-0.06");
+  p.d_setpoint_m = -0.05;  // the stroke's end is inside
+  RuleCheck at_end("mission.");
+  CheckRules(p, &at_end, 0.05);
+  EXPECT_TRUE(at_end.violations().empty()) << "d_setpoint_m = -stroke_m";
+}
+
 TEST(MissionParamsTest, BadValuesNameTheirKey) {
   MissionParams p;
   p.planner_rate_hz = 0.0;
