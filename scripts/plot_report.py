@@ -216,4 +216,9 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    status = main(sys.argv[1:])
+    # every figure and page is written and closed: the interpreter's teardown of matplotlib's
+    # objects (0.15 s after a campaign's report, which waits for this process) is skipped
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
