@@ -32,7 +32,7 @@ def _remember_svg_text_metrics():
     """matplotlib's SVG renderer measures every text anew in each file (its metrics cache is keyed
     by the renderer, and the SVG backend makes one a file), though a string's size in a font does
     not change: a campaign measures the same tick labels and legend entries in every run, a
-    fifth of a run's figures. Remembers them for this process."""
+    sixth of a run's figures. Remembers them for this process."""
     from matplotlib.backends.backend_svg import RendererSVG
 
     measure = RendererSVG.get_text_width_height_descent
@@ -77,8 +77,8 @@ def save(fig, path, rect=None):
 
 def save_as_is(fig, path, dpi="figure"):
     """savefig without a date in an SVG (the same figure is the same file); the dpi only sets a
-    PNG's size. PNGs at zlib's fastest level: at the default, encoding is a sixth of a campaign
-    figure's time, for files a tenth smaller."""
+    PNG's size. PNGs at zlib's fastest level: the default cost the six campaign figures 7 % more
+    CPU (1.62 against 1.51 s) for files about a tenth smaller."""
     if path.endswith(".svg"):
         fig.savefig(path, dpi=dpi, metadata={"Date": None})
     else:
