@@ -116,9 +116,9 @@ int Calibrate(const CalibrateOptions& options) {
 }  // namespace
 
 void RegisterCalibrateCommand(CLI::App* app) {
-  auto options = std::make_shared<CalibrateOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "calibrate", "fit estimator.k_scale and estimator.phi_offset_deg on run logs (paper VI-B)");
+  const auto [cmd, options] = AddCommand<CalibrateOptions>(
+      app, "calibrate",
+      "fit estimator.k_scale and estimator.phi_offset_deg on run logs (paper VI-B)", Calibrate);
   cmd->add_option("runs", options->dirs, "run folders or batch folders")->required();
   cmd->add_flag("--json", options->json,
                 "print only {\"k_scale\": ..., \"phi_offset_deg\": ...} (absolute values)");
@@ -133,7 +133,6 @@ void RegisterCalibrateCommand(CLI::App* app) {
   cmd->add_option(
       "--set", options->overrides,
       "override key.path=value in every run's scenario (e.g. estimator.median_window=3)");
-  cmd->callback([options]() { SetExitCode(Calibrate(*options)); });
 }
 
 }  // namespace tacsim::app

@@ -129,16 +129,15 @@ int Check(const CheckOptions& options) {
 }  // namespace
 
 void RegisterCheckCommand(CLI::App* app) {
-  auto options = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "check",
+  const auto [cmd, options] = AddCommand<CheckOptions>(
+      app, "check",
       "evaluate the scenarios' expect: bands on run or batch folders and their expect_batch: "
-      "bands pooled over a batch's trials (exit 1 on a miss)");
+      "bands pooled over a batch's trials (exit 1 on a miss)",
+      Check);
   cmd->add_option("runs", options->dirs, "run folders or batch folders")->required();
   cmd->add_flag("-v,--verbose", options->verbose, "list the bands that pass too");
   cmd->add_flag("--allow-no-bands", options->allow_no_bands,
                 "exit 0 when no run has bands (default: exit 1, nothing was checked)");
-  cmd->callback([options]() { SetExitCode(Check(*options)); });
 }
 
 }  // namespace tacsim::app

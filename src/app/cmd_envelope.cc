@@ -53,15 +53,14 @@ int WriteDraws(const EnvelopeOptions& options) {
 }  // namespace
 
 void RegisterEnvelopeCommand(CLI::App* app) {
-  auto options = std::make_shared<EnvelopeOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "envelope", "write random valid scenarios drawn from the operating envelope");
+  const auto [cmd, options] = AddCommand<EnvelopeOptions>(
+      app, "envelope", "write random valid scenarios drawn from the operating envelope",
+      WriteDraws);
   cmd->add_option("--count", options->count, "number of scenarios (default 40)");
   cmd->add_option("--first", options->first, "index of the first draw (default 0)");
   cmd->add_option("--seed", options->seed, "seed of the draws (default 1)");
   cmd->add_option("--fault", options->fault, "none | contact_loss (default none)");
   cmd->add_option("--out", options->out_dir, "folder for the scenario files")->required();
-  cmd->callback([options]() { SetExitCode(WriteDraws(*options)); });
 }
 
 }  // namespace tacsim::app

@@ -103,17 +103,16 @@ int Export(const ExportOptions& options) {
 }  // namespace
 
 void RegisterExportCommand(CLI::App* app) {
-  auto options = std::make_shared<ExportOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "export",
-      "write a run folder's log as a rosbag2 bag in the authors' layout, or as MCAP for Foxglove");
+  const auto [cmd, options] = AddCommand<ExportOptions>(
+      app, "export",
+      "write a run folder's log as a rosbag2 bag in the authors' layout, or as MCAP for Foxglove",
+      Export);
   cmd->add_option("run_dir", options->run_dir, "run folder (log.csv, scenario.yaml)")->required();
   cmd->add_option("--rosbag", options->rosbag_out, "bag folder to create");
   cmd->add_option("--mcap", options->mcap_out,
                   "MCAP file for Foxglove to write (scene, frames, paths, log channels, events)");
   cmd->add_option("--storage", options->storage, "storage of the bag: sqlite3 (default) or mcap");
   cmd->add_flag("--force", options->force, "replace an existing bag folder or MCAP file");
-  cmd->callback([options]() { SetExitCode(Export(*options)); });
 }
 
 }  // namespace tacsim::app

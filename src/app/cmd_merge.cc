@@ -66,9 +66,9 @@ int Merge(const MergeOptions& options) {
 }  // namespace
 
 void RegisterMergeCommand(CLI::App* app) {
-  auto options = std::make_shared<MergeOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "merge", "combine the shard folders of a batch (--shard K/N) into one batch folder");
+  const auto [cmd, options] = AddCommand<MergeOptions>(
+      app, "merge", "combine the shard folders of a batch (--shard K/N) into one batch folder",
+      Merge);
   cmd->add_option("shards", options->shard_dirs, "shard batch folders")->required();
   cmd->add_option("--out", options->out_dir, "merged batch folder")->required();
   cmd->add_flag("--copy", options->copy, "copy run folders instead of hard-linking them");
@@ -76,7 +76,6 @@ void RegisterMergeCommand(CLI::App* app) {
   cmd->add_flag(
       "--plots", options->plots,
       "also draw the report's figures (paper Figs. 6-10) into the merged folder's plots/");
-  cmd->callback([options]() { SetExitCode(Merge(*options)); });
 }
 
 }  // namespace tacsim::app

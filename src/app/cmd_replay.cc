@@ -352,11 +352,11 @@ int Replay(const ReplayOptions& options) {
 }  // namespace
 
 void RegisterReplayCommand(CLI::App* app) {
-  auto options = std::make_shared<ReplayOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "replay",
+  const auto [cmd, options] = AddCommand<ReplayOptions>(
+      app, "replay",
       "run the estimator and the metrics on a recorded sensor log (tacsim log.csv, "
-      "the real-flight CSV layout or a rosbag2 bag)");
+      "the real-flight CSV layout or a rosbag2 bag)",
+      Replay);
   cmd->add_option("log", options->log_path,
                   "log.csv, real-flight CSV or rosbag2 bag (folder, .db3 or .mcap)")
       ->required();
@@ -381,7 +381,6 @@ void RegisterReplayCommand(CLI::App* app) {
   cmd->add_flag("--check-identical", options->check_identical,
                 "exit 1 unless the replayed estimate equals the logged one bit-for-bit");
   cmd->add_flag("--force", options->force, "replace an existing output folder");
-  cmd->callback([options]() { SetExitCode(Replay(*options)); });
 }
 
 }  // namespace tacsim::app

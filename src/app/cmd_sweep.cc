@@ -112,9 +112,9 @@ int Sweep(const SweepOptions& options) {
 }  // namespace
 
 void RegisterSweepCommand(CLI::App* app) {
-  auto options = std::make_shared<SweepOptions>();
-  CLI::App* cmd = app->add_subcommand(
-      "sweep", "run a parameter sweep (axes x design x trials) into sweep.csv, sweep.md and a map");
+  const auto [cmd, options] = AddCommand<SweepOptions>(
+      app, "sweep",
+      "run a parameter sweep (axes x design x trials) into sweep.csv, sweep.md and a map", Sweep);
   cmd->add_option("sweep", options->file, "sweep file (docs/sweep.md)")->required();
   cmd->add_option("--out", options->out_dir,
                   "sweep folder (default runs/sweep-<name>[-shardKofN])");
@@ -125,7 +125,6 @@ void RegisterSweepCommand(CLI::App* app) {
   cmd->add_flag("--no-plots", options->no_plots, "sweep.csv and sweep.md only");
   AddQuietAndTimingOptions(cmd, &options->runner);
   AddMcapOption(cmd, &options->runner);
-  cmd->callback([options]() { SetExitCode(Sweep(*options)); });
 }
 
 }  // namespace tacsim::app

@@ -2,6 +2,7 @@
 // Registration of the tacsim subcommands; each lives in its own cmd_*.cc.
 
 #include <CLI/CLI.hpp>
+#include <memory>
 
 #include "campaign/exit_status.h"  // kExitMissionIncomplete
 
@@ -13,6 +14,23 @@ void RegisterCommands(CLI::App* app);
 /// rendering, 4 mission not completed).
 int ExitCode();
 void SetExitCode(int code);
+
+/// A subcommand and the options its flags fill; the options live as long as the command line.
+template <typename Options>
+struct Command {
+  CLI::App* app;
+  Options* options;
+};
+
+/// Adds the subcommand `name`, whose chosen run is `run(options)` and whose exit status is what
+/// `run` returns. The caller adds its flags to the returned app, bound to the returned options.
+template <typename Options, typename Run>
+Command<Options> AddCommand(CLI::App* parent, const char* name, const char* description, Run run) {
+  auto options = std::make_shared<Options>();
+  CLI::App* app = parent->add_subcommand(name, description);
+  app->callback([options, run]() { SetExitCode(run(*options)); });
+  return {app, options.get()};
+}
 
 void RegisterRunCommand(CLI::App* app);
 void RegisterKeysCommand(CLI::App* app);
