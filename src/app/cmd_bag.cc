@@ -96,27 +96,27 @@ std::string Echo(const rosbag::BagMessage& m) {
   const std::string& type = m.topic->type;
   std::ostringstream s;
   s.precision(17);
-  if (type == msg::kStringType) {
-    s << msg::DecodeString(m).data;
-  } else if (type == msg::kBoolType) {
-    s << (msg::DecodeBool(m).data ? "true" : "false");
-  } else if (type == msg::kPointStampedType) {
-    const auto p = msg::DecodePointStamped(m);
+  if (type == msg::String::kType) {
+    s << msg::Decode<msg::String>(m).data;
+  } else if (type == msg::Bool::kType) {
+    s << (msg::Decode<msg::Bool>(m).data ? "true" : "false");
+  } else if (type == msg::PointStamped::kType) {
+    const auto p = msg::Decode<msg::PointStamped>(m);
     s << Stamp(p.header) << " point " << Vec(p.point);
-  } else if (type == msg::kVector3StampedType) {
-    const auto v = msg::DecodeVector3Stamped(m);
+  } else if (type == msg::Vector3Stamped::kType) {
+    const auto v = msg::Decode<msg::Vector3Stamped>(m);
     s << Stamp(v.header) << " vector " << Vec(v.vector);
-  } else if (type == msg::kPoseStampedType) {
-    const auto p = msg::DecodePoseStamped(m);
+  } else if (type == msg::PoseStamped::kType) {
+    const auto p = msg::Decode<msg::PoseStamped>(m);
     const auto& q = p.pose.orientation;
     s << Stamp(p.header) << " position " << Vec(p.pose.position) << " orientation " << q.x << " "
       << q.y << " " << q.z << " " << q.w;
-  } else if (type == msg::kImuType) {
-    const auto i = msg::DecodeImu(m);
+  } else if (type == msg::Imu::kType) {
+    const auto i = msg::Decode<msg::Imu>(m);
     s << Stamp(i.header) << " angular_velocity " << Vec(i.angular_velocity)
       << " linear_acceleration " << Vec(i.linear_acceleration);
-  } else if (type == msg::kJointStateType) {
-    const auto j = msg::DecodeJointState(m);
+  } else if (type == msg::JointState::kType) {
+    const auto j = msg::Decode<msg::JointState>(m);
     s << Stamp(j.header);
     for (std::size_t k = 0; k < j.name.size(); ++k) {
       s << " " << j.name[k] << "=" << (k < j.position.size() ? j.position[k] : 0.0);

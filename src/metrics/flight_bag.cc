@@ -85,14 +85,14 @@ std::int64_t CountsOf(double value, double m_per_count, const rosbag::BagMessage
 // a trackball message (either ball: same units) into `stream`
 void AddTrackball(const rosbag::BagMessage& m, const BagMapping& map, double m_per_count,
                   std::vector<Stamped<std::array<std::int64_t, 2>>>* stream) {
-  const msg::PointStamped p = msg::DecodePointStamped(m);
+  const msg::PointStamped p = msg::Decode<msg::PointStamped>(m);
   const double scale = map.trackball_in_counts ? 1.0 : m_per_count;
   stream->push_back({StampOf(m, p.header, map.stamp),
                      {CountsOf(p.point.x, scale, m), CountsOf(p.point.y, scale, m)}});
 }
 
 void AddJoints(const rosbag::BagMessage& m, const BagMapping& map, Streams* s) {
-  const msg::JointState js = msg::DecodeJointState(m);
+  const msg::JointState js = msg::Decode<msg::JointState>(m);
   double d = js.position[JointIndex(js, map.linear_joint, map.linear_index, m)] * map.linear_scale;
   double theta =
       js.position[JointIndex(js, map.revolute_joint, map.revolute_index, m)] * map.revolute_scale;
@@ -106,7 +106,7 @@ void AddJoints(const rosbag::BagMessage& m, const BagMapping& map, Streams* s) {
 
 Pose PoseOf(const rosbag::BagMessage& m, const BagPoseRole& role, BagStamp stamp,
             std::int64_t* t_ns) {
-  const msg::PoseStamped ps = msg::DecodePoseStamped(m);
+  const msg::PoseStamped ps = msg::Decode<msg::PoseStamped>(m);
   *t_ns = StampOf(m, ps.header, stamp);
   Pose pose;
   const msg::Vector3& p = ps.pose.position;
@@ -128,7 +128,7 @@ void AddMessage(const rosbag::BagMessage& m, const BagMapping& map, const Flight
   } else if (topic == map.joints_topic) {
     AddJoints(m, map, s);
   } else if (topic == map.imu_topic) {
-    const msg::Imu imu = msg::DecodeImu(m);
+    const msg::Imu imu = msg::Decode<msg::Imu>(m);
     s->imu.push_back({StampOf(m, imu.header, map.stamp),
                       RotationOf(imu.orientation, map.imu_quaternion_order, m)});
   } else if (topic == map.body.topic) {
@@ -138,7 +138,7 @@ void AddMessage(const rosbag::BagMessage& m, const BagMapping& map, const Flight
     const Pose pose = PoseOf(m, map.wall, map.stamp, &t_ns);
     s->wall.push_back({t_ns, pose});
   } else if (!map.in_contact_topic.empty() && topic == map.in_contact_topic) {
-    s->contact.push_back({m.log_time_ns, msg::DecodeBool(m).data});
+    s->contact.push_back({m.log_time_ns, msg::Decode<msg::Bool>(m).data});
   }
 }
 
@@ -278,14 +278,14 @@ FlightBag ReadFlightBag(const std::string& path, const BagMapping& mapping,
     AddMessage(m, mapping, options, &s);
     return true;
   });
-  RequireRole(bag, "trackball", mapping.trackball_topic, msg::kPointStampedType,
+  RequireRole(bag, "trackball", mapping.trackball_topic, msg::PointStamped::kType,
               s.trackball.size());
-  RequireRole(bag, "joints", mapping.joints_topic, msg::kJointStateType, s.joints.size());
-  RequireRole(bag, "ee_imu", mapping.imu_topic, msg::kImuType, s.imu.size());
-  RequireRole(bag, "body_pose", mapping.body.topic, msg::kPoseStampedType, s.body.size());
-  RequireRole(bag, "wall_pose", mapping.wall.topic, msg::kPoseStampedType, s.wall.size());
+  RequireRole(bag, "joints", mapping.joints_topic, msg::JointState::kType, s.joints.size());
+  RequireRole(bag, "ee_imu", mapping.imu_topic, msg::Imu::kType, s.imu.size());
+  RequireRole(bag, "body_pose", mapping.body.topic, msg::PoseStamped::kType, s.body.size());
+  RequireRole(bag, "wall_pose", mapping.wall.topic, msg::PoseStamped::kType, s.wall.size());
   if (options.t_contact_s < 0.0) {
-    RequireRole(bag, "in_contact", mapping.in_contact_topic, msg::kBoolType, s.contact.size(),
+    RequireRole(bag, "in_contact", mapping.in_contact_topic, msg::Bool::kType, s.contact.size(),
                 ", or give the contact time with --t-contact");
   }
   return AssembleFlight(bag, std::move(s), options);

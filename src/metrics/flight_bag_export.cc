@@ -107,18 +107,18 @@ void WriteFlightBag(const std::vector<LogRow>& rows, const std::string& dir,
                     const FlightCsvOptions& options, bool truth, const std::string& storage) {
   const std::unique_ptr<rosbag::BagWriter> writer = rosbag::MakeBagWriter(dir, storage);
   rosbag::BagWriter& bag = *writer;
-  bag.AddTopic("/trackballX19/position", msg::kPointStampedType);
-  bag.AddTopic("/trackballX13/position", msg::kPointStampedType);
-  bag.AddTopic("/joint_state", msg::kJointStateType);
-  bag.AddTopic("/imu/data", msg::kImuType);
-  bag.AddTopic("/mocap_pose", msg::kPoseStampedType);
-  bag.AddTopic("/wall_pose", msg::kPoseStampedType);
-  bag.AddTopic("/planner/in_contact", msg::kBoolType);
+  bag.AddTopic("/trackballX19/position", msg::PointStamped::kType);
+  bag.AddTopic("/trackballX13/position", msg::PointStamped::kType);
+  bag.AddTopic("/joint_state", msg::JointState::kType);
+  bag.AddTopic("/imu/data", msg::Imu::kType);
+  bag.AddTopic("/mocap_pose", msg::PoseStamped::kType);
+  bag.AddTopic("/wall_pose", msg::PoseStamped::kType);
+  bag.AddTopic("/planner/in_contact", msg::Bool::kType);
   if (truth) {
-    bag.AddTopic("/tacsim/truth/body_pose", msg::kPoseStampedType);
-    bag.AddTopic("/tacsim/truth/tcp", msg::kPointStampedType);
-    bag.AddTopic("/tacsim/truth/wall_pose", msg::kPoseStampedType);
-    bag.AddTopic("/tacsim/truth/joint_state", msg::kJointStateType);
+    bag.AddTopic("/tacsim/truth/body_pose", msg::PoseStamped::kType);
+    bag.AddTopic("/tacsim/truth/tcp", msg::PointStamped::kType);
+    bag.AddTopic("/tacsim/truth/wall_pose", msg::PoseStamped::kType);
+    bag.AddTopic("/tacsim/truth/joint_state", msg::JointState::kType);
   }
   const LogRow* previous = nullptr;
   for (const LogRow& row : rows) {

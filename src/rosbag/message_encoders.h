@@ -1,5 +1,5 @@
 #pragma once
-// CDR payloads of the flight's message types (the inverse of messages.h's Decode*), field order
+// CDR payloads of the flight's message types (the inverse of messages.h's Decode), field order
 // as in their .msg definitions, little-endian as every ROS 2 middleware on x86 and ARM writes.
 
 #include <cstdint>

@@ -1,8 +1,9 @@
 #pragma once
 // The ROS 2 message types a tactile-odometry flight records, decoded from their CDR payload
-// (field order as in their .msg definitions). Each Decode* throws CdrError on a malformed
-// payload; the BagMessage overloads first check the serialization format and type (BagError
-// naming file and topic) and turn a CdrError into a BagError that names them as well.
+// (field order as in their .msg definitions). Each type carries its ROS 2 name (kType) and has a
+// Read of its fields; Decode<Type> throws CdrError on a malformed payload, and its BagMessage
+// overload first checks the serialization format and type (BagError naming file and topic) and
+// turns a CdrError into a BagError that names them as well.
 
 #include <array>
 #include <cstdint>
@@ -33,24 +34,29 @@ struct Pose {  ///< geometry_msgs/msg/Pose
   Vector3 position;
   Quaternion orientation;
 };
-struct PointStamped {  ///< geometry_msgs/msg/PointStamped
+struct PointStamped {
+  static constexpr const char* kType = "geometry_msgs/msg/PointStamped";
   Header header;
   Vector3 point;
 };
-struct PoseStamped {  ///< geometry_msgs/msg/PoseStamped
+struct PoseStamped {
+  static constexpr const char* kType = "geometry_msgs/msg/PoseStamped";
   Header header;
   Pose pose;
 };
-struct Vector3Stamped {  ///< geometry_msgs/msg/Vector3Stamped
+struct Vector3Stamped {
+  static constexpr const char* kType = "geometry_msgs/msg/Vector3Stamped";
   Header header;
   Vector3 vector;
 };
-struct JointState {  ///< sensor_msgs/msg/JointState
+struct JointState {
+  static constexpr const char* kType = "sensor_msgs/msg/JointState";
   Header header;
   std::vector<std::string> name;
   std::vector<double> position, velocity, effort;
 };
-struct Imu {  ///< sensor_msgs/msg/Imu
+struct Imu {
+  static constexpr const char* kType = "sensor_msgs/msg/Imu";
   Header header;
   Quaternion orientation;
   std::array<double, 9> orientation_covariance{};
@@ -59,21 +65,14 @@ struct Imu {  ///< sensor_msgs/msg/Imu
   Vector3 linear_acceleration;
   std::array<double, 9> linear_acceleration_covariance{};
 };
-struct Bool {  ///< std_msgs/msg/Bool
+struct Bool {
+  static constexpr const char* kType = "std_msgs/msg/Bool";
   bool data = false;
 };
-struct String {  ///< std_msgs/msg/String
+struct String {
+  static constexpr const char* kType = "std_msgs/msg/String";
   std::string data;
 };
-
-// the ROS 2 type names the BagMessage overloads require
-inline constexpr const char* kPointStampedType = "geometry_msgs/msg/PointStamped";
-inline constexpr const char* kPoseStampedType = "geometry_msgs/msg/PoseStamped";
-inline constexpr const char* kVector3StampedType = "geometry_msgs/msg/Vector3Stamped";
-inline constexpr const char* kJointStateType = "sensor_msgs/msg/JointState";
-inline constexpr const char* kImuType = "sensor_msgs/msg/Imu";
-inline constexpr const char* kBoolType = "std_msgs/msg/Bool";
-inline constexpr const char* kStringType = "std_msgs/msg/String";
 
 // field readers, for composing further types
 Time ReadTime(CdrReader& r);
@@ -81,20 +80,35 @@ Header ReadHeader(CdrReader& r);
 Vector3 ReadVector3(CdrReader& r);
 Quaternion ReadQuaternion(CdrReader& r);
 
-PointStamped DecodePointStamped(const std::uint8_t* data, std::size_t size);
-PoseStamped DecodePoseStamped(const std::uint8_t* data, std::size_t size);
-Vector3Stamped DecodeVector3Stamped(const std::uint8_t* data, std::size_t size);
-JointState DecodeJointState(const std::uint8_t* data, std::size_t size);
-Imu DecodeImu(const std::uint8_t* data, std::size_t size);
-Bool DecodeBool(const std::uint8_t* data, std::size_t size);
-String DecodeString(const std::uint8_t* data, std::size_t size);
+/// A whole message, fields in their .msg order.
+void Read(CdrReader& r, PointStamped* m);
+void Read(CdrReader& r, PoseStamped* m);
+void Read(CdrReader& r, Vector3Stamped* m);
+void Read(CdrReader& r, JointState* m);
+void Read(CdrReader& r, Imu* m);
+void Read(CdrReader& r, Bool* m);
+void Read(CdrReader& r, String* m);
 
-PointStamped DecodePointStamped(const BagMessage& m);
-PoseStamped DecodePoseStamped(const BagMessage& m);
-Vector3Stamped DecodeVector3Stamped(const BagMessage& m);
-JointState DecodeJointState(const BagMessage& m);
-Imu DecodeImu(const BagMessage& m);
-Bool DecodeBool(const BagMessage& m);
-String DecodeString(const BagMessage& m);
+/// Throws the BagError of a malformed payload: file, topic, log time and what CdrError found.
+[[noreturn]] void ThrowMalformed(const BagMessage& m, const CdrError& e);
+
+template <typename Message>
+Message Decode(const std::uint8_t* data, std::size_t size) {
+  CdrReader r(data, size);
+  Message m;
+  Read(r, &m);
+  return m;
+}
+
+/// Decode<Message> of a bag message, which must be CDR of the type Message::kType.
+template <typename Message>
+Message Decode(const BagMessage& m) {
+  RequireCdr(m, Message::kType);
+  try {
+    return Decode<Message>(m.data, m.size);
+  } catch (const CdrError& e) {
+    ThrowMalformed(m, e);
+  }
+}
 
 }  // namespace tacsim::rosbag::msg

@@ -135,8 +135,8 @@ TEST(FlightBagTest, AMissingRoleNamesTheRoleTheTopicAndTheTopicsThere) {
   const std::string dir = TempPath("trackball_only");
   {
     rosbag::SqliteBagWriter bag(dir);
-    bag.AddTopic("/trackballX19/position", rosbag::msg::kPointStampedType);
-    bag.AddTopic("/joint_state", rosbag::msg::kJointStateType);
+    bag.AddTopic("/trackballX19/position", rosbag::msg::PointStamped::kType);
+    bag.AddTopic("/joint_state", rosbag::msg::JointState::kType);
     rosbag::msg::PointStamped p;
     bag.Write("/trackballX19/position", 1000, rosbag::msg::EncodePointStamped(p));
     rosbag::msg::JointState js;

@@ -60,7 +60,7 @@ inline std::string BagWithPayload(const std::string& dir, const std::string& sto
                                   const std::vector<std::uint8_t>& cdr) {
   const std::string folder = dir + "/payload_" + storage;
   const std::unique_ptr<BagWriter> bag = MakeBagWriter(folder, storage);
-  bag->AddTopic("/chatter", msg::kStringType);
+  bag->AddTopic("/chatter", msg::String::kType);
   bag->Write("/chatter", 1000, cdr);
   bag->Close();
   return folder;
@@ -150,7 +150,7 @@ inline std::vector<BadBag> MakeBadBags(const std::string& dir) {
     const std::string file =
         bag + "/payload_" + storage + "_0" + (storage == "mcap" ? ".mcap" : ".db3");
     bags.push_back({"CDR encapsulation other than plain CDR (" + storage + ")", bag, "/chatter",
-                    msg::kStringType,
+                    msg::String::kType,
                     file +
                         ": topic /chatter: message at log time 1000 ns: CDR encapsulation 0x0002 "
                         "not supported (only plain CDR: 0x0000 big-endian, 0x0001 little-endian)"});
@@ -170,8 +170,8 @@ inline std::vector<BadBag> MakeBadBags(const std::string& dir) {
         DataBag(storage, "talker") + "/talker" + (storage == "mcap" ? ".mcap" : ".db3");
     bags.push_back(
         {"topic of an unexpected type (" + storage + ")", DataBag(storage, "talker"), "/topic",
-         msg::kPointStampedType,
-         file + ": topic /topic: type std_msgs/msg/String, expected " + msg::kPointStampedType});
+         msg::PointStamped::kType,
+         file + ": topic /topic: type std_msgs/msg/String, expected " + msg::PointStamped::kType});
   }
   return bags;
 }

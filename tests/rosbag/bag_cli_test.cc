@@ -47,7 +47,7 @@ TEST(BagCli, EveryFailureModeExitsTwoWithItsMessage) {
     if (bad.topic.empty()) {
       command = "bag info '" + bad.path + "'";
       who = "tacsim bag info";
-    } else if (bad.type == msg::kPointStampedType) {  // the replay's trackball type
+    } else if (bad.type == msg::PointStamped::kType) {  // the replay's trackball type
       command = "replay '" + bad.path + "' --out '" + dir + "/replayed' --mapping '" + dir +
                 "/as_trackball.yaml'";
       who = "tacsim replay";

@@ -114,7 +114,7 @@ TEST_P(Storage, TalkerHoldsTenStringsAndTenLogs) {
 
   std::vector<std::string> said;
   bag.ForEachMessage([&](const BagMessage& m) {
-    if (m.topic->name == "/topic") said.push_back(msg::DecodeString(m).data);
+    if (m.topic->name == "/topic") said.push_back(msg::Decode<msg::String>(m).data);
     return true;
   });
   ASSERT_EQ(said.size(), 10u);
@@ -142,7 +142,7 @@ TEST_P(Storage, SplitBagWithoutMetadataReadsEveryFileInNameOrder) {
   std::size_t decoded = 0;
   std::int64_t last = 0;
   bag.ForEachMessage([&](const BagMessage& m) {
-    EXPECT_EQ(msg::DecodeString(m).data, "test");  // what the rosbag2 tests published
+    EXPECT_EQ(msg::Decode<msg::String>(m).data, "test");  // what the rosbag2 tests published
     EXPECT_GE(m.log_time_ns, last) << "files out of order";
     last = m.log_time_ns;
     ++decoded;
@@ -359,7 +359,7 @@ TEST(Mcap, ChunksOfEveryCompressionRead) {
             EXPECT_EQ(ch.message_encoding, "cdr");
           },
           [&](const McapMessage& m) {
-            said.push_back(msg::DecodeString(m.data, m.size).data);
+            said.push_back(msg::Decode<msg::String>(m.data, m.size).data);
             times.push_back(m.log_time_ns);
           });
       ASSERT_EQ(said.size(), 50u) << "'" << compression << "'";

@@ -42,7 +42,7 @@ TEST_P(CdrRoundTrip, PrimitivesAlignRelativeToThePayloadStart) {
 TEST_P(CdrRoundTrip, PointPoseVector3Stamped) {
   CdrWriter p(GetParam());
   p.Header(12, 345, "world").Put(1.0).Put(-2.0).Put(3.5);
-  const auto point = msg::DecodePointStamped(p.Bytes().data(), p.Bytes().size());
+  const auto point = msg::Decode<msg::PointStamped>(p.Bytes().data(), p.Bytes().size());
   EXPECT_EQ(point.header.stamp.sec, 12);
   EXPECT_EQ(point.header.stamp.nanosec, 345u);
   EXPECT_EQ(point.header.stamp.Nanoseconds(), 12000000345LL);
@@ -53,14 +53,14 @@ TEST_P(CdrRoundTrip, PointPoseVector3Stamped) {
 
   CdrWriter v(GetParam());
   v.Header(-1, 999999999, "").Put(0.25).Put(0.5).Put(-0.75);
-  const auto vec = msg::DecodeVector3Stamped(v.Bytes().data(), v.Bytes().size());
+  const auto vec = msg::Decode<msg::Vector3Stamped>(v.Bytes().data(), v.Bytes().size());
   EXPECT_EQ(vec.header.stamp.sec, -1);
   EXPECT_EQ(vec.header.frame_id, "");
   EXPECT_EQ(vec.vector.z, -0.75);
 
   CdrWriter s(GetParam());
   s.Header(7, 8, "base_link").Put(1.0).Put(2.0).Put(3.0).Put(0.1).Put(0.2).Put(0.3).Put(0.9);
-  const auto pose = msg::DecodePoseStamped(s.Bytes().data(), s.Bytes().size());
+  const auto pose = msg::Decode<msg::PoseStamped>(s.Bytes().data(), s.Bytes().size());
   EXPECT_EQ(pose.header.frame_id, "base_link");
   EXPECT_EQ(pose.pose.position.y, 2.0);
   EXPECT_EQ(pose.pose.orientation.x, 0.1);
@@ -77,7 +77,7 @@ TEST_P(CdrRoundTrip, ImuJointStateBoolString) {
   for (double d : {0.0, 0.0, 9.81}) i.Put(d);
   for (int k = 0; k < 9; ++k) i.Put(100.0 + k);
   ASSERT_EQ(i.Bytes().size(), 4u + 16u /* stamp, "imu" */ + 37u * 8u);
-  const auto imu = msg::DecodeImu(i.Bytes().data(), i.Bytes().size());
+  const auto imu = msg::Decode<msg::Imu>(i.Bytes().data(), i.Bytes().size());
   EXPECT_EQ(imu.header.stamp.sec, 100);
   EXPECT_EQ(imu.orientation.w, 1.0);
   EXPECT_EQ(imu.orientation_covariance[8], 0.08);
@@ -89,7 +89,7 @@ TEST_P(CdrRoundTrip, ImuJointStateBoolString) {
   CdrWriter j(GetParam());
   j.Header(1, 2, "arm").Put<std::uint32_t>(2).Str("joint_a").Str("j2");
   j.F64s({0.5, -0.5}).F64s({}).F64s({1.0, 2.0});
-  const auto js = msg::DecodeJointState(j.Bytes().data(), j.Bytes().size());
+  const auto js = msg::Decode<msg::JointState>(j.Bytes().data(), j.Bytes().size());
   ASSERT_EQ(js.name.size(), 2u);
   EXPECT_EQ(js.name[0], "joint_a");
   EXPECT_EQ(js.name[1], "j2");
@@ -99,10 +99,10 @@ TEST_P(CdrRoundTrip, ImuJointStateBoolString) {
 
   CdrWriter b(GetParam());
   b.Put<std::uint8_t>(1);
-  EXPECT_TRUE(msg::DecodeBool(b.Bytes().data(), b.Bytes().size()).data);
+  EXPECT_TRUE(msg::Decode<msg::Bool>(b.Bytes().data(), b.Bytes().size()).data);
   CdrWriter t(GetParam());
   t.Str("Hello World: 1");
-  EXPECT_EQ(msg::DecodeString(t.Bytes().data(), t.Bytes().size()).data, "Hello World: 1");
+  EXPECT_EQ(msg::Decode<msg::String>(t.Bytes().data(), t.Bytes().size()).data, "Hello World: 1");
 }
 
 // every proper prefix of a message is refused with a CdrError, none read past the buffer
@@ -116,9 +116,10 @@ TEST_P(CdrRoundTrip, EveryCutOffPayloadIsRefused) {
   p.Header(1, 2, "map").Put(1.0).Put(2.0).Put(3.0).Put(0.0).Put(0.0).Put(0.0).Put(1.0);
   using Decode = std::function<void(const std::uint8_t*, std::size_t)>;
   const std::vector<std::pair<std::vector<std::uint8_t>, Decode>> cases = {
-      {j.Bytes(), [](const std::uint8_t* d, std::size_t n) { msg::DecodeJointState(d, n); }},
-      {i.Bytes(), [](const std::uint8_t* d, std::size_t n) { msg::DecodeImu(d, n); }},
-      {p.Bytes(), [](const std::uint8_t* d, std::size_t n) { msg::DecodePoseStamped(d, n); }},
+      {j.Bytes(), [](const std::uint8_t* d, std::size_t n) { msg::Decode<msg::JointState>(d, n); }},
+      {i.Bytes(), [](const std::uint8_t* d, std::size_t n) { msg::Decode<msg::Imu>(d, n); }},
+      {p.Bytes(),
+       [](const std::uint8_t* d, std::size_t n) { msg::Decode<msg::PoseStamped>(d, n); }},
   };
   for (const auto& [bytes, decode] : cases) {
     EXPECT_NO_THROW(decode(bytes.data(), bytes.size()));
@@ -139,16 +140,16 @@ TEST(Cdr, RefusesOtherEncapsulationsAndBadValues) {
   const std::vector<std::uint8_t> xcdr2 = {0x00, 0x07, 0x00, 0x00, 1, 0, 0, 0};
   EXPECT_THROW(CdrReader(xcdr2.data(), xcdr2.size()), CdrError);
   const std::vector<std::uint8_t> bad_bool = {0x00, 0x01, 0x00, 0x00, 2};
-  EXPECT_THROW(msg::DecodeBool(bad_bool.data(), bad_bool.size()), CdrError);
+  EXPECT_THROW(msg::Decode<msg::Bool>(bad_bool.data(), bad_bool.size()), CdrError);
   // a string without its NUL, and a sequence claiming more elements than bytes remain
   const std::vector<std::uint8_t> no_nul = {0x00, 0x01, 0x00, 0x00, 2, 0, 0, 0, 'a', 'b'};
-  EXPECT_THROW(msg::DecodeString(no_nul.data(), no_nul.size()), CdrError);
+  EXPECT_THROW(msg::Decode<msg::String>(no_nul.data(), no_nul.size()), CdrError);
   CdrWriter j(true);
   j.Header(0, 0, "").Put<std::uint32_t>(0xFFFFFFFFu);
-  EXPECT_THROW(msg::DecodeJointState(j.Bytes().data(), j.Bytes().size()), CdrError);
+  EXPECT_THROW(msg::Decode<msg::JointState>(j.Bytes().data(), j.Bytes().size()), CdrError);
   // an empty string written with length 0 (no NUL) is accepted
   const std::vector<std::uint8_t> empty = {0x00, 0x01, 0x00, 0x00, 0, 0, 0, 0};
-  EXPECT_EQ(msg::DecodeString(empty.data(), empty.size()).data, "");
+  EXPECT_EQ(msg::Decode<msg::String>(empty.data(), empty.size()).data, "");
 }
 
 }  // namespace

@@ -17,10 +17,10 @@ std::string Refusal(const test::BadBag& bad) {
     bag.Scan();
     bag.ForEachMessage([&](const BagMessage& m) {
       if (m.topic->name != bad.topic) return true;
-      if (bad.type == msg::kStringType) {
-        msg::DecodeString(m);
-      } else if (bad.type == msg::kPointStampedType) {
-        msg::DecodePointStamped(m);
+      if (bad.type == msg::String::kType) {
+        msg::Decode<msg::String>(m);
+      } else if (bad.type == msg::PointStamped::kType) {
+        msg::Decode<msg::PointStamped>(m);
       } else {
         RequireCdr(m);
       }

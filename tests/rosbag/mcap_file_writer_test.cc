@@ -39,8 +39,8 @@ TEST(Ros2MessageDefinition, ConcatenatesTheDependenciesAsRosbag2Does) {
                 separator + "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n" +
                 separator + "MSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n");
   EXPECT_EQ(Ros2MessageDefinition("std_msgs/msg/Bool"), "bool data\n");
-  for (const char* type : {msg::kPointStampedType, msg::kJointStateType, msg::kImuType,
-                           msg::kPoseStampedType, msg::kBoolType}) {
+  for (const char* type : {msg::PointStamped::kType, msg::JointState::kType, msg::Imu::kType,
+                           msg::PoseStamped::kType, msg::Bool::kType}) {
     EXPECT_FALSE(Ros2MessageDefinition(type).empty()) << type;
   }
   EXPECT_EQ(Ros2MessageDefinition("pkg/msg/Unknown"), "");
@@ -97,14 +97,14 @@ TEST(McapBagWriter, SchemasCarryTheMessageDefinitions) {
   fs::remove_all(dir);
   {
     const std::unique_ptr<BagWriter> bag = MakeBagWriter(dir.string(), "mcap");
-    bag->AddTopic("/imu", msg::kImuType);
+    bag->AddTopic("/imu", msg::Imu::kType);
     bag->Write("/imu", 5, msg::EncodeImu(msg::Imu{}));
     bag->Close();
   }
   const std::vector<std::uint8_t> bytes =
       ReadBytes((dir / "tacsim_mcap_definitions_0.mcap").string());
   const std::string text(bytes.begin(), bytes.end());
-  EXPECT_NE(text.find(Ros2MessageDefinition(msg::kImuType)), std::string::npos);
+  EXPECT_NE(text.find(Ros2MessageDefinition(msg::Imu::kType)), std::string::npos);
 }
 
 }  // namespace

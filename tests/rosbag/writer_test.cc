@@ -32,11 +32,11 @@ TEST_P(BagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
   {
     const std::unique_ptr<BagWriter> writer = MakeBagWriter(dir, storage);
     BagWriter& bag = *writer;
-    bag.AddTopic("/tb", msg::kPointStampedType);
-    bag.AddTopic("/js", msg::kJointStateType);
-    bag.AddTopic("/imu", msg::kImuType);
-    bag.AddTopic("/pose", msg::kPoseStampedType);
-    bag.AddTopic("/flag", msg::kBoolType);
+    bag.AddTopic("/tb", msg::PointStamped::kType);
+    bag.AddTopic("/js", msg::JointState::kType);
+    bag.AddTopic("/imu", msg::Imu::kType);
+    bag.AddTopic("/pose", msg::PoseStamped::kType);
+    bag.AddTopic("/flag", msg::Bool::kType);
     for (int i = 0; i < 5; ++i) {
       const std::int64_t t = 1700000000123456789LL + i * 50000000LL;
       msg::PointStamped p{{msg::TimeOfNanoseconds(t), "tb"}, {0.001 * i, -0.002 * i, 0.0}};
@@ -71,27 +71,27 @@ TEST_P(BagWriterTest, WrittenBagReadsBackWithItsTopicsCountsAndMessages) {
     EXPECT_EQ(*bag.EndTimeNs(), 1700000000123456789LL + 4 * 50000000LL);
     ASSERT_NE(bag.FindTopic("/imu"), nullptr);
     EXPECT_EQ(bag.FindTopic("/imu")->message_count, 3u);
-    EXPECT_EQ(bag.FindTopic("/js")->type, msg::kJointStateType);
+    EXPECT_EQ(bag.FindTopic("/js")->type, msg::JointState::kType);
     int tb = 0, flags = 0;
     bag.ForEachMessage([&](const BagMessage& m) {
       if (m.topic->name == "/tb") {
-        const msg::PointStamped p = msg::DecodePointStamped(m);
+        const msg::PointStamped p = msg::Decode<msg::PointStamped>(m);
         EXPECT_EQ(p.header.stamp.Nanoseconds(), m.log_time_ns);
         EXPECT_EQ(p.header.frame_id, "tb");
         EXPECT_DOUBLE_EQ(p.point.y, -0.002 * tb++);
       } else if (m.topic->name == "/js") {
-        const msg::JointState js = msg::DecodeJointState(m);
+        const msg::JointState js = msg::Decode<msg::JointState>(m);
         EXPECT_EQ(js.name, (std::vector<std::string>{"linear", "revolute"}));
         EXPECT_EQ(js.position.size(), 2u);
         EXPECT_EQ(js.header.stamp.Nanoseconds(), m.log_time_ns - 1);
       } else if (m.topic->name == "/imu") {
-        const msg::Imu imu = msg::DecodeImu(m);
+        const msg::Imu imu = msg::Decode<msg::Imu>(m);
         EXPECT_DOUBLE_EQ(imu.orientation.w, 0.9);
         EXPECT_DOUBLE_EQ(imu.linear_acceleration.z, 9.81);
       } else if (m.topic->name == "/pose") {
-        EXPECT_DOUBLE_EQ(msg::DecodePoseStamped(m).pose.orientation.z, 1.0);
+        EXPECT_DOUBLE_EQ(msg::Decode<msg::PoseStamped>(m).pose.orientation.z, 1.0);
       } else {
-        EXPECT_EQ(msg::DecodeBool(m).data, flags++ % 2 == 1);
+        EXPECT_EQ(msg::Decode<msg::Bool>(m).data, flags++ % 2 == 1);
       }
       return true;
     });
