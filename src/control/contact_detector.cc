@@ -11,17 +11,6 @@ int64_t ToMicros(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e
 
 }  // namespace
 
-ContactDetectorParams ContactDetectorParams::FromMission(const MissionParams& mission) {
-  ContactDetectorParams p;
-  p.d_threshold_m = mission.contact_d_threshold_m;
-  p.tb_threshold_m = mission.contact_tb_threshold_m;
-  p.hold_s = mission.contact_hold_s;
-  p.lost_s = mission.contact_lost_s;
-  p.regain_hold_s = mission.contact_regain_hold_s;
-  p.k_m_per_count = mission.trackball_k_m_per_count;
-  return p;
-}
-
 ContactDetector::ContactDetector(const ContactDetectorParams& params)
     : params_(params),
       hold_us_(ToMicros(params.hold_s)),

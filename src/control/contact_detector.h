@@ -18,16 +18,7 @@
 
 namespace tacsim::control {
 
-struct ContactDetectorParams {
-  double d_threshold_m = 0.001;  ///< epsilon_JS on |d| [m]
-  double tb_threshold_m = 0.03;  ///< epsilon_TB on the trackball displacement [m]
-  double hold_s = 3.0;           ///< t_e [s]
-  double lost_s = 0.5;           ///< no contact evidence this long = lost [s]
-  double regain_hold_s = 0.25;   ///< |d| condition this long after a loss [s]
-  double k_m_per_count = 3.14159265358979323846 * 0.019 / 425.0;  ///< k0 [m/count]
-
-  static ContactDetectorParams FromMission(const MissionParams& mission);
-};
+// ContactDetectorParams: a view of MissionParams (control/mission_params.yaml)
 
 enum class ContactEvent { kNone, kStableContact, kContactLost, kContactRegained };
 

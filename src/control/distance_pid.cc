@@ -6,19 +6,6 @@
 
 namespace tacsim::control {
 
-DistancePidParams DistancePidParams::FromMission(const MissionParams& mission) {
-  DistancePidParams p;
-  p.kp = mission.pid_kp;
-  p.ki = mission.pid_ki;
-  p.kd = mission.pid_kd;
-  p.d_setpoint_m = mission.d_setpoint_m;
-  p.integral_limit_m = mission.pid_integral_limit_m;
-  p.output_limit_m = mission.pid_output_limit_m;
-  p.compat_sign = mission.pid_reference_compat_sign;
-  p.period_s = 1.0 / mission.planner_rate_hz;
-  return p;
-}
-
 void DistancePid::Reset() { s_ = State{}; }
 
 void DistancePid::ObserveJoint(const JointSample& joint) {

@@ -17,18 +17,7 @@
 
 namespace tacsim::control {
 
-struct DistancePidParams {
-  double kp = 8.5;                 ///< [m/m]
-  double ki = 0.3;                 ///< [m/(m s)]
-  double kd = 2.0;                 ///< [m/(m/s)]
-  double d_setpoint_m = -0.003;    ///< d_des [m]
-  double integral_limit_m = 0.05;  ///< bound of |Ki I| [m]
-  double output_limit_m = 0.10;    ///< bound of |u| [m]
-  bool compat_sign = false;        ///< the authors' P and I sign
-  double period_s = 0.05;          ///< T_s [s]
-
-  static DistancePidParams FromMission(const MissionParams& mission);
-};
+// DistancePidParams: a view of MissionParams (control/mission_params.yaml)
 
 class DistancePid {
  public:

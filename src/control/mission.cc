@@ -29,14 +29,6 @@ const MissionParams& Checked(const MissionParams& params) {
   return params;
 }
 
-YawAlignerParams AlignerParams(const MissionParams& p) {
-  YawAlignerParams a;
-  a.band_rad = p.align_band_deg * kDegToRad;
-  a.rate_radps = p.align_rate_dps * kDegToRad;
-  a.period_s = 1.0 / p.planner_rate_hz;
-  return a;
-}
-
 Eigen::Matrix3d BodyRotation(const MocapSample& body) {
   return body.q_W.normalized().toRotationMatrix();
 }
@@ -60,9 +52,9 @@ Mission::Mission(const MissionParams& params, const EeGeometry& geometry,
                         : ClearanceLimitTheta(outline, geometry, 0.0, 0.0)),
       period_s_(1.0 / params.planner_rate_hz),
       trajectory_(params.trajectory),
-      detector_(ContactDetectorParams::FromMission(params)),
-      aligner_(AlignerParams(params)),
-      pid_(DistancePidParams::FromMission(params)) {}
+      detector_(ToContactDetectorParams(params)),
+      aligner_(ToYawAlignerParams(params)),
+      pid_(ToDistancePidParams(params)) {}
 
 void Mission::Reset(const MissionSetup& setup, const MissionInputs& initial) {
   // everything back to its default first, then what this setup and the initial sample define

@@ -2,6 +2,7 @@
 # tacsim_param_gen (tools/param_gen; the format at the top of param_gen.cc) writes that header
 # into the build tree at build time (docs/architecture.md, "Configuration").
 namespace: tacsim::control
+includes: [core/rotation.h]
 doc: "Wall-following mission parameters (the scenario's `mission:` section). Defaults are the
   paper's and the authors' planner values (the authors' planner); fields the authors did not have
   (take-off, contact loss, departure, landing) are ours."
@@ -272,3 +273,62 @@ structs:
         default: true
         doc: "after a contact loss, turn about the TCP (approach turn rate) to face the wall frame
           of the first contact before closing in (an angled re-contact pushes the yaw off)"
+views:
+  - name: ContactDetectorParams
+    of: MissionParams
+    doc: "What the contact detector (control/contact_detector.h) takes of the mission."
+    fields:
+      - key: d_threshold_m
+        from: contact_d_threshold_m
+      - key: tb_threshold_m
+        from: contact_tb_threshold_m
+      - key: hold_s
+        from: contact_hold_s
+      - key: lost_s
+        from: contact_lost_s
+      - key: regain_hold_s
+        from: contact_regain_hold_s
+      - key: k_m_per_count
+        from: trackball_k_m_per_count
+  - name: DistancePidParams
+    of: MissionParams
+    doc: "What the spring's distance PID (control/distance_pid.h) takes of the mission."
+    fields:
+      - key: kp
+        from: pid_kp
+      - key: ki
+        from: pid_ki
+      - key: kd
+        from: pid_kd
+      - key: d_setpoint_m
+        from: d_setpoint_m
+      - key: integral_limit_m
+        from: pid_integral_limit_m
+      - key: output_limit_m
+        from: pid_output_limit_m
+      - key: compat_sign
+        from: pid_reference_compat_sign
+      - key: period_s
+        expr: "1.0 / from.planner_rate_hz"
+        type: double
+        default: 1.0 / 20.0
+        doc: "T_s, the planner period [s]"
+  - name: YawAlignerParams
+    of: MissionParams
+    doc: "What the 2-point yaw controller (control/yaw_aligner.h) takes of the mission."
+    fields:
+      - key: band_rad
+        expr: "from.align_band_deg * kDegToRad"
+        type: double
+        default: 2.0 * kDegToRad
+        doc: "theta_band, 2 deg [rad]"
+      - key: rate_radps
+        expr: "from.align_rate_dps * kDegToRad"
+        type: double
+        default: 1.0 * kDegToRad
+        doc: "gamma_dot_des, 1 deg/s [rad/s]"
+      - key: period_s
+        expr: "1.0 / from.planner_rate_hz"
+        type: double
+        default: 1.0 / 20.0
+        doc: "T_s, the planner period [s]"

@@ -3,19 +3,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <cstdint>
+
+#include "core/vehicle_state.h"
 
 namespace tacsim::control {
 
 /// The flight controller's estimate of the vehicle state.
-struct VehicleState {
-  int64_t t_us = 0;
-  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();
-  bool valid = false;
-};
+using tacsim::VehicleState;
 
 /// Position and yaw setpoint (the planner's 20 Hz output), PX4 TrajectorySetpoint-like.
 struct PositionSetpoint {

@@ -10,13 +10,11 @@
 // must turn CCW (gamma up) until theta returns to 0. (The authors' code writes -sign with their
 // opposite theta sign: the same law.)
 
+#include "control/mission_params.h"
+
 namespace tacsim::control {
 
-struct YawAlignerParams {
-  double band_rad = 0.0349065850398866;    ///< theta_band, 2 deg [rad]
-  double rate_radps = 0.0174532925199433;  ///< gamma_dot_des, 1 deg/s [rad/s]
-  double period_s = 0.05;                  ///< T_s, the planner period [s]
-};
+// YawAlignerParams: a view of MissionParams (control/mission_params.yaml)
 
 class YawAligner {
  public:

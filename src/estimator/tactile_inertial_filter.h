@@ -35,6 +35,7 @@
 
 #include "core/kinematics.h"
 #include "core/samples.h"
+#include "core/vehicle_state.h"
 #include "estimator/tactile_inertial_params.h"
 
 namespace tacsim::estimator {
@@ -53,14 +54,9 @@ struct InitialBodyState {
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
 };
 
-/// What the filter publishes: the flight controller's feedback, in W and in S.
-struct InertialEstimate {
-  int64_t t_us = 0;  ///< time of the last prediction or fix [us]
-  bool valid = false;
-  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();  ///< body gyro [rad/s]
+/// What the filter publishes: the flight controller's feedback in W (the VehicleState; t_us is
+/// the time of the last prediction or fix), and the state in S.
+struct InertialEstimate : VehicleState {
   Eigen::Vector3d p_SB = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_SB_S = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_S = Eigen::Vector3d::Zero();  ///< estimated bias [m/s^2]

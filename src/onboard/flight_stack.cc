@@ -192,15 +192,7 @@ MocapSample FlightStack::OnboardBodyPose() const {
 
 control::VehicleState FlightStack::feedback_state() const {
   if (!tactile_filter_.started()) return state_filter_.state();
-  const estimator::InertialEstimate& e = tactile_filter_.estimate();
-  control::VehicleState state;
-  state.t_us = e.t_us;
-  state.p_WB = e.p_WB;
-  state.v_WB_W = e.v_WB_W;
-  state.q_WB = e.q_WB;
-  state.w_WB_B = e.w_WB_B;
-  state.valid = e.valid;
-  return state;
+  return static_cast<const VehicleState&>(tactile_filter_.estimate());
 }
 
 }  // namespace tacsim::onboard

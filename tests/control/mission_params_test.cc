@@ -88,5 +88,34 @@ TEST(MissionParamsTest, BadValuesNameTheirKey) {
       << CheckMissionParams(p);
 }
 
+// The views' computed fields carry their own defaults in the schema; they must be the values the
+// computation gives at the mission's defaults, or a component built alone would differ from one a
+// mission builds.
+TEST(MissionParamsTest, EachViewOfTheDefaultMissionIsTheViewsDefault) {
+  const MissionParams mission;
+  const DistancePidParams pid = ToDistancePidParams(mission);
+  EXPECT_EQ(pid.period_s, DistancePidParams{}.period_s) << "DistancePidParams.period_s";
+  EXPECT_EQ(pid.kp, DistancePidParams{}.kp) << "DistancePidParams.kp";
+  const YawAlignerParams aligner = ToYawAlignerParams(mission);
+  EXPECT_EQ(aligner.band_rad, YawAlignerParams{}.band_rad) << "YawAlignerParams.band_rad";
+  EXPECT_EQ(aligner.rate_radps, YawAlignerParams{}.rate_radps) << "YawAlignerParams.rate_radps";
+  EXPECT_EQ(aligner.period_s, YawAlignerParams{}.period_s) << "YawAlignerParams.period_s";
+  const ContactDetectorParams detector = ToContactDetectorParams(mission);
+  EXPECT_EQ(detector.hold_s, ContactDetectorParams{}.hold_s) << "ContactDetectorParams.hold_s";
+}
+
+TEST(MissionParamsTest, AViewFollowsTheMissionItIsCutFrom) {
+  MissionParams mission;
+  mission.pid_kp = 3.25;
+  mission.planner_rate_hz = 40.0;
+  mission.align_band_deg = 4.0;
+  mission.contact_lost_s = 0.75;
+  EXPECT_EQ(ToDistancePidParams(mission).kp, 3.25);
+  EXPECT_EQ(ToDistancePidParams(mission).period_s, 1.0 / 40.0);
+  EXPECT_EQ(ToYawAlignerParams(mission).band_rad, 4.0 * kDegToRad);
+  EXPECT_EQ(ToYawAlignerParams(mission).period_s, 1.0 / 40.0);
+  EXPECT_EQ(ToContactDetectorParams(mission).lost_s, 0.75);
+}
+
 }  // namespace
 }  // namespace tacsim::control

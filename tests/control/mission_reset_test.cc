@@ -136,7 +136,7 @@ TEST(MissionResetTest, LostContactEntryClearsTheDistancePid) {
   // the first PID update after the regain is a fresh PID's on the joint samples
   // since the loss: nothing of the integral or the velocity history from before
   // the loss
-  DistancePid fresh(DistancePidParams::FromMission(params));
+  DistancePid fresh(ToDistancePidParams(params));
   for (int i = lost; i <= regained + 1; ++i) fresh.ObserveJoint(r.inputs[i + 1].joint);
   const double expected_m = fresh.Update();
   ASSERT_EQ(r.outputs[regained + 1].state, MissionState::kFollow);

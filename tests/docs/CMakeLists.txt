@@ -30,6 +30,13 @@ add_test(NAME docs.param_gen_refuses_an_undocumented_field
           tests/docs/param_gen_fixture/undocumented_params.yaml)
 set_tests_properties(docs.param_gen_refuses_an_undocumented_field PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION "undocumented_params.yaml:12: error: UndocumentedParams.gain has no doc")
+# a view field must name a field of the struct it is cut from
+add_test(NAME docs.param_gen_refuses_a_view_of_an_unknown_field
+  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/bad_view_params.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/bad_view_params.h
+          tests/docs/param_gen_fixture/bad_view_params.yaml)
+set_tests_properties(docs.param_gen_refuses_a_view_of_an_unknown_field PROPERTIES LABELS unit
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "bad_view_params.yaml:17: error: `from: gains`: no field of LoopParams")
 # the tour renders a video and flies the paper campaign: in the regular build only (the sanitizer
 # build has no rendering, and scripts/test runs the same commands on the regular binary)
 if(NOT TACSIM_BUILD_RENDER OR TACSIM_SANITIZE)

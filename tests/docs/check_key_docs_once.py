@@ -105,7 +105,12 @@ def schema_problems(path, root):
         comments = [ln for ln, text, quoted in entry
                     if not quoted and (text.strip().startswith("#") or
                                        re.search(r"^[^\"]*\s#", text))]
-        if not docs and not choices:
+        # a view's field cut `from:` a field above has that field's doc
+        froms = [ln for ln, text, quoted in entry if not quoted and re.match(r"^\s*from:", text)]
+        if froms and docs:
+            yield (f"{where} has a doc beside its from: (line {froms[0]}), which already gives "
+                   f"it the doc of its source: delete one")
+        if not docs and not choices and not froms:
             yield f"{where} has no doc: give it a doc: (what it is, its unit, what 0 means)"
         if len(docs) > 1:
             yield (f"{where} is documented twice (doc: at lines "

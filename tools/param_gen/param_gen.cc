@@ -32,6 +32,20 @@
 //           choice_docs: false
 //           visit: false                   optional: a member that is no scenario key (set by
 //                                          code); its doc becomes a /// comment
+//   views:                                 optional: structs that a component takes, cut out of
+//                                          a struct above (no scenario keys of their own)
+//     - name: DistancePidParams
+//       of: MissionParams                  the struct they are cut from
+//       doc: "..."                         optional: the struct's /// comment
+//       fields:
+//         - key: kp                        the member's name
+//           from: pid_kp                   a field of `of`: its type, default and doc
+//         - key: period_s                  or a value computed from `of` (named `from` in it),
+//           expr: "1.0 / from.planner_rate_hz"  with its own type, default and doc; the
+//           type: double                   default must be the expression's value at the
+//           default: 0.05                  defaults (a test of the component checks it)
+//           doc: "T_s [s]"
+//   The header then holds, after the structs, each view and `VIEW ToVIEW(const OF& from)`.
 //
 // A number, bool or array field needs its default; a doc must not be empty. The schema is YAML
 // in a subset this tool reads without a YAML library (the onboard-only build, which generates the
@@ -296,10 +310,21 @@ struct Struct {
   std::vector<Field> fields;
 };
 
+struct ViewField {
+  Field field;       // type, default and doc: the source field's, or the view's own
+  std::string from;  // the source field, or empty
+  std::string expr;  // the computed value, or empty
+};
+struct View {
+  int line = 0;
+  std::string name, of, doc;
+  std::vector<ViewField> fields;
+};
 struct Schema {
   std::string ns, doc;
   std::vector<std::string> includes;
   std::vector<Struct> structs;
+  std::vector<View> views;
 };
 
 const Node& Get(const Node& map, const std::string& key) {
@@ -340,9 +365,70 @@ bool IsIdentifier(const std::string& s) {
   return true;
 }
 
+const Struct* FindStruct(const Schema& schema, const std::string& name) {
+  for (const Struct& s : schema.structs)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+const Field* FindField(const Struct& s, const std::string& key) {
+  for (const Field& f : s.fields)
+    if (f.key == key) return &f;
+  return nullptr;
+}
+void ReadViews(const Node& views, Schema* schema, std::set<std::string>* names) {
+  if (views.kind != Node::kSeq) throw SchemaError(views.line, "views: a list");
+  for (const Node& v : views.seq) {
+    OnlyKeys(v, {"name", "of", "doc", "fields"}, "a view");
+    View out;
+    out.line = v.line;
+    out.name = Text(Get(v, "name"), "name");
+    if (!IsIdentifier(out.name)) throw SchemaError(v.line, "bad view name `" + out.name + "`");
+    if (!names->insert(out.name).second) throw SchemaError(v.line, out.name + " declared twice");
+    out.of = Text(Get(v, "of"), "of");
+    const Struct* source = FindStruct(*schema, out.of);
+    if (!source) throw SchemaError(v.line, "`of: " + out.of + "`: no such struct above");
+    if (const Node* doc = Find(v, "doc")) out.doc = Text(*doc, "doc");
+    const Node& fields = Get(v, "fields");
+    if (fields.kind != Node::kSeq) throw SchemaError(fields.line, "fields: a list");
+    std::set<std::string> keys;
+    for (const Node& f : fields.seq) {
+      OnlyKeys(f, {"key", "from", "expr", "type", "default", "doc"}, "a view's field");
+      ViewField vf;
+      const std::string key = Text(Get(f, "key"), "key");
+      if (!IsIdentifier(key)) throw SchemaError(f.line, "bad key `" + key + "`");
+      if (!keys.insert(key).second)
+        throw SchemaError(f.line, out.name + "." + key + " declared twice");
+      const Node* from = Find(f, "from");
+      const Node* expr = Find(f, "expr");
+      if ((from != nullptr) == (expr != nullptr))
+        throw SchemaError(f.line, out.name + "." + key + ": either `from` or `expr`");
+      if (from) {
+        if (Find(f, "type") || Find(f, "default") || Find(f, "doc"))
+          throw SchemaError(f.line, out.name + "." + key +
+                                        ": a `from` field takes the type, "
+                                        "default and doc of its source");
+        vf.from = Text(*from, "from");
+        const Field* source_field = FindField(*source, vf.from);
+        if (!source_field)
+          throw SchemaError(from->line, "`from: " + vf.from + "`: no field of " + out.of);
+        vf.field = *source_field;
+      } else {
+        vf.expr = Text(*expr, "expr");
+        vf.field.type = Text(Get(f, "type"), "type");
+        vf.field.default_value = Find(f, "default");
+        if (const Node* doc = Find(f, "doc")) vf.field.doc = Text(*doc, "doc");
+        if (vf.field.doc.empty()) throw SchemaError(f.line, out.name + "." + key + " has no doc");
+      }
+      vf.field.line = f.line;
+      vf.field.key = key;
+      out.fields.push_back(vf);
+    }
+    schema->views.push_back(out);
+  }
+}
 Schema Read(const Node& root) {
   Schema schema;
-  OnlyKeys(root, {"namespace", "doc", "includes", "structs"}, "the schema");
+  OnlyKeys(root, {"namespace", "doc", "includes", "structs", "views"}, "the schema");
   schema.ns = Text(Get(root, "namespace"), "namespace");
   schema.doc = Text(Get(root, "doc"), "doc");
   if (schema.doc.empty()) throw SchemaError(root.line, "the schema's doc is empty");
@@ -387,6 +473,7 @@ Schema Read(const Node& root) {
     }
     schema.structs.push_back(out);
   }
+  if (const Node* views = Find(root, "views")) ReadViews(*views, &schema, &struct_names);
   return schema;
 }
 
@@ -547,6 +634,20 @@ std::string Header(const Schema& schema, const std::string& schema_name) {
         << ".c_str());\n";
     }
     h << "  }\n};\n";
+  }
+  for (const View& v : schema.views) {
+    h << "\n";
+    if (!v.doc.empty()) h << Comment(v.doc, "/// ");
+    h << "struct " << v.name << " {\n";
+    for (const ViewField& f : v.fields) h << Comment(f.field.doc, "  /// ") << Declaration(f.field);
+    h << "};\n\n"
+      << "/// The " << v.name << " of a " << v.of << ".\n"
+      << "inline " << v.name << " To" << v.name << "(const " << v.of << "& from) {\n"
+      << "  " << v.name << " view;\n";
+    for (const ViewField& f : v.fields)
+      h << "  view." << f.field.key << " = " << (f.expr.empty() ? "from." + f.from : f.expr)
+        << ";\n";
+    h << "  return view;\n}\n";
   }
   h << "\n}  // namespace " << schema.ns << "\n";
   return h.str();
