@@ -3,6 +3,24 @@
 # into the build tree at build time (docs/architecture.md, "Configuration").
 namespace: tacsim::control
 includes: [core/rotation.h]
+enums:
+  - name: FeedbackMode
+    table: kFeedbackModes
+    doc: "`mission.feedback`: the flight controller's position feedback."
+    values:
+      - name: mocap
+        doc: "paper"
+      - name: tactile
+        doc: "mocap until the first contact, then the tactile-inertial estimator"
+  - name: ApproachHeading
+    table: kApproachHeadings
+    doc: "`mission.approach_heading`: the body yaw the approach flies."
+    values:
+      - name: nominal
+        doc: "the approach flies vehicle.start_yaw_deg; the take-off heading's jitter is flown out
+          in the climb"
+      - name: takeoff
+        doc: "the heading the vehicle stood at"
 doc: "Wall-following mission parameters (the scenario's `mission:` section). Defaults are the
   paper's and the authors' planner values (the authors' planner); fields the authors did not have
   (take-off, contact loss, departure, landing) are ours."
@@ -50,8 +68,8 @@ structs:
       - key: feedback
         type: std::string
         default: mocap
-        doc: "position feedback: mocap (paper) | tactile (mocap until the first contact, then the
-          tactile-inertial estimator)"
+        doc: "position feedback: "
+        choices: kFeedbackModes
       - key: distance_control
         type: bool
         default: true
@@ -95,8 +113,8 @@ structs:
       - key: approach_heading
         type: std::string
         default: nominal
-        doc: "nominal = the approach flies vehicle.start_yaw_deg (take-off heading jitter flown out
-          in the climb) | takeoff = the heading the vehicle stood at"
+        doc: "the body yaw of the approach: "
+        choices: kApproachHeadings
       - key: approach_turn_deg
         type: double
         default: 20.0

@@ -1,6 +1,6 @@
 #include "control/mission_rules.h"
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 #include "control/trajectory.h"
 #include "core/number_text.h"
 

@@ -3,7 +3,34 @@
 # into the build tree at build time (docs/architecture.md, "Configuration").
 namespace: tacsim::estimator
 doc: "Tactile odometry parameters (the scenario's `estimator:` section)."
-includes: [core/kinematics.h, estimator/named_choices.h, estimator/tactile_inertial_params.h]
+includes: [core/kinematics.h, estimator/tactile_inertial_params.h]
+enums:
+  - name: TiltSourceMode
+    table: kTiltSources
+    doc: "`estimator.tilt_source`: the attitude of phi and theta_IMU in eq 1."
+    values:
+      - name: ee_imu
+        doc: "paper, the plate IMU; eq 4 always uses it"
+      - name: body_imu
+        doc: "the flight controller's attitude"
+  - name: AttitudePairing
+    table: kAttitudePairings
+    doc: "`estimator.attitude_pairing`: the EE attitude paired with a trackball increment in eqs
+      3-4."
+    values:
+      - name: held
+        doc: "paper, the latest sample: the increment's end; eq 1 always"
+      - name: window_mean
+        doc: "the mean since the previous trackball sample: the increment's middle; the held
+          heading lags the 20 Hz roll, 0.5-0.7 mm/m of drift, docs/results/dual-ball-and-tilt.md"
+  - name: FusionMode
+    table: kFusionModes
+    doc: "`estimator.fusion`: the odometry source."
+    values:
+      - name: none
+        doc: "paper, X19 only"
+      - name: dual_ball
+        doc: "X19 and X13 with slip detection, the increment of the ball that did not slip"
 structs:
   - name: EstimatorParams
     fields:

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 
 namespace tacsim::onboard {
 namespace {
@@ -35,7 +35,7 @@ FlightStack::FlightStack(const FlightStackConfig& config)
       state_filter_(config.flight_control.velocity_filter_hz),
       tactile_filter_(config.estimator.inertial, config.estimator.geometry),
       flight_controller_(config.flight_control, config.airframe),
-      tactile_feedback_(control::ParseFeedbackMode(config.mission.feedback) ==
+      tactile_feedback_(ValueOf(control::kFeedbackModes, config.mission.feedback) ==
                         control::FeedbackMode::kTactile) {
   const int64_t rate = config.loop_rate_hz;
   planner_rate_ = MakeRate(config.mission.planner_rate_hz, rate, "mission.planner_rate_hz");

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 #include "control/trajectory.h"
 
 namespace tacsim {
@@ -96,7 +96,7 @@ double EstimateAlignment_s(const Scenario& s) {
   if (!m.alignment || !(m.align_rate_dps > 0.0)) return 0.0;
   // a nominal approach heading flies the take-off jitter out before the wall
   const double heading_jitter_deg =
-      control::ParseApproachHeading(m.approach_heading) == control::ApproachHeading::kTakeoff
+      ValueOf(control::kApproachHeadings, m.approach_heading) == control::ApproachHeading::kTakeoff
           ? std::abs(s.randomize.initial_yaw_deg)
           : 0.0;
   const double misalignment_deg = std::abs(WallYawRelativeToTakeoff_deg(s)) +

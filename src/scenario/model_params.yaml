@@ -6,7 +6,16 @@ doc: "Physical parameters of the simulated vehicle, end-effector, wall and physi
   `end_effector:`, `wall:` and `physics:` sections of a scenario). Plain data in the scenario's
   header-only types (tacsim_scenario_types), so that the scenario never includes src/sim; the
   namespace names the layer that builds the model from them (sim/model_builder.h)."
-includes: [scenario/model_choices.h]
+enums:
+  - name: BearingModel
+    table: kBearingModels
+    doc: "`end_effector.ball_bearing_model`: how the trackballs' bearing friction acts."
+    values:
+      - name: isotropic
+        doc: "opposite the ball's rotation relative to the plate"
+      - name: per_dof
+        doc: "a frictionloss on each ball joint axis, turning with the ball: spins the ball on
+          turning paths; the default until 2026-12-20"
 structs:
   - name: PhysicsParams
     fields:

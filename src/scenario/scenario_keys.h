@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 #include "control/trajectory.h"
 #include "core/named_values.h"
 #include "estimator/estimator_params.h"

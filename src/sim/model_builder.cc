@@ -10,6 +10,7 @@
 #include "core/airframe.h"
 #include "core/rotation.h"
 #include "core/vehicle_outline.h"
+#include "scenario/model_choices.h"
 #include "sim/share_dir.h"
 
 namespace tacsim::sim {

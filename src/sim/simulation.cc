@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 #include "core/rng.h"
 #include "core/rotation.h"
 #include "core/vehicle_outline.h"
@@ -378,10 +378,11 @@ RunResult Simulation::Finish() {
 
 double Simulation::ApproachHeading_rad() const {
   // "nominal": the commanded heading; the take-off jitter is where the vehicle happened to stand
-  const double jitter_deg = control::ParseApproachHeading(scenario_.mission.approach_heading) ==
-                                    control::ApproachHeading::kTakeoff
-                                ? 0.0
-                                : randomization_.initial_yaw_deg;
+  const double jitter_deg =
+      ValueOf(control::kApproachHeadings, scenario_.mission.approach_heading) ==
+              control::ApproachHeading::kTakeoff
+          ? 0.0
+          : randomization_.initial_yaw_deg;
   return (scenario_.vehicle.start_yaw_deg - jitter_deg) * kDegToRad;
 }
 

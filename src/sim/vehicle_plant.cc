@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "scenario/model_choices.h"
 #include "sim/truth_extractor.h"
 
 namespace tacsim::sim {

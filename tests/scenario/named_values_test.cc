@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "control/named_choices.h"
+#include "control/mission_params.h"
 #include "control/trajectory.h"
 #include "estimator/estimator_params.h"
 #include "faults/fault_type.h"
@@ -92,13 +92,8 @@ GTEST_TEST(NamedValuesTest, ControlAndEstimatorTablesRoundTrip) {
       control::kTrajectoryTypes,
       [](const std::string& name) { return *control::ParseTrajectoryType(name); },
       "trajectory type");
-  ExpectRoundTrip(
-      control::kFeedbackModes,
-      [](const std::string& name) { return *control::ParseFeedbackMode(name); }, "feedback");
-  ExpectRoundTrip(
-      control::kApproachHeadings,
-      [](const std::string& name) { return *control::ParseApproachHeading(name); },
-      "approach heading");
+  ExpectUniqueNames(control::kFeedbackModes, "feedback");
+  ExpectUniqueNames(control::kApproachHeadings, "approach heading");
   EXPECT_FALSE(control::ParseTrajectoryType("spiral").has_value());
   ExpectUniqueNames(estimator::kTiltSources, "tilt source");
   ExpectUniqueNames(estimator::kAttitudePairings, "attitude pairing");
@@ -164,11 +159,6 @@ GTEST_TEST(NamedValuesTest, BadValueListsTheTableAndSuggestsTheClosest) {
 GTEST_TEST(NamedValuesTest, KeysDescriptionsMatchTheTables) {
   std::map<std::string, std::string> docs;
   for (const ScenarioKeyDoc& row : ScenarioKeyDocs()) docs[row.key_path] = row.doc;
-  std::string headings;
-  for (const auto& row : control::kApproachHeadings) {
-    if (!headings.empty()) headings += " | ";
-    headings += std::string(row.name) + " = " + row.doc;
-  }
   const std::map<std::string, std::string> expected = {
       {"paper_set", "Table II set this scenario reproduces (" +
                         std::string(kPaperSets.front().name) + ".." + kPaperSets.back().name + ")"},
@@ -180,7 +170,8 @@ GTEST_TEST(NamedValuesTest, KeysDescriptionsMatchTheTables) {
                                          JoinNamesWithDocs(estimator::kAttitudePairings)},
       {"estimator.fusion", "odometry source: " + JoinNamesWithDocs(estimator::kFusionModes)},
       {"mission.feedback", "position feedback: " + JoinNamesWithDocs(control::kFeedbackModes)},
-      {"mission.approach_heading", headings},
+      {"mission.approach_heading",
+       "the body yaw of the approach: " + JoinNamesWithDocs(control::kApproachHeadings)},
       {"mission.trajectory.type", JoinNames(control::kTrajectoryTypes)},
       {"faults[].type", JoinNames(faults::kFaultTypes)},
       {"faults[].anchor",

@@ -32,6 +32,13 @@
 //           choice_docs: false
 //           visit: false                   optional: a member that is no scenario key (set by
 //                                          code); its doc becomes a /// comment
+//   enums:                                 optional, before the structs: enum-like string
+//     - name: FusionMode                   parameters, each an enum class and its name table
+//       table: kFusionModes                (core/named_values.h), which a field's `choices` names
+//       doc: "`estimator.fusion`: ..."     the enum's /// comment
+//       values:                            in enumerator order
+//         - name: dual_ball                the scenario's word; the enumerator is kDualBall
+//           doc: "..."                     what `tacsim keys` shows beside it (may be "")
 //   views:                                 optional: structs that a component takes, cut out of
 //                                          a struct above (no scenario keys of their own)
 //     - name: DistancePidParams
@@ -310,6 +317,13 @@ struct Struct {
   std::vector<Field> fields;
 };
 
+struct EnumValue {
+  std::string name, doc;
+};
+struct Enum {
+  std::string name, table, doc;
+  std::vector<EnumValue> values;
+};
 struct ViewField {
   Field field;       // type, default and doc: the source field's, or the view's own
   std::string from;  // the source field, or empty
@@ -323,6 +337,7 @@ struct View {
 struct Schema {
   std::string ns, doc;
   std::vector<std::string> includes;
+  std::vector<Enum> enums;
   std::vector<Struct> structs;
   std::vector<View> views;
 };
@@ -365,6 +380,34 @@ bool IsIdentifier(const std::string& s) {
   return true;
 }
 
+void ReadEnums(const Node& enums, Schema* schema, std::set<std::string>* names) {
+  if (enums.kind != Node::kSeq) throw SchemaError(enums.line, "enums: a list");
+  for (const Node& e : enums.seq) {
+    OnlyKeys(e, {"name", "table", "doc", "values"}, "an enum");
+    Enum out;
+    out.name = Text(Get(e, "name"), "name");
+    out.table = Text(Get(e, "table"), "table");
+    out.doc = Text(Get(e, "doc"), "doc");
+    if (!IsIdentifier(out.name) || !IsIdentifier(out.table))
+      throw SchemaError(e.line, "bad enum or table name");
+    if (!names->insert(out.name).second) throw SchemaError(e.line, out.name + " declared twice");
+    if (out.doc.empty()) throw SchemaError(e.line, "enum " + out.name + " has no doc");
+    const Node& values = Get(e, "values");
+    if (values.kind != Node::kSeq || values.seq.empty())
+      throw SchemaError(values.line, "values: a list of at least one");
+    std::set<std::string> seen;
+    for (const Node& v : values.seq) {
+      OnlyKeys(v, {"name", "doc"}, "an enum value");
+      EnumValue value{Text(Get(v, "name"), "name"), Text(Get(v, "doc"), "doc")};
+      if (!IsIdentifier(value.name) || !std::islower(static_cast<unsigned char>(value.name[0])))
+        throw SchemaError(v.line, "an enum value's name is snake_case: `" + value.name + "`");
+      if (!seen.insert(value.name).second)
+        throw SchemaError(v.line, out.name + ": value " + value.name + " declared twice");
+      out.values.push_back(value);
+    }
+    schema->enums.push_back(out);
+  }
+}
 const Struct* FindStruct(const Schema& schema, const std::string& name) {
   for (const Struct& s : schema.structs)
     if (s.name == name) return &s;
@@ -428,7 +471,7 @@ void ReadViews(const Node& views, Schema* schema, std::set<std::string>* names) 
 }
 Schema Read(const Node& root) {
   Schema schema;
-  OnlyKeys(root, {"namespace", "doc", "includes", "structs", "views"}, "the schema");
+  OnlyKeys(root, {"namespace", "doc", "includes", "enums", "structs", "views"}, "the schema");
   schema.ns = Text(Get(root, "namespace"), "namespace");
   schema.doc = Text(Get(root, "doc"), "doc");
   if (schema.doc.empty()) throw SchemaError(root.line, "the schema's doc is empty");
@@ -436,9 +479,10 @@ Schema Read(const Node& root) {
     if (includes->kind != Node::kSeq) throw SchemaError(includes->line, "includes: a list");
     for (const Node& i : includes->seq) schema.includes.push_back(Text(i, "an include"));
   }
+  std::set<std::string> struct_names;
+  if (const Node* enums = Find(root, "enums")) ReadEnums(*enums, &schema, &struct_names);
   const Node& structs = Get(root, "structs");
   if (structs.kind != Node::kSeq) throw SchemaError(structs.line, "structs: a list");
-  std::set<std::string> struct_names;
   for (const Node& s : structs.seq) {
     OnlyKeys(s, {"name", "doc", "fields"}, "a struct");
     Struct out;
@@ -569,20 +613,39 @@ std::string Declaration(const Field& f) {
   return decl + ";\n";
 }
 
-std::string DocName(const std::string& key) {
-  std::string name = "k";
+// snake_case -> kCamelCase
+std::string Enumerator(const std::string& name) {
+  std::string out = "k";
   bool upper = true;
-  for (char c : key) {
+  for (char c : name) {
     if (c == '_') {
       upper = true;
       continue;
     }
-    name += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
     upper = false;
   }
-  return name + "Doc";
+  return out;
 }
+// the name of a field's doc string with its choices
+std::string DocName(const std::string& key) { return Enumerator(key) + "Doc"; }
 
+std::string Enums(const Schema& schema) {
+  std::ostringstream h;
+  for (const Enum& e : schema.enums) {
+    h << "\n" << Comment(e.doc, "/// ") << "enum class " << e.name << " {";
+    for (size_t i = 0; i < e.values.size(); ++i)
+      h << (i ? ", " : " ") << Enumerator(e.values[i].name);
+    h << " };\n"
+      << "inline constexpr std::array<NamedValue<" << e.name << ">, " << e.values.size() << "> "
+      << e.table << " = {{\n";
+    for (const EnumValue& v : e.values)
+      h << "    {" << e.name << "::" << Enumerator(v.name) << ", " << CString(v.name) << ", "
+        << CString(v.doc) << "},\n";
+    h << "}};\n";
+  }
+  return h.str();
+}
 std::string Header(const Schema& schema, const std::string& schema_name) {
   std::ostringstream h;
   h << "#pragma once\n"
@@ -605,13 +668,14 @@ std::string Header(const Schema& schema, const std::string& schema_name) {
       if (!f.choices.empty()) choices = true;
     }
   if (choices) std_headers.insert("string");
+  if (!schema.enums.empty()) std_headers.insert("array");
   for (const std::string& s : std_headers) h << "#include <" << s << ">\n";
   std::set<std::string> includes(schema.includes.begin(), schema.includes.end());
-  if (choices) includes.insert("core/named_values.h");
+  if (choices || !schema.enums.empty()) includes.insert("core/named_values.h");
   if (!std_headers.empty() && !includes.empty()) h << "\n";
   for (const std::string& i : includes) h << "#include \"" << i << "\"\n";
   if (!std_headers.empty() || !includes.empty()) h << "\n";
-  h << "namespace " << schema.ns << " {\n";
+  h << "namespace " << schema.ns << " {\n" << Enums(schema);
   for (const Struct& s : schema.structs) {
     h << "\n";
     if (!s.doc.empty()) h << Comment(s.doc, "/// ");
