@@ -37,6 +37,13 @@ add_test(NAME docs.param_gen_refuses_a_view_of_an_unknown_field
           tests/docs/param_gen_fixture/bad_view_params.yaml)
 set_tests_properties(docs.param_gen_refuses_a_view_of_an_unknown_field PROPERTIES LABELS unit
   TIMEOUT 60 PASS_REGULAR_EXPRESSION "bad_view_params.yaml:17: error: `from: gains`: no field of LoopParams")
+# each word of an enum once (its name table is what parsing reads)
+add_test(NAME docs.param_gen_refuses_a_doubled_enum_value
+  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/doubled_enum_value_params.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/doubled_enum_value_params.h
+          tests/docs/param_gen_fixture/doubled_enum_value_params.yaml)
+set_tests_properties(docs.param_gen_refuses_a_doubled_enum_value PROPERTIES LABELS unit
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "doubled_enum_value_params.yaml:13: error: Pairing: value held declared twice")
 # the tour renders a video and flies the paper campaign: in the regular build only (the sanitizer
 # build has no rendering, and scripts/test runs the same commands on the regular binary)
 if(NOT TACSIM_BUILD_RENDER OR TACSIM_SANITIZE)
