@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 #include "metrics/calibration.h"
 
 namespace tacsim::app {
@@ -40,8 +41,8 @@ int Calibrate(const CalibrateOptions& options) {
         }
         if (has_metrics) {
           const nlohmann::json metrics = LoadMetricsJson(run_dir);
-          const std::string status = metrics.value("status", std::string("ok"));
-          if (status != "ok") {
+          const std::string status = metrics.value("status", std::string(ToString(RunStatus::kOk)));
+          if (!IsOk(status)) {
             std::cerr << "tacsim calibrate: warning: " << run_dir << " has status " << status
                       << ": skipped\n";
             continue;

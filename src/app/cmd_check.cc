@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/pooled_check.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 #include "metrics/expect_check.h"
 
 namespace tacsim::app {
@@ -34,7 +35,7 @@ RunVerdict CheckRun(const std::string& dir, bool in_batch, const CheckOptions& o
   verdict.run = {scenario.name, scenario.expect_batch};
   std::vector<std::string> lines;
   const std::string status = metrics.value("status", std::string("?"));
-  if (status != "ok") {
+  if (!IsOk(status)) {
     ++verdict.bands;
     ++verdict.failed;
     const nlohmann::json failure = metrics.value("failure", nlohmann::json());

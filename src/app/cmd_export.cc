@@ -14,6 +14,7 @@
 #include "metrics/flight_bag_export.h"
 #include "metrics/run_log.h"
 #include "rosbag/bag_error.h"
+#include "rosbag/bag_storage.h"
 
 namespace tacsim::app {
 namespace {
@@ -23,7 +24,7 @@ struct ExportOptions {
   std::string run_dir;
   std::string rosbag_out;
   std::string mcap_out;
-  std::string storage = "sqlite3";
+  std::string storage = rosbag::ToString(rosbag::BagStorage::kSqlite3);
   bool force = false;
 };
 
@@ -31,8 +32,8 @@ int ExportBag(const ExportOptions& options) {
   std::vector<metrics::LogRow> rows;
   metrics::FlightCsvOptions flight;
   try {
-    if (options.storage != "sqlite3" && options.storage != "mcap") {
-      throw InputError("--storage " + options.storage + ": sqlite3 or mcap");
+    if (!IsNameOf(rosbag::kBagStorages, options.storage)) {
+      throw InputError("--storage " + options.storage + ": " + JoinNamesOr(rosbag::kBagStorages));
     }
     std::error_code error;
     if (!options.force && fs::exists(options.rosbag_out, error) &&

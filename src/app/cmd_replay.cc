@@ -16,6 +16,7 @@
 #include "campaign/exit_status.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 #include "metrics/flight_bag.h"
 #include "metrics/flight_csv.h"
 #include "metrics/metrics_json.h"
@@ -229,7 +230,7 @@ nlohmann::ordered_json ReplayMetricsJson(const ReplayOptions& options, const Rep
       replayed.empty() ? 0.0 : 1e-6 * static_cast<double>(replayed.back().t_us);
   j["name"] = in.scenario.name;
   j["seed"] = in.scenario.seed;
-  j["status"] = "ok";
+  j["status"] = ToString(RunStatus::kOk);
   j["failure"] = nullptr;
   j["sim_time_s"] = duration_s;
   j["wall_time_s"] = wall_time_s;

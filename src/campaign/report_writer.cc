@@ -9,6 +9,7 @@
 #include "campaign/report_pages.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 #include "core/rotation.h"
 #include "metrics/replay.h"
 #include "metrics/report.h"
@@ -86,7 +87,7 @@ std::vector<metrics::ReportRun> LoadRuns(const std::vector<std::string>& dirs,
                << " has no scenario.yaml: default estimator parameters, no paper set\n";
     }
     run.paper_set = scenario.paper_set;
-    if (status != "ok") {
+    if (!IsOk(status)) {
       run.failure = "status " + status;
       if (j.contains("failure") && j["failure"].is_object()) {
         run.failure += " (" + j["failure"].value("reason", std::string()) + ")";

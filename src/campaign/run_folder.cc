@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign/run_status.h"
 #include "metrics/metrics_json.h"
 #include "metrics/tum.h"
 #include "scenario/scenario_io.h"
@@ -135,7 +136,7 @@ void WriteRunFolder(const std::string& dir, const Scenario& scenario, const std:
   nlohmann::ordered_json j;
   j["name"] = scenario.name;
   j["seed"] = scenario.seed;
-  j["status"] = result.ok ? "ok" : "failed";
+  j["status"] = ToString(result.ok ? RunStatus::kOk : RunStatus::kFailed);
   j["failure"] = result.ok ? nlohmann::ordered_json(nullptr)
                            : nlohmann::ordered_json{{"reason", result.failure},
                                                     {"t_s", result.failure_time_s}};

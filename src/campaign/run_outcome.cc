@@ -9,6 +9,7 @@
 #include "campaign/exit_status.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 
 namespace tacsim::app {
 namespace {
@@ -40,7 +41,7 @@ RunOutcome ReadCompleteRun(const std::string& run_dir) {
   outcome.dir = fs::path(run_dir).filename().string();
   outcome.complete = true;
   outcome.status = j.value("status", std::string("?"));
-  outcome.ok = outcome.status == "ok";
+  outcome.ok = IsOk(outcome.status);
   outcome.mission_outcome = j.value("mission_outcome", std::string());
   if (!outcome.ok) {
     outcome.reason = "status " + outcome.status;
@@ -68,11 +69,11 @@ std::optional<RunOutcome> ReadFailureRecord(const std::string& run_dir) {
   outcome.dir = fs::path(run_dir).filename().string();
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    outcome.status = j.value("status", std::string("crashed"));
+    outcome.status = j.value("status", std::string(ToString(RunStatus::kCrashed)));
     outcome.reason = j.at("failure").value("reason", std::string());
     outcome.wall_time_s = j.value("wall_time_s", 0.0);
   } catch (const std::exception& e) {
-    outcome.status = "crashed";
+    outcome.status = ToString(RunStatus::kCrashed);
     outcome.reason = std::string("malformed ") + kFailureFile + ": " + e.what();
   }
   return outcome;
@@ -101,11 +102,11 @@ RunOutcome FinishRun(const PlannedRun& run, const std::string& run_dir, const st
   outcome.cpu_time_s = child.cpu_time_s;
   const std::deque<std::string> tail = LogTail(log_path, 20);
   if (child.signal != 0) {
-    outcome.status = "crashed";
+    outcome.status = ToString(RunStatus::kCrashed);
     outcome.reason =
         "killed by signal " + std::to_string(child.signal) + " (" + strsignal(child.signal) + ")";
   } else {
-    outcome.status = "no_metrics";
+    outcome.status = ToString(RunStatus::kNoMetrics);
     outcome.reason = "exit status " + std::to_string(child.exit_code) + " without metrics.json";
     if (!tail.empty()) outcome.reason += ": " + tail.back();
   }

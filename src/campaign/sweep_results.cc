@@ -12,6 +12,7 @@
 #include "campaign/report_pages.h"
 #include "campaign/run_folder.h"
 #include "campaign/run_inputs.h"
+#include "campaign/run_status.h"
 #include "metrics/expect_check.h"
 
 namespace tacsim::app {
@@ -132,7 +133,7 @@ std::map<int, PointStats> GatherPointStats(const std::string& dir, const BatchMa
     if (it == point_of.end() || it->second < 0) continue;
     PointStats& s = stats[it->second];
     ++s.runs;
-    if (o.status == "missing") {
+    if (o.status == ToString(RunStatus::kMissing)) {
       ++s.missing;
       s.failures.push_back(o.dir + ": " + o.reason);
       continue;
@@ -283,7 +284,7 @@ std::vector<RunOutcome> CollectSweepOutcomes(const std::string& dir,
     } else {
       RunOutcome missing;
       missing.dir = run_dir_name;
-      missing.status = "missing";
+      missing.status = ToString(RunStatus::kMissing);
       missing.reason = "not run (yet): run the sweep again to resume";
       outcomes.push_back(missing);
     }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "rosbag/bag_storage.h"
 #include "rosbag/mcap.h"
 #include "rosbag/sqlite_storage.h"
 
@@ -45,14 +46,17 @@ bool NaturalLess(const std::string& a, const std::string& b) {
 // "sqlite3" or "mcap" from the extension, else from the first bytes; "" when neither
 std::string StorageOfFile(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
-  if (ext == ".db3") return "sqlite3";
-  if (ext == ".mcap") return "mcap";
+  for (const BagStorageRow& storage : kBagStorages) {
+    if (ext == storage.extension) return storage.name;
+  }
   std::ifstream in(path, std::ios::binary);
   char head[16] = {};
   in.read(head, sizeof(head));
-  if (in.gcount() >= 8 && std::string(head, 8) == std::string("\x89MCAP0\r\n", 8)) return "mcap";
+  if (in.gcount() >= 8 && std::string(head, 8) == std::string("\x89MCAP0\r\n", 8)) {
+    return ToString(BagStorage::kMcap);
+  }
   if (in.gcount() == 16 && std::string(head, 16) == std::string("SQLite format 3\0", 16)) {
-    return "sqlite3";
+    return ToString(BagStorage::kSqlite3);
   }
   return "";
 }
@@ -132,9 +136,9 @@ void Bag::ReadMetadata(const std::string& path) {
   }
   try {
     storage_id_ = Scalar(info, "storage_identifier", meta);
-    if (storage_id_ != "sqlite3" && storage_id_ != "mcap") {
+    if (!IsNameOf(kBagStorages, storage_id_)) {
       throw BagError(meta + ": unknown storage id '" + storage_id_ +
-                     "' (supported: sqlite3, mcap)");
+                     "' (supported: " + JoinNames(kBagStorages, ", ") + ")");
     }
     const std::string compression = Scalar(info, "compression_format", meta);
     if (!compression.empty()) {
@@ -205,7 +209,7 @@ void Bag::ForEachMessage(const std::function<bool(const BagMessage&)>& fn) {
     BagMessage out;
     out.file = &file;
     try {
-      if (storage_id_ == "sqlite3") {
+      if (ValueOf(kBagStorages, storage_id_) == BagStorage::kSqlite3) {
         std::map<const SqliteTopic*, TopicInfo*> topic_of;
         ReadSqliteFile(
             file,

@@ -12,9 +12,9 @@
 namespace tacsim::rosbag {
 namespace fs = std::filesystem;
 
-BagWriter::BagWriter(const std::string& dir, const std::string& storage_id,
-                     const std::string& extension)
-    : dir_(dir), storage_id_(storage_id) {
+BagWriter::BagWriter(const std::string& dir, BagStorage storage)
+    : dir_(dir), storage_id_(ToString(storage)) {
+  const char* extension = FindByValue(kBagStorages, storage)->extension;
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_empty(dir, error)) {
     throw BagError(dir + ": exists and is not empty: will not write a bag into it");
@@ -86,9 +86,11 @@ void BagWriter::WriteMetadata() const {
 }
 
 std::unique_ptr<BagWriter> MakeBagWriter(const std::string& dir, const std::string& storage) {
-  if (storage == "sqlite3") return std::make_unique<SqliteBagWriter>(dir);
-  if (storage == "mcap") return std::make_unique<McapBagWriter>(dir);
-  throw BagError(dir + ": storage '" + storage + "' cannot be written (sqlite3 or mcap)");
+  const std::optional<BagStorage> known = ValueOf(kBagStorages, storage);
+  if (known == BagStorage::kSqlite3) return std::make_unique<SqliteBagWriter>(dir);
+  if (known == BagStorage::kMcap) return std::make_unique<McapBagWriter>(dir);
+  throw BagError(dir + ": storage '" + storage + "' cannot be written (" +
+                 JoinNamesOr(kBagStorages) + ")");
 }
 
 }  // namespace tacsim::rosbag

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "rosbag/bag_storage.h"
+
 namespace tacsim::rosbag {
 
 class BagWriter {
@@ -24,8 +26,9 @@ class BagWriter {
   void Close();
 
  protected:
-  /// Makes `dir` (it must not exist, or be empty) and names its storage file NAME_0.`extension`.
-  BagWriter(const std::string& dir, const std::string& storage_id, const std::string& extension);
+  /// Makes `dir` (it must not exist, or be empty) and names its storage file NAME_0 with the
+  /// extension of `storage`.
+  BagWriter(const std::string& dir, BagStorage storage);
   const std::string& File() const { return file_; }
   virtual void DoAddTopic(int id, const std::string& name, const std::string& type) = 0;
   virtual void DoWrite(int id, std::int64_t log_time_ns, const std::vector<std::uint8_t>& cdr) = 0;

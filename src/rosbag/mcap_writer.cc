@@ -6,7 +6,7 @@
 namespace tacsim::rosbag {
 
 McapBagWriter::McapBagWriter(const std::string& dir)
-    : BagWriter(dir, "mcap", ".mcap"), file_(std::make_unique<McapFileWriter>(File(), "ros2")) {}
+    : BagWriter(dir, BagStorage::kMcap), file_(std::make_unique<McapFileWriter>(File(), "ros2")) {}
 
 McapBagWriter::~McapBagWriter() {
   try {

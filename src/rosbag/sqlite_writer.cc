@@ -12,7 +12,7 @@ struct SqliteBagWriter::Db {
 };
 
 SqliteBagWriter::SqliteBagWriter(const std::string& dir)
-    : BagWriter(dir, "sqlite3", ".db3"), db_(std::make_unique<Db>()) {
+    : BagWriter(dir, BagStorage::kSqlite3), db_(std::make_unique<Db>()) {
   if (sqlite3_open_v2(File().c_str(), &db_->handle, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
                       nullptr) != SQLITE_OK) {
     const std::string what = db_->handle ? sqlite3_errmsg(db_->handle) : "out of memory";

@@ -64,3 +64,10 @@ tacsim_add_test(NAME batch_pool_unit_tests
   SOURCES child_pool_test.cc
   LIBS tacsim_campaign
   LABELS unit)
+
+# the status of a finished run: what the batch writes for a run without metrics.json and reads
+# back (src/campaign/run_outcome.cc, the words of run_status.h)
+tacsim_add_test(NAME batch_outcome_unit_tests
+  SOURCES run_outcome_test.cc
+  LIBS tacsim_campaign
+  LABELS unit)
