@@ -8,6 +8,7 @@
 
 #include "campaign/batch_plan.h"
 #include "campaign/batch_runner.h"
+#include "metrics/mission_outcomes.h"
 
 namespace tacsim::app {
 
@@ -28,7 +29,7 @@ struct RunOutcome {
 
   /// The simulation ran and its mission completed (or the folder predates mission_outcome).
   bool MissionCompleted() const {
-    return ok && (mission_outcome.empty() || mission_outcome == "completed");
+    return ok && (mission_outcome.empty() || mission_outcome == metrics::kCompletedOutcome);
   }
 };
 

@@ -81,7 +81,7 @@ struct PointStats {
   std::vector<std::string> failures;         ///< "dir: reason"
   std::map<std::string, int> failure_kinds;  ///< short reason of the failed runs
   int Completed() const {
-    const auto it = outcomes.find("completed");
+    const auto it = outcomes.find(metrics::kCompletedOutcome);
     return it == outcomes.end() ? 0 : it->second;
   }
 };
@@ -146,7 +146,7 @@ std::map<int, PointStats> GatherPointStats(const std::string& dir, const BatchMa
     }
     ++s.ok;
     // a folder from before mission_outcome counts as completed, as in the batch table
-    ++s.outcomes[o.mission_outcome.empty() ? "completed" : o.mission_outcome];
+    ++s.outcomes[o.mission_outcome.empty() ? metrics::kCompletedOutcome : o.mission_outcome];
     const nlohmann::json j = LoadMetricsJson((fs::path(dir) / o.dir).string());
     for (size_t c = 0; c < columns.size(); ++c) {
       if (const std::optional<double> value = Lookup(j, columns[c].path)) {
@@ -212,7 +212,7 @@ std::string NotCompletedText(const PointStats& s) {
   for (const std::string& name : metrics::MissionOutcomeNames()) {
     const auto it = s.outcomes.find(name);
     const int count = it == s.outcomes.end() ? 0 : it->second;
-    if (name != "completed" && count > 0) {
+    if (name != metrics::kCompletedOutcome && count > 0) {
       not_completed += (not_completed.empty() ? "" : ", ") + std::to_string(count) + " " + name;
     }
   }

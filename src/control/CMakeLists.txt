@@ -16,6 +16,6 @@ add_library(tacsim_control
   yaw_aligner.cc)
 # the parameter headers control/mission_params.h and control/flight_control_params.h, generated
 # from their schemas (cmake/TacsimParams.cmake)
-tacsim_param_headers(tacsim_control mission_params.yaml flight_control_params.yaml)
+tacsim_param_headers(tacsim_control mission_params.yaml flight_control_params.yaml mission_names.yaml)
 target_link_libraries(tacsim_control PUBLIC tacsim_core)
 tacsim_target_warnings(tacsim_control)

@@ -7,110 +7,14 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/named_values.h"
+#include "control/mission_names.h"
 #include "core/samples.h"
 
 namespace tacsim::control {
 
-/// Mission states, in the order a nominal flight passes them.
-enum class MissionState {
-  kIdle,
-  kTakeoff,
-  kApproach,
-  kContact,
-  kAlign,
-  kFollow,
-  kLostContact,
-  kDepart,
-  kLand,
-  kDone,
-};
-inline constexpr std::array<NamedValue<MissionState>, 10> kMissionStates = {{
-    {MissionState::kIdle, "IDLE", "before the first Step after Reset"},
-    {MissionState::kTakeoff, "TAKEOFF",
-     "climb takeoff_altitude_m above the start, hover takeoff_hover_s"},
-    {MissionState::kApproach, "APPROACH",
-     "setpoint moves toward the approach target behind the expected wall"},
-    {MissionState::kContact, "CONTACT",
-     "the one tick of first stable contact: t_c, wall frame latched"},
-    {MissionState::kAlign, "ALIGN",
-     "yaw law pivots the body about the contact point until |theta| < gate"},
-    {MissionState::kFollow, "FOLLOW", "trajectory in S (eq 14), yaw law and distance PID running"},
-    {MissionState::kLostContact, "LOST_CONTACT",
-     "contact lost during kAlign/kFollow: re-approach along -y_S"},
-    {MissionState::kDepart, "DEPART",
-     "back off depart_distance_m along +y_S (or back along the approach)"},
-    {MissionState::kLand, "LAND", "descend to the take-off height"},
-    {MissionState::kDone, "DONE", "on the ground; setpoint held"},
-}};
-static_assert(RowsAreIndexed(kMissionStates), "kMissionStates: one row per MissionState");
-
+// MissionState, MissionEventType, MissionOutcome and their name tables: control/mission_names.yaml
 const char* ToString(MissionState state);
-
-enum class MissionEventType {
-  kStateChanged,
-  kContactDetected,
-  kAligned,
-  kTrajectoryStarted,
-  kTrajectoryFinished,
-  kContactLost,
-  kContactRegained,
-  kApproachTimeout,
-  kAlignTimeout,
-  kRecoveryFailed,
-  kApproachTurn,
-  kApproachTurnReversed,
-};
-inline constexpr std::array<NamedValue<MissionEventType>, 12> kMissionEventTypes = {{
-    {MissionEventType::kStateChanged, "state_changed", "from -> to"},
-    {MissionEventType::kContactDetected, "contact_detected",
-     "first stable contact (t_c); the wall frame is valid from now"},
-    {MissionEventType::kAligned, "aligned",
-     "|theta| < align_gate_deg the first time (at contact if alignment off)"},
-    {MissionEventType::kTrajectoryStarted, "trajectory_started", "trajectory time 0"},
-    {MissionEventType::kTrajectoryFinished, "trajectory_finished", "the path is complete"},
-    {MissionEventType::kContactLost, "contact_lost",
-     "|d| small and no trackball motion for contact_lost_s"},
-    {MissionEventType::kContactRegained, "contact_regained",
-     "|d| > epsilon_JS for contact_regain_hold_s after a loss"},
-    {MissionEventType::kApproachTimeout, "approach_timeout",
-     "no stable contact within approach_timeout_s after the ramp ended"},
-    {MissionEventType::kAlignTimeout, "align_timeout",
-     "|theta| above the gate for align_timeout_s"},
-    {MissionEventType::kRecoveryFailed, "recovery_failed",
-     "re-approach of reapproach_max_m without regaining contact"},
-    {MissionEventType::kApproachTurn, "approach_turn",
-     "|theta| above approach_turn_deg in the approach: probe and turn"},
-    {MissionEventType::kApproachTurnReversed, "approach_turn_reversed",
-     "the approach turn made |theta| grow: it turns the other way"},
-}};
-static_assert(RowsAreIndexed(kMissionEventTypes),
-              "kMissionEventTypes: one row per MissionEventType");
-
 const char* ToString(MissionEventType type);
-
-/// Why the mission ended (or that it has not yet). An abort is latched by the mission when it
-/// happens; kCompleted needs the path flown to its end and the vehicle landed (kDone).
-enum class MissionOutcome {
-  kInProgress,
-  kCompleted,
-  kApproachTimeout,
-  kAlignTimeout,
-  kRecoveryFailed,
-};
-inline constexpr std::array<NamedValue<MissionOutcome>, 5> kMissionOutcomes = {{
-    {MissionOutcome::kInProgress, "in_progress",
-     "not done yet (the run reports kDurationElapsed if it stops here)"},
-    {MissionOutcome::kCompleted, "completed", "path finished, departed and landed"},
-    {MissionOutcome::kApproachTimeout, "approach_timeout",
-     "no stable contact within approach_timeout_s"},
-    {MissionOutcome::kAlignTimeout, "align_timeout",
-     "|theta| stayed above the gate for align_timeout_s"},
-    {MissionOutcome::kRecoveryFailed, "recovery_failed",
-     "a contact loss whose re-approach gave up (reapproach_max_m)"},
-}};
-static_assert(RowsAreIndexed(kMissionOutcomes), "kMissionOutcomes: one row per MissionOutcome");
-
 /// snake_case name as metrics.json writes it: "in_progress", "completed", "approach_timeout", ...
 const char* ToString(MissionOutcome outcome);
 

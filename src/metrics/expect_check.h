@@ -24,21 +24,11 @@
 #include <vector>
 
 #include "core/named_values.h"
+#include "metrics/mission_outcomes.h"
 
 namespace tacsim::metrics {
 
 inline constexpr const char* kMissionOutcomeMetric = "mission_outcome";
-
-/// The outcomes metrics.json can hold (sim::RunResult::mission_outcome): the names of
-/// control::MissionOutcome's ToString except in_progress, and the run's own two.
-inline constexpr std::array<NamedChoice, 6> kMissionOutcomes = {{
-    {"completed", "path finished, departed and landed"},
-    {"approach_timeout", "no stable contact within mission.approach_timeout_s"},
-    {"align_timeout", "|theta| stayed above the gate for mission.align_timeout_s"},
-    {"recovery_failed", "a contact loss whose re-approach gave up"},
-    {"duration_elapsed", "the run's duration_s ended before the mission"},
-    {"sim_failed", "the simulation failed"},
-}};
 
 /// The names of kMissionOutcomes, in table order.
 const std::vector<std::string>& MissionOutcomeNames();

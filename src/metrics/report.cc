@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "metrics/metrics_json.h"
+#include "metrics/mission_outcomes.h"
 
 namespace tacsim::metrics {
 namespace {
@@ -38,7 +39,7 @@ GroupSummary Summarize(const std::string& name, const std::string& paper_set,
     } else {
       ++counted->second;
     }
-    g.completed += outcome == "completed" ? 1 : 0;
+    g.completed += outcome == kCompletedOutcome ? 1 : 0;
     if (!run->scored) {
       g.failed.push_back(run->dir + ": " + run->failure);
       continue;

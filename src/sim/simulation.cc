@@ -387,10 +387,12 @@ double Simulation::ApproachHeading_rad() const {
 }
 
 std::string Simulation::MissionOutcomeName() const {
-  if (!result_.ok) return "sim_failed";
+  if (!result_.ok) return NameOf(metrics::kRunEnds, metrics::RunEnd::kSimFailed);
   const control::MissionOutcome outcome = stack_.mission().outcome();
   // an abort is the reason even when the run ends before the vehicle has landed
-  if (outcome == control::MissionOutcome::kInProgress) return "duration_elapsed";
+  if (outcome == control::MissionOutcome::kInProgress) {
+    return NameOf(metrics::kRunEnds, metrics::RunEnd::kDurationElapsed);
+  }
   return control::ToString(outcome);
 }
 

@@ -23,6 +23,7 @@
 
 #include "faults/fault_injector.h"
 #include "metrics/contact_phase.h"
+#include "metrics/mission_outcomes.h"
 #include "metrics/run_log.h"
 #include "onboard/flight_record.h"
 #include "onboard/flight_stack.h"
@@ -55,7 +56,7 @@ struct RunResult {
   bool mission_complete = false;
   /// Why the mission ended: control::ToString(MissionOutcome) of the mission, "duration_elapsed"
   /// when duration_s stopped the run before the mission was done, "sim_failed" when !ok.
-  std::string mission_outcome = "duration_elapsed";
+  std::string mission_outcome = NameOf(metrics::kRunEnds, metrics::RunEnd::kDurationElapsed);
   int64_t t_contact_us = -1;
   int64_t t_aligned_us = -1;
   Randomization randomization;

@@ -37,7 +37,8 @@
 //       table: kFusionModes                (core/named_values.h), which a field's `choices` names
 //       doc: "`estimator.fusion`: ..."     the enum's /// comment
 //       values:                            in enumerator order
-//         - name: dual_ball                the scenario's word; the enumerator is kDualBall
+//         - name: dual_ball                the scenario's word (snake_case, or SCREAMING_CASE
+//                                          as the mission's states); the enumerator is kDualBall
 //           doc: "..."                     what `tacsim keys` shows beside it (may be "")
 //   views:                                 optional: structs that a component takes, cut out of
 //                                          a struct above (no scenario keys of their own)
@@ -53,6 +54,7 @@
 //           default: 0.05                  defaults (a test of the component checks it)
 //           doc: "T_s [s]"
 //   The header then holds, after the structs, each view and `VIEW ToVIEW(const OF& from)`.
+// A schema of names only has `enums:` and no `structs:`.
 //
 // A number, bool or array field needs its default; a doc must not be empty. The schema is YAML
 // in a subset this tool reads without a YAML library (the onboard-only build, which generates the
@@ -380,6 +382,15 @@ bool IsIdentifier(const std::string& s) {
   return true;
 }
 
+// snake_case or SCREAMING_CASE: letters of one case, digits, underscores, a letter first
+bool OneCase(const std::string& name) {
+  bool lower = false, upper = false;
+  for (char c : name) {
+    lower = lower || std::islower(static_cast<unsigned char>(c));
+    upper = upper || std::isupper(static_cast<unsigned char>(c));
+  }
+  return std::isalpha(static_cast<unsigned char>(name[0])) && lower != upper;
+}
 void ReadEnums(const Node& enums, Schema* schema, std::set<std::string>* names) {
   if (enums.kind != Node::kSeq) throw SchemaError(enums.line, "enums: a list");
   for (const Node& e : enums.seq) {
@@ -399,8 +410,9 @@ void ReadEnums(const Node& enums, Schema* schema, std::set<std::string>* names) 
     for (const Node& v : values.seq) {
       OnlyKeys(v, {"name", "doc"}, "an enum value");
       EnumValue value{Text(Get(v, "name"), "name"), Text(Get(v, "doc"), "doc")};
-      if (!IsIdentifier(value.name) || !std::islower(static_cast<unsigned char>(value.name[0])))
-        throw SchemaError(v.line, "an enum value's name is snake_case: `" + value.name + "`");
+      if (!IsIdentifier(value.name) || !OneCase(value.name))
+        throw SchemaError(
+            v.line, "an enum value's name is snake_case or SCREAMING_CASE: `" + value.name + "`");
       if (!seen.insert(value.name).second)
         throw SchemaError(v.line, out.name + ": value " + value.name + " declared twice");
       out.values.push_back(value);
@@ -481,7 +493,15 @@ Schema Read(const Node& root) {
   }
   std::set<std::string> struct_names;
   if (const Node* enums = Find(root, "enums")) ReadEnums(*enums, &schema, &struct_names);
-  const Node& structs = Get(root, "structs");
+  const Node* structs_node = Find(root, "structs");
+  if (!structs_node && schema.enums.empty())
+    throw SchemaError(root.line, "missing `structs` (or `enums`, for a schema of names only)");
+  const Node no_structs = [] {
+    Node empty;
+    empty.kind = Node::kSeq;
+    return empty;
+  }();
+  const Node& structs = structs_node ? *structs_node : no_structs;
   if (structs.kind != Node::kSeq) throw SchemaError(structs.line, "structs: a list");
   for (const Node& s : structs.seq) {
     OnlyKeys(s, {"name", "doc", "fields"}, "a struct");
@@ -613,7 +633,7 @@ std::string Declaration(const Field& f) {
   return decl + ";\n";
 }
 
-// snake_case -> kCamelCase
+// snake_case or SCREAMING_CASE -> kCamelCase
 std::string Enumerator(const std::string& name) {
   std::string out = "k";
   bool upper = true;
@@ -622,7 +642,8 @@ std::string Enumerator(const std::string& name) {
       upper = true;
       continue;
     }
-    out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += static_cast<char>(upper ? std::toupper(u) : std::tolower(u));
     upper = false;
   }
   return out;
