@@ -22,28 +22,24 @@ set_tests_properties(docs.key_docs_once_detects_a_doubled_key PROPERTIES LABELS 
   PASS_REGULAR_EXPRESSION
   "src/doubled_params.yaml:10: key 'rate_hz'.*documented twice.*src/doubled_params.yaml:18: key 'gain'.*src/doubled_params.yaml:20: key 'offset'.*no doc.*src/doubled_params.h:7: key 'rate_hz'.*src/doubled_params.h:9: key 'gain'.*5 key doc problem"
   FAIL_REGULAR_EXPRESSION "key '(plain|hidden)'")
-# the generator refuses a schema field without a doc (naming file:line, the struct and the key)
-# rather than writing a header whose Visit doc is empty
-add_test(NAME docs.param_gen_refuses_an_undocumented_field
-  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/undocumented_params.yaml
-          ${CMAKE_CURRENT_BINARY_DIR}/undocumented_params.h
-          tests/docs/param_gen_fixture/undocumented_params.yaml)
-set_tests_properties(docs.param_gen_refuses_an_undocumented_field PROPERTIES LABELS unit TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "undocumented_params.yaml:12: error: UndocumentedParams.gain has no doc")
+# the generator refuses a bad schema with the message `expected` (file:line and what is wrong)
+# rather than writing a header from it
+function(tacsim_param_gen_refuses name fixture expected)
+  add_test(NAME docs.param_gen_refuses_${name}
+    COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/${fixture}
+            ${CMAKE_CURRENT_BINARY_DIR}/${fixture}.h tests/docs/param_gen_fixture/${fixture})
+  set_tests_properties(docs.param_gen_refuses_${name} PROPERTIES LABELS unit TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+# a field without a doc: its Visit doc would be empty
+tacsim_param_gen_refuses(an_undocumented_field undocumented_params.yaml
+  "undocumented_params.yaml:12: error: UndocumentedParams.gain has no doc")
 # a view field must name a field of the struct it is cut from
-add_test(NAME docs.param_gen_refuses_a_view_of_an_unknown_field
-  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/bad_view_params.yaml
-          ${CMAKE_CURRENT_BINARY_DIR}/bad_view_params.h
-          tests/docs/param_gen_fixture/bad_view_params.yaml)
-set_tests_properties(docs.param_gen_refuses_a_view_of_an_unknown_field PROPERTIES LABELS unit
-  TIMEOUT 60 PASS_REGULAR_EXPRESSION "bad_view_params.yaml:17: error: `from: gains`: no field of LoopParams")
+tacsim_param_gen_refuses(a_view_of_an_unknown_field bad_view_params.yaml
+  "bad_view_params.yaml:17: error: `from: gains`: no field of LoopParams")
 # each word of an enum once (its name table is what parsing reads)
-add_test(NAME docs.param_gen_refuses_a_doubled_enum_value
-  COMMAND tacsim_param_gen ${CMAKE_CURRENT_SOURCE_DIR}/param_gen_fixture/doubled_enum_value_params.yaml
-          ${CMAKE_CURRENT_BINARY_DIR}/doubled_enum_value_params.h
-          tests/docs/param_gen_fixture/doubled_enum_value_params.yaml)
-set_tests_properties(docs.param_gen_refuses_a_doubled_enum_value PROPERTIES LABELS unit
-  TIMEOUT 60 PASS_REGULAR_EXPRESSION "doubled_enum_value_params.yaml:13: error: Pairing: value held declared twice")
+tacsim_param_gen_refuses(a_doubled_enum_value doubled_enum_value_params.yaml
+  "doubled_enum_value_params.yaml:13: error: Pairing: value held declared twice")
 # the tour renders a video and flies the paper campaign: in the regular build only (the sanitizer
 # build has no rendering, and scripts/test runs the same commands on the regular binary)
 if(NOT TACSIM_BUILD_RENDER OR TACSIM_SANITIZE)
