@@ -69,6 +69,23 @@ TEST(ChildPoolTest, APoolReapsOnlyItsOwnChildren) {
   EXPECT_EQ(WEXITSTATUS(status), 7) << "exit status of the caller's own child";
 }
 
+TEST(ChildPoolTest, AChildReapedElsewhereIsAFailureNeverASuccess) {
+  // on_start reaps the pool's only child itself (as a stray waitpid(-1) in the caller would):
+  // the pool cannot know how it ended, and must not report the run as done
+  const std::vector<ChildCommand> commands = {{{"/bin/sh", "-c", "exit 0"}, "/dev/null", -1}};
+  std::vector<ChildResult> results;
+  ASSERT_TRUE(RunPool(
+      commands, 1,
+      [](size_t) {
+        int status = 0;
+        ASSERT_GT(wait(&status), 0) << "the test's own reap of the child";
+      },
+      [&](size_t, const ChildResult& result) { results.push_back(result); }));
+  ASSERT_EQ(results.size(), 1u) << "on_done calls";
+  EXPECT_EQ(results[0].exit_code, -1) << "exit status of a child whose status was lost";
+  EXPECT_EQ(results[0].signal, 0) << "signal of a child whose status was lost";
+}
+
 TEST(ChildPoolTest, WithoutATailHookThePoolRunsAsBefore) {
   const std::vector<ChildCommand> commands = {Sleep(0.01), Sleep(0.01), Sleep(0.01)};
   int done = 0;
