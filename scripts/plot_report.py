@@ -22,14 +22,21 @@ one after matplotlib's import (0: one per core; 1: in this process). The report 
 exception or a non-zero return) is named on stderr and the others are still drawn; exit status 1
 when any failed, 2 on a wrong command line, 3 when matplotlib or numpy cannot be imported.
 With TACSIM_PLOT_TIMES set in the environment each figure's wall and CPU seconds go to stderr.
+On SIGINT it exits with status 130 at once.
 """
 import importlib
 import json
 import multiprocessing
 import os
+import signal
 import sys
 import time
 import traceback
+
+if __name__ == "__main__":
+    # a Ctrl-C in the terminal reaches this interpreter as well as tacsim (one process group),
+    # and tacsim reports the interruption: leave at once, with no traceback
+    signal.signal(signal.SIGINT, lambda signum, frame: os._exit(128 + signum))
 
 try:
     import plot_common  # noqa: F401  (matplotlib and its backend, once)

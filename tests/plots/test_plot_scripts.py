@@ -10,6 +10,7 @@ usage: test_plot_scripts.py SCRIPTS_DIR OUT_DIR
 import csv
 import json
 import os
+import signal
 import subprocess
 import sys
 import unittest
@@ -148,6 +149,22 @@ class Scripts(unittest.TestCase):
                                "--figure", "plot_fig7_wall_paths.py", "a.csv", "a.png"],
                               capture_output=True, text=True)
         self.assertEqual(done.returncode, 2)
+
+    def test_an_interrupt_ends_a_waiting_stdin_session_at_once_and_quietly(self):
+        # as Ctrl-C during a batch's last runs, when tacsim batch --plots has started the
+        # interpreter early: exit 130, no Python traceback on the terminal
+        ready_read, ready_write = os.pipe()
+        session = subprocess.Popen(
+            [sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "--ready-fd",
+             str(ready_write), "--stdin"], stdin=subprocess.PIPE, stderr=subprocess.PIPE,
+            text=True, pass_fds=(ready_write,))
+        os.close(ready_write)
+        with os.fdopen(ready_read) as ready:
+            self.assertEqual(ready.read(5), "ready", "the session imported matplotlib")
+        session.send_signal(signal.SIGINT)
+        _, stderr = session.communicate(timeout=30)
+        self.assertEqual(session.returncode, 130, stderr)
+        self.assertNotIn("Traceback", stderr)
 
     def test_wrong_command_line_exits_2(self):
         done = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_report.py"), "x.csv"],
