@@ -19,6 +19,16 @@ enum class ContactPhase {
 /// One estimator output, stamped with the trackball sample that produced it. All positions are
 /// in the wall frame S (origin = TCP at t_c, y = outward wall normal, z up, x = left seen from the
 /// UAV) and in metres.
+/// What the odometry has counted since Reset; its state keeps them, each output a copy.
+struct OdometryCounts {
+  int64_t trackball_samples_integrated = 0;  ///< samples whose increment entered eq 3
+  int64_t trackball_samples_dropped = 0;     ///< baselines, samples before t_c or during a loss
+  int64_t joint_samples = 0;                 ///< joint samples received since Reset
+  int64_t ee_attitude_samples = 0;           ///< EE-IMU attitude samples received since Reset
+  int64_t body_attitude_samples = 0;         ///< body attitude samples received since Reset
+  int contact_losses = 0;                    ///< StopContact calls that ended a contact
+};
+
 struct EstimatorOutput {
   int64_t t_us = 0;  ///< time of the trackball sample [us]
   /// The pose is current: in contact at t_us, and at least one EE attitude and one joint sample
@@ -55,12 +65,7 @@ struct EstimatorOutput {
   double slip_tolerance_m = 0.0;  ///< the detector's tolerance on this sample [m]
 
   // bookkeeping
-  int64_t trackball_samples_integrated = 0;  ///< samples whose increment entered eq 3
-  int64_t trackball_samples_dropped = 0;     ///< baselines, samples before t_c or during a loss
-  int64_t joint_samples = 0;                 ///< joint samples received since Reset
-  int64_t ee_attitude_samples = 0;           ///< EE-IMU attitude samples received since Reset
-  int64_t body_attitude_samples = 0;         ///< body attitude samples received since Reset
-  int contact_losses = 0;                    ///< StopContact calls that ended a contact
+  OdometryCounts counts;
   int64_t joint_age_us = -1;     ///< t_us minus the held joint sample's time; -1 when none [us]
   int64_t attitude_age_us = -1;  ///< t_us minus the held EE attitude's time; -1 when none [us]
 };

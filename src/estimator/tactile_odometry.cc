@@ -47,12 +47,12 @@ void TactileOdometry::Reset() noexcept {
 
 void TactileOdometry::OnJoints(const JointSample& sample) noexcept {
   s_.joints = sample;
-  ++s_.joint_samples;
+  ++s_.counts.joint_samples;
 }
 
 void TactileOdometry::OnEeAttitude(const AttitudeSample& sample) noexcept {
   s_.ee_attitude = sample;
-  ++s_.ee_attitude_samples;
+  ++s_.counts.ee_attitude_samples;
   if (pairing_ == AttitudePairing::kWindowMean) {
     // phi summed relative to the window's first sample, so a heading near +-180 deg averages
     if (s_.window.count == 0) s_.window.phi_ref_rad = s_.ee_attitude.phi_rad;
@@ -78,7 +78,7 @@ void TactileOdometry::PairedAttitude(double* heading_rad, double* pitch_rad) con
 
 void TactileOdometry::OnBodyAttitude(const AttitudeSample& sample) noexcept {
   s_.body_attitude = sample;
-  ++s_.body_attitude_samples;
+  ++s_.counts.body_attitude_samples;
 }
 
 void TactileOdometry::StartContact(int64_t t_us) noexcept {
@@ -99,7 +99,7 @@ void TactileOdometry::StopContact(int64_t t_us) noexcept {
   s_.phase = ContactPhase::kContactLost;
   s_.stop_us = t_us;
   s_.flush_pending = true;
-  ++s_.contact_losses;
+  ++s_.counts.contact_losses;
 }
 
 double TactileOdometry::HeadingRad() const { return s_.ee_attitude.phi_rad + phi_offset_rad_; }
@@ -245,9 +245,9 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
     } else {
       Integrate(m_raw_x, m_raw_z, heading_rad, pitch_rad);
     }
-    ++s_.samples_integrated;
+    ++s_.counts.trackball_samples_integrated;
   } else {
-    ++s_.samples_dropped;
+    ++s_.counts.trackball_samples_dropped;
   }
 
   // eq 1 from the held joints and attitude
@@ -265,8 +265,9 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   const bool in_contact_at_t = s_.phase != ContactPhase::kBeforeContact &&
                                sample.t_us >= s_.t_contact_us &&
                                sample.t_us >= s_.segment_start_us && before_stop;
-  const bool inputs_ok = s_.ee_attitude_samples > 0 && s_.joint_samples > 0 &&
-                         (tilt_source_ == TiltSourceMode::kEeImu || s_.body_attitude_samples > 0);
+  const bool inputs_ok =
+      s_.counts.ee_attitude_samples > 0 && s_.counts.joint_samples > 0 &&
+      (tilt_source_ == TiltSourceMode::kEeImu || s_.counts.body_attitude_samples > 0);
 
   EstimatorOutput& o = s_.output;
   o.t_us = sample.t_us;
@@ -298,14 +299,9 @@ bool TactileOdometry::OnTrackball(const TrackballSample& sample, EstimatorOutput
   o.m_raw_x13_x = s_.x13_pending ? s_.pending_x13_m_x : 0;
   o.m_raw_x13_z = s_.x13_pending ? s_.pending_x13_m_z : 0;
   o.slip_tolerance_m = s_.call.slip_tolerance_m;
-  o.trackball_samples_integrated = s_.samples_integrated;
-  o.trackball_samples_dropped = s_.samples_dropped;
-  o.joint_samples = s_.joint_samples;
-  o.ee_attitude_samples = s_.ee_attitude_samples;
-  o.body_attitude_samples = s_.body_attitude_samples;
-  o.contact_losses = s_.contact_losses;
-  o.joint_age_us = s_.joint_samples > 0 ? sample.t_us - s_.joints.t_us : -1;
-  o.attitude_age_us = s_.ee_attitude_samples > 0 ? sample.t_us - s_.ee_attitude.t_us : -1;
+  o.counts = s_.counts;
+  o.joint_age_us = s_.counts.joint_samples > 0 ? sample.t_us - s_.joints.t_us : -1;
+  o.attitude_age_us = s_.counts.ee_attitude_samples > 0 ? sample.t_us - s_.ee_attitude.t_us : -1;
   s_.x13_pending = false;
   s_.prev_heading_rad = HeadingRad();
   ClearAttitudeWindow();

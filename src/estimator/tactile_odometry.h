@@ -135,15 +135,11 @@ class TactileOdometry {
     int64_t segment_start_us = 0;  ///< samples stamped at or before it only set the baseline
     int64_t stop_us = 0;           ///< samples stamped after it are dropped while kContactLost
     bool flush_pending = false;
-    int contact_losses = 0;
 
     // held inputs
     JointSample joints;
     AttitudeSample ee_attitude;
     AttitudeSample body_attitude;
-    int64_t joint_samples = 0;
-    int64_t ee_attitude_samples = 0;
-    int64_t body_attitude_samples = 0;
 
     // attitude_pairing window_mean: EE attitude samples since the previous trackball sample
     AttitudeWindow window;
@@ -171,8 +167,7 @@ class TactileOdometry {
     // estimate and per-call accumulators
     Eigen::Vector3d p_SO = Eigen::Vector3d::Zero();
     double path_length_m = 0.0;
-    int64_t samples_integrated = 0;
-    int64_t samples_dropped = 0;
+    OdometryCounts counts;
     CallAccumulators call;
     EstimatorOutput output;
   };

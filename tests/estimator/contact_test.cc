@@ -27,8 +27,8 @@ TEST(OdometryContactTest, TicksBeforeStartContactAreIgnored) {
   EXPECT_NEAR(rig.out.p_SO.x(), 300 * kK0, 1e-12) << "p_SO.x = counts after t_c only";
   EXPECT_NEAR(rig.out.p_SO.z(), 0.0, 1e-12) << "p_SO.z = counts after t_c only";
   EXPECT_EQ(rig.out.t_contact_us, 1000000) << "t_c in the output";
-  EXPECT_EQ(rig.out.trackball_samples_integrated, 1) << "samples integrated";
-  EXPECT_EQ(rig.out.trackball_samples_dropped, 21) << "samples dropped before contact";
+  EXPECT_EQ(rig.out.counts.trackball_samples_integrated, 1) << "samples integrated";
+  EXPECT_EQ(rig.out.counts.trackball_samples_dropped, 21) << "samples dropped before contact";
 }
 
 TEST(OdometryContactTest, SampleStampedAtTcArrivingLateIsTheBaseline) {
@@ -66,13 +66,13 @@ TEST(OdometryContactTest, ContactLossFlagsInvalidKeepsTheEstimateAndResumes) {
   EXPECT_FALSE(rig.Ball(100000, 1700, 50)) << "valid during contact loss";
   EXPECT_EQ(rig.out.phase, ContactPhase::kContactLost) << "phase in the output during the loss";
   EXPECT_NEAR(rig.out.p_SO.x(), 1000 * kK0, 1e-12) << "p_SO.x kept during the loss";
-  EXPECT_EQ(rig.out.contact_losses, 1) << "contact losses";
+  EXPECT_EQ(rig.out.counts.contact_losses, 1) << "contact losses";
   rig.Ball(150000, 1900, 50);
   rig.odometry.StartContact(150000);
   EXPECT_EQ(rig.odometry.t_contact_us(), 0) << "t_c stays the first contact";
   EXPECT_TRUE(rig.Ball(200000, 2200, 50)) << "valid after re-contact";
   EXPECT_NEAR(rig.out.p_SO.x(), 1300 * kK0, 1e-12) << "p_SO.x continues from the kept estimate";
-  EXPECT_EQ(rig.out.trackball_samples_integrated, 2) << "samples integrated across the loss";
+  EXPECT_EQ(rig.out.counts.trackball_samples_integrated, 2) << "samples integrated across the loss";
 }
 
 TEST(OdometryContactTest, SampleStampedBeforeTheLossIsStillIntegrated) {
@@ -121,7 +121,7 @@ TEST(OdometryContactTest, ValidNeedsAttitudeAndJoints) {
   EXPECT_TRUE(rig.Ball(150000, 30, 0)) << "valid with attitude and joints";
   EXPECT_EQ(rig.out.attitude_age_us, 90000) << "age of the held attitude";
   EXPECT_EQ(rig.out.joint_age_us, 80000) << "age of the held joints";
-  EXPECT_EQ(rig.out.joint_samples, 1) << "joint samples received";
+  EXPECT_EQ(rig.out.counts.joint_samples, 1) << "joint samples received";
 }
 
 TEST(OdometryContactTest, ResetForgetsEverything) {
@@ -133,7 +133,7 @@ TEST(OdometryContactTest, ResetForgetsEverything) {
   EXPECT_EQ(rig.odometry.t_contact_us(), -1) << "t_c after Reset";
   EXPECT_EQ(rig.odometry.output().p_SO.norm(), 0.0) << "|p_SO| after Reset";
   EXPECT_FALSE(rig.Ball(100000, 2000, 0)) << "valid after Reset (no contact, no inputs)";
-  EXPECT_EQ(rig.out.trackball_samples_dropped, 1) << "dropped samples after Reset";
+  EXPECT_EQ(rig.out.counts.trackball_samples_dropped, 1) << "dropped samples after Reset";
 }
 
 }  // namespace

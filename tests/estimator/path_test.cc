@@ -42,7 +42,8 @@ TEST(OdometryPathTest, OneMetreLineAlongWallLeft) {
   EXPECT_NEAR(rig.out.p_SO.x(), 1.0, 1e-3) << "p_SO.x after 1 m line";
   EXPECT_NEAR(rig.out.p_SO.z(), 0.0, 1e-3) << "p_SO.z after 1 m line";
   EXPECT_NEAR(rig.out.path_length_m, 1.0, 1e-3) << "odometry path length of the 1 m line";
-  EXPECT_EQ(rig.out.trackball_samples_integrated, 200) << "samples integrated over 10 s at 20 Hz";
+  EXPECT_EQ(rig.out.counts.trackball_samples_integrated, 200)
+      << "samples integrated over 10 s at 20 Hz";
 }
 
 TEST(OdometryPathTest, DiagonalLineWithTiltedPlate) {

@@ -43,14 +43,15 @@ void ExpectSameOutput(const EstimatorOutput& a, const EstimatorOutput& b, const 
   EXPECT_EQ(a.m_raw_x13_x, b.m_raw_x13_x) << "m_raw_x13_x";
   EXPECT_EQ(a.m_raw_x13_z, b.m_raw_x13_z) << "m_raw_x13_z";
   EXPECT_EQ(a.slip_tolerance_m, b.slip_tolerance_m) << "slip_tolerance_m";
-  EXPECT_EQ(a.trackball_samples_integrated, b.trackball_samples_integrated)
+  EXPECT_EQ(a.counts.trackball_samples_integrated, b.counts.trackball_samples_integrated)
       << "trackball_samples_integrated";
-  EXPECT_EQ(a.trackball_samples_dropped, b.trackball_samples_dropped)
+  EXPECT_EQ(a.counts.trackball_samples_dropped, b.counts.trackball_samples_dropped)
       << "trackball_samples_dropped";
-  EXPECT_EQ(a.joint_samples, b.joint_samples) << "joint_samples";
-  EXPECT_EQ(a.ee_attitude_samples, b.ee_attitude_samples) << "ee_attitude_samples";
-  EXPECT_EQ(a.body_attitude_samples, b.body_attitude_samples) << "body_attitude_samples";
-  EXPECT_EQ(a.contact_losses, b.contact_losses) << "contact_losses";
+  EXPECT_EQ(a.counts.joint_samples, b.counts.joint_samples) << "joint_samples";
+  EXPECT_EQ(a.counts.ee_attitude_samples, b.counts.ee_attitude_samples) << "ee_attitude_samples";
+  EXPECT_EQ(a.counts.body_attitude_samples, b.counts.body_attitude_samples)
+      << "body_attitude_samples";
+  EXPECT_EQ(a.counts.contact_losses, b.counts.contact_losses) << "contact_losses";
   EXPECT_EQ(a.joint_age_us, b.joint_age_us) << "joint_age_us";
   EXPECT_EQ(a.attitude_age_us, b.attitude_age_us) << "attitude_age_us";
 }
@@ -154,7 +155,7 @@ TEST(OdometryResetTest, ResetThenReplayMatchesAFreshOdometry) {
   };
   OdometryRig used(params);
   fly(&used, true);
-  ASSERT_EQ(used.out.contact_losses, 1) << "contact losses of the first flight";
+  ASSERT_EQ(used.out.counts.contact_losses, 1) << "contact losses of the first flight";
   used.odometry.Reset();
   OdometryRig fresh(params);
   ExpectSameOutput(used.odometry.output(), fresh.odometry.output(), "right after Reset");
