@@ -44,42 +44,40 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   if (cmd->count("--trials") > 0) options.request.trials = options.trials;
   if (cmd->count("--seed-base") > 0) options.request.seed_base = options.seed_base;
   const int jobs = JobsOrCores(options.runner.jobs);
-  BatchManifest manifest;
-  std::string out;
-  std::vector<PlannedRun> runs;
+  RunnerShard shard;
   try {
-    manifest.shard = ParseShard(options.runner.shard);
-    manifest.plan = MakeBatchPlan(options.request);
-    manifest.overrides = options.request.overrides;
-    for (const std::string& warning : manifest.plan.warnings) {
-      std::cerr << "tacsim batch: warning: " << warning << "\n";
-    }
-    out = options.out_dir.empty() ? DefaultOutDir(options, manifest.shard) : options.out_dir;
-    runs = PrepareShard(out, &manifest);
+    shard = PrepareRunnerShard(options.runner, [&](BatchManifest* manifest) {
+      manifest->plan = MakeBatchPlan(options.request);
+      manifest->overrides = options.request.overrides;
+      for (const std::string& warning : manifest->plan.warnings) {
+        std::cerr << "tacsim batch: warning: " << warning << "\n";
+      }
+      return options.out_dir.empty() ? DefaultOutDir(options, manifest->shard) : options.out_dir;
+    });
   } catch (const std::exception& e) {
     return FailWith("tacsim batch", e);
   }
   std::string shard_note;
-  if (manifest.shard.n > 1) {
-    shard_note = " (shard " + std::to_string(manifest.shard.k) + "/" +
-                 std::to_string(manifest.shard.n) + " of " +
-                 std::to_string(manifest.plan.runs.size()) + ")";
+  if (shard.manifest.shard.n > 1) {
+    shard_note = " (shard " + std::to_string(shard.manifest.shard.k) + "/" +
+                 std::to_string(shard.manifest.shard.n) + " of " +
+                 std::to_string(shard.manifest.plan.runs.size()) + ")";
   }
   const auto start = std::chrono::steady_clock::now();
   std::ostream* report_progress = options.runner.quiet ? nullptr : &std::cerr;
-  // with --plots the report's interpreter starts once the last runs fly, on the core they leave
-  // idle, so that its imports are done when the report begins
+  // with --plots the report's interpreter starts once the last runs fly, on the core they
+  // leave idle, so that its imports are done when the report begins
   PlotSession plotting;
   ExecuteOptions execute{jobs, options.runner.quiet, "tacsim batch", options.runner.mcap, {}};
   if (options.plots) {
     execute.on_tail = [&] {
-      StartReportPlotting(BatchReportRequest(out, true, report_progress), &plotting);
+      StartReportPlotting(BatchReportRequest(shard.out_dir, true, report_progress), &plotting);
     };
   }
   ExecuteResult executed;
   int exit_code = 0;
-  if (!ExecuteRunsOrReport(runs, options.request.overrides, out, execute, shard_note, &executed,
-                           &exit_code)) {
+  if (!ExecuteRunsOrReport(shard.runs, options.request.overrides, shard.out_dir, execute,
+                           shard_note, &executed, &exit_code)) {
     return exit_code;
   }
   const std::vector<RunOutcome>& outcomes = executed.outcomes;
@@ -89,22 +87,23 @@ int Batch(BatchOptions options, CLI::App* cmd) {
   double total_wall_s = 0.0;
   BatchSummary summary;
   {
-    const FolderLock lock(out, ".results.lock");
-    summary = WriteBatchSummary(out, outcomes, options.plots, report_progress, &plotting);
+    const FolderLock lock(shard.out_dir, ".results.lock");
+    summary = WriteBatchSummary(shard.out_dir, outcomes, options.plots, report_progress, &plotting);
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim batch", &manifest);
+    WriteManifestWithTiming(shard.out_dir, executed, jobs, total_wall_s, "tacsim batch",
+                            &shard.manifest);
   }
 
   const int failed = CountFailed(outcomes);
   int incomplete = 0;
   for (const RunOutcome& o : outcomes) incomplete += o.ok && !o.MissionCompleted() ? 1 : 0;
   if (!options.runner.quiet) std::cout << OutcomeTable(outcomes);
-  std::cout << "tacsim batch: " << runs.size() << " runs, " << runs.size() - failed << " ok, "
-            << failed << " failed, " << incomplete << " missions not completed ("
+  std::cout << "tacsim batch: " << shard.runs.size() << " runs, " << shard.runs.size() - failed
+            << " ok, " << failed << " failed, " << incomplete << " missions not completed ("
             << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
             << " skipped)\n";
   if (options.runner.timing) PrintTiming("tacsim batch", executed, jobs, total_wall_s, "summary");
-  return PrintSummaryPaths("tacsim batch", out, summary, options.plots, outcomes);
+  return PrintSummaryPaths("tacsim batch", shard.out_dir, summary, options.plots, outcomes);
 }
 
 }  // namespace

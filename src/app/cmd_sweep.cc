@@ -36,35 +36,35 @@ std::string DefaultOutDir(const SweepSpec& spec, const Shard& shard) {
 
 int Sweep(const SweepOptions& options) {
   const int jobs = JobsOrCores(options.runner.jobs);
-  BatchManifest manifest;
-  std::string out;
-  std::vector<PlannedRun> runs;
+  RunnerShard shard;
   try {
-    manifest.shard = ParseShard(options.runner.shard);
-    const SweepSpec spec = LoadSweepFile(options.file);
-    SweepPlan sweep = MakeSweepPlan(spec);
-    manifest.plan = std::move(sweep.plan);
-    manifest.sweep = std::move(sweep.manifest);
-    manifest.overrides = spec.overrides;
-    // an unknown --metric is bad input before anything runs
-    if (!options.metric.empty()) CheckSweepMetric(options.metric);
-    const size_t shown = std::min<size_t>(manifest.plan.warnings.size(), 5);
-    for (size_t i = 0; i < shown && !options.runner.quiet; ++i) {
-      std::cerr << "tacsim sweep: warning: " << manifest.plan.warnings[i] << "\n";
-    }
-    if (manifest.plan.warnings.size() > shown && !options.runner.quiet) {
-      std::cerr << "tacsim sweep: warning: ... and " << manifest.plan.warnings.size() - shown
-                << " more points outside the operating envelope\n";
-    }
-    out = options.out_dir.empty() ? DefaultOutDir(spec, manifest.shard) : options.out_dir;
-    runs = PrepareShard(out, &manifest);
+    shard = PrepareRunnerShard(options.runner, [&](BatchManifest* manifest) {
+      const SweepSpec spec = LoadSweepFile(options.file);
+      SweepPlan sweep = MakeSweepPlan(spec);
+      manifest->plan = std::move(sweep.plan);
+      manifest->sweep = std::move(sweep.manifest);
+      manifest->overrides = spec.overrides;
+      // an unknown --metric is bad input before anything runs
+      if (!options.metric.empty()) CheckSweepMetric(options.metric);
+      const std::vector<std::string>& warnings = manifest->plan.warnings;
+      const size_t shown = std::min<size_t>(warnings.size(), 5);
+      for (size_t i = 0; i < shown && !options.runner.quiet; ++i) {
+        std::cerr << "tacsim sweep: warning: " << warnings[i] << "\n";
+      }
+      if (warnings.size() > shown && !options.runner.quiet) {
+        std::cerr << "tacsim sweep: warning: ... and " << warnings.size() - shown
+                  << " more points outside the operating envelope\n";
+      }
+      return options.out_dir.empty() ? DefaultOutDir(spec, manifest->shard) : options.out_dir;
+    });
   } catch (const std::exception& e) {
     return FailWith("tacsim sweep", e);
   }
-  std::string note = " (" + std::to_string(manifest.sweep->points.size()) + " points";
-  if (manifest.shard.n > 1) {
-    note += ", shard " + std::to_string(manifest.shard.k) + "/" + std::to_string(manifest.shard.n) +
-            " of " + std::to_string(manifest.plan.runs.size()) + " runs";
+  std::string note = " (" + std::to_string(shard.manifest.sweep->points.size()) + " points";
+  if (shard.manifest.shard.n > 1) {
+    note += ", shard " + std::to_string(shard.manifest.shard.k) + "/" +
+            std::to_string(shard.manifest.shard.n) + " of " +
+            std::to_string(shard.manifest.plan.runs.size()) + " runs";
   }
   note += ")";
 
@@ -72,7 +72,7 @@ int Sweep(const SweepOptions& options) {
   ExecuteResult executed;
   int exit_code = 0;
   if (!ExecuteRunsOrReport(
-          runs, manifest.overrides, out,
+          shard.runs, shard.manifest.overrides, shard.out_dir,
           ExecuteOptions{jobs, options.runner.quiet, "tacsim sweep", options.runner.mcap, {}}, note,
           &executed, &exit_code)) {
     return exit_code;
@@ -82,28 +82,29 @@ int Sweep(const SweepOptions& options) {
   SweepWritten written;
   double total_wall_s = 0.0;
   {
-    const FolderLock lock(out, ".results.lock");
+    const FolderLock lock(shard.out_dir, ".results.lock");
     try {
-      written = WriteSweepResults(out, manifest, executed.outcomes, options.metric,
+      written = WriteSweepResults(shard.out_dir, shard.manifest, executed.outcomes, options.metric,
                                   !options.no_plots, std::cerr);
     } catch (const std::exception& e) {
       std::cerr << "tacsim sweep: no results: " << e.what() << "\n";
       return 1;
     }
     total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    WriteManifestWithTiming(out, executed, jobs, total_wall_s, "tacsim sweep", &manifest);
+    WriteManifestWithTiming(shard.out_dir, executed, jobs, total_wall_s, "tacsim sweep",
+                            &shard.manifest);
   }
   const int failed = CountFailed(executed.outcomes);
   if (!options.runner.quiet) std::cout << OutcomeTable(executed.outcomes);
-  std::cout << "tacsim sweep: " << written.tables.points << " points, " << runs.size() << " runs, "
-            << runs.size() - failed << " ok, " << failed << " failed, "
+  std::cout << "tacsim sweep: " << written.tables.points << " points, " << shard.runs.size()
+            << " runs, " << shard.runs.size() - failed << " ok, " << failed << " failed, "
             << written.tables.incomplete_points << " points not fully completed ("
             << executed.started << " run now, " << ByOtherNote(executed) << executed.skipped
             << " skipped)\n";
   if (options.runner.timing) {
     PrintTiming("tacsim sweep", executed, jobs, total_wall_s, "results and figure");
   }
-  std::cout << "  results: " << (fs::path(out) / "sweep.csv").string() << "\n";
+  std::cout << "  results: " << (fs::path(shard.out_dir) / "sweep.csv").string() << "\n";
   if (!written.figure.empty()) std::cout << "  figure: " << written.figure << "\n";
   // a failed run is a failure; missions that did not complete are what a sweep maps (exit 0)
   return failed > 0 ? 1 : 0;

@@ -1,6 +1,17 @@
 #include "app/runner_options.h"
 
+#include "campaign/batch_execute.h"
+
 namespace tacsim::app {
+
+RunnerShard PrepareRunnerShard(const RunnerOptions& options,
+                               const std::function<std::string(BatchManifest*)>& plan) {
+  RunnerShard shard;
+  shard.manifest.shard = ParseShard(options.shard);
+  shard.out_dir = plan(&shard.manifest);
+  shard.runs = PrepareShard(shard.out_dir, &shard.manifest);
+  return shard;
+}
 
 void AddJobsOption(CLI::App* command, RunnerOptions* options) {
   command->add_option("-j,--jobs", options->jobs, "parallel runs (default: number of cores)");

@@ -4,7 +4,12 @@
 // them.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
+#include <vector>
+
+#include "campaign/batch_manifest.h"
+#include "campaign/batch_plan.h"
 
 namespace tacsim::app {
 
@@ -15,6 +20,19 @@ struct RunnerOptions {
   bool timing = false;
   bool mcap = false;  ///< each run also writes run.mcap (tacsim run --mcap)
 };
+
+/// A runner's share of its campaign as its command line resolves it, before any run starts.
+struct RunnerShard {
+  BatchManifest manifest;  ///< the plan and this runner's shard
+  std::string out_dir;
+  std::vector<PlannedRun> runs;  ///< the shard's runs, in plan order
+};
+
+/// Parses --shard into the manifest, has `plan` fill the rest of it (the plan, the overrides, a
+/// sweep's points) and name the folder, and prepares the folder's shard (PrepareShard). Throws
+/// on bad input, the shard's before the plan's.
+RunnerShard PrepareRunnerShard(const RunnerOptions& options,
+                               const std::function<std::string(BatchManifest*)>& plan);
 
 /// -j,--jobs
 void AddJobsOption(CLI::App* command, RunnerOptions* options);
