@@ -230,29 +230,12 @@ void Append(std::string* line, const Eigen::Quaterniond& q) {
   Append(line, {q.w(), q.x(), q.y(), q.z()});
 }
 
-// t, q_WI, phi, theta: as WordCursor::Attitude reads them
-void Append(std::string* line, const AttitudeSample& attitude) {
-  *line += " " + Number(attitude.t_us);
-  Append(line, attitude.q_WI);
-  Append(line, {attitude.phi_rad, attitude.theta_rad});
-}
-
 // reads the numbers of one stream from words[*at...]
 class WordCursor {
  public:
   WordCursor(const std::vector<std::string>& words, size_t at) : words_(words), at_(at) {}
   bool Double(double* out) { return at_ < words_.size() && ParseDouble(words_[at_++], out); }
   bool Int(int64_t* out) { return at_ < words_.size() && ParseInt64(words_[at_++], out); }
-  bool Quaternion(Eigen::Quaterniond* q) {
-    double w, x, y, z;
-    if (!Double(&w) || !Double(&x) || !Double(&y) || !Double(&z)) return false;
-    *q = Eigen::Quaterniond(w, x, y, z);
-    return true;
-  }
-  bool Vector(Eigen::Vector3d* v) { return Double(&v->x()) && Double(&v->y()) && Double(&v->z()); }
-  bool Attitude(AttitudeSample* s) {
-    return Int(&s->t_us) && Quaternion(&s->q_WI) && Double(&s->phi_rad) && Double(&s->theta_rad);
-  }
   bool AtEnd() const { return at_ >= words_.size(); }
   const std::string& Peek() const { return words_[at_]; }
   void Skip() { ++at_; }
@@ -262,40 +245,98 @@ class WordCursor {
   size_t at_;
 };
 
+// Each sample's numbers in the record's order, for the writer and the reader alike: times and
+// counts as integers, vectors x y z, quaternions w x y z.
+template <typename V>
+void Fields(V* v, TrackballSample* s) {
+  v->Number(&s->t_us);
+  v->Number(&s->counts_x);
+  v->Number(&s->counts_z);
+}
+template <typename V>
+void Fields(V* v, JointSample* s) {
+  v->Number(&s->t_us);
+  v->Number(&s->d_m);
+  v->Number(&s->d_vel_mps);
+  v->Number(&s->theta_rad);
+  v->Number(&s->theta_vel_radps);
+}
+template <typename V>
+void Fields(V* v, AttitudeSample* s) {
+  v->Number(&s->t_us);
+  v->Rotation(&s->q_WI);
+  v->Number(&s->phi_rad);
+  v->Number(&s->theta_rad);
+}
+template <typename V>
+void Fields(V* v, ImuSample* s) {
+  v->Number(&s->t_us);
+  v->Vector(&s->gyro_radps);
+  v->Vector(&s->accel_mps2);
+}
+template <typename V>
+void Fields(V* v, MocapSample* s) {
+  v->Number(&s->t_us);
+  v->Vector(&s->p_W);
+  v->Rotation(&s->q_W);
+}
+
+// The streams of a tick line, in their order: the stream's word, its freshness flag and its
+// samples (the trackball stream carries both balls, fresh together).
+template <typename Each>
+void ForEachStream(SensorReadings* s, SensorFlags* f, Each each) {
+  each("tb", &f->trackball[0], [s](auto* v) {
+    Fields(v, &s->trackball[0]);
+    Fields(v, &s->trackball[1]);
+  });
+  each("joints", &f->joints, [s](auto* v) { Fields(v, &s->joints); });
+  each("ee", &f->ee_attitude, [s](auto* v) { Fields(v, &s->ee_attitude); });
+  each("bimu", &f->body_imu, [s](auto* v) { Fields(v, &s->body_imu); });
+  each("batt", &f->body_attitude, [s](auto* v) { Fields(v, &s->body_attitude); });
+  each("mocap", &f->mocap_body, [s](auto* v) { Fields(v, &s->mocap_body); });
+}
+
+struct SampleWriter {
+  std::string* line;
+  void Number(const int64_t* value) { *line += " " + tacsim::onboard::Number(*value); }
+  void Number(const double* value) { *line += " " + tacsim::onboard::Number(*value); }
+  void Vector(const Eigen::Vector3d* v) { Append(line, {v->x(), v->y(), v->z()}); }
+  void Rotation(const Eigen::Quaterniond* q) { Append(line, *q); }
+};
+
+struct SampleReader {
+  WordCursor* in;
+  bool ok = true;
+  void Number(int64_t* value) { ok = ok && in->Int(value); }
+  void Number(double* value) { ok = ok && in->Double(value); }
+  void Vector(Eigen::Vector3d* v) {
+    Number(&v->x());
+    Number(&v->y());
+    Number(&v->z());
+  }
+  void Rotation(Eigen::Quaterniond* q) {
+    double w = 0, x = 0, y = 0, z = 0;
+    Number(&w);
+    Number(&x);
+    Number(&y);
+    Number(&z);
+    if (ok) *q = Eigen::Quaterniond(w, x, y, z);
+  }
+};
+
 bool ReadStream(const std::string& stream, WordCursor* in, FlightRecordTick* tick) {
-  SensorReadings& s = tick->latest;
-  SensorFlags& f = tick->fresh;
-  if (stream == "tb") {
-    f.trackball[0] = f.trackball[1] = true;
-    return in->Int(&s.trackball[0].t_us) && in->Int(&s.trackball[0].counts_x) &&
-           in->Int(&s.trackball[0].counts_z) && in->Int(&s.trackball[1].t_us) &&
-           in->Int(&s.trackball[1].counts_x) && in->Int(&s.trackball[1].counts_z);
-  }
-  if (stream == "joints") {
-    f.joints = true;
-    return in->Int(&s.joints.t_us) && in->Double(&s.joints.d_m) &&
-           in->Double(&s.joints.d_vel_mps) && in->Double(&s.joints.theta_rad) &&
-           in->Double(&s.joints.theta_vel_radps);
-  }
-  if (stream == "ee") {
-    f.ee_attitude = true;
-    return in->Attitude(&s.ee_attitude);
-  }
-  if (stream == "bimu") {
-    f.body_imu = true;
-    return in->Int(&s.body_imu.t_us) && in->Vector(&s.body_imu.gyro_radps) &&
-           in->Vector(&s.body_imu.accel_mps2);
-  }
-  if (stream == "batt") {
-    f.body_attitude = true;
-    return in->Attitude(&s.body_attitude);
-  }
-  if (stream == "mocap") {
-    f.mocap_body = true;
-    return in->Int(&s.mocap_body.t_us) && in->Vector(&s.mocap_body.p_W) &&
-           in->Quaternion(&s.mocap_body.q_W);
-  }
-  return false;
+  bool known = false;
+  bool ok = false;
+  ForEachStream(&tick->latest, &tick->fresh, [&](const char* name, bool* fresh, auto fields) {
+    if (known || stream != name) return;
+    known = true;
+    *fresh = true;
+    SampleReader reader{in};
+    fields(&reader);
+    ok = reader.ok;
+  });
+  tick->fresh.trackball[1] = tick->fresh.trackball[0];
+  return known && ok;
 }
 
 }  // namespace
@@ -313,38 +354,15 @@ std::string FormatFlightRecordHeader(const FlightStackConfig& config,
 }
 
 std::string FormatFlightRecordTick(const FlightRecordTick& tick) {
-  const SensorReadings& s = tick.latest;
-  const SensorFlags& f = tick.fresh;
   std::string line =
       "tick " + Number(static_cast<int64_t>(tick.tick)) + (tick.mocap_link_up ? " 1" : " 0");
-  if (f.trackball[0]) {
-    line += " tb " + Number(s.trackball[0].t_us) + " " + Number(s.trackball[0].counts_x) + " " +
-            Number(s.trackball[0].counts_z) + " " + Number(s.trackball[1].t_us) + " " +
-            Number(s.trackball[1].counts_x) + " " + Number(s.trackball[1].counts_z);
-  }
-  if (f.joints) {
-    line += " joints " + Number(s.joints.t_us);
-    Append(&line, {s.joints.d_m, s.joints.d_vel_mps, s.joints.theta_rad, s.joints.theta_vel_radps});
-  }
-  if (f.ee_attitude) {
-    line += " ee";
-    Append(&line, s.ee_attitude);
-  }
-  if (f.body_imu) {
-    const ImuSample& imu = s.body_imu;
-    line += " bimu " + Number(imu.t_us);
-    Append(&line, {imu.gyro_radps.x(), imu.gyro_radps.y(), imu.gyro_radps.z(), imu.accel_mps2.x(),
-                   imu.accel_mps2.y(), imu.accel_mps2.z()});
-  }
-  if (f.body_attitude) {
-    line += " batt";
-    Append(&line, s.body_attitude);
-  }
-  if (f.mocap_body) {
-    line += " mocap " + Number(s.mocap_body.t_us);
-    Append(&line, {s.mocap_body.p_W.x(), s.mocap_body.p_W.y(), s.mocap_body.p_W.z()});
-    Append(&line, s.mocap_body.q_W);
-  }
+  FlightRecordTick copy = tick;  // the stream list takes non-const pointers
+  ForEachStream(&copy.latest, &copy.fresh, [&](const char* name, const bool* fresh, auto fields) {
+    if (!*fresh) return;
+    line += std::string(" ") + name;
+    SampleWriter writer{&line};
+    fields(&writer);
+  });
   line += " out";
   Append(&line, {tick.rotor_thrust_n[0], tick.rotor_thrust_n[1], tick.rotor_thrust_n[2],
                  tick.rotor_thrust_n[3]});
@@ -461,7 +479,11 @@ bool FlightRecordReader::ReadLine(const std::string& line, LineKind* kind, std::
       return false;
     }
     in.Skip();
-    if (!in.Int(&valid) || !in.Vector(&tick.p_SO) || !in.Vector(&tick.p_SB) || !in.AtEnd()) {
+    SampleReader estimate{&in};
+    estimate.Number(&valid);
+    estimate.Vector(&tick.p_SO);
+    estimate.Vector(&tick.p_SB);
+    if (!estimate.ok || !in.AtEnd()) {
       *error = where + "est needs a valid flag and p_SO, p_SB";
       return false;
     }
