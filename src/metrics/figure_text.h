@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "core/rotation.h"
@@ -16,6 +17,24 @@ inline std::string FigureNum(double value) {
   char text[40];
   std::snprintf(text, sizeof(text), "%.9g", value);
   return text;
+}
+
+namespace internal {
+inline void CsvField(std::ostream& o, double value) { o << FigureNum(value); }
+inline void CsvField(std::ostream& o, bool value) { o << (value ? 1 : 0); }
+template <typename T>
+void CsvField(std::ostream& o, const T& value) {
+  o << value;
+}
+}  // namespace internal
+
+/// One line of a figure CSV: the fields separated by commas, doubles as FigureNum writes them,
+/// bools as 1 or 0, anything else as it streams.
+template <typename First, typename... Rest>
+void CsvLine(std::ostream& o, const First& first, const Rest&... rest) {
+  internal::CsvField(o, first);
+  ((o << ',', internal::CsvField(o, rest)), ...);
+  o << '\n';
 }
 
 /// Continuous angle sequence in degrees from wrapped angles in radians.

@@ -8,12 +8,6 @@
 #include "metrics/figure_text.h"
 
 namespace tacsim::metrics {
-namespace {
-
-std::string Num(double value) { return FigureNum(value); }
-
-}  // namespace
-
 bool EncoderFailureMark::IsFailedRead(const LogRow& row) const {
   if ((row.fault_flags & fault_mask) == 0) return false;
   return std::abs(WrapAngle(row.joint_theta_rad - theta_rad)) <= tolerance_rad;
@@ -30,10 +24,8 @@ std::string Fig6SegmentsCsv(const std::vector<ReportRun>& runs) {
                                                 &run.segments_calibrated_functional};
     for (int variant = 0; variant < 3; ++variant) {
       for (const SegmentError& e : *lists[variant]) {
-        o << names[variant] << ',' << run.name << ',' << run.dir << ',' << Num(e.nominal_length_m)
-          << ',' << Num(e.on_track_m) << ',' << Num(e.off_track_m) << ',' << Num(e.on_track_pct())
-          << ',' << Num(e.off_track_pct()) << ',' << (e.angle_defined ? 1 : 0) << ','
-          << (e.functional ? 1 : 0) << '\n';
+        CsvLine(o, names[variant], run.name, run.dir, e.nominal_length_m, e.on_track_m,
+                e.off_track_m, e.on_track_pct(), e.off_track_pct(), e.angle_defined, e.functional);
       }
     }
   }
@@ -73,9 +65,7 @@ std::string Fig7StationsCsv(const std::vector<FigureRun>& runs, double station_m
       const Eigen::Vector2d e = p.p_est_xz[i] + a * (p.p_est_xz[j] - p.p_est_xz[i]);
       const Eigen::Vector3d d = p.rows[i].p_SO_des + a * (p.rows[j].p_SO_des - p.rows[i].p_SO_des);
       const double true_s = p.s_true_m[i] + a * (p.s_true_m[j] - p.s_true_m[i]);
-      o << run.group << ',' << run.label << ',' << Num(s) << ',' << Num(t.x()) << ',' << Num(t.y())
-        << ',' << Num(e.x()) << ',' << Num(e.y()) << ',' << Num(true_s) << ',' << Num(d.x()) << ','
-        << Num(d.z()) << '\n';
+      CsvLine(o, run.group, run.label, s, t.x(), t.y(), e.x(), e.y(), true_s, d.x(), d.z());
     }
   }
   return o.str();
@@ -94,9 +84,8 @@ std::string FigureRunsCsv(const std::vector<FigureRun>& runs) {
       if (i > 0) est += (p.p_est_xz[i] - p.p_est_xz[i - 1]).norm();
       in_contact += p.rows[i].in_contact ? 1 : 0;
     }
-    o << run.group << ',' << run.label << ',' << Num(p.s_true_m.back()) << ','
-      << Num(nominal.back()) << ',' << Num(est) << ','
-      << Num(static_cast<double>(in_contact) / static_cast<double>(p.size())) << '\n';
+    CsvLine(o, run.group, run.label, p.s_true_m.back(), nominal.back(), est,
+            static_cast<double>(in_contact) / static_cast<double>(p.size()));
   }
   return o.str();
 }
@@ -111,10 +100,8 @@ std::string FeedbackPathsCsv(const std::vector<FigureRun>& runs) {
     for (size_t i = 0; i < p.size(); ++i) {
       const LogRow& row = p.rows[i];
       if (!row.trajectory_active) continue;
-      o << run.label << ',' << (tactile ? "tactile" : "mocap") << ',' << Num(p.p_true_xz[i].x())
-        << ',' << Num(p.p_true_xz[i].y()) << ',' << Num(p.p_est_xz[i].x()) << ','
-        << Num(p.p_est_xz[i].y()) << ',' << Num(row.p_SO_des.x()) << ',' << Num(row.p_SO_des.z())
-        << '\n';
+      CsvLine(o, run.label, tactile ? "tactile" : "mocap", p.p_true_xz[i].x(), p.p_true_xz[i].y(),
+              p.p_est_xz[i].x(), p.p_est_xz[i].y(), row.p_SO_des.x(), row.p_SO_des.z());
     }
   }
   return o.str();
@@ -128,8 +115,7 @@ std::string Fig8BodyErrorCsv(const std::vector<FigureRun>& runs) {
     const std::vector<double> nominal = NominalArcLength(p);
     for (size_t i = 0; i < p.size(); ++i) {
       const Eigen::Vector3d e = p.rows[i].p_SB_est - p.truth[i].p_SB;
-      o << run.label << ',' << Num(p.s_true_m[i]) << ',' << Num(e.x()) << ',' << Num(e.y()) << ','
-        << Num(e.z()) << ',' << Num(nominal[i]) << '\n';
+      CsvLine(o, run.label, p.s_true_m[i], e.x(), e.y(), e.z(), nominal[i]);
     }
   }
   return o.str();
@@ -145,9 +131,8 @@ std::string Fig9YawCsv(const std::vector<LogRow>& rows, const PhaseTimes& phase,
   for (const LogRow& row : rows) {
     if (row.t_us < from_us) continue;
     const MocapYaws::Yaws yaw = yaws.Next(row);
-    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(yaw.body_deg) << ','
-      << Num(yaw.wall_deg) << ',' << Num(row.joint_theta_rad * kRadToDeg) << ','
-      << (failure.IsFailedRead(row) ? 1 : 0) << '\n';
+    CsvLine(o, 1e-6 * static_cast<double>(row.t_us), yaw.body_deg, yaw.wall_deg,
+            row.joint_theta_rad * kRadToDeg, failure.IsFailedRead(row));
   }
   return o.str();
 }
@@ -158,8 +143,8 @@ std::string Fig10TopViewCsv(const PhaseSamples& samples) {
   for (size_t i = 0; i < samples.size(); ++i) {
     const LogRow& row = samples.rows[i];
     const Eigen::Vector3d p_WB_est = samples.frame.p_WS + samples.frame.R_WS * row.p_SB_est;
-    o << Num(1e-6 * static_cast<double>(row.t_us)) << ',' << Num(row.mocap_p_WB.x()) << ','
-      << Num(row.mocap_p_WB.y()) << ',' << Num(p_WB_est.x()) << ',' << Num(p_WB_est.y()) << '\n';
+    CsvLine(o, 1e-6 * static_cast<double>(row.t_us), row.mocap_p_WB.x(), row.mocap_p_WB.y(),
+            p_WB_est.x(), p_WB_est.y());
   }
   return o.str();
 }

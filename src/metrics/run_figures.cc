@@ -38,12 +38,10 @@ std::string RunTimelineCsv(const std::vector<LogRow>& rows, const PhaseSamples& 
       if (dt > 0.0) slip_mps[ball] = row.true_slip_m[ball] / dt;
     }
     const bool true_slip = std::max(slip_mps[0], slip_mps[1]) > kSlipTruthSpeedMps;
-    o << FigureNum(Seconds(row.t_us)) << ',' << row.mission_state << ',' << (row.in_contact ? 1 : 0)
-      << ',' << FigureNum(yaw.body_deg) << ',' << FigureNum(yaw.wall_deg) << ','
-      << FigureNum(row.joint_theta_rad * kRadToDeg) << ',' << (failure.IsFailedRead(row) ? 1 : 0)
-      << ',' << FigureNum(-1e3 * row.joint_d_m) << ',' << FigureNum(slip_mps[0]) << ','
-      << FigureNum(slip_mps[1]) << ',' << (true_slip ? 1 : 0) << ',' << row.est_slip << ','
-      << row.fault_flags << ',' << TcpError(row, phase, &next) << '\n';
+    CsvLine(o, Seconds(row.t_us), row.mission_state, row.in_contact, yaw.body_deg, yaw.wall_deg,
+            row.joint_theta_rad * kRadToDeg, failure.IsFailedRead(row), -1e3 * row.joint_d_m,
+            slip_mps[0], slip_mps[1], true_slip, row.est_slip, row.fault_flags,
+            TcpError(row, phase, &next));
   }
   return o.str();
 }
@@ -53,10 +51,9 @@ std::string RunWallPathCsv(const PhaseSamples& phase) {
   o << "t_s,true_x_m,true_z_m,est_x_m,est_z_m,des_x_m,des_z_m,in_contact\n";
   for (size_t i = 0; i < phase.size(); ++i) {
     const LogRow& row = phase.rows[i];
-    o << FigureNum(Seconds(row.t_us)) << ',' << FigureNum(phase.p_true_xz[i].x()) << ','
-      << FigureNum(phase.p_true_xz[i].y()) << ',' << FigureNum(phase.p_est_xz[i].x()) << ','
-      << FigureNum(phase.p_est_xz[i].y()) << ',' << FigureNum(row.p_SO_des.x()) << ','
-      << FigureNum(row.p_SO_des.z()) << ',' << (row.in_contact ? 1 : 0) << '\n';
+    CsvLine(o, Seconds(row.t_us), phase.p_true_xz[i].x(), phase.p_true_xz[i].y(),
+            phase.p_est_xz[i].x(), phase.p_est_xz[i].y(), row.p_SO_des.x(), row.p_SO_des.z(),
+            row.in_contact);
   }
   return o.str();
 }
@@ -66,10 +63,9 @@ std::string RunSegmentsCsv(const PhaseSamples& phase, const std::vector<SegmentE
   o << "length_m,t_begin_s,t_end_s,on_track_pct,off_track_pct,angle_defined,functional\n";
   for (const SegmentError& e : segments) {
     if (e.end >= phase.size()) continue;  // cut on other samples: no times to give it
-    o << FigureNum(e.nominal_length_m) << ',' << FigureNum(Seconds(phase.rows[e.begin].t_us)) << ','
-      << FigureNum(Seconds(phase.rows[e.end].t_us)) << ',' << FigureNum(e.on_track_pct()) << ','
-      << FigureNum(e.off_track_pct()) << ',' << (e.angle_defined ? 1 : 0) << ','
-      << (e.functional ? 1 : 0) << '\n';
+    CsvLine(o, e.nominal_length_m, Seconds(phase.rows[e.begin].t_us),
+            Seconds(phase.rows[e.end].t_us), e.on_track_pct(), e.off_track_pct(), e.angle_defined,
+            e.functional);
   }
   return o.str();
 }
