@@ -324,6 +324,19 @@ struct SampleReader {
   }
 };
 
+// the estimate after "est": its valid flag, p_SO and p_SB, and nothing after them
+bool ReadEstimate(WordCursor* in, FlightRecordTick* tick) {
+  int64_t valid = 0;
+  SampleReader estimate{in};
+  estimate.Number(&valid);
+  estimate.Vector(&tick->p_SO);
+  estimate.Vector(&tick->p_SB);
+  if (!estimate.ok || !in->AtEnd()) return false;
+  tick->estimate_new = true;
+  tick->estimate_valid = valid != 0;
+  return true;
+}
+
 bool ReadStream(const std::string& stream, WordCursor* in, FlightRecordTick* tick) {
   bool known = false;
   bool ok = false;
@@ -472,23 +485,15 @@ bool FlightRecordReader::ReadLine(const std::string& line, LineKind* kind, std::
     return false;
   }
   tick.mission_state = static_cast<int>(state);
-  if (!in.AtEnd()) {
-    int64_t valid = 0;
-    if (in.Peek() != "est") {
-      *error = where + "unexpected '" + in.Peek() + "' after the mission state";
-      return false;
-    }
-    in.Skip();
-    SampleReader estimate{&in};
-    estimate.Number(&valid);
-    estimate.Vector(&tick.p_SO);
-    estimate.Vector(&tick.p_SB);
-    if (!estimate.ok || !in.AtEnd()) {
-      *error = where + "est needs a valid flag and p_SO, p_SB";
-      return false;
-    }
-    tick.estimate_new = true;
-    tick.estimate_valid = valid != 0;
+  if (in.AtEnd()) return true;
+  if (in.Peek() != "est") {
+    *error = where + "unexpected '" + in.Peek() + "' after the mission state";
+    return false;
+  }
+  in.Skip();
+  if (!ReadEstimate(&in, &tick)) {
+    *error = where + "est needs a valid flag and p_SO, p_SB";
+    return false;
   }
   return true;
 }
