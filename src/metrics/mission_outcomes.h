@@ -10,8 +10,10 @@
 namespace tacsim::metrics {
 
 /// The mission's own success ("completed").
+/// (The generated table holds one row per value in enum order, so the value indexes it; a
+/// search through NameOf compares pointers, which the sanitizer build cannot evaluate here.)
 inline constexpr const char* kCompletedOutcome =
-    NameOf(control::kMissionOutcomes, control::MissionOutcome::kCompleted);
+    control::kMissionOutcomes[static_cast<std::size_t>(control::MissionOutcome::kCompleted)].name;
 
 /// What metrics.json's mission_outcome says when the run, not the mission, ended it.
 enum class RunEnd { kDurationElapsed, kSimFailed };

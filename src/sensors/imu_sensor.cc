@@ -55,11 +55,7 @@ Eigen::Vector3d ImuSensor::Draw() {
   return noisy_ ? NormalVector(&rng_) : Eigen::Vector3d::Zero();
 }
 
-bool ImuSensor::Update(const Truth& truth, Tick tick, ImuSample* sample) {
-  return Update(truth, tick, ImuFaults{}, sample);
-}
-
-bool ImuSensor::Update(const Truth& truth, Tick tick, const ImuFaults& faults, ImuSample* sample) {
+bool ImuSensor::Update(const Truth& truth, Tick tick, ImuSample* sample, const ImuFaults& faults) {
   if (!rate_.Due(tick)) return false;
   const bool ee = site_ == ImuSite::kEndEffector;
   const Eigen::Vector3d& gyro_true = ee ? truth.ee_imu_gyro_radps : truth.body_imu_gyro_radps;

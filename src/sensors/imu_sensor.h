@@ -37,8 +37,7 @@ class ImuSensor {
 
   /// Advances one physics tick; returns true and fills `sample` when a sample is produced
   /// (untouched otherwise).
-  bool Update(const Truth& truth, Tick tick, ImuSample* sample);
-  bool Update(const Truth& truth, Tick tick, const ImuFaults& faults, ImuSample* sample);
+  bool Update(const Truth& truth, Tick tick, ImuSample* sample, const ImuFaults& faults = {});
 
   const Rate& rate() const { return rate_; }
   ImuSite site() const { return site_; }

@@ -65,12 +65,8 @@ void JointEncoderSensor::ZeroRotary(const Truth& truth) {
   rotary_zero_ = ReadRotaryRaw(truth.theta_rad);
 }
 
-bool JointEncoderSensor::Update(const Truth& truth, Tick tick, JointSample* sample) {
-  return Update(truth, tick, JointFaults{}, sample);
-}
-
-bool JointEncoderSensor::Update(const Truth& truth, Tick tick, const JointFaults& faults,
-                                JointSample* sample) {
+bool JointEncoderSensor::Update(const Truth& truth, Tick tick, JointSample* sample,
+                                const JointFaults& faults) {
   if (!booted_) {
     // the firmware takes the potentiometer zero at boot
     pot_boot_ = ReadPotAdc(truth.d_m);

@@ -39,8 +39,7 @@ class JointEncoderSensor {
 
   /// Advances one physics tick; returns true and fills `sample` when a message is published
   /// (untouched otherwise).
-  bool Update(const Truth& truth, Tick tick, JointSample* sample);
-  bool Update(const Truth& truth, Tick tick, const JointFaults& faults, JointSample* sample);
+  bool Update(const Truth& truth, Tick tick, JointSample* sample, const JointFaults& faults = {});
 
   const Rate& rate() const { return rate_; }
   /// Rotary resolution 2pi / N [rad] (0.0879 deg).

@@ -67,12 +67,8 @@ void MocapSensor::Capture(int64_t stamp_us, int64_t t_now_us, const Eigen::Vecto
   ++pending_count_;
 }
 
-bool MocapSensor::Update(const Truth& truth, Tick tick, MocapSample* sample) {
-  return Update(truth, tick, MocapFaults{}, sample);
-}
-
-bool MocapSensor::Update(const Truth& truth, Tick tick, const MocapFaults& faults,
-                         MocapSample* sample) {
+bool MocapSensor::Update(const Truth& truth, Tick tick, MocapSample* sample,
+                         const MocapFaults& faults) {
   const bool body = target_ == MocapTarget::kBody;
   const Eigen::Vector3d& p_now = body ? truth.p_WB : truth.p_W_wall;
   const Eigen::Quaterniond q_now = (body ? truth.q_WB : truth.q_W_wall).normalized();

@@ -38,8 +38,7 @@ class MocapSensor {
 
   /// Advances one physics tick; returns true and fills `sample` when a frame becomes visible
   /// (untouched otherwise).
-  bool Update(const Truth& truth, Tick tick, MocapSample* sample);
-  bool Update(const Truth& truth, Tick tick, const MocapFaults& faults, MocapSample* sample);
+  bool Update(const Truth& truth, Tick tick, MocapSample* sample, const MocapFaults& faults = {});
 
   const AsyncRate& rate() const { return rate_; }
   MocapTarget target() const { return target_; }

@@ -17,7 +17,7 @@ struct ImuFresh {
 ImuFresh UpdateImu(const Truth& truth, Tick tick, const ImuFaults& faults, ImuSensor* imu,
                    AttitudeFilter* filter, ImuSample* sample, AttitudeSample* attitude) {
   ImuFresh fresh;
-  fresh.imu = imu->Update(truth, tick, faults, sample);
+  fresh.imu = imu->Update(truth, tick, sample, faults);
   if (fresh.imu) {
     fresh.attitude = filter->Update(*sample, attitude);
     if (fresh.attitude) ApplyPhiBias(faults.phi_bias_rad, attitude);
@@ -60,10 +60,10 @@ void SensorSuite::Update(const Truth& truth, Tick tick) { Update(truth, tick, Se
 
 void SensorSuite::Update(const Truth& truth, Tick tick, const SensorFaults& faults) {
   for (int i = 0; i < 2; ++i) {
-    Mark(trackballs_[i].Update(truth, tick, faults.trackball[i], &latest_.trackball[i]),
+    Mark(trackballs_[i].Update(truth, tick, &latest_.trackball[i], faults.trackball[i]),
          &updated_.trackball[i], &received_.trackball[i]);
   }
-  Mark(joints_.Update(truth, tick, faults.joints, &latest_.joints), &updated_.joints,
+  Mark(joints_.Update(truth, tick, &latest_.joints, faults.joints), &updated_.joints,
        &received_.joints);
 
   const ImuFresh ee = UpdateImu(truth, tick, faults.ee_imu, &ee_imu_, &ee_filter_, &latest_.ee_imu,
@@ -76,9 +76,9 @@ void SensorSuite::Update(const Truth& truth, Tick tick, const SensorFaults& faul
   Mark(body.imu, &updated_.body_imu, &received_.body_imu);
   Mark(body.attitude, &updated_.body_attitude, &received_.body_attitude);
 
-  Mark(mocap_body_.Update(truth, tick, faults.mocap_body, &latest_.mocap_body),
+  Mark(mocap_body_.Update(truth, tick, &latest_.mocap_body, faults.mocap_body),
        &updated_.mocap_body, &received_.mocap_body);
-  Mark(mocap_wall_.Update(truth, tick, faults.mocap_wall, &latest_.mocap_wall),
+  Mark(mocap_wall_.Update(truth, tick, &latest_.mocap_wall, faults.mocap_wall),
        &updated_.mocap_wall, &received_.mocap_wall);
 }
 

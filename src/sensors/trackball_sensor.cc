@@ -60,12 +60,8 @@ void TrackballSensor::ZeroCounts() {
   driver_x_ = driver_z_ = 0;
 }
 
-bool TrackballSensor::Update(const Truth& truth, Tick tick, TrackballSample* sample) {
-  return Update(truth, tick, TrackballFaults{}, sample);
-}
-
-bool TrackballSensor::Update(const Truth& truth, Tick tick, const TrackballFaults& faults,
-                             TrackballSample* sample) {
+bool TrackballSensor::Update(const Truth& truth, Tick tick, TrackballSample* sample,
+                             const TrackballFaults& faults) {
   const Eigen::Quaterniond q_PBall = truth.ball[ball_index_].q_PBall.normalized();
   // the noise is drawn every tick so that the stream does not depend on the motion; a noise-free
   // ball draws nothing (its stream is its own, and nothing else reads it)

@@ -51,9 +51,8 @@ class TrackballSensor {
 
   /// Advances one physics tick; returns true and fills `sample` when a sample is published
   /// (`sample` is untouched otherwise).
-  bool Update(const Truth& truth, Tick tick, TrackballSample* sample);
-  bool Update(const Truth& truth, Tick tick, const TrackballFaults& faults,
-              TrackballSample* sample);
+  bool Update(const Truth& truth, Tick tick, TrackballSample* sample,
+              const TrackballFaults& faults = {});
 
   /// Publish schedule on the physics clock.
   const Rate& rate() const { return publish_rate_; }

@@ -103,7 +103,7 @@ TEST(JointEncoderSensorTest, ReadFailureReadsPlus14_59Degrees) {
   ASSERT_TRUE(sensor.Update(truth, 0, &sample));
   JointFaults faults;
   faults.rotary_read_failure = true;
-  ASSERT_TRUE(sensor.Update(truth, 40, faults, &sample));
+  ASSERT_TRUE(sensor.Update(truth, 40, &sample, faults));
   EXPECT_NEAR(sample.theta_rad * kRadToDeg, 14.59, 0.005) << "failed read (raw 0) angle";
   EXPECT_NEAR(sample.theta_vel_radps, sample.theta_rad / 0.04, 1e-9)
       << "velocity spike of the failed read";

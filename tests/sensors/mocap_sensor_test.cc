@@ -150,7 +150,7 @@ TEST(MocapSensorTest, DropLosesTheFrame) {
   MocapSample sample;
   MocapFaults faults;
   faults.drop_sample = true;
-  EXPECT_FALSE(sensor.Update(TruthAt(0), 0, faults, &sample)) << "dropped frame";
+  EXPECT_FALSE(sensor.Update(TruthAt(0), 0, &sample, faults)) << "dropped frame";
   for (Tick tick = 1; tick < 9; ++tick) EXPECT_FALSE(sensor.Update(TruthAt(tick), tick, &sample));
   ASSERT_TRUE(sensor.Update(TruthAt(9), 9, &sample));
   EXPECT_EQ(sample.t_us, 8333) << "next frame after the dropped one";

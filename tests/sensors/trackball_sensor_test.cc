@@ -246,7 +246,7 @@ TEST(TrackballSensorTest, FaultHookScalesIncrementsAndDropsSamples) {
     TrackballFaults faults;
     faults.increment_scale = (tick % 2 == 0) ? 0.0 : 1.0;  // every other increment lost
     faults.drop_sample = tick == 500;
-    if (sensor.Update(truth, tick, faults, &sample)) {
+    if (sensor.Update(truth, tick, &sample, faults)) {
       ++published;
       EXPECT_NE(tick, 500) << "a dropped sample must not be published";
     } else if (tick == 500) {
