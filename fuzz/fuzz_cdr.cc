@@ -17,25 +17,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     switch (data[0] % 8) {
       case 0:
-        msg::DecodePointStamped(p, n);
+        msg::Decode<msg::PointStamped>(p, n);
         break;
       case 1:
-        msg::DecodePoseStamped(p, n);
+        msg::Decode<msg::PoseStamped>(p, n);
         break;
       case 2:
-        msg::DecodeVector3Stamped(p, n);
+        msg::Decode<msg::Vector3Stamped>(p, n);
         break;
       case 3:
-        msg::DecodeJointState(p, n);
+        msg::Decode<msg::JointState>(p, n);
         break;
       case 4:
-        msg::DecodeImu(p, n);
+        msg::Decode<msg::Imu>(p, n);
         break;
       case 5:
-        msg::DecodeBool(p, n);
+        msg::Decode<msg::Bool>(p, n);
         break;
       case 6:
-        msg::DecodeString(p, n);
+        msg::Decode<msg::String>(p, n);
         break;
       default: {  // every primitive in turn until the payload ends
         rb::CdrReader r(p, n);

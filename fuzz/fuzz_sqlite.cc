@@ -39,12 +39,14 @@ const std::string& TempFile() {
 // decodes a payload as its topic's type; the decoders throw BagError naming file and topic
 std::uint64_t Decode(const rb::BagMessage& m) {
   const std::string& type = m.topic->type;
-  if (type == msg::kStringType) return msg::DecodeString(m).data.size();
-  if (type == msg::kBoolType) return msg::DecodeBool(m).data ? 1 : 0;
-  if (type == msg::kPointStampedType) return msg::DecodePointStamped(m).header.frame_id.size();
-  if (type == msg::kPoseStampedType) return msg::DecodePoseStamped(m).header.frame_id.size();
-  if (type == msg::kJointStateType) return msg::DecodeJointState(m).position.size();
-  if (type == msg::kImuType) return msg::DecodeImu(m).header.frame_id.size();
+  if (type == msg::String::kType) return msg::Decode<msg::String>(m).data.size();
+  if (type == msg::Bool::kType) return msg::Decode<msg::Bool>(m).data ? 1 : 0;
+  if (type == msg::PointStamped::kType)
+    return msg::Decode<msg::PointStamped>(m).header.frame_id.size();
+  if (type == msg::PoseStamped::kType)
+    return msg::Decode<msg::PoseStamped>(m).header.frame_id.size();
+  if (type == msg::JointState::kType) return msg::Decode<msg::JointState>(m).position.size();
+  if (type == msg::Imu::kType) return msg::Decode<msg::Imu>(m).header.frame_id.size();
   std::uint64_t sum = 0;
   for (std::size_t i = 0; i < m.size; ++i) sum += m.data[i];
   return sum;
