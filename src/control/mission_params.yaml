@@ -4,6 +4,19 @@
 namespace: tacsim::control
 includes: [core/rotation.h]
 enums:
+  - name: TrajectoryType
+    table: kTrajectoryTypes
+    doc: "`mission.trajectory.type` names (the shapes are described at WallTrajectory,
+      control/trajectory.h)."
+    values:
+      - name: line
+        doc: "straight at direction_deg"
+      - name: sine
+        doc: "sine wave along +x_S"
+      - name: circle
+        doc: "one turn from the top of the circle"
+      - name: rectangle
+        doc: "length_m by height_m, corners 1-2-3-4"
   - name: FeedbackMode
     table: kFeedbackModes
     doc: "`mission.feedback`: the flight controller's position feedback."
@@ -30,7 +43,8 @@ structs:
       - key: type
         type: std::string
         default: line
-        doc: "line | sine | circle | rectangle"
+        choices: kTrajectoryTypes
+        choice_docs: false
       - key: speed_mps
         type: double
         default: 0.1

@@ -13,16 +13,7 @@
 
 namespace tacsim::control {
 
-enum class TrajectoryType { kLine, kSine, kCircle, kRectangle };
-
-/// `mission.trajectory.type` names (the shapes are described at WallTrajectory).
-inline constexpr std::array<NamedValue<TrajectoryType>, 4> kTrajectoryTypes = {{
-    {TrajectoryType::kLine, "line", "straight at direction_deg"},
-    {TrajectoryType::kSine, "sine", "sine wave along +x_S"},
-    {TrajectoryType::kCircle, "circle", "one turn from the top of the circle"},
-    {TrajectoryType::kRectangle, "rectangle", "length_m by height_m, corners 1-2-3-4"},
-}};
-static_assert(RowsAreIndexed(kTrajectoryTypes), "kTrajectoryTypes: one row per TrajectoryType");
+// TrajectoryType and its names, kTrajectoryTypes: control/mission_params.yaml
 
 /// A name of kTrajectoryTypes; nullopt for anything else.
 std::optional<TrajectoryType> ParseTrajectoryType(const std::string& name);

@@ -88,20 +88,18 @@ TEST(MissionParamsTest, BadValuesNameTheirKey) {
       << CheckMissionParams(p);
 }
 
-// The views' computed fields carry their own defaults in the schema; they must be the values the
-// computation gives at the mission's defaults, or a component built alone would differ from one a
-// mission builds.
-TEST(MissionParamsTest, EachViewOfTheDefaultMissionIsTheViewsDefault) {
+// The views' computed fields (expr:) carry their own defaults in the schema; they must be the
+// values the computation gives at the mission's defaults, or a component built alone would differ
+// from one a mission builds. (A from: field takes its source's default text: equal by
+// construction.)
+TEST(MissionParamsTest, AComputedViewFieldDefaultsToItsValueAtTheMissionDefaults) {
   const MissionParams mission;
   const DistancePidParams pid = ToDistancePidParams(mission);
   EXPECT_EQ(pid.period_s, DistancePidParams{}.period_s) << "DistancePidParams.period_s";
-  EXPECT_EQ(pid.kp, DistancePidParams{}.kp) << "DistancePidParams.kp";
   const YawAlignerParams aligner = ToYawAlignerParams(mission);
   EXPECT_EQ(aligner.band_rad, YawAlignerParams{}.band_rad) << "YawAlignerParams.band_rad";
   EXPECT_EQ(aligner.rate_radps, YawAlignerParams{}.rate_radps) << "YawAlignerParams.rate_radps";
   EXPECT_EQ(aligner.period_s, YawAlignerParams{}.period_s) << "YawAlignerParams.period_s";
-  const ContactDetectorParams detector = ToContactDetectorParams(mission);
-  EXPECT_EQ(detector.hold_s, ContactDetectorParams{}.hold_s) << "ContactDetectorParams.hold_s";
 }
 
 TEST(MissionParamsTest, AViewFollowsTheMissionItIsCutFrom) {
