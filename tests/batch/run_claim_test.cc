@@ -14,21 +14,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "temp_folder_test.h"
+
 namespace tacsim::app {
 namespace {
 namespace fs = std::filesystem;
 
-class RunClaimTest : public ::testing::Test {
+class RunClaimTest : public TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tacsim_claim_test_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // a claim file as another runner would have written it
   void WriteClaim(const std::string& name, const ClaimHolder& holder) {
     const nlohmann::json j = {{"pid", holder.pid},
@@ -38,8 +31,6 @@ class RunClaimTest : public ::testing::Test {
                               {"since", holder.since}};
     std::ofstream(ClaimFolder(dir_.string()).PathOf(name)) << j.dump() << "\n";
   }
-
-  fs::path dir_;
 };
 
 // a pid that is not alive: a child that has exited and been reaped

@@ -11,29 +11,25 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/run_status.h"
+#include "temp_folder_test.h"
 
 namespace tacsim::app {
 namespace {
 namespace fs = std::filesystem;
 
-class RunOutcomeTest : public ::testing::Test {
+class RunOutcomeTest : public TempFolderTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tacsim_outcome_test_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    TempFolderTest::SetUp();
     fs::create_directories(dir_ / "run");
     std::ofstream(dir_ / "run.log") << "first line\nlast words of the run\n";
     run_.name = "quick";
     run_.seed = 3;
     run_.dir = "run";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string RunDir() const { return (dir_ / "run").string(); }
   std::string LogPath() const { return (dir_ / "run.log").string(); }
 
-  fs::path dir_;
   PlannedRun run_;
 };
 
